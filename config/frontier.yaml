@@ -1,0 +1,10 @@
+# frontier_node defaults (loaded by launch/*.launch into the node's private namespace)
+min_frontier_size: 0.5     # m: frontiers spanning fewer cells than this length are dropped
+occupied_threshold: 65     # OccupancyGrid values >= this are occupied
+publish_cells: false       # include every frontier cell in coexplore/frontiers
+publish_markers: true      # publish coexplore/frontier_markers (only when someone subscribes)
+distance_downsample: 1     # >1 computes distances on a k-times coarser grid (very large maps)
+robot_base_frame: base_link   # robots are looked up as <robot>/<robot_base_frame>
+transform_timeout: 0.2     # s to wait for a robot's transform
+# robots: [robot_0, robot_1]   # or robot_count
+robot_count: 1

@@ -1,0 +1,101 @@
+/**
+ * @file wavefront.h
+ * @brief Wavefront (Dijkstra) distances on occupancy grids: 8-connected, cost 1 straight and
+ * about sqrt(2) diagonal, no cutting of blocked corners, early stop once all targets are reached.
+ *
+ * Costs are integers (70 per straight step, 99 per diagonal step), so a bucket queue (Dial's
+ * algorithm) replaces the binary heap; 99/70 = 1.414286 overestimates sqrt(2) by 0.005 %, which
+ * bounds the relative error of every returned distance.
+ */
+#ifndef COEXPLORE_WAVEFRONT_H
+#define COEXPLORE_WAVEFRONT_H
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "coexplore/grid.h"
+
+namespace coexplore
+{
+
+/** @brief Integer cost of a straight step. */
+constexpr uint32_t kStraightCost = 70;
+/** @brief Integer cost of a diagonal step (approximates 70 * sqrt(2)). */
+constexpr uint32_t kDiagonalCost = 99;
+/** @brief Largest relative error of a wavefront distance against exact sqrt(2) diagonals. */
+constexpr double kWavefrontRelativeError = 99.0 / 70.0 / 1.4142135623730951 - 1.0;
+
+/** @brief Which cells a wave may enter. */
+struct TraversalOptions
+{
+  int occupied_threshold = kDefaultOccupiedThreshold;  ///< values >= this block the wave
+  bool unknown_is_traversable = false;                 ///< let the wave enter unknown cells
+};
+
+/**
+ * @brief Wavefront propagation with reusable buffers.
+ *
+ * A wave enters traversable cells only (free, and unknown when allowed). A source may sit on
+ * any non-occupied cell (a robot's own cell may still be unknown); a source on an occupied cell
+ * reaches nothing. A diagonal step is allowed only when both cells it passes between are
+ * traversable. Unreachable targets get +infinity. Distances are in cells.
+ */
+class Wavefront
+{
+public:
+  explicit Wavefront(TraversalOptions options = TraversalOptions());
+
+  /**
+   * @brief Distances from each source to each target.
+   * @param out resized to sources.size() * targets.size(), row-major (source, target)
+   * @throws std::out_of_range when a source or target lies outside the grid
+   */
+  void distances(const GridView& grid, const std::vector<Cell>& sources, const std::vector<Cell>& targets,
+                 std::vector<double>& out);
+
+  /**
+   * @brief Distances from one source to targets, stopping once all targets are settled.
+   * @param out resized to targets.size()
+   */
+  void distancesFrom(const GridView& grid, const Cell& source, const std::vector<Cell>& targets,
+                     std::vector<double>& out);
+
+  /**
+   * @brief Full distance field from the nearest of several sources (multi-source wave).
+   * @param out resized to grid.size(), row-major, +infinity where unreachable
+   */
+  void field(const GridView& grid, const std::vector<Cell>& sources, std::vector<float>& out);
+
+  const TraversalOptions& options() const { return options_; }
+
+  /** @brief Number of cells settled by the last propagation (for benchmarks). */
+  std::size_t lastSettledCount() const { return settled_; }
+
+private:
+  static constexpr uint32_t kInfinity = std::numeric_limits<uint32_t>::max();
+
+  bool traversable(int8_t v) const
+  {
+    return (v >= 0 && v < options_.occupied_threshold) || (options_.unknown_is_traversable && v < 0);
+  }
+  void buildTraversable(const GridView& grid);
+  /** Runs Dial's algorithm from the seeded buckets; stops when targets_left_ reaches 0 if stop_at_targets. */
+  void propagate(const GridView& grid, bool stop_at_targets);
+  void seed(const GridView& grid, const Cell& source);
+  /** One early-stopping search; pass_ must already describe @p grid. */
+  void searchFrom(const GridView& grid, const Cell& source, const std::vector<Cell>& targets,
+                  std::vector<double>& out);
+
+  TraversalOptions options_;
+  std::vector<uint32_t> dist_;
+  std::vector<uint8_t> pass_;                  ///< 1 when the wave may enter the cell
+  std::vector<uint8_t> target_mark_;           ///< 1 on target cells of the current search
+  std::vector<std::vector<uint32_t>> buckets_; ///< circular bucket queue, kDiagonalCost + 1 buckets
+  std::size_t targets_left_ = 0;
+  std::size_t settled_ = 0;
+};
+
+}  // namespace coexplore
+
+#endif  // COEXPLORE_WAVEFRONT_H

@@ -1,0 +1,162 @@
+// Frontier extraction and wavefront distances for Python (coexplore._core).
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "bindings_common.h"
+#include "coexplore/frontier_cycle.h"
+#include "coexplore/frontier_search.h"
+#include "coexplore/wavefront.h"
+
+namespace coexplore
+{
+namespace
+{
+
+py::tuple frontierToTuple(const GridFrontier& f)
+{
+  py::array_t<int32_t> cells({ static_cast<py::ssize_t>(f.cells.size()), static_cast<py::ssize_t>(2) });
+  auto w = cells.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < f.cells.size(); ++k)
+  {
+    w(static_cast<py::ssize_t>(k), 0) = f.cells[k].row;
+    w(static_cast<py::ssize_t>(k), 1) = f.cells[k].col;
+  }
+  return py::make_tuple(cells, py::make_tuple(f.centroid_row, f.centroid_col), py::make_tuple(f.goal.row, f.goal.col));
+}
+
+py::list frontiersToList(const std::vector<GridFrontier>& frontiers)
+{
+  py::list out;
+  for (const GridFrontier& f : frontiers)
+    out.append(frontierToTuple(f));
+  return out;
+}
+
+void checkThreshold(int occupied_threshold)
+{
+  if (occupied_threshold < 1 || occupied_threshold > 101)
+    throw py::value_error("occupied_threshold must be in 1..101, got " + std::to_string(occupied_threshold));
+}
+
+py::array_t<double> matrix(const std::vector<double>& data, std::size_t rows, std::size_t cols)
+{
+  py::array_t<double> out({ static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(cols) });
+  std::copy(data.begin(), data.end(), out.mutable_data());
+  return out;
+}
+
+std::vector<Cell> robotCellsFromArray(const py::array& a)
+{
+  if (a.ndim() != 2 || a.shape(1) != 2 || (a.dtype().kind() != 'i' && a.dtype().kind() != 'u'))
+    throw py::value_error("robot_cells must be an integer array of shape (N, 2) holding (row, col) cells");
+  py::array_t<long long, py::array::c_style | py::array::forcecast> c(a);
+  auto r = c.unchecked<2>();
+  std::vector<Cell> cells(static_cast<std::size_t>(r.shape(0)));
+  const long long big = std::numeric_limits<int>::max();
+  for (py::ssize_t i = 0; i < r.shape(0); ++i)
+  {
+    // Out-of-grid robots are allowed here (they get an infinite row); clamp to stay in int range.
+    const long long row = std::max(-big, std::min(big, r(i, 0)));
+    const long long col = std::max(-big, std::min(big, r(i, 1)));
+    cells[static_cast<std::size_t>(i)] = Cell{ static_cast<int>(row), static_cast<int>(col) };
+  }
+  return cells;
+}
+
+}  // namespace
+
+void bindFrontiers(py::module_& m)
+{
+  m.attr("STRAIGHT_COST") = kStraightCost;
+  m.attr("DIAGONAL_COST") = kDiagonalCost;
+  m.attr("WAVEFRONT_RELATIVE_ERROR") = kWavefrontRelativeError;
+
+  m.def(
+      "find_frontiers",
+      [](const py::array& grid, std::size_t min_size, int occupied_threshold) {
+        checkThreshold(occupied_threshold);
+        const GridView g = gridFromArray(grid);
+        std::vector<GridFrontier> fs;
+        {
+          py::gil_scoped_release release;
+          FrontierSearch search(occupied_threshold);
+          fs = search.find(g, min_size);
+        }
+        return frontiersToList(fs);
+      },
+      py::arg("grid"), py::arg("min_size"), py::arg("occupied_threshold") = kDefaultOccupiedThreshold,
+      "Frontiers of an int8 grid as a list of (cells (K,2) int32, (centroid_row, centroid_col), (goal_row, goal_col)).");
+
+  m.def(
+      "wavefront_distances",
+      [](const py::array& grid, const py::array& sources, const py::array& targets, int occupied_threshold,
+         bool unknown_is_traversable, int downsample) {
+        checkThreshold(occupied_threshold);
+        if (downsample < 1)
+          throw py::value_error("downsample must be an integer >= 1, got " + std::to_string(downsample));
+        const GridView g = gridFromArray(grid);
+        const std::vector<Cell> s = cellsFromArray(sources, g, "sources");
+        const std::vector<Cell> t = cellsFromArray(targets, g, "targets");
+        std::vector<double> out;
+        {
+          py::gil_scoped_release release;
+          Wavefront wave(TraversalOptions{ occupied_threshold, unknown_is_traversable });
+          if (downsample > 1)
+          {
+            CoarseGrid coarse;
+            coarseDistances(g, s, t, downsample, coarse, wave, out);
+          }
+          else
+            wave.distances(g, s, t, out);
+        }
+        return matrix(out, s.size(), t.size());
+      },
+      py::arg("grid"), py::arg("sources"), py::arg("targets"), py::arg("occupied_threshold") = kDefaultOccupiedThreshold,
+      py::arg("unknown_is_traversable") = false, py::arg("downsample") = 1,
+      "(N, M) wavefront distances in cells from each source to each target; inf when unreachable.");
+
+  m.def(
+      "distance_field",
+      [](const py::array& grid, const py::array& sources, int occupied_threshold, bool unknown_is_traversable) {
+        checkThreshold(occupied_threshold);
+        const GridView g = gridFromArray(grid);
+        const std::vector<Cell> s = cellsFromArray(sources, g, "sources");
+        py::array_t<float> out({ static_cast<py::ssize_t>(g.height), static_cast<py::ssize_t>(g.width) });
+        {
+          py::gil_scoped_release release;
+          std::vector<float> field;
+          Wavefront wave(TraversalOptions{ occupied_threshold, unknown_is_traversable });
+          wave.field(g, s, field);
+          std::copy(field.begin(), field.end(), out.mutable_data());
+        }
+        return out;
+      },
+      py::arg("grid"), py::arg("sources"), py::arg("occupied_threshold") = kDefaultOccupiedThreshold,
+      py::arg("unknown_is_traversable") = false,
+      "(H, W) float32 distance in cells from the nearest source; inf where unreachable.");
+
+  m.def(
+      "frontiers_with_distances",
+      [](const py::array& grid, const py::array& robot_cells, std::size_t min_size, int occupied_threshold,
+         int downsample) {
+        checkThreshold(occupied_threshold);
+        if (downsample < 1)
+          throw py::value_error("downsample must be an integer >= 1, got " + std::to_string(downsample));
+        const GridView g = gridFromArray(grid);
+        const std::vector<Cell> robots = robotCellsFromArray(robot_cells);
+        FrontierCycleResult result;
+        {
+          py::gil_scoped_release release;
+          FrontierCycle cycle(FrontierCycleOptions{ min_size, occupied_threshold, downsample });
+          cycle.run(g, robots, result);
+        }
+        return py::make_tuple(frontiersToList(result.frontiers),
+                              matrix(result.distances, robots.size(), result.frontiers.size()));
+      },
+      py::arg("grid"), py::arg("robot_cells"), py::arg("min_size"),
+      py::arg("occupied_threshold") = kDefaultOccupiedThreshold, py::arg("downsample") = 1,
+      "One planning tick: (frontiers, D) with frontiers no robot reaches dropped; D in cells.");
+}
+
+}  // namespace coexplore

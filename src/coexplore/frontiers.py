@@ -1,0 +1,129 @@
+"""Frontier extraction and wavefront distances (thin wrappers over the C++ core, DESIGN §5).
+
+Grids are ``int8`` arrays of shape ``(H, W)`` laid out like ``nav_msgs/OccupancyGrid``: ``-1``
+unknown, ``0..100`` occupancy, occupied when ``>= occupied_threshold`` (65). Cells are
+``(row, col)`` pairs. Distances are in cells.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import List, Optional, Tuple
+
+import numpy as np
+
+from coexplore import _core
+
+#: Frontiers smaller than this many metres' worth of cells are dropped by default.
+DEFAULT_MIN_FRONTIER_SIZE_M = 0.5
+#: Default map resolution (m/cell).
+DEFAULT_RESOLUTION = 0.05
+#: Values at and above this are occupied.
+DEFAULT_OCCUPIED_THRESHOLD = 65
+#: Largest relative overestimate of a wavefront distance (integer 70/99 step costs).
+WAVEFRONT_RELATIVE_ERROR = float(_core.WAVEFRONT_RELATIVE_ERROR)
+
+
+@dataclass(frozen=True)
+class Frontier:
+    """A connected (8-neighbour) group of frontier cells.
+
+    ``cells`` is ``(K, 2) int32`` in row-major order, ``centroid`` the mean of the cells and
+    ``goal`` the frontier cell nearest the centroid: where robots are sent and what distances
+    are measured to.
+    """
+
+    cells: np.ndarray
+    centroid: np.ndarray
+    goal: np.ndarray
+
+    @property
+    def size(self) -> int:
+        """Number of cells."""
+        return int(self.cells.shape[0])
+
+
+def min_size_cells(min_size_m: float = DEFAULT_MIN_FRONTIER_SIZE_M,
+                   resolution: float = DEFAULT_RESOLUTION) -> int:
+    """Number of cells that ``min_size_m`` metres of frontier span at ``resolution`` m/cell."""
+    if not (resolution > 0 and math.isfinite(resolution)):
+        raise ValueError(f"resolution must be a positive number of metres per cell, got {resolution!r}")
+    if not (min_size_m >= 0 and math.isfinite(min_size_m)):
+        raise ValueError(f"min_size must be a non-negative length in metres, got {min_size_m!r}")
+    return int(math.ceil(min_size_m / resolution - 1e-9))
+
+
+def _frontier(raw: Tuple[np.ndarray, Tuple[float, float], Tuple[int, int]]) -> Frontier:
+    cells, centroid, goal = raw
+    return Frontier(cells=cells, centroid=np.asarray(centroid, dtype=float),
+                    goal=np.asarray(goal, dtype=int))
+
+
+def _as_grid(grid: np.ndarray) -> np.ndarray:
+    if not isinstance(grid, np.ndarray):
+        raise ValueError(f"grid must be a numpy int8 array of shape (H, W), got {type(grid).__name__}")
+    return grid
+
+
+def _as_cells(cells, name: str) -> np.ndarray:
+    arr = np.asarray(cells)
+    if arr.size == 0:
+        return np.zeros((0, 2), dtype=np.int64)
+    if arr.ndim == 1 and arr.shape[0] == 2:
+        raise ValueError(f"{name} must have shape (N, 2); wrap a single cell as [[row, col]]")
+    return arr
+
+
+def _check_min_size(min_size) -> int:
+    if isinstance(min_size, (bool, np.bool_)) or not isinstance(min_size, (int, np.integer)) or min_size < 0:
+        raise ValueError(f"min_size must be a non-negative number of cells, got {min_size!r}")
+    return int(min_size)
+
+
+def find_frontiers(grid: np.ndarray, min_size: Optional[int] = None, *,
+                   resolution: float = DEFAULT_RESOLUTION,
+                   occupied_threshold: int = DEFAULT_OCCUPIED_THRESHOLD) -> List[Frontier]:
+    """Frontiers of ``grid``: free cells with an unknown 4-neighbour, grouped by 8-connectivity.
+
+    ``min_size`` is in cells; ``None`` means 0.5 m worth of cells at ``resolution``. Frontiers
+    come in the row-major order of their first cell.
+    """
+    size = min_size_cells(DEFAULT_MIN_FRONTIER_SIZE_M, resolution) if min_size is None else _check_min_size(min_size)
+    return [_frontier(f) for f in _core.find_frontiers(_as_grid(grid), size, int(occupied_threshold))]
+
+
+def wavefront_distances(grid: np.ndarray, sources, targets, *,
+                        occupied_threshold: int = DEFAULT_OCCUPIED_THRESHOLD,
+                        unknown_is_traversable: bool = False, downsample: int = 1) -> np.ndarray:
+    """``(N, M) float64`` wavefront distances in cells from each source to each target cell.
+
+    8-connected through free cells, cost 1 straight and sqrt(2) diagonal (to within
+    ``WAVEFRONT_RELATIVE_ERROR``), no cutting of blocked corners, ``inf`` when unreachable. A
+    source on an occupied cell reaches nothing. ``downsample`` > 1 computes on a coarser grid
+    (see ``include/coexplore/coarse_grid.h``).
+    """
+    return _core.wavefront_distances(_as_grid(grid), _as_cells(sources, "sources"),
+                                     _as_cells(targets, "targets"), int(occupied_threshold),
+                                     bool(unknown_is_traversable), int(downsample))
+
+
+def distance_field(grid: np.ndarray, sources, *, occupied_threshold: int = DEFAULT_OCCUPIED_THRESHOLD,
+                   unknown_is_traversable: bool = False) -> np.ndarray:
+    """``(H, W) float32`` wavefront distance in cells from the nearest source; ``inf`` where unreachable."""
+    return _core.distance_field(_as_grid(grid), _as_cells(sources, "sources"), int(occupied_threshold),
+                                bool(unknown_is_traversable))
+
+
+def frontiers_with_distances(grid: np.ndarray, robot_cells, *, min_size: int,
+                             occupied_threshold: int = DEFAULT_OCCUPIED_THRESHOLD,
+                             downsample: int = 1) -> Tuple[List[Frontier], np.ndarray]:
+    """One planning tick's frontier work, exactly as ``frontier_node`` does it.
+
+    Returns the frontiers and the ``(N, M)`` distance matrix in cells. Robots outside the grid or
+    on occupied cells get an all-``inf`` row. Frontiers no robot reaches are dropped, unless no
+    robot has a usable cell at all (then every frontier is kept with ``inf`` distances).
+    """
+    raw, dist = _core.frontiers_with_distances(_as_grid(grid), _as_cells(robot_cells, "robot_cells"),
+                                               _check_min_size(min_size), int(occupied_threshold),
+                                               int(downsample))
+    return [_frontier(f) for f in raw], dist

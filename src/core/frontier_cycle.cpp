@@ -1,0 +1,85 @@
+#include "coexplore/frontier_cycle.h"
+
+#include <cmath>
+#include <limits>
+
+namespace coexplore
+{
+
+FrontierCycle::FrontierCycle(FrontierCycleOptions options)
+  : options_(options)
+  , search_(options.occupied_threshold)
+  , wavefront_(TraversalOptions{ options.occupied_threshold, false })
+{
+}
+
+bool FrontierCycle::usableRobotCell(const GridView& grid, const Cell& cell) const
+{
+  return grid.contains(cell) && !isOccupied(grid.at(cell.row, cell.col), options_.occupied_threshold);
+}
+
+void coarseDistances(const GridView& grid, const std::vector<Cell>& sources, const std::vector<Cell>& targets,
+                     int factor, CoarseGrid& coarse, Wavefront& wavefront, std::vector<double>& out)
+{
+  coarse.build(grid, factor, wavefront.options().occupied_threshold);
+  std::vector<Cell> cs, ct;
+  cs.reserve(sources.size());
+  ct.reserve(targets.size());
+  for (const Cell& s : sources)
+    cs.push_back(coarse.toCoarse(s, wavefront.options().occupied_threshold));
+  for (const Cell& t : targets)
+    ct.push_back(coarse.toCoarse(t, wavefront.options().occupied_threshold));
+  wavefront.distances(coarse.view(), cs, ct, out);
+  for (double& d : out)
+    d *= factor;
+}
+
+void FrontierCycle::run(const GridView& grid, const std::vector<Cell>& robot_cells, FrontierCycleResult& result)
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<GridFrontier> all = search_.find(grid, options_.min_size);
+  targets_.clear();
+  for (const GridFrontier& f : all)
+    targets_.push_back(f.goal);
+  const std::size_t n = robot_cells.size();
+  const std::size_t m = all.size();
+  std::vector<double> dist(n * m, inf);
+  std::vector<Cell> usable_cells;
+  std::vector<std::size_t> usable_rows;
+  for (std::size_t i = 0; i < n; ++i)
+    if (usableRobotCell(grid, robot_cells[i]))
+    {
+      usable_cells.push_back(robot_cells[i]);
+      usable_rows.push_back(i);
+    }
+  if (!usable_cells.empty() && m > 0)
+  {
+    if (options_.distance_downsample > 1)
+      coarseDistances(grid, usable_cells, targets_, options_.distance_downsample, coarse_, wavefront_, row_);
+    else
+      wavefront_.distances(grid, usable_cells, targets_, row_);
+    for (std::size_t k = 0; k < usable_rows.size(); ++k)
+      std::copy(row_.begin() + static_cast<std::ptrdiff_t>(k * m), row_.begin() + static_cast<std::ptrdiff_t>((k + 1) * m),
+                dist.begin() + static_cast<std::ptrdiff_t>(usable_rows[k] * m));
+  }
+  // Keep a frontier when some robot reaches it (or when no robot could be placed at all).
+  std::vector<std::size_t> keep;
+  for (std::size_t j = 0; j < m; ++j)
+  {
+    bool reachable = usable_cells.empty();
+    for (std::size_t i = 0; i < n && !reachable; ++i)
+      reachable = std::isfinite(dist[i * m + j]);
+    if (reachable)
+      keep.push_back(j);
+  }
+  result.frontiers.clear();
+  result.distances.assign(n * keep.size(), inf);
+  for (std::size_t k = 0; k < keep.size(); ++k)
+  {
+    result.frontiers.push_back(std::move(all[keep[k]]));
+    for (std::size_t i = 0; i < n; ++i)
+      result.distances[i * keep.size() + k] = dist[i * m + keep[k]];
+  }
+}
+
+}  // namespace coexplore

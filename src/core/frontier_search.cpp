@@ -1,0 +1,123 @@
+#include "coexplore/frontier_search.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace coexplore
+{
+
+FrontierSearch::FrontierSearch(int occupied_threshold) : occupied_threshold_(occupied_threshold) {}
+
+bool FrontierSearch::isFrontierCell(const GridView& grid, int row, int col) const
+{
+  if (!grid.contains(row, col) || !isFree(grid.at(row, col), occupied_threshold_))
+    return false;
+  return (row > 0 && isUnknown(grid.at(row - 1, col))) || (row + 1 < grid.height && isUnknown(grid.at(row + 1, col))) ||
+         (col > 0 && isUnknown(grid.at(row, col - 1))) || (col + 1 < grid.width && isUnknown(grid.at(row, col + 1)));
+}
+
+void FrontierSearch::markFrontierCells(const GridView& grid)
+{
+  const int h = grid.height;
+  const int w = grid.width;
+  mask_.assign(grid.size(), 0);
+  const int8_t* d = grid.data;
+  const int occ = occupied_threshold_;
+  for (int r = 0; r < h; ++r)
+  {
+    const int8_t* row = d + grid.index(r, 0);
+    const int8_t* up = r > 0 ? row - w : nullptr;
+    const int8_t* down = r + 1 < h ? row + w : nullptr;
+    uint8_t* out = mask_.data() + grid.index(r, 0);
+    for (int c = 0; c < w; ++c)
+    {
+      const int8_t v = row[c];
+      if (v < 0 || v >= occ)
+        continue;
+      // Unknown values are negative: the sign bit tells it without a branch per neighbour.
+      const bool unknown_neighbour = (up && up[c] < 0) || (down && down[c] < 0) || (c > 0 && row[c - 1] < 0) ||
+                                     (c + 1 < w && row[c + 1] < 0);
+      out[c] = unknown_neighbour ? 1 : 0;
+    }
+  }
+}
+
+void computeCentroidAndGoal(GridFrontier& f)
+{
+  double sr = 0.0, sc = 0.0;
+  for (const Cell& c : f.cells)
+  {
+    sr += c.row;
+    sc += c.col;
+  }
+  const double n = static_cast<double>(f.cells.size());
+  f.centroid_row = sr / n;
+  f.centroid_col = sc / n;
+  double best = std::numeric_limits<double>::infinity();
+  for (const Cell& c : f.cells)
+  {
+    const double dr = c.row - f.centroid_row;
+    const double dc = c.col - f.centroid_col;
+    const double d2 = dr * dr + dc * dc;
+    if (d2 < best)
+    {
+      best = d2;
+      f.goal = c;
+    }
+  }
+}
+
+std::vector<GridFrontier> FrontierSearch::find(const GridView& grid, std::size_t min_size)
+{
+  std::vector<GridFrontier> result;
+  if (grid.size() == 0)
+    return result;
+  markFrontierCells(grid);
+  const int h = grid.height;
+  const int w = grid.width;
+  const std::size_t n = grid.size();
+  for (std::size_t start = 0; start < n; ++start)
+  {
+    if (mask_[start] != 1)
+      continue;
+    GridFrontier f;
+    mask_[start] = 2;
+    stack_.clear();
+    stack_.push_back(start);
+    while (!stack_.empty())
+    {
+      const std::size_t i = stack_.back();
+      stack_.pop_back();
+      const int r = static_cast<int>(i / static_cast<std::size_t>(w));
+      const int c = static_cast<int>(i % static_cast<std::size_t>(w));
+      f.cells.push_back(Cell{ r, c });
+      for (int dr = -1; dr <= 1; ++dr)
+      {
+        const int nr = r + dr;
+        if (nr < 0 || nr >= h)
+          continue;
+        for (int dc = -1; dc <= 1; ++dc)
+        {
+          const int nc = c + dc;
+          if ((dr == 0 && dc == 0) || nc < 0 || nc >= w)
+            continue;
+          const std::size_t j = grid.index(nr, nc);
+          if (mask_[j] == 1)
+          {
+            mask_[j] = 2;
+            stack_.push_back(j);
+          }
+        }
+      }
+    }
+    if (f.cells.size() < min_size)
+      continue;
+    std::sort(f.cells.begin(), f.cells.end(),
+              [](const Cell& a, const Cell& b) { return a.row != b.row ? a.row < b.row : a.col < b.col; });
+    computeCentroidAndGoal(f);
+    result.push_back(std::move(f));
+  }
+  return result;
+}
+
+}  // namespace coexplore

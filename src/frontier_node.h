@@ -1,0 +1,56 @@
+// frontier_node: frontiers and robot-to-frontier wavefront distances of the merged map.
+#ifndef COEXPLORE_FRONTIER_NODE_H
+#define COEXPLORE_FRONTIER_NODE_H
+
+#include <string>
+#include <vector>
+
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "coexplore/frontier_cycle.h"
+
+namespace coexplore
+{
+
+/**
+ * @brief Subscribes `map`, looks up every robot in tf, and publishes `coexplore/frontiers`
+ * (FrontierArray) and `coexplore/frontier_markers` (MarkerArray) for each valid map.
+ */
+class FrontierNode
+{
+public:
+  FrontierNode(ros::NodeHandle nh, ros::NodeHandle private_nh);
+
+  /** @brief Robot names in the order of the distance rows. */
+  const std::vector<std::string>& robots() const { return robots_; }
+
+private:
+  void mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map);
+  /** Looks up the robot's base frame in the map frame; false (and a throttled error) when it can't. */
+  bool lookupRobot(const std::string& robot, const std::string& map_frame, geometry_msgs::Pose& pose);
+
+  ros::NodeHandle nh_;
+  ros::Subscriber map_sub_;
+  ros::Publisher frontiers_pub_;
+  ros::Publisher markers_pub_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+
+  std::vector<std::string> robots_;
+  std::string robot_base_frame_;
+  double min_frontier_size_m_;
+  double transform_timeout_;
+  bool publish_cells_;
+  bool publish_markers_;
+  FrontierCycleOptions options_;
+  FrontierCycle cycle_;
+  FrontierCycleResult result_;
+  std::vector<Cell> robot_cells_;
+};
+
+}  // namespace coexplore
+
+#endif  // COEXPLORE_FRONTIER_NODE_H
