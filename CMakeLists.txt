@@ -77,7 +77,8 @@ if(CATKIN_ENABLE_TESTING)
   foreach(test_source ${COEXPLORE_GTESTS})
     get_filename_component(test_name ${test_source} NAME_WE)
     catkin_add_gtest(${test_name} ${test_source})
-    target_link_libraries(${test_name} coexplore_core)
+    # Debian's catkin links gtest without its main
+    target_link_libraries(${test_name} coexplore_core gtest_main)
     target_include_directories(${test_name} PRIVATE ${PROJECT_SOURCE_DIR}/test/gtest)
   endforeach()
 

@@ -44,23 +44,27 @@ void FrontierSearch::markFrontierCells(const GridView& grid)
 
 void computeCentroidAndGoal(GridFrontier& f)
 {
-  double sr = 0.0, sc = 0.0;
+  // Exact integer arithmetic for the nearest-to-centroid test, so that ties are real ties and are
+  // broken by row-major order: compare |n*cell - sum|^2 instead of |cell - sum/n|^2.
+  long long sr = 0, sc = 0;
   for (const Cell& c : f.cells)
   {
     sr += c.row;
     sc += c.col;
   }
-  const double n = static_cast<double>(f.cells.size());
-  f.centroid_row = sr / n;
-  f.centroid_col = sc / n;
-  double best = std::numeric_limits<double>::infinity();
+  const long long n = static_cast<long long>(f.cells.size());
+  f.centroid_row = static_cast<double>(sr) / static_cast<double>(n);
+  f.centroid_col = static_cast<double>(sc) / static_cast<double>(n);
+  bool first = true;
+  __int128 best = 0;
   for (const Cell& c : f.cells)
   {
-    const double dr = c.row - f.centroid_row;
-    const double dc = c.col - f.centroid_col;
-    const double d2 = dr * dr + dc * dc;
-    if (d2 < best)
+    const __int128 dr = static_cast<__int128>(n) * c.row - sr;
+    const __int128 dc = static_cast<__int128>(n) * c.col - sc;
+    const __int128 d2 = dr * dr + dc * dc;
+    if (first || d2 < best)
     {
+      first = false;
       best = d2;
       f.goal = c;
     }
