@@ -1,0 +1,125 @@
+"""Strategies defined without code: dict specs and YAML files (DESIGN §6).
+
+Two forms::
+
+    # a weighted-rank strategy (weights not given are 0)
+    {"name": "mine", "weights": {"size": 1, "rank": 0.5, "dist": 2},
+     "assignment": "hungarian",      # hungarian | greedy | independent (default hungarian)
+     "distance": "wavefront"}        # wavefront | euclidean (default wavefront)
+
+    # a built-in strategy with other parameters
+    {"name": "burgard_b2", "base": "burgard", "params": {"beta": 2.0}}
+
+A YAML file holds one such mapping.
+"""
+from __future__ import annotations
+
+import os
+from typing import Any, Mapping
+
+import yaml
+
+from coexplore.allocation.strategy import Strategy
+from coexplore.allocation.weighted import ASSIGNMENTS, DISTANCES, WEIGHT_NAMES, \
+    WeightedCostStrategy
+
+WEIGHTED_KEYS = ("name", "weights", "assignment", "distance", "description")
+BASE_KEYS = ("name", "base", "params", "description")
+
+
+def strategy_from_spec(spec: Mapping[str, Any], origin: str = "strategy spec") -> Strategy:
+    """Build a strategy from a dict spec; ``origin`` names the source in error messages."""
+    from coexplore.allocation import registry  # the registry imports this module
+
+    if not isinstance(spec, Mapping):
+        raise ValueError(f"{origin}: a strategy spec must be a mapping, got {type(spec).__name__}")
+    name = spec.get("name")
+    if name is not None and (not isinstance(name, str) or not name.strip()):
+        raise ValueError(f"{origin}: 'name' must be a non-empty string, got {name!r}")
+
+    if "base" in spec:
+        if "weights" in spec:
+            raise ValueError(f"{origin}: give either 'weights' or 'base', not both")
+        _reject_unknown_keys(spec, BASE_KEYS, origin)
+        base = spec["base"]
+        params = spec.get("params") or {}
+        if not isinstance(params, Mapping):
+            raise ValueError(f"{origin}: 'params' must be a mapping, got {params!r}")
+        strategy = registry.get_strategy(base, **dict(params))
+        if name is None:
+            name = base if not params else \
+                f"{base}({', '.join(f'{k}={v}' for k, v in sorted(params.items()))})"
+        elif name.lower() in registry.strategy_names() and name.lower() != str(base).lower():
+            raise ValueError(f"{origin}: name {name!r} is a built-in strategy; choose another")
+        strategy.name = name
+        return strategy
+
+    if "weights" not in spec:
+        if name is not None and name.lower() in registry.strategy_names() and len(spec) == 1:
+            return registry.get_strategy(name)
+        raise ValueError(f"{origin}: a spec needs 'weights' (a weighted-rank strategy) or 'base' "
+                         f"(a built-in with parameters); built-ins: "
+                         f"{', '.join(registry.strategy_names())}")
+    _reject_unknown_keys(spec, WEIGHTED_KEYS, origin)
+    if name is None:
+        raise ValueError(f"{origin}: a weighted spec needs a 'name'")
+    weights = spec["weights"]
+    if not isinstance(weights, Mapping):
+        raise ValueError(f"{origin}: 'weights' must be a mapping with keys "
+                         f"{', '.join(WEIGHT_NAMES)}, got {weights!r}")
+    unknown = sorted(set(map(str, weights)) - set(WEIGHT_NAMES))
+    if unknown:
+        raise ValueError(f"{origin}: unknown weight(s) {', '.join(unknown)}; "
+                         f"valid: {', '.join(WEIGHT_NAMES)}")
+    assignment = spec.get("assignment", "hungarian")
+    distance = spec.get("distance", "wavefront")
+    if assignment not in ASSIGNMENTS:
+        raise ValueError(f"{origin}: unknown assignment {assignment!r}; "
+                         f"valid: {', '.join(ASSIGNMENTS)}")
+    if distance not in DISTANCES:
+        raise ValueError(f"{origin}: unknown distance {distance!r}; valid: {', '.join(DISTANCES)}")
+    try:
+        strategy = WeightedCostStrategy(name, w_size=weights.get("size", 0.0),
+                                        w_rank=weights.get("rank", 0.0),
+                                        w_dist=weights.get("dist", 0.0), assignment=assignment,
+                                        distance=distance,
+                                        description=str(spec.get("description", "")))
+    except ValueError as exc:
+        raise ValueError(f"{origin}: {exc}") from None
+    if name.lower() in registry.strategy_names():
+        # A built-in's own spec (as recorded by to_spec) round-trips; anything else would make
+        # results under a built-in name mean something different.
+        builtin = registry.get_strategy(name)
+        if _settings(builtin.to_spec()) != _settings(strategy.to_spec()):
+            raise ValueError(f"{origin}: name {name!r} is a built-in strategy with other "
+                             "settings; choose another name")
+        return builtin
+    return strategy
+
+
+def _settings(spec: Mapping[str, Any]) -> dict:
+    return {k: v for k, v in spec.items() if k not in ("name", "description")}
+
+
+def load_strategy_file(path: str) -> Strategy:
+    """Build a strategy from a YAML file holding one spec mapping."""
+    if not os.path.isfile(path):
+        raise ValueError(f"strategy file {path!r} does not exist")
+    try:
+        with open(path, "r", encoding="utf-8") as handle:
+            spec = yaml.safe_load(handle)
+    except yaml.YAMLError as exc:
+        raise ValueError(f"strategy file {path!r} is not valid YAML: {exc}") from None
+    return strategy_from_spec(spec, origin=f"strategy file {path!r}")
+
+
+def looks_like_path(text: str) -> bool:
+    """Whether a strategy argument names a file rather than a built-in."""
+    return text.endswith((".yaml", ".yml")) or os.sep in text or os.path.isfile(text)
+
+
+def _reject_unknown_keys(spec: Mapping[str, Any], allowed, origin: str) -> None:
+    unknown = sorted(set(map(str, spec)) - set(allowed))
+    if unknown:
+        raise ValueError(f"{origin}: unknown key(s) {', '.join(unknown)}; "
+                         f"valid: {', '.join(allowed)}")
