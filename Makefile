@@ -20,9 +20,17 @@ deps:
 	apt-get update
 	DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$(grep -v '^\s*#' deps.txt | xargs)
 
+# The workspace's src/coexplore links every top-level entry of the repository but build/: a link
+# to the whole repository would contain the workspace itself, and roslib's resource search
+# (rosrun, rostest, roslaunch) follows links without end.
 build:
 	mkdir -p $(WS)/src
-	ln -sfn $(REPO) $(WS)/src/coexplore
+	if [ -L $(WS)/src/coexplore ]; then rm $(WS)/src/coexplore; fi
+	mkdir -p $(WS)/src/coexplore
+	find $(WS)/src/coexplore -maxdepth 1 -type l -delete
+	for entry in $(REPO)/*; do \
+	  if [ "$$(basename "$$entry")" != build ]; then ln -sfn "$$entry" $(WS)/src/coexplore/; fi; \
+	done
 	cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) 2>&1 | tail -n 40
 
 test-catkin:
