@@ -1,0 +1,194 @@
+"""Tests of coexplore.frontiers (the pybind11 bindings of the C++ core) against simple references."""
+import heapq
+import math
+
+import numpy as np
+import pytest
+from scipy import ndimage
+
+from coexplore import _core
+from coexplore.frontiers import (WAVEFRONT_RELATIVE_ERROR, Frontier, distance_field, find_frontiers,
+                                 frontiers_with_distances, min_size_cells, wavefront_distances)
+
+
+def random_grid(rng, h, w):
+    p_unknown, p_occ = rng.uniform(0, 0.5), rng.uniform(0, 0.35)
+    x = rng.uniform(size=(h, w))
+    g = np.zeros((h, w), dtype=np.int8)
+    g[x < p_unknown] = -1
+    g[(x >= p_unknown) & (x < p_unknown + p_occ)] = 100
+    return g
+
+
+def reference_frontiers(grid, min_size):
+    free = (grid >= 0) & (grid < 65)
+    unknown = grid < 0
+    pad = np.pad(unknown, 1, constant_values=False)
+    touches = pad[:-2, 1:-1] | pad[2:, 1:-1] | pad[1:-1, :-2] | pad[1:-1, 2:]
+    cells = free & touches
+    labels, n = ndimage.label(cells, structure=np.ones((3, 3)))
+    groups = [np.argwhere(labels == k) for k in range(1, n + 1)]  # argwhere is row-major
+    groups = [g for g in groups if len(g) >= min_size]
+    groups.sort(key=lambda g: (g[0][0], g[0][1]))
+    return groups
+
+
+def reference_dijkstra(grid, source):
+    h, w = grid.shape
+    free = (grid >= 0) & (grid < 65)
+    dist = np.full((h, w), np.inf)
+    if grid[source] >= 65:
+        return dist
+    dist[source] = 0.0
+    heap = [(0.0, source)]
+    while heap:
+        d, (r, c) = heapq.heappop(heap)
+        if d > dist[r, c]:
+            continue
+        for dr in (-1, 0, 1):
+            for dc in (-1, 0, 1):
+                rr, cc = r + dr, c + dc
+                if (dr or dc) and 0 <= rr < h and 0 <= cc < w and free[rr, cc]:
+                    if dr and dc and not (free[r + dr, c] and free[r, c + dc]):
+                        continue
+                    nd = d + (math.sqrt(2) if dr and dc else 1.0)
+                    if nd < dist[rr, cc]:
+                        dist[rr, cc] = nd
+                        heapq.heappush(heap, (nd, (rr, cc)))
+    return dist
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_find_frontiers_matches_reference(seed):
+    rng = np.random.default_rng(seed)
+    grid = random_grid(rng, int(rng.integers(1, 30)), int(rng.integers(1, 30)))
+    min_size = int(rng.integers(0, 4))
+    got = find_frontiers(grid, min_size=min_size)
+    expected = reference_frontiers(grid, min_size)
+    assert len(got) == len(expected)
+    for f, cells in zip(got, expected):
+        assert isinstance(f, Frontier)
+        assert f.cells.dtype == np.int32 and f.cells.shape == (len(cells), 2)
+        np.testing.assert_array_equal(f.cells, cells)
+        assert f.size == len(cells)
+        np.testing.assert_allclose(f.centroid, cells.mean(axis=0))
+        d2 = ((cells - cells.mean(axis=0)) ** 2).sum(axis=1)
+        assert d2[np.where((f.cells == f.goal).all(axis=1))[0][0]] <= d2.min() + 1e-9
+        assert f.goal.shape == (2,)
+
+
+@pytest.mark.parametrize("seed", range(25))
+def test_wavefront_matches_dijkstra(seed):
+    rng = np.random.default_rng(100 + seed)
+    h, w = int(rng.integers(1, 25)), int(rng.integers(1, 25))
+    grid = random_grid(rng, h, w)
+    sources = np.column_stack([rng.integers(0, h, 3), rng.integers(0, w, 3)])
+    targets = np.column_stack([rng.integers(0, h, 7), rng.integers(0, w, 7)])
+    got = wavefront_distances(grid, sources, targets)
+    assert got.shape == (3, 7) and got.dtype == np.float64
+    for i, s in enumerate(sources):
+        ref = reference_dijkstra(grid, tuple(s))
+        for j, t in enumerate(targets):
+            expected = 0.0 if tuple(s) == tuple(t) and grid[tuple(s)] < 65 else ref[tuple(t)]
+            if math.isinf(expected):
+                assert math.isinf(got[i, j])
+            else:
+                assert expected - 1e-9 <= got[i, j] <= expected * (1 + WAVEFRONT_RELATIVE_ERROR) + 1e-9
+
+
+def test_distance_field_is_min_over_sources():
+    rng = np.random.default_rng(5)
+    grid = random_grid(rng, 20, 20)
+    grid[[3, 15], [3, 15]] = 0
+    field = distance_field(grid, [[3, 3], [15, 15]])
+    assert field.shape == (20, 20) and field.dtype == np.float32
+    ref = np.minimum(reference_dijkstra(grid, (3, 3)), reference_dijkstra(grid, (15, 15)))
+    finite = np.isfinite(ref)
+    np.testing.assert_array_equal(np.isfinite(field), finite)
+    np.testing.assert_allclose(field[finite], ref[finite], rtol=WAVEFRONT_RELATIVE_ERROR + 1e-6, atol=1e-4)
+
+
+def test_unknown_traversable_option():
+    grid = np.array([[0, -1, 0]], dtype=np.int8)
+    assert math.isinf(wavefront_distances(grid, [[0, 0]], [[0, 2]])[0, 0])
+    assert wavefront_distances(grid, [[0, 0]], [[0, 2]], unknown_is_traversable=True)[0, 0] == 2.0
+
+
+def test_default_min_size_is_half_a_metre():
+    assert min_size_cells(0.5, 0.05) == 10
+    assert min_size_cells(0.5, 0.1) == 5
+    grid = np.full((3, 12), -1, dtype=np.int8)
+    grid[1, :9] = 0  # 9-cell frontier: below 10 cells at 0.05 m, kept at 0.1 m
+    assert find_frontiers(grid) == []
+    assert len(find_frontiers(grid, resolution=0.1)) == 1
+
+
+def test_frontiers_with_distances_drops_unreachable_and_handles_bad_robots():
+    grid = np.zeros((5, 10), dtype=np.int8)
+    grid[0, :] = -1
+    grid[:, 5] = 100
+    fs, d = frontiers_with_distances(grid, [[3, 1], [-4, 2], [2, 5]], min_size=1)
+    assert len(fs) == 1 and fs[0].cells[0, 1] == 0
+    assert d.shape == (3, 1)
+    assert math.isfinite(d[0, 0]) and math.isinf(d[1, 0]) and math.isinf(d[2, 0])
+    fs, d = frontiers_with_distances(grid, np.zeros((0, 2), dtype=int), min_size=1)
+    assert len(fs) == 2 and d.shape == (0, 2)
+
+
+def test_downsampled_distances_are_close_on_rooms():
+    grid = np.zeros((80, 80), dtype=np.int8)
+    grid[[0, -1], :] = 100
+    grid[:, [0, -1]] = 100
+    grid[:, 40:42] = 100
+    grid[30:40, 40:42] = 0  # a door
+    src, dst = [[10, 10]], [[70, 70]]
+    fine = wavefront_distances(grid, src, dst)[0, 0]
+    coarse = wavefront_distances(grid, src, dst, downsample=2)[0, 0]
+    assert abs(coarse - fine) / fine < 0.05
+
+
+@pytest.mark.parametrize("bad, match", [
+    (np.zeros((3, 3), dtype=np.float64), "dtype int8"),
+    (np.zeros((3, 3), dtype=np.int16), "dtype int8"),
+    (np.zeros(9, dtype=np.int8), "2-D int8 array"),
+    (np.zeros((3, 3, 1), dtype=np.int8), "2-D int8 array"),
+    (np.zeros((4, 4), dtype=np.int8)[:, ::2], "C-contiguous"),
+    ([[0, 0], [0, 0]], "numpy int8 array"),
+])
+def test_bad_grids_raise_value_error(bad, match):
+    with pytest.raises(ValueError, match=match):
+        find_frontiers(bad, min_size=1)
+    with pytest.raises(ValueError, match=match):
+        wavefront_distances(bad, [[0, 0]], [[0, 0]])
+
+
+def test_bad_cells_raise_value_error():
+    grid = np.zeros((4, 5), dtype=np.int8)
+    with pytest.raises(ValueError, match=r"sources\[1\] = \(4, 0\) lies outside the grid of shape \(4, 5\)"):
+        wavefront_distances(grid, [[0, 0], [4, 0]], [[1, 1]])
+    with pytest.raises(ValueError, match=r"targets\[0\] = \(0, -1\)"):
+        wavefront_distances(grid, [[0, 0]], [[0, -1]])
+    with pytest.raises(ValueError, match=r"shape \(N, 2\)"):
+        wavefront_distances(grid, [[0, 0, 0]], [[1, 1]])
+    with pytest.raises(ValueError, match="wrap a single cell"):
+        wavefront_distances(grid, [0, 0], [[1, 1]])
+    with pytest.raises(ValueError, match="integers"):
+        wavefront_distances(grid, [[0.5, 0]], [[1, 1]])
+    with pytest.raises(ValueError, match="downsample"):
+        wavefront_distances(grid, [[0, 0]], [[1, 1]], downsample=0)
+    with pytest.raises(ValueError, match="occupied_threshold"):
+        find_frontiers(grid, min_size=1, occupied_threshold=0)
+    with pytest.raises(ValueError, match="min_size"):
+        find_frontiers(grid, min_size=-1)
+    with pytest.raises(ValueError, match="resolution"):
+        find_frontiers(grid, resolution=0.0)
+    with pytest.raises(ValueError, match="robot_cells"):
+        _core.frontiers_with_distances(grid, np.zeros((2, 3), dtype=int), 1)
+
+
+def test_empty_inputs():
+    grid = np.zeros((0, 5), dtype=np.int8)
+    assert find_frontiers(grid, min_size=0) == []
+    g = np.zeros((3, 3), dtype=np.int8)
+    assert wavefront_distances(g, [], [[0, 0]]).shape == (0, 1)
+    assert wavefront_distances(g, [[0, 0]], []).shape == (1, 0)
