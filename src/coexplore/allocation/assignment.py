@@ -91,14 +91,15 @@ def lexicographic_assignment(primary: np.ndarray, secondary: np.ndarray,
     ties broken by smaller ``secondary``, then by the lower frontier index."""
     n, m = primary.shape
     goals = np.full(n, NO_FRONTIER, dtype=np.int64)
-    for i in range(n):
-        candidates = np.flatnonzero(reachable[i])
-        if candidates.size == 0:
-            continue
-        # np.lexsort sorts by the last key first; candidates are ascending, so the stable sort
-        # breaks remaining ties by frontier index.
-        order = np.lexsort((secondary[i, candidates], primary[i, candidates]))
-        goals[i] = candidates[order[0]]
+    if m == 0:
+        return goals
+    first = np.where(reachable, primary, np.inf)
+    best_first = first.min(axis=1, keepdims=True)
+    tied = reachable & (first == best_first)
+    # argmin returns the first (lowest-index) minimum, which is the final tie-break.
+    choice = np.argmin(np.where(tied, secondary, np.inf), axis=1)
+    has_any = reachable.any(axis=1)
+    goals[has_any] = choice[has_any]
     return goals
 
 

@@ -143,17 +143,17 @@ class BurgardStrategy(Strategy):
     def _assign(self, D, S, rng, robot_xy, frontier_xy):
         n, m = D.shape
         reachable = np.isfinite(D)
-        V = np.where(reachable, normalise_distances(D), 0.0)
+        # -beta * V with -inf for unreachable pairs; each round adds the current utilities.
+        travel = np.where(reachable, -self.beta * normalise_distances(D), -np.inf)
         utility = np.ones(m)
         goals = np.full(n, NO_FRONTIER, dtype=np.int64)
-        pending = reachable.any(axis=1)
-        while pending.any():
-            score = np.where(reachable & pending[:, None], utility[None, :] - self.beta * V,
-                             -np.inf)
-            i, j = np.unravel_index(int(np.argmax(score)), score.shape)
-            goals[i] = j
-            pending[i] = False
-            gap = np.hypot(*(frontier_xy - frontier_xy[j]).T)
+        pending = list(np.flatnonzero(reachable.any(axis=1)))  # ascending robot indices
+        while pending:
+            score = travel[pending] + utility
+            row, j = np.unravel_index(int(np.argmax(score)), score.shape)
+            goals[pending.pop(row)] = j
+            gap = np.hypot(frontier_xy[:, 0] - frontier_xy[j, 0],
+                           frontier_xy[:, 1] - frontier_xy[j, 1])
             utility -= overlap_probability(gap, self.sensor_range)
         return goals
 

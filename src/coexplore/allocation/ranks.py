@@ -16,22 +16,24 @@ def min_rank(values: np.ndarray, axis: int = 0) -> np.ndarray:
     (including ``+inf`` with ``+inf``) share the lower rank. Returns ``int64`` of the same shape.
     """
     values = np.asarray(values, dtype=np.float64)
-    moved = np.moveaxis(values, axis, 0)
-    n = moved.shape[0]
-    ranks = np.empty(moved.shape, dtype=np.int64)
-    if n == 0 or moved.size == 0:
-        return np.moveaxis(ranks, 0, axis)
-    order = np.argsort(moved, axis=0, kind="stable")
-    ordered = np.take_along_axis(moved, order, axis=0)
-    # A run of equal values starts where the sorted value changes; every member of the run
-    # gets the position of its first element.
-    starts_run = np.ones(ordered.shape, dtype=bool)
-    starts_run[1:] = ordered[1:] != ordered[:-1]
-    positions = np.arange(n, dtype=np.int64).reshape((n,) + (1,) * (ordered.ndim - 1))
-    run_start = np.where(starts_run, positions, 0)
-    np.maximum.accumulate(run_start, axis=0, out=run_start)
-    np.put_along_axis(ranks, order, run_start, axis=0)
-    return np.moveaxis(ranks, 0, axis)
+    # Rank along the last axis of a contiguous copy: sorting contiguous rows is several times
+    # faster than sorting strided columns.
+    rows = np.ascontiguousarray(np.moveaxis(values, axis, -1))
+    shape = rows.shape
+    rows = rows.reshape(-1, shape[-1]) if rows.size else rows.reshape(0, shape[-1])
+    n_rows, n = rows.shape
+    ranks = np.empty((n_rows, n), dtype=np.int64)
+    if n and n_rows:
+        order = np.argsort(rows, axis=1, kind="stable")
+        ordered = np.take_along_axis(rows, order, axis=1)
+        # A run of equal values starts where the sorted value changes; every member of the run
+        # gets the position of its first element.
+        starts_run = np.ones((n_rows, n), dtype=bool)
+        starts_run[:, 1:] = ordered[:, 1:] != ordered[:, :-1]
+        run_start = np.where(starts_run, np.arange(n, dtype=np.int64), 0)
+        np.maximum.accumulate(run_start, axis=1, out=run_start)
+        ranks[np.arange(n_rows)[:, None], order] = run_start
+    return np.moveaxis(ranks.reshape(shape), -1, axis)
 
 
 def robot_ranks(distances: np.ndarray) -> np.ndarray:
