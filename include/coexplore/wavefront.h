@@ -74,24 +74,31 @@ public:
 
 private:
   static constexpr uint32_t kInfinity = std::numeric_limits<uint32_t>::max();
+  static constexpr uint8_t kPass = 1;    ///< flag: the wave may enter the cell
+  static constexpr uint8_t kTarget = 2;  ///< flag: a target of the current search, not yet settled
 
   bool traversable(int8_t v) const
   {
     return (v >= 0 && v < options_.occupied_threshold) || (options_.unknown_is_traversable && v < 0);
   }
-  void buildTraversable(const GridView& grid);
-  /** Runs Dial's algorithm from the seeded buckets; stops when targets_left_ reaches 0 if stop_at_targets. */
-  void propagate(const GridView& grid, bool stop_at_targets);
+  /** Padded index: the grid is surrounded by a one-cell border the wave never enters. */
+  std::size_t padded(const Cell& c) const
+  {
+    return static_cast<std::size_t>(c.row + 1) * padded_width_ + static_cast<std::size_t>(c.col + 1);
+  }
+  void buildFlags(const GridView& grid);
+  /** Runs Dial's algorithm from the seeded buckets; stops once targets_left_ reaches 0 if stop_at_targets. */
+  void propagate(bool stop_at_targets);
   void seed(const GridView& grid, const Cell& source);
-  /** One early-stopping search; pass_ must already describe @p grid. */
+  /** One early-stopping search; flags_ must already describe @p grid. */
   void searchFrom(const GridView& grid, const Cell& source, const std::vector<Cell>& targets,
                   std::vector<double>& out);
 
   TraversalOptions options_;
-  std::vector<uint32_t> dist_;
-  std::vector<uint8_t> pass_;                  ///< 1 when the wave may enter the cell
-  std::vector<uint8_t> target_mark_;           ///< 1 on target cells of the current search
-  std::vector<std::vector<uint32_t>> buckets_; ///< circular bucket queue, kDiagonalCost + 1 buckets
+  std::size_t padded_width_ = 0;
+  std::vector<uint32_t> dist_;                  ///< padded layout, integer cost units
+  std::vector<uint8_t> flags_;                  ///< padded layout, kPass | kTarget
+  std::vector<std::vector<uint32_t>> buckets_;  ///< circular bucket queue, kDiagonalCost + 1 buckets
   std::size_t targets_left_ = 0;
   std::size_t settled_ = 0;
 };

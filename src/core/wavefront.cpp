@@ -23,19 +23,24 @@ void requireInside(const GridView& grid, const Cell& c, const char* what)
 
 Wavefront::Wavefront(TraversalOptions options) : options_(options), buckets_(kBucketCount) {}
 
-void Wavefront::buildTraversable(const GridView& grid)
+void Wavefront::buildFlags(const GridView& grid)
 {
-  pass_.resize(grid.size());
-  const std::size_t n = grid.size();
-  for (std::size_t i = 0; i < n; ++i)
-    pass_[i] = traversable(grid.data[i]) ? 1 : 0;
+  padded_width_ = static_cast<std::size_t>(grid.width) + 2;
+  flags_.assign(padded_width_ * (static_cast<std::size_t>(grid.height) + 2), 0);
+  for (int r = 0; r < grid.height; ++r)
+  {
+    const int8_t* row = grid.data + grid.index(r, 0);
+    uint8_t* out = flags_.data() + padded(Cell{ r, 0 });
+    for (int c = 0; c < grid.width; ++c)
+      out[c] = traversable(row[c]) ? kPass : 0;
+  }
 }
 
 void Wavefront::seed(const GridView& grid, const Cell& source)
 {
-  const std::size_t i = grid.index(source.row, source.col);
-  if (isOccupied(grid.data[i], options_.occupied_threshold))
+  if (isOccupied(grid.at(source.row, source.col), options_.occupied_threshold))
     return;  // a source inside an obstacle reaches nothing
+  const std::size_t i = padded(source);
   if (dist_[i] != 0)
   {
     dist_[i] = 0;
@@ -43,68 +48,76 @@ void Wavefront::seed(const GridView& grid, const Cell& source)
   }
 }
 
-void Wavefront::propagate(const GridView& grid, bool stop_at_targets)
+void Wavefront::propagate(bool stop_at_targets)
 {
-  const int w = grid.width;
-  const int h = grid.height;
-  const uint8_t* pass = pass_.data();
+  // The border of the padded layout is never passable, so neighbours need no bounds checks.
+  // Buckets are drained whole: every step costs more than 0 and less than kBucketCount, so
+  // neighbours always land in two other buckets, whose references are hoisted out of the loop.
+  const uint32_t w = static_cast<uint32_t>(padded_width_);
+  const uint8_t* flags = flags_.data();
+  uint8_t* target_flags = flags_.data();
   uint32_t* dist = dist_.data();
   std::size_t pending = 0;
   for (const auto& b : buckets_)
     pending += b.size();
   settled_ = 0;
-  uint32_t current = 0;
-  while (pending > 0)
+  bool done = false;
+  for (uint32_t current = 0; pending > 0 && !done; ++current)
   {
     std::vector<uint32_t>& bucket = buckets_[current % kBucketCount];
     if (bucket.empty())
-    {
-      ++current;
       continue;
-    }
-    const uint32_t i = bucket.back();
-    bucket.pop_back();
-    --pending;
-    if (dist[i] != current)
-      continue;  // stale entry: the cell was settled earlier at a smaller distance
-    ++settled_;
-    if (stop_at_targets && target_mark_[i])
-    {
-      target_mark_[i] = 0;
-      if (--targets_left_ == 0)
-        break;
-    }
-    const int r = static_cast<int>(i / static_cast<uint32_t>(w));
-    const int c = static_cast<int>(i % static_cast<uint32_t>(w));
-    const bool up = r > 0, down = r + 1 < h, left = c > 0, right = c + 1 < w;
-    const bool pu = up && pass[i - w], pd = down && pass[i + w], pl = left && pass[i - 1], pr = right && pass[i + 1];
+    std::vector<uint32_t>& straight = buckets_[(current + kStraightCost) % kBucketCount];
+    std::vector<uint32_t>& diagonal = buckets_[(current + kDiagonalCost) % kBucketCount];
     const uint32_t ds = current + kStraightCost;
     const uint32_t dd = current + kDiagonalCost;
-    auto relax = [&](uint32_t j, uint32_t nd) {
-      if (nd < dist[j])
+    pending -= bucket.size();
+    for (std::size_t k = 0; k < bucket.size(); ++k)
+    {
+      const uint32_t i = bucket[k];
+      if (dist[i] != current)
+        continue;  // stale entry: the cell was settled earlier at a smaller distance
+      ++settled_;
+      if (stop_at_targets && (target_flags[i] & kTarget))
       {
-        dist[j] = nd;
-        buckets_[nd % kBucketCount].push_back(j);
-        ++pending;
+        target_flags[i] &= static_cast<uint8_t>(~kTarget);
+        if (--targets_left_ == 0)
+        {
+          done = true;
+          break;
+        }
       }
-    };
-    if (pu)
-      relax(i - w, ds);
-    if (pd)
-      relax(i + w, ds);
-    if (pl)
-      relax(i - 1, ds);
-    if (pr)
-      relax(i + 1, ds);
-    // A diagonal step needs both side cells open: it may not cut a blocked corner.
-    if (pu && pl && pass[i - w - 1])
-      relax(i - w - 1, dd);
-    if (pu && pr && pass[i - w + 1])
-      relax(i - w + 1, dd);
-    if (pd && pl && pass[i + w - 1])
-      relax(i + w - 1, dd);
-    if (pd && pr && pass[i + w + 1])
-      relax(i + w + 1, dd);
+      const bool pu = flags[i - w] & kPass, pd = flags[i + w] & kPass;
+      const bool pl = flags[i - 1] & kPass, pr = flags[i + 1] & kPass;
+      std::size_t pushed = 0;
+      auto relax = [&](std::vector<uint32_t>& into, uint32_t j, uint32_t nd) {
+        if (nd < dist[j])
+        {
+          dist[j] = nd;
+          into.push_back(j);
+          ++pushed;
+        }
+      };
+      if (pu)
+        relax(straight, i - w, ds);
+      if (pd)
+        relax(straight, i + w, ds);
+      if (pl)
+        relax(straight, i - 1, ds);
+      if (pr)
+        relax(straight, i + 1, ds);
+      // A diagonal step needs both side cells open: it may not cut a blocked corner.
+      if (pu && pl && (flags[i - w - 1] & kPass))
+        relax(diagonal, i - w - 1, dd);
+      if (pu && pr && (flags[i - w + 1] & kPass))
+        relax(diagonal, i - w + 1, dd);
+      if (pd && pl && (flags[i + w - 1] & kPass))
+        relax(diagonal, i + w - 1, dd);
+      if (pd && pr && (flags[i + w + 1] & kPass))
+        relax(diagonal, i + w + 1, dd);
+      pending += pushed;
+    }
+    bucket.clear();
   }
   for (auto& b : buckets_)
     b.clear();
@@ -116,7 +129,7 @@ void Wavefront::distancesFrom(const GridView& grid, const Cell& source, const st
   requireInside(grid, source, "source");
   for (const Cell& t : targets)
     requireInside(grid, t, "target");
-  buildTraversable(grid);
+  buildFlags(grid);
   searchFrom(grid, source, targets, out);
 }
 
@@ -126,27 +139,28 @@ void Wavefront::searchFrom(const GridView& grid, const Cell& source, const std::
   out.assign(targets.size(), std::numeric_limits<double>::infinity());
   if (targets.empty())
     return;
-  dist_.assign(grid.size(), kInfinity);
-  target_mark_.assign(grid.size(), 0);
+  dist_.assign(flags_.size(), kInfinity);
   targets_left_ = 0;
   for (const Cell& t : targets)
   {
-    const std::size_t i = grid.index(t.row, t.col);
-    if (!target_mark_[i])
+    uint8_t& f = flags_[padded(t)];
+    if (!(f & kTarget))
     {
-      target_mark_[i] = 1;
+      f |= kTarget;
       ++targets_left_;
     }
   }
   seed(grid, source);
-  propagate(grid, true);
+  propagate(true);
   const double scale = 1.0 / kStraightCost;
   for (std::size_t k = 0; k < targets.size(); ++k)
   {
-    const uint32_t d = dist_[grid.index(targets[k].row, targets[k].col)];
-    if (d != kInfinity && target_mark_[grid.index(targets[k].row, targets[k].col)] == 0)
-      out[k] = d * scale;
+    const std::size_t i = padded(targets[k]);
+    if (dist_[i] != kInfinity)
+      out[k] = dist_[i] * scale;
   }
+  for (const Cell& t : targets)  // unsettled (unreachable) targets keep their flag otherwise
+    flags_[padded(t)] &= static_cast<uint8_t>(~kTarget);
 }
 
 void Wavefront::distances(const GridView& grid, const std::vector<Cell>& sources, const std::vector<Cell>& targets,
@@ -159,7 +173,7 @@ void Wavefront::distances(const GridView& grid, const std::vector<Cell>& sources
   out.assign(sources.size() * targets.size(), std::numeric_limits<double>::infinity());
   if (sources.empty() || targets.empty())
     return;
-  buildTraversable(grid);
+  buildFlags(grid);
   std::vector<double> row;
   for (std::size_t s = 0; s < sources.size(); ++s)
   {
@@ -172,15 +186,20 @@ void Wavefront::field(const GridView& grid, const std::vector<Cell>& sources, st
 {
   for (const Cell& s : sources)
     requireInside(grid, s, "source");
-  buildTraversable(grid);
-  dist_.assign(grid.size(), kInfinity);
+  buildFlags(grid);
+  dist_.assign(flags_.size(), kInfinity);
   for (const Cell& s : sources)
     seed(grid, s);
-  propagate(grid, false);
+  propagate(false);
   out.resize(grid.size());
   const float scale = 1.0f / kStraightCost;
-  for (std::size_t i = 0; i < grid.size(); ++i)
-    out[i] = dist_[i] == kInfinity ? std::numeric_limits<float>::infinity() : dist_[i] * scale;
+  for (int r = 0; r < grid.height; ++r)
+  {
+    const uint32_t* d = dist_.data() + padded(Cell{ r, 0 });
+    float* o = out.data() + grid.index(r, 0);
+    for (int c = 0; c < grid.width; ++c)
+      o[c] = d[c] == kInfinity ? std::numeric_limits<float>::infinity() : d[c] * scale;
+  }
 }
 
 }  // namespace coexplore
