@@ -1,0 +1,1 @@
+"""rospy nodes and message conversions: the only users of rospy in coexplore."""

@@ -1,0 +1,50 @@
+"""Blacklist (radius, timeout) and ProgressMonitor (progress_timeout) used by the allocator."""
+import numpy as np
+import pytest
+
+from coexplore.allocation.blacklist import Blacklist
+from coexplore.allocation.progress import ProgressMonitor
+
+
+def test_blacklist_radius_and_timeout():
+    blacklist = Blacklist(radius=0.5, timeout=10.0)
+    blacklist.add((1.0, 1.0), now=0.0)
+    points = [(1.0, 1.0), (1.4, 1.0), (1.6, 1.0), (5.0, 5.0)]
+    np.testing.assert_array_equal(blacklist.mask(points, now=5.0), [True, True, False, False])
+    assert blacklist.contains((1.0, 1.3), now=9.9)
+    assert not blacklist.contains((1.0, 1.0), now=10.0)  # expired
+    assert len(blacklist) == 0
+
+
+def test_blacklist_never_expires_with_zero_timeout():
+    blacklist = Blacklist(radius=0.1, timeout=0)
+    blacklist.add((0.0, 0.0), now=0.0)
+    assert blacklist.contains((0.05, 0.0), now=1e9)
+
+
+def test_blacklist_empty_inputs_and_errors():
+    blacklist = Blacklist(radius=0.5, timeout=1.0)
+    assert blacklist.mask(np.zeros((0, 2)), 0.0).shape == (0,)
+    assert blacklist.mask([(0.0, 0.0)], 0.0).tolist() == [False]
+    with pytest.raises(ValueError, match="blacklist_radius"):
+        Blacklist(radius=-1, timeout=1)
+    with pytest.raises(ValueError, match="finite"):
+        blacklist.add((np.nan, 0.0), 0.0)
+
+
+def test_progress_monitor_reports_stall_after_timeout_without_getting_closer():
+    monitor = ProgressMonitor(timeout=30.0)
+    monitor.start("r0", distance=10.0, now=0.0)
+    assert not monitor.update("r0", 9.0, now=10.0)    # closer: timer restarts at 10
+    assert not monitor.update("r0", 9.0, now=39.0)
+    assert not monitor.update("r0", 8.98, now=39.5)   # less than min_improvement: no restart
+    assert monitor.update("r0", 9.5, now=40.5)        # 30.5 s since the last real progress
+    monitor.clear("r0")
+    assert not monitor.tracking("r0")
+    assert not monitor.update("r0", 9.5, now=100.0)   # untracked robot starts being tracked
+
+
+def test_progress_monitor_disabled():
+    monitor = ProgressMonitor(timeout=0)
+    monitor.start("r0", 1.0, 0.0)
+    assert not monitor.update("r0", 1.0, 1e6)

@@ -1,0 +1,116 @@
+"""allocator_node helpers without a ROS master: message conversions and parameter parsing.
+
+Needs the built messages (source the workspace's devel/setup.bash); skipped otherwise.
+"""
+import math
+
+import numpy as np
+import pytest
+
+pytest.importorskip("coexplore.msg")
+
+from geometry_msgs.msg import Point, Pose  # noqa: E402
+from std_msgs.msg import Header  # noqa: E402
+
+from coexplore.msg import Frontier, FrontierArray  # noqa: E402
+from coexplore.ros.allocator_node import robot_names_from_param, strategy_from_params  # noqa: E402
+from coexplore.ros.conversions import (assignment_markers, assignment_message,  # noqa: E402
+                                       frontier_array_to_data, move_base_goal)
+
+
+def make_array(distances, n_robots=2, poses=True):
+    msg = FrontierArray()
+    msg.header.frame_id = "map"
+    for k, size in enumerate((10, 20)):
+        f = Frontier(size=size)
+        f.goal = Point(x=float(k), y=1.0, z=0.0)
+        f.centroid = Point(x=float(k), y=1.5, z=0.0)
+        msg.frontiers.append(f)
+    msg.robot_names = [f"robot_{i}" for i in range(n_robots)]
+    if poses:
+        msg.robot_poses = [Pose() for _ in range(n_robots)]
+        for i, p in enumerate(msg.robot_poses):
+            p.position.x = 10.0 * i
+    msg.distances = distances
+    return msg
+
+
+def test_frontier_array_to_data_row_major():
+    data = frontier_array_to_data(make_array([1.0, 2.0, math.inf, 4.0]))
+    np.testing.assert_array_equal(data.distances, [[1.0, 2.0], [np.inf, 4.0]])
+    np.testing.assert_array_equal(data.sizes, [10, 20])
+    np.testing.assert_array_equal(data.goals, [[0.0, 1.0], [1.0, 1.0]])
+    np.testing.assert_array_equal(data.centroids, [[0.0, 1.5], [1.0, 1.5]])
+    np.testing.assert_array_equal(data.robot_xy, [[0.0, 0.0], [10.0, 0.0]])
+    assert frontier_array_to_data(make_array([1.0] * 4, poses=False)).robot_xy is None
+
+
+@pytest.mark.parametrize("distances,match", [
+    ([1.0, 2.0, 3.0], "expected robots x frontiers = 2 x 2 = 4"),
+    ([1.0, float("nan"), 3.0, 4.0], "NaN or negative"),
+    ([1.0, -1.0, 3.0, 4.0], "NaN or negative"),
+])
+def test_malformed_frontier_arrays(distances, match):
+    with pytest.raises(ValueError, match=match):
+        frontier_array_to_data(make_array(distances))
+
+
+def test_mismatched_poses_and_duplicate_names():
+    msg = make_array([1.0] * 4)
+    msg.robot_poses = msg.robot_poses[:1]
+    with pytest.raises(ValueError, match="robot_poses"):
+        frontier_array_to_data(msg)
+    msg = make_array([1.0] * 4)
+    msg.robot_names = ["a", "a"]
+    with pytest.raises(ValueError, match="unique"):
+        frontier_array_to_data(msg)
+
+
+def test_assignment_message_and_markers():
+    header = Header(frame_id="map")
+    msg = assignment_message(header, "coexplore", ["r0", "r1"],
+                             np.array([[1.0, 2.0], [np.nan, np.nan]]), [3, -1])
+    assert msg.frontier_indices == [3, -1] and msg.strategy == "coexplore"
+    assert (msg.goals[0].x, msg.goals[0].y) == (1.0, 2.0)
+    assert math.isnan(msg.goals[1].x)
+    markers = assignment_markers(header, [0, 1], np.array([[0, 0], [1, 1]]),
+                                 np.array([[2, 2], [3, 3]]))
+    line = markers.markers[0]
+    assert line.type == line.LINE_LIST and len(line.points) == 4 and len(line.colors) == 4
+    assert line.colors[0] != line.colors[2]
+    assert len(assignment_markers(header, [], np.zeros((0, 2)), np.zeros((0, 2)))
+               .markers[0].points) == 0
+
+
+def test_move_base_goal_orientation():
+    goal = move_base_goal("map", None, 1.0, 2.0, yaw=math.pi / 2)
+    q = goal.target_pose.pose.orientation
+    assert goal.target_pose.header.frame_id == "map"
+    assert (q.z, q.w) == pytest.approx((math.sqrt(0.5), math.sqrt(0.5)))
+
+
+def test_robot_names_param():
+    assert robot_names_from_param([]) == ()
+    assert robot_names_from_param(3) == ("robot_0", "robot_1", "robot_2")
+    assert robot_names_from_param(["a", "b"]) == ("a", "b")
+    assert robot_names_from_param("a, b") == ("a", "b")
+    for bad in (True, -1, ["a", "a"], [1, 2]):
+        with pytest.raises(ValueError, match="robots"):
+            robot_names_from_param(bad)
+
+
+def test_strategy_params(tmp_path):
+    assert strategy_from_params("minpos", "").name == "minpos"
+    assert strategy_from_params("minpos", {}).name == "minpos"
+    mine = strategy_from_params("coexplore", {"name": "mine", "weights": {"dist": 1}})
+    assert mine.name == "mine"
+    inline = strategy_from_params("coexplore", "{name: mine2, weights: {rank: 1}}")
+    assert inline.name == "mine2"
+    path = tmp_path / "s.yaml"
+    path.write_text("name: from_file\nweights: {size: 1}\n")
+    assert strategy_from_params("coexplore", str(path)).name == "from_file"
+    assert strategy_from_params(str(path), "").name == "from_file"
+    with pytest.raises(ValueError, match="unknown strategy 'nope'.*coexplore"):
+        strategy_from_params("nope", "")
+    with pytest.raises(ValueError, match="strategy_spec"):
+        strategy_from_params("coexplore", 5)
