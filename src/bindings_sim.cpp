@@ -1,7 +1,351 @@
-// Simulator hot loops for Python (ray casting, scan integration). Filled by the simulator work.
+// Simulator hot loops for Python (coexplore._core): lidar ray casting, scan integration,
+// footprint collision, costmaps and A* planning. Thin: checks arguments, converts arrays.
+#include <cmath>
+#include <string>
+#include <vector>
+
 #include "bindings_common.h"
+#include "coexplore/collision.h"
+#include "coexplore/path_planner.h"
+#include "coexplore/ray_casting.h"
+#include "coexplore/scan_integration.h"
 
 namespace coexplore
 {
-void bindSimulation(py::module_& /*m*/) {}
+namespace
+{
+
+GridGeometry geometryOf(double resolution, double origin_x, double origin_y)
+{
+  if (!(resolution > 0.0) || !std::isfinite(resolution))
+    throw py::value_error("resolution must be a positive number of metres per cell, got " + std::to_string(resolution));
+  if (!std::isfinite(origin_x) || !std::isfinite(origin_y))
+    throw py::value_error("origin must be finite");
+  return GridGeometry{ resolution, origin_x, origin_y };
+}
+
+LidarConfig lidarOf(int beam_count, double fov, double range_min, double range_max)
+{
+  LidarConfig config{ beam_count, fov, range_min, range_max };
+  try
+  {
+    config.validate();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw py::value_error(e.what());
+  }
+  return config;
+}
+
+void checkThreshold(int occupied_threshold)
+{
+  if (occupied_threshold < 1 || occupied_threshold > 101)
+    throw py::value_error("occupied_threshold must be in 1..101, got " + std::to_string(occupied_threshold));
+}
+
+MutableGridView mutableGridFromArray(py::array& a, const char* name)
+{
+  const GridView v = gridFromArray(a, name);
+  if (!a.writeable())
+    throw py::value_error(std::string(name) + " must be writeable");
+  return MutableGridView{ static_cast<int8_t*>(a.mutable_data()), v.height, v.width };
+}
+
+/** RayCaster bound together with its lidar configuration. */
+struct PyRayCaster
+{
+  RayCaster caster;
+  LidarConfig config;
+  std::vector<float> buffer;
+};
+
+constexpr double kDefaultFov = 240.0 * M_PI / 180.0;
+
+/** ScanIntegrator with a reusable list of changed cells. */
+struct PyScanIntegrator
+{
+  ScanIntegrator integrator;
+  std::vector<uint32_t> changed;
+  std::vector<uint32_t> newly_occupied;
+};
+
+void checkShape(const InflationLayer& layer, int height, int width)
+{
+  if (layer.height() != height || layer.width() != width)
+    throw py::value_error("map of shape (" + std::to_string(height) + ", " + std::to_string(width) +
+                          ") does not match the inflation layer of shape (" + std::to_string(layer.height()) + ", " +
+                          std::to_string(layer.width()) + ")");
+}
+
+/** Optional merged map and inflation layer an integration also updates. */
+struct MergeTargets
+{
+  bool has_merged = false;
+  MutableGridView merged;
+  InflationLayer* inflation = nullptr;
+};
+
+MergeTargets mergeTargets(const MutableGridView& map, py::object merged, py::object inflation)
+{
+  MergeTargets t;
+  if (!merged.is_none())
+  {
+    py::array arr = merged.cast<py::array>();
+    t.merged = mutableGridFromArray(arr, "merged");
+    if (t.merged.height != map.height || t.merged.width != map.width)
+      throw py::value_error("merged must have the shape of map");
+    if (t.merged.data == map.data)
+      t.has_merged = false;  // integrating straight into the merged map
+    else
+      t.has_merged = true;
+  }
+  if (!inflation.is_none())
+  {
+    t.inflation = &inflation.cast<InflationLayer&>();
+    checkShape(*t.inflation, map.height, map.width);
+  }
+  return t;
+}
+
+void applyChanges(PyScanIntegrator& self, const MutableGridView& map, const MergeTargets& t)
+{
+  if (t.has_merged)
+  {
+    self.newly_occupied.clear();
+    mergeCells(map.data, t.merged, self.changed, t.inflation ? &self.newly_occupied : nullptr);
+    if (t.inflation)
+      for (uint32_t i : self.newly_occupied)
+        t.inflation->stamp(i);
+  }
+  else if (t.inflation)
+  {
+    for (uint32_t i : self.changed)
+      if (map.data[i] == kMapOccupied)
+        t.inflation->stamp(i);
+  }
+}
+
+}  // namespace
+
+void bindSimulation(py::module_& m)
+{
+  m.attr("COST_FREE") = kCostFree;
+  m.attr("COST_INFLATED") = kCostInflated;
+  m.attr("COST_INSCRIBED") = kCostInscribed;
+  m.attr("COST_LETHAL") = kCostLethal;
+  m.attr("COST_UNKNOWN") = kCostUnknown;
+
+  py::class_<PyRayCaster>(m, "RayCaster",
+                          "2D lidar ray casting against a ground-truth grid (occupied and unknown cells are solid).")
+      .def(py::init([](const py::array& grid, double resolution, double origin_x, double origin_y, int beam_count,
+                       double fov, double range_min, double range_max, int occupied_threshold) {
+             checkThreshold(occupied_threshold);
+             const GridView g = gridFromArray(grid);
+             return new PyRayCaster{ RayCaster(g, geometryOf(resolution, origin_x, origin_y), occupied_threshold),
+                                     lidarOf(beam_count, fov, range_min, range_max),
+                                     {} };
+           }),
+           py::arg("grid"), py::arg("resolution"), py::arg("origin_x") = 0.0, py::arg("origin_y") = 0.0,
+           py::arg("beam_count") = 683, py::arg("fov") = kDefaultFov, py::arg("range_min") = 0.03,
+           py::arg("range_max") = 10.6, py::arg("occupied_threshold") = kDefaultOccupiedThreshold)
+      .def(
+          "scan",
+          [](PyRayCaster& self, double x, double y, double yaw) {
+            {
+              py::gil_scoped_release release;
+              self.caster.scan(x, y, yaw, self.config, self.buffer);
+            }
+            py::array_t<float> out(static_cast<py::ssize_t>(self.buffer.size()));
+            std::copy(self.buffer.begin(), self.buffer.end(), out.mutable_data());
+            return out;
+          },
+          py::arg("x"), py::arg("y"), py::arg("yaw"),
+          "Ranges (float32, metres) of one scan from (x, y, yaw); range_max where a beam has no return.")
+      .def(
+          "cast_beam",
+          [](const PyRayCaster& self, double x, double y, double angle, double max_range) {
+            return self.caster.castBeam(x, y, angle, max_range);
+          },
+          py::arg("x"), py::arg("y"), py::arg("angle"), py::arg("max_range"),
+          "Distance (m) along a map-frame angle to the first solid cell; max_range without a hit.")
+      .def_property_readonly("beam_count", [](const PyRayCaster& self) { return self.config.beam_count; })
+      .def_property_readonly("fov", [](const PyRayCaster& self) { return self.config.fov; })
+      .def_property_readonly("range_min", [](const PyRayCaster& self) { return self.config.range_min; })
+      .def_property_readonly("range_max", [](const PyRayCaster& self) { return self.config.range_max; })
+      .def_property_readonly("angle_min", [](const PyRayCaster& self) { return self.config.angleMin(); })
+      .def_property_readonly("angle_increment", [](const PyRayCaster& self) { return self.config.angleIncrement(); });
+
+  py::class_<InflationLayer>(m, "InflationLayer",
+                             "Per-cell inflation level (0 none, 1 inflated, 2 inscribed) around occupied cells.")
+      .def(py::init([](int height, int width, double inscribed_radius, double inflation_radius) {
+             if (height < 0 || width < 0)
+               throw py::value_error("height and width must be >= 0");
+             if (!(inscribed_radius >= 0.0) || !(inflation_radius >= inscribed_radius) || !std::isfinite(inflation_radius))
+               throw py::value_error("inflation radii (cells) must satisfy 0 <= inscribed_radius <= inflation_radius, got " +
+                                     std::to_string(inscribed_radius) + ", " + std::to_string(inflation_radius));
+             return new InflationLayer(height, width, inscribed_radius, inflation_radius);
+           }),
+           py::arg("height"), py::arg("width"), py::arg("inscribed_radius"), py::arg("inflation_radius"))
+      .def(
+          "rebuild",
+          [](InflationLayer& self, const py::array& map, int occupied_threshold) {
+            checkThreshold(occupied_threshold);
+            const GridView g = gridFromArray(map, "map");
+            checkShape(self, g.height, g.width);
+            py::gil_scoped_release release;
+            self.rebuild(g, occupied_threshold);
+          },
+          py::arg("map"), py::arg("occupied_threshold") = kDefaultOccupiedThreshold,
+          "Clears the layer and stamps every occupied cell of map.")
+      .def(
+          "stamp",
+          [](InflationLayer& self, int row, int col) {
+            if (row < 0 || col < 0 || row >= self.height() || col >= self.width())
+              throw py::value_error("cell outside the layer");
+            self.stamp(static_cast<std::size_t>(row) * static_cast<std::size_t>(self.width()) + static_cast<std::size_t>(col));
+          },
+          py::arg("row"), py::arg("col"), "Stamps the inflation disc of one occupied cell.")
+      .def_property_readonly(
+          "levels",
+          [](py::object self_obj) {
+            InflationLayer& self = self_obj.cast<InflationLayer&>();
+            return py::array_t<uint8_t>({ static_cast<py::ssize_t>(self.height()), static_cast<py::ssize_t>(self.width()) },
+                                        self.data(), self_obj);
+          },
+          "(H, W) uint8 view of the levels (valid while the layer lives).")
+      .def(
+          "costmap",
+          [](const InflationLayer& self, const py::array& map, int occupied_threshold) {
+            const GridView g = gridFromArray(map, "map");
+            checkShape(self, g.height, g.width);
+            py::array_t<uint8_t> out({ static_cast<py::ssize_t>(g.height), static_cast<py::ssize_t>(g.width) });
+            self.costmap(g, occupied_threshold, out.mutable_data());
+            return out;
+          },
+          py::arg("map"), py::arg("occupied_threshold") = kDefaultOccupiedThreshold,
+          "(H, W) uint8 costmap classes of map with this layer: COST_FREE, COST_INFLATED, COST_INSCRIBED, "
+          "COST_LETHAL, COST_UNKNOWN.")
+      .def_property_readonly("inscribed_radius", &InflationLayer::inscribedRadius)
+      .def_property_readonly("inflation_radius", &InflationLayer::inflationRadius);
+
+  py::class_<PyScanIntegrator>(m, "ScanIntegrator",
+                               "Mapping with known poses: free along each beam, occupied at the hit (monotone updates).")
+      .def(py::init([](double resolution, double origin_x, double origin_y, int beam_count, double fov,
+                       double range_min, double range_max) {
+             return new PyScanIntegrator{ ScanIntegrator(geometryOf(resolution, origin_x, origin_y),
+                                                         lidarOf(beam_count, fov, range_min, range_max)),
+                                          {},
+                                          {} };
+           }),
+           py::arg("resolution"), py::arg("origin_x") = 0.0, py::arg("origin_y") = 0.0, py::arg("beam_count") = 683,
+           py::arg("fov") = kDefaultFov, py::arg("range_min") = 0.03, py::arg("range_max") = 10.6)
+      .def(
+          "integrate",
+          [](PyScanIntegrator& self, py::array& map, double x, double y, double yaw, const py::array& ranges,
+             py::object merged, py::object inflation) {
+            MutableGridView view = mutableGridFromArray(map, "map");
+            if (ranges.ndim() != 1)
+              throw py::value_error("ranges must be a 1-D array of beam_count readings in metres");
+            py::array_t<float, py::array::c_style | py::array::forcecast> r(ranges);
+            const int beams = self.integrator.config().beam_count;
+            if (static_cast<int>(r.shape(0)) != beams)
+              throw py::value_error("ranges has " + std::to_string(r.shape(0)) + " readings, the lidar has " +
+                                    std::to_string(beams) + " beams");
+            MergeTargets targets = mergeTargets(view, merged, inflation);
+            py::gil_scoped_release release;
+            self.changed.clear();
+            const std::size_t n = self.integrator.integrate(view, x, y, yaw, r.data(), static_cast<std::size_t>(beams),
+                                                            &self.changed);
+            applyChanges(self, view, targets);
+            return n;
+          },
+          py::arg("map"), py::arg("x"), py::arg("y"), py::arg("yaw"), py::arg("ranges"), py::arg("merged") = py::none(),
+          py::arg("inflation") = py::none(),
+          "Integrates one scan into map (int8, in place); returns the number of cells changed in map. The "
+          "changed cells are also merged (cell-wise max) into merged when given, and cells that became "
+          "occupied (in merged, else in map) are stamped into the InflationLayer inflation when given.")
+      .def(
+          "mark_disc_free",
+          [](PyScanIntegrator& self, py::array& map, double x, double y, double radius, py::object merged) {
+            MutableGridView view = mutableGridFromArray(map, "map");
+            MergeTargets targets = mergeTargets(view, merged, py::none());
+            self.changed.clear();
+            const std::size_t n = self.integrator.markDiscFree(view, x, y, radius, &self.changed);
+            applyChanges(self, view, targets);
+            return n;
+          },
+          py::arg("map"), py::arg("x"), py::arg("y"), py::arg("radius"), py::arg("merged") = py::none(),
+          "Marks unknown cells with centres within radius (m) of (x, y) free (also in merged when given); returns "
+          "the number changed in map.");
+
+  py::class_<FootprintChecker>(m, "FootprintChecker",
+                               "Exact disc-versus-grid collision test (occupied, unknown and off-grid cells are solid).")
+      .def(py::init([](const py::array& grid, double resolution, double origin_x, double origin_y,
+                       int occupied_threshold) {
+             checkThreshold(occupied_threshold);
+             return new FootprintChecker(gridFromArray(grid), geometryOf(resolution, origin_x, origin_y),
+                                         occupied_threshold);
+           }),
+           py::arg("grid"), py::arg("resolution"), py::arg("origin_x") = 0.0, py::arg("origin_y") = 0.0,
+           py::arg("occupied_threshold") = kDefaultOccupiedThreshold)
+      .def("collides", &FootprintChecker::collides, py::arg("x"), py::arg("y"), py::arg("radius"),
+           "True when a disc of radius (m) at (x, y) overlaps a solid cell.");
+
+  py::class_<PathPlanner>(m, "PathPlanner", "A* on a map with an InflationLayer to the passable cells near a goal point.")
+      .def(py::init([](int inflated_cost_factor, double escape_radius, int occupied_threshold,
+                       int unknown_cost_factor) {
+             checkThreshold(occupied_threshold);
+             if (inflated_cost_factor < 1)
+               throw py::value_error("inflated_cost_factor must be >= 1");
+             if (!(escape_radius >= 0.0) || !std::isfinite(escape_radius))
+               throw py::value_error("escape_radius must be a finite number of cells >= 0");
+             if (unknown_cost_factor < 0)
+               throw py::value_error("unknown_cost_factor must be >= 0 (0: unknown cells are impassable)");
+             return new PathPlanner(
+                 PlannerOptions{ inflated_cost_factor, escape_radius, occupied_threshold, unknown_cost_factor });
+           }),
+           py::arg("inflated_cost_factor") = 3, py::arg("escape_radius") = 6.0,
+           py::arg("occupied_threshold") = kDefaultOccupiedThreshold, py::arg("unknown_cost_factor") = 0)
+      .def(
+          "plan",
+          [](PathPlanner& self, const py::array& map, const InflationLayer& inflation, int start_row, int start_col,
+             double goal_row, double goal_col, double tolerance) -> py::object {
+            const GridView g = gridFromArray(map, "map");
+            checkShape(inflation, g.height, g.width);
+            if (!std::isfinite(goal_row) || !std::isfinite(goal_col) || !(tolerance >= 0.0))
+              throw py::value_error("goal must be finite and tolerance >= 0");
+            std::vector<Cell> path;
+            bool found;
+            {
+              py::gil_scoped_release release;
+              found = self.plan(g, inflation, Cell{ start_row, start_col }, goal_row, goal_col, tolerance, path);
+            }
+            if (!found)
+              return py::none();
+            py::array_t<int32_t> out({ static_cast<py::ssize_t>(path.size()), static_cast<py::ssize_t>(2) });
+            auto w = out.mutable_unchecked<2>();
+            for (std::size_t k = 0; k < path.size(); ++k)
+            {
+              w(static_cast<py::ssize_t>(k), 0) = path[k].row;
+              w(static_cast<py::ssize_t>(k), 1) = path[k].col;
+            }
+            return std::move(out);
+          },
+          py::arg("map"), py::arg("inflation"), py::arg("start_row"), py::arg("start_col"), py::arg("goal_row"),
+          py::arg("goal_col"), py::arg("tolerance"),
+          "Path as (K, 2) int32 (row, col) cells from the start to a goal cell, or None when no goal cell is "
+          "reachable. Goal point and tolerance are in (continuous) cell units.")
+      .def(
+          "passable",
+          [](const PathPlanner& self, const py::array& map, const InflationLayer& inflation, int row, int col) {
+            const GridView g = gridFromArray(map, "map");
+            checkShape(inflation, g.height, g.width);
+            return g.contains(row, col) && self.passable(g, inflation, g.index(row, col));
+          },
+          py::arg("map"), py::arg("inflation"), py::arg("row"), py::arg("col"),
+          "True when a robot's centre may be planned through cell (row, col).")
+      .def_property_readonly("last_expanded", &PathPlanner::lastExpanded);
+}
+
 }  // namespace coexplore

@@ -1,0 +1,166 @@
+/**
+ * @file path_planner.h
+ * @brief Global planning for the simulated navigation (the move_base stand-in): an inflation
+ * layer with robot-radius inflation kept up to date incrementally, and A* to a goal region.
+ *
+ * A cell's planning class follows costmap_2d: *lethal* (occupied), *unknown*, *inscribed* (a
+ * robot centred there would overlap an occupied cell), *inflated* (near an occupied cell:
+ * passable but penalised, so paths keep clear of walls) and *free*. Only free and inflated cells
+ * are passable. Step costs match the wavefront's integer costs (70 straight, 99 diagonal;
+ * diagonals may not cut impassable corners), multiplied inside inflated cells.
+ *
+ * Maps only ever gain occupied cells (see scan_integration.h), so the inflation layer is
+ * updated by stamping the cells that became occupied, never rebuilt.
+ */
+#ifndef COEXPLORE_PATH_PLANNER_H
+#define COEXPLORE_PATH_PLANNER_H
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "coexplore/grid.h"
+
+namespace coexplore
+{
+
+/** @brief Costmap classes (costmap_2d-like values) as returned by InflationLayer::costmap(). */
+constexpr uint8_t kCostFree = 0;
+constexpr uint8_t kCostInflated = 1;
+constexpr uint8_t kCostInscribed = 253;
+constexpr uint8_t kCostLethal = 254;
+constexpr uint8_t kCostUnknown = 255;
+
+/** @brief Inflation levels stored per cell. */
+constexpr uint8_t kLevelNone = 0;
+constexpr uint8_t kLevelInflated = 1;
+constexpr uint8_t kLevelInscribed = 2;
+
+/**
+ * @brief Per-cell inflation level around the occupied cells of a map.
+ *
+ * The level of a cell is the highest level stamped onto it: inscribed when its centre lies
+ * closer than inscribed_radius to an occupied cell's square, inflated when closer than
+ * inflation_radius (both in cells). Levels are independent of the cell's own state, so a cell
+ * that turns from unknown to free later gets the right class at once.
+ */
+class InflationLayer
+{
+public:
+  /** @throws std::invalid_argument unless 0 <= inscribed_radius <= inflation_radius < inf */
+  InflationLayer(int height, int width, double inscribed_radius, double inflation_radius);
+
+  /** @brief Stamps the inflation disc of the occupied cell with flat index @p index. */
+  void stamp(std::size_t index);
+  /** @brief Clears the layer and stamps every occupied cell of @p map (same shape). */
+  void rebuild(const GridView& map, int occupied_threshold = kDefaultOccupiedThreshold);
+
+  uint8_t level(std::size_t index) const { return levels_[index]; }
+  const uint8_t* data() const { return levels_.data(); }
+  int height() const { return height_; }
+  int width() const { return width_; }
+  std::size_t size() const { return levels_.size(); }
+  double inscribedRadius() const { return inscribed_radius_; }
+  double inflationRadius() const { return inflation_radius_; }
+
+  /** @brief The combined costmap of @p map with this layer (kCost* classes), into @p out. */
+  void costmap(const GridView& map, int occupied_threshold, uint8_t* out) const;
+
+private:
+  struct Offset
+  {
+    int dr, dc;
+    uint8_t level;
+  };
+  int height_, width_;
+  double inscribed_radius_, inflation_radius_;
+  std::vector<Offset> stencil_;
+  std::vector<uint8_t> levels_;
+};
+
+/** @brief Planner tuning. */
+struct PlannerOptions
+{
+  /** Step cost multiplier inside inflated cells (>= 1). */
+  int inflated_cost_factor = 3;
+  /**
+   * When the start cell is impassable (the robot stands next to an obstacle seen late, or its
+   * cell is still unknown), the search starts from every passable cell within this many cells
+   * instead, as move_base's recovery would first free the robot.
+   */
+  double escape_radius = 6.0;
+  int occupied_threshold = kDefaultOccupiedThreshold;
+  /**
+   * Step cost multiplier for unknown cells; 0 makes them impassable. move_base plans through
+   * unknown space by default (allow_unknown), so the simulated navigation can too, at a price
+   * that makes known free space preferred.
+   */
+  int unknown_cost_factor = 0;
+};
+
+/**
+ * @brief A* from a start cell to the passable cells within a tolerance of a goal point.
+ *
+ * The heuristic is the octile distance to the goal point minus the tolerance (admissible), ties
+ * go to the deeper node and then to the smaller cell index, so results are deterministic.
+ * Buffers are kept between calls and reset only where the last search touched them.
+ */
+class PathPlanner
+{
+public:
+  explicit PathPlanner(PlannerOptions options = PlannerOptions());
+
+  /**
+   * @brief Plans a path on @p map with inflation @p layer (same shape).
+   * @param start the robot's cell
+   * @param goal_row, goal_col goal point in continuous cell coordinates (cell (r, c) spans
+   *        [r, r + 1) x [c, c + 1))
+   * @param tolerance cells whose centre lies within this distance (cells) of the goal point are
+   *        goals
+   * @param path on success: cells from @p start (included) to a goal cell; empty on failure
+   * @return false when no goal cell is reachable (move_base would abort)
+   */
+  bool plan(const GridView& map, const InflationLayer& layer, const Cell& start, double goal_row, double goal_col,
+            double tolerance, std::vector<Cell>& path);
+
+  /** @brief True when a robot's centre may be planned through cell @p index. */
+  bool passable(const GridView& map, const InflationLayer& layer, std::size_t index) const
+  {
+    const int8_t v = map.data[index];
+    return v < options_.occupied_threshold && (v >= 0 || options_.unknown_cost_factor > 0) &&
+           layer.level(index) != kLevelInscribed;
+  }
+
+  /** @brief Cells expanded by the last plan (for benchmarks). */
+  std::size_t lastExpanded() const { return expanded_; }
+
+  const PlannerOptions& options() const { return options_; }
+
+private:
+  void resetTouched();
+
+  PlannerOptions options_;
+  std::vector<uint32_t> g_;        ///< cost so far, kUnreached when untouched
+  std::vector<uint8_t> state_;     ///< 0 untouched, 1 open, 2 closed
+  std::vector<uint8_t> parent_;    ///< direction index of the step into the cell, kSeed for seeds
+  std::vector<uint32_t> touched_;  ///< cells to reset before the next search
+  struct HeapEntry
+  {
+    uint32_t f, g, index;
+    /** Min-heap order: smaller f, then larger g (deeper), then smaller index. */
+    bool operator>(const HeapEntry& o) const
+    {
+      if (f != o.f)
+        return f > o.f;
+      if (g != o.g)
+        return g < o.g;
+      return index > o.index;
+    }
+  };
+  std::vector<HeapEntry> heap_;
+  std::size_t expanded_ = 0;
+};
+
+}  // namespace coexplore
+
+#endif  // COEXPLORE_PATH_PLANNER_H

@@ -1,0 +1,316 @@
+"""The in-process engine: one exploration episode, deterministic and far faster than real time.
+
+``Episode(world, strategy, n_robots, seed, **params).run()`` composes the same core functions
+the ROS graph uses (DESIGN §2):
+
+- every ``time_step`` (0.1 s) the :class:`~coexplore.sim.simulator.Simulator` moves the robots,
+  casts their scans and integrates them into the maps;
+- every ``planning_period`` (2 s) a planning tick runs ``frontiers_with_distances`` on the team
+  map (exactly what ``frontier_node`` does: frontiers, wavefront distances, unreachable ones
+  dropped) and the allocation strategy's ``assign`` on distances in metres, as the allocator
+  does with a ``FrontierArray``; each robot whose assigned frontier goal differs from the goal it
+  is pursuing (or that is not pursuing one) gets it as a navigation goal;
+- every ``coverage_period`` (1 s) coverage is evaluated (for t_90/t_95/t_99), every
+  ``sample_period`` (5 s) a series sample is recorded.
+
+The episode ends at the first tick with no reachable frontier (``t_complete``) or at
+``max_time``. Within one step the order is: coverage, tick, sample, then the simulator step; so
+the tick at time t sees every scan taken up to t.
+
+Determinism: all randomness comes from the seed: start poses for worlds without ``starts`` and
+start jitter (``start_jitter``/``start_yaw_jitter``), range and actuation noise, and the
+allocation's random fallback. The same world, strategy, robots, seed and parameters give the
+identical summary (except ``wall_time`` and the cycle times) and series.
+"""
+from __future__ import annotations
+
+import csv
+import math
+import os
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
+
+import numpy as np
+
+from coexplore import _core
+from coexplore.frontiers import frontiers_with_distances, min_size_cells
+from coexplore.sim.frame import GridFrame
+from coexplore.sim.navigation import GoalStatus
+from coexplore.sim.params import SimParams
+from coexplore.sim.simulator import Simulator
+
+__all__ = ["Episode", "EpisodeResult", "COVERAGE_LEVELS", "resolve_strategy", "resolve_world"]
+
+#: Coverage levels whose first reaching time is reported as t_90, t_95, t_99.
+COVERAGE_LEVELS = (0.90, 0.95, 0.99)
+#: Extra clearance (m) a jittered start keeps from walls beyond the robot radius.
+JITTER_CLEARANCE = 0.02
+JITTER_TRIES = 100
+
+
+def resolve_world(world):
+    """A World, or a shipped world's name / a world file path -> World."""
+    from coexplore.sim.world import World, load_world
+    if isinstance(world, World):
+        return world
+    if isinstance(world, (str, os.PathLike)):
+        return load_world(world)
+    raise ValueError(f"world must be a World, a shipped world name or a world file path, "
+                     f"got {type(world).__name__}")
+
+
+def resolve_strategy(strategy):
+    """A strategy name, dict spec, YAML file path or Strategy object -> Strategy."""
+    from coexplore.allocation import Strategy, get_strategy
+    if isinstance(strategy, Strategy):
+        return strategy
+    return get_strategy(strategy)
+
+
+@dataclass
+class EpisodeResult:
+    """What an episode produced: :meth:`summary` (DESIGN §8) and :attr:`series` (5 s samples:
+    dicts with ``t``, ``coverage``, ``n_frontiers``, ``distance_total``, ``distance_per_robot``)."""
+
+    summary_data: Dict[str, Any]
+    series: List[Dict[str, Any]]
+    merged_map: np.ndarray
+    trajectories: List[np.ndarray]
+    starts: List[tuple]
+    final_poses: List[tuple]
+    world: Any = field(repr=False, default=None)
+
+    def summary(self) -> Dict[str, Any]:
+        """The run summary (a fresh copy; JSON-serialisable)."""
+        return _copy(self.summary_data)
+
+    def series_columns(self) -> List[str]:
+        """Column names of :meth:`write_series_csv`."""
+        n = len(self.summary_data["distance_per_robot"])
+        return ["t", "coverage", "n_frontiers", "distance_total"] + [f"distance_{i}" for i in range(n)]
+
+    def write_series_csv(self, path: Union[str, os.PathLike]) -> Path:
+        """Writes the series as CSV (one row per sample; per-robot distances as distance_i)."""
+        path = Path(path)
+        with path.open("w", newline="") as fh:
+            writer = csv.writer(fh)
+            writer.writerow(self.series_columns())
+            for row in self.series:
+                writer.writerow([f"{row['t']:.1f}", f"{row['coverage']:.6f}", row["n_frontiers"],
+                                 f"{row['distance_total']:.4f}"]
+                                + [f"{d:.4f}" for d in row["distance_per_robot"]])
+        return path
+
+    def plot(self, path: Union[str, os.PathLike]) -> Path:
+        """Writes a PNG of the final team map with each robot's trajectory and start."""
+        from coexplore.sim.plot import plot_episode
+        return plot_episode(self, path)
+
+
+def _copy(value):
+    if isinstance(value, dict):
+        return {k: _copy(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_copy(v) for v in value]
+    return value
+
+
+class Episode:
+    """One exploration run. See the module docstring for the schedule.
+
+    ``world``: a World or a shipped world's name / world file. ``strategy``: a registered name,
+    a dict spec, a strategy YAML file or a Strategy. ``starts``: optional explicit map-frame start
+    poses (else the world's, or seeded ones; then ``start_jitter``). ``params``: any of
+    :class:`SimParams`' fields.
+    """
+
+    #: Every parameter with its default (read by the evaluation tool).
+    DEFAULT_PARAMS = SimParams.defaults()
+
+    @staticmethod
+    def param_names() -> List[str]:
+        """Names of the parameters ``Episode`` accepts."""
+        return list(SimParams.names())
+
+    def __init__(self, world, strategy="coexplore", n_robots: int = 3, seed: int = 0, *,
+                 starts: Optional[Sequence[Sequence[float]]] = None, **params: Any) -> None:
+        self.world = resolve_world(world)
+        self.strategy = resolve_strategy(strategy)
+        if isinstance(n_robots, bool) or not isinstance(n_robots, (int, np.integer)) or n_robots < 1:
+            raise ValueError(f"n_robots must be a positive integer, got {n_robots!r}")
+        if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+            raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
+        self.n_robots = int(n_robots)
+        self.seed = int(seed)
+        self.params = SimParams.from_overrides(params)
+        seeds = np.random.SeedSequence(self.seed).spawn(3)
+        self._start_rng = np.random.default_rng(seeds[0])
+        self._jitter_rng = np.random.default_rng(seeds[1])
+        self._allocation_rng = np.random.default_rng(seeds[2])
+        self.frame = GridFrame(self.world.resolution, self.world.origin)
+        if starts is not None:
+            if len(starts) != self.n_robots:
+                raise ValueError(f"starts: {len(starts)} poses given for {self.n_robots} robots")
+            base = [tuple(float(v) for v in s) + ((0.0,) if len(s) == 2 else ()) for s in starts]
+        else:
+            base = list(self.world.starts_for(self.n_robots, self._start_rng))
+        self.starts = self._jitter(base)
+
+    # -- set-up ------------------------------------------------------------------------------------
+    def _jitter(self, starts: List[tuple]) -> List[tuple]:
+        p = self.params
+        if p.start_jitter <= 0 and p.start_yaw_jitter <= 0:
+            return [tuple(map(float, s)) for s in starts]
+        checker = _core.FootprintChecker(np.ascontiguousarray(self.world.grid, dtype=np.int8),
+                                         self.world.resolution)
+        out = []
+        for x, y, yaw in starts:
+            chosen = (float(x), float(y), float(yaw))
+            for _ in range(JITTER_TRIES):
+                r = p.start_jitter * math.sqrt(self._jitter_rng.uniform())
+                a = self._jitter_rng.uniform(-math.pi, math.pi)
+                dyaw = self._jitter_rng.uniform(-p.start_yaw_jitter, p.start_yaw_jitter) \
+                    if p.start_yaw_jitter > 0 else 0.0
+                cx, cy = x + r * math.cos(a), y + r * math.sin(a)
+                gx, gy = self.frame.to_grid(cx, cy)
+                if not checker.collides(gx, gy, p.robot_radius + JITTER_CLEARANCE):
+                    chosen = (cx, cy, math.atan2(math.sin(yaw + dyaw), math.cos(yaw + dyaw)))
+                    break
+            out.append(chosen)
+        return out
+
+    # -- the run -----------------------------------------------------------------------------------
+    def run(self) -> EpisodeResult:
+        """Runs the episode to completion or ``max_time``."""
+        wall_start = time.perf_counter()
+        p = self.params
+        world = self.world
+        res = world.resolution
+        sim = Simulator(world, self.starts, p, noise_seed=self.seed)
+        start_cells = [world.cell_of(x, y) for x, y, _ in self.starts]
+        explorable = np.flatnonzero(world.explorable_mask(start_cells).ravel())
+        n_explorable = max(1, int(explorable.size))
+        min_size = min_size_cells(p.min_frontier_size, res)
+        tick_steps = p.steps(p.planning_period, "planning_period")
+        sample_steps = p.steps(p.sample_period, "sample_period")
+        coverage_steps = p.steps(p.coverage_period, "coverage_period")
+        max_steps = int(math.ceil(p.max_time / p.time_step - 1e-9))
+
+        reached: Dict[float, Optional[float]] = {level: None for level in COVERAGE_LEVELS}
+        series: List[Dict[str, Any]] = []
+        cycle_ms: List[float] = []
+        stats = {"ticks": 0, "goals_sent": 0}
+        n_frontiers = 0
+        completed = False
+        coverage = 0.0
+        while True:
+            k = sim.step_count
+            t = round(k * p.time_step, 9)
+            finished = k >= max_steps
+            if k % coverage_steps == 0 or finished:
+                coverage = sim.team_map.known_count(explorable) / n_explorable
+                for level in COVERAGE_LEVELS:
+                    if reached[level] is None and coverage >= level - 1e-12:
+                        reached[level] = t
+            if k % tick_steps == 0 and not finished:
+                tick_start = time.perf_counter()
+                n_frontiers = self._tick(sim, min_size, stats)
+                cycle_ms.append((time.perf_counter() - tick_start) * 1e3)
+                completed = n_frontiers == 0
+            if completed and k % coverage_steps != 0:
+                coverage = sim.team_map.known_count(explorable) / n_explorable
+                for level in COVERAGE_LEVELS:
+                    if reached[level] is None and coverage >= level - 1e-12:
+                        reached[level] = t
+            if k % sample_steps == 0 or completed or finished:
+                series.append({
+                    "t": t, "coverage": coverage, "n_frontiers": int(n_frontiers),
+                    "distance_total": float(sum(r.distance for r in sim.robots)),
+                    "distance_per_robot": [float(r.distance) for r in sim.robots]})
+            if completed or finished:
+                break
+            sim.step()
+
+        sim_time = round(sim.step_count * p.time_step, 9)
+        distances = [float(r.distance) for r in sim.robots]
+        navs = [r.navigator for r in sim.robots]
+        summary = {
+            "world": world.name,
+            "strategy": self.strategy.name or str(self.strategy.to_spec().get("name", "")),
+            "n_robots": self.n_robots,
+            "seed": self.seed,
+            "t_90": reached[0.90],
+            "t_95": reached[0.95],
+            "t_99": reached[0.99],
+            "t_complete": sim_time if completed else None,
+            "completed": bool(completed),
+            "final_coverage": float(coverage),
+            "distance_total": float(sum(distances)),
+            "distance_per_robot": distances,
+            "sim_time": sim_time,
+            "wall_time": time.perf_counter() - wall_start,
+            "cycle_ms_p50": float(np.percentile(cycle_ms, 50)) if cycle_ms else None,
+            "cycle_ms_p95": float(np.percentile(cycle_ms, 95)) if cycle_ms else None,
+            "params": p.as_dict(),
+            "strategy_spec": _plain(self.strategy.to_spec()),
+            "starts": [list(map(float, s)) for s in self.starts],
+            "world_file": str(getattr(world, "path", "")),
+            "explorable_cells": int(explorable.size),
+            "min_frontier_size_cells": int(min_size),
+            "n_ticks": stats["ticks"],
+            "goals_sent": stats["goals_sent"],
+            "goals_succeeded": int(sum(n.succeeded for n in navs)),
+            "goals_aborted": int(sum(n.aborted for n in navs)),
+            "plans": int(sum(n.plans for n in navs)),
+            "scans_integrated": int(sum(r.scans_integrated for r in sim.robots)),
+        }
+        return EpisodeResult(
+            summary_data=summary, series=series, merged_map=sim.merged_map.copy(),
+            trajectories=[sim.trajectory(i) for i in range(sim.n_robots)],
+            starts=list(self.starts), final_poses=[sim.pose(i) for i in range(sim.n_robots)],
+            world=world)
+
+    def _tick(self, sim: Simulator, min_size: int, stats: Dict[str, int]) -> int:
+        """One planning tick; returns the number of reachable frontiers (0 = complete)."""
+        world = self.world
+        res = world.resolution
+        stats["ticks"] += 1
+        cells = np.array([sim.robot_cell(i) if sim.alive(i) else (-1, -1)
+                          for i in range(sim.n_robots)], dtype=np.int64).reshape(-1, 2)
+        frontiers, dist_cells = frontiers_with_distances(
+            sim.merged_map, cells, min_size=min_size, downsample=self.params.distance_downsample)
+        if not frontiers:
+            return 0
+        sizes = np.array([f.size for f in frontiers], dtype=np.int64)
+        goal_cells = np.array([f.goal for f in frontiers], dtype=np.int64)
+        gx, gy = world.point_of(goal_cells[:, 0], goal_cells[:, 1])
+        frontier_xy = np.column_stack([gx, gy])
+        robot_xy = np.array([sim.pose(i)[:2] for i in range(sim.n_robots)], dtype=np.float64)
+        goals = self.strategy.assign(dist_cells * res, sizes, rng=self._allocation_rng,
+                                     robot_xy=robot_xy, frontier_xy=frontier_xy)
+        for i, j in enumerate(goals):
+            if j < 0 or not sim.alive(i):
+                continue
+            target = (float(frontier_xy[j, 0]), float(frontier_xy[j, 1]))
+            current = sim.goal(i)
+            if sim.goal_status(i) == GoalStatus.ACTIVE and current is not None and \
+                    math.hypot(current[0] - target[0], current[1] - target[1]) < 1e-6:
+                continue
+            sim.send_goal(i, *target)
+            stats["goals_sent"] += 1
+        return len(frontiers)
+
+
+def _plain(value):
+    """numpy scalars/arrays inside a spec -> plain Python (JSON-safe)."""
+    if isinstance(value, Mapping):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    return value

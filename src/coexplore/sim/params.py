@@ -1,0 +1,202 @@
+"""Simulation and episode parameters: defaults (DESIGN §9), validation and overrides.
+
+Every parameter of a run lives in :class:`SimParams`; a run's summary records all of them
+(``SimParams.as_dict()``), so a result can always be reproduced. Overrides come as keyword
+arguments (``Episode(..., range_noise=0.01)``) or as ``key=value`` strings from the CLI
+(``--param range_noise=0.01``), whose values are parsed as YAML scalars.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from typing import Any, Dict, Iterable, Mapping, Tuple
+
+import yaml
+
+__all__ = ["SimParams", "SCAN_INTEGRATION_POLICIES", "MAP_MODES", "parse_param_overrides"]
+
+#: ``travel``: like the paper's slam_toolbox settings, a scan is integrated when the robot moved
+#: at least ``integration_distance`` or turned at least ``integration_angle`` since the last
+#: integrated scan (the first scan always is). ``every_scan``: every scan (10 Hz) is integrated.
+SCAN_INTEGRATION_POLICIES = ("travel", "every_scan")
+#: ``per_robot``: each robot keeps its own map (as ``robot_i/map`` in ROS) and every change is
+#: merged into the team map at once (cell-wise max). ``shared``: robots integrate straight into
+#: the team map and keep no map of their own (for very large worlds and teams). Because map
+#: updates are monotone (see ``include/coexplore/scan_integration.h``) both give the identical
+#: team map; ``shared`` only saves memory and time.
+MAP_MODES = ("per_robot", "shared")
+
+
+@dataclass(frozen=True)
+class SimParams:
+    """All parameters of the simulator and the in-process engine (SI units: m, s, rad)."""
+
+    # -- time ------------------------------------------------------------------------------------
+    time_step: float = 0.1            #: fixed simulation step (s)
+    planning_period: float = 2.0      #: frontier extraction + allocation every ... (s), 0.5 Hz
+    sample_period: float = 5.0        #: series sample every ... (s)
+    coverage_period: float = 1.0      #: coverage (for t_90/t_95/t_99) evaluated every ... (s)
+    max_time: float = 1800.0          #: the episode stops here when not complete (s)
+    # -- robot (Robotino-like holonomic disc) ----------------------------------------------------
+    robot_radius: float = 0.18
+    max_speed: float = 0.45           #: translational speed limit (m/s), any direction
+    max_turn: float = 1.0             #: yaw rate limit (rad/s)
+    actuation_noise: float = 0.0      #: std of the multiplicative speed error per step (fraction)
+    # -- lidar -----------------------------------------------------------------------------------
+    lidar_beams: int = 683
+    lidar_fov: float = math.radians(240.0)
+    lidar_range_min: float = 0.03
+    lidar_range_max: float = 10.6
+    scan_period: float = 0.1          #: 10 Hz
+    range_noise: float = 0.0          #: std of Gaussian noise added to hit ranges (m)
+    # -- mapping (SLAM stand-in with known poses) ------------------------------------------------
+    scan_integration: str = "travel"  #: one of SCAN_INTEGRATION_POLICIES
+    integration_distance: float = 0.5  #: travel policy: metres moved since the last integration
+    integration_angle: float = 0.5     #: travel policy: radians turned since the last integration
+    map_mode: str = "per_robot"        #: one of MAP_MODES
+    #: A robot whose move was cut short by a wall integrates its next scan whatever the policy
+    #: (what move_base's live obstacle layer would show it).
+    integrate_when_blocked: bool = True
+    #: A robot that reached its goal integrates its next scan whatever the policy, so what it
+    #: sees on arrival is mapped (slam_toolbox would wait for the next 0.5 m / 0.5 rad).
+    integrate_at_goal: bool = True
+    # -- navigation (move_base stand-in) ---------------------------------------------------------
+    goal_tolerance: float = 0.3
+    goal_yaw_tolerance: float = 0.5    #: at the goal the robot turns to face it within this (rad)
+    replan_period: float = 1.0         #: global replanning at least every ... (s)
+    inflation_margin: float = 0.1      #: penalised band beyond the robot radius (m)
+    inflated_cost_factor: int = 3      #: step cost multiplier inside that band
+    #: Step cost multiplier through unknown cells (move_base's allow_unknown); 0 = impassable.
+    unknown_cost_factor: int = 2
+    lookahead: float = 0.3             #: path-following carrot distance (m)
+    stuck_timeout: float = 5.0         #: ABORTED after this long without 0.1 m of progress (s)
+    # -- frontiers and allocation ----------------------------------------------------------------
+    min_frontier_size: float = 0.5     #: frontiers shorter than this many metres of cells dropped
+    distance_downsample: int = 1       #: wavefront on a grid coarsened by this factor (big maps)
+    # -- starts ----------------------------------------------------------------------------------
+    start_jitter: float = 0.0          #: seeded uniform offset of each start within this radius (m)
+    start_yaw_jitter: float = 0.0      #: seeded uniform yaw offset within +- this (rad)
+
+    def __post_init__(self) -> None:
+        self.validate()
+
+    # -- construction ----------------------------------------------------------------------------
+    @classmethod
+    def names(cls) -> Tuple[str, ...]:
+        """Every parameter name, in declaration order."""
+        return tuple(f.name for f in dataclasses.fields(cls))
+
+    @classmethod
+    def defaults(cls) -> Dict[str, Any]:
+        """``{name: default}`` for every parameter."""
+        return cls().as_dict()
+
+    @classmethod
+    def from_overrides(cls, overrides: Mapping[str, Any] = None, **more: Any) -> "SimParams":
+        """Defaults with ``overrides`` applied; unknown names or bad values raise ValueError."""
+        values = dict(overrides or {})
+        values.update(more)
+        known = set(cls.names())
+        unknown = sorted(k for k in values if k not in known)
+        if unknown:
+            raise ValueError(f"unknown parameter{'s' if len(unknown) > 1 else ''} "
+                             f"{', '.join(repr(u) for u in unknown)}; known parameters: "
+                             f"{', '.join(sorted(known))}")
+        coerced = {k: _coerce(cls, k, v) for k, v in values.items()}
+        return cls(**coerced)
+
+    def replace(self, **changes: Any) -> "SimParams":
+        """A copy with ``changes`` applied (validated)."""
+        return SimParams.from_overrides({**self.as_dict(), **changes})
+
+    def as_dict(self) -> Dict[str, Any]:
+        """``{name: value}`` of every parameter (JSON-safe)."""
+        return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+
+    # -- derived values --------------------------------------------------------------------------
+    def steps(self, period: float, name: str) -> int:
+        """``period`` as a whole number of time steps (validated to be one)."""
+        n = period / self.time_step
+        k = int(round(n))
+        if k < 1 or abs(n - k) > 1e-6 * max(1.0, n):
+            raise ValueError(f"{name} ({period} s) must be a positive multiple of time_step "
+                             f"({self.time_step} s)")
+        return k
+
+    @property
+    def inflation_radius(self) -> float:
+        """Radius (m) of the penalised band around obstacles."""
+        return self.robot_radius + self.inflation_margin
+
+    # -- validation ------------------------------------------------------------------------------
+    def validate(self) -> None:
+        """Raise ValueError naming the first bad parameter."""
+        positive = ("time_step", "planning_period", "sample_period", "coverage_period", "max_time",
+                    "robot_radius", "max_speed", "max_turn", "lidar_range_max", "scan_period",
+                    "goal_tolerance", "goal_yaw_tolerance", "replan_period", "lookahead",
+                    "stuck_timeout")
+        for name in positive:
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+                raise ValueError(f"parameter {name} must be a positive number, got {value!r}")
+        non_negative = ("actuation_noise", "range_noise", "lidar_range_min", "integration_distance",
+                        "integration_angle", "inflation_margin", "min_frontier_size",
+                        "start_jitter", "start_yaw_jitter")
+        for name in non_negative:
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
+                raise ValueError(f"parameter {name} must be a number >= 0, got {value!r}")
+        if not 0 < self.lidar_fov <= 2 * math.pi:
+            raise ValueError(f"parameter lidar_fov must be in (0, 2 pi] radians, got {self.lidar_fov!r}")
+        if self.lidar_range_min >= self.lidar_range_max:
+            raise ValueError("parameter lidar_range_min must be below lidar_range_max, got "
+                             f"{self.lidar_range_min} >= {self.lidar_range_max}")
+        for name in ("lidar_beams", "inflated_cost_factor", "distance_downsample"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise ValueError(f"parameter {name} must be an integer >= 1, got {value!r}")
+        if isinstance(self.unknown_cost_factor, bool) or not isinstance(self.unknown_cost_factor, int) \
+                or self.unknown_cost_factor < 0:
+            raise ValueError("parameter unknown_cost_factor must be an integer >= 0 (0: unknown is "
+                             f"impassable), got {self.unknown_cost_factor!r}")
+        for name in ("integrate_when_blocked", "integrate_at_goal"):
+            if not isinstance(getattr(self, name), bool):
+                raise ValueError(f"parameter {name} must be true or false, got "
+                                 f"{getattr(self, name)!r}")
+        if self.scan_integration not in SCAN_INTEGRATION_POLICIES:
+            raise ValueError(f"parameter scan_integration must be one of "
+                             f"{', '.join(SCAN_INTEGRATION_POLICIES)}, got {self.scan_integration!r}")
+        if self.map_mode not in MAP_MODES:
+            raise ValueError(f"parameter map_mode must be one of {', '.join(MAP_MODES)}, "
+                             f"got {self.map_mode!r}")
+        for name in ("planning_period", "sample_period", "coverage_period", "scan_period",
+                     "replan_period"):
+            self.steps(getattr(self, name), name)
+
+
+def _coerce(cls, name: str, value: Any) -> Any:
+    """Ints given for float parameters become floats; floats with integral value for ints."""
+    kind = {f.name: f.type for f in dataclasses.fields(cls)}[name]
+    if kind in (float, "float") and isinstance(value, int) and not isinstance(value, bool):
+        return float(value)
+    if kind in (int, "int") and isinstance(value, float) and value.is_integer():
+        return int(value)
+    return value
+
+
+def parse_param_overrides(items: Iterable[str]) -> Dict[str, Any]:
+    """``["key=value", ...]`` -> ``{key: value}`` with YAML scalar values (``0.1``, ``true``, ``shared``)."""
+    out: Dict[str, Any] = {}
+    for item in items:
+        key, sep, text = item.partition("=")
+        key = key.strip()
+        if not sep or not key:
+            raise ValueError(f"parameter override {item!r} must look like key=value")
+        try:
+            value = yaml.safe_load(text) if text.strip() else ""
+        except yaml.YAMLError:
+            value = text
+        out[key] = value
+    return out
+

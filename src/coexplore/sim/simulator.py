@@ -1,0 +1,334 @@
+"""The stage-like simulator: holonomic disc robots with a 2D lidar in a ground-truth world.
+
+:class:`Simulator` advances in fixed steps (``time_step``, 0.1 s). Each step, every live robot
+takes a velocity (an external ``cmd_vel`` override if set, else its :class:`Navigator`), moves
+without ever overlapping a solid ground-truth cell (the exact disc test of the C++ core; a move
+into a wall slides along it or is cut short), and at the lidar rate (``scan_period``) casts a
+scan that the mapping integrates according to ``scan_integration``. Robots do not block each
+other and do not appear in each other's scans or maps (a documented simplification: the
+paper's planners do not model other robots either).
+
+Driving it from a ROS node: construct, then call :meth:`Simulator.step` at the node's rate;
+read :meth:`pose`, :meth:`velocity`, :meth:`scan`, :meth:`robot_map` / :attr:`team_map`; send
+goals with :meth:`send_goal`, poll :meth:`goal_status`, :meth:`cancel_goal`; override the
+navigation with :meth:`set_cmd_vel`; stop a robot for good with :meth:`kill`. Poses and goals
+at this API are in the map frame.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from coexplore import _core
+from coexplore.sim.frame import GridFrame, wrap_angle
+from coexplore.sim.mapping import TeamMap
+from coexplore.sim.navigation import GoalStatus, Navigator
+from coexplore.sim.params import SimParams
+
+__all__ = ["Robot", "Simulator", "Pose"]
+
+Pose = Tuple[float, float, float]
+
+
+@dataclass
+class Robot:
+    """State of one simulated robot (pose in the grid frame)."""
+
+    index: int
+    name: str
+    x: float
+    y: float
+    yaw: float
+    navigator: Navigator
+    alive: bool = True
+    vx: float = 0.0            #: last velocity, grid frame (m/s)
+    vy: float = 0.0
+    wz: float = 0.0
+    distance: float = 0.0      #: cumulative path length (m)
+    cmd_vel: Optional[Tuple[float, float, float]] = None   #: body-frame override
+    last_scan: Optional[np.ndarray] = None
+    last_scan_time: float = -math.inf
+    scans_integrated: int = 0
+    integrated_pose: Optional[Pose] = None
+    blocked: bool = False      #: the last move was cut short by a wall
+    integrate_next: bool = False   #: integrate the next scan whatever the policy
+    trajectory: List[Tuple[float, float]] = field(default_factory=list)
+    actuation_rng: Optional[np.random.Generator] = None
+
+
+class Simulator:
+    """World + robots + lidar + mapping + navigation, stepped at a fixed rate.
+
+    ``starts``: map-frame start poses, one per robot. ``noise_seed`` keys the range noise: the
+    noise of robot i's k-th scan depends on (noise_seed, i, k) only, so it does not matter which
+    scans a driver asks for. ``always_scan``: cast every scan even when mapping skips it (ROS
+    publishes every scan; the engine needs only the integrated ones).
+    """
+
+    def __init__(self, world, starts: Sequence[Sequence[float]], params: Optional[SimParams] = None,
+                 *, noise_seed: int = 0, always_scan: bool = False) -> None:
+        self.world = world
+        self.params = params or SimParams()
+        p = self.params
+        if len(starts) < 1:
+            raise ValueError("starts: at least one robot start pose is needed")
+        self.frame = GridFrame(world.resolution, world.origin)
+        res = self.frame.resolution
+        grid = np.ascontiguousarray(world.grid, dtype=np.int8)
+        self.caster = _core.RayCaster(grid, res, 0.0, 0.0, p.lidar_beams, p.lidar_fov,
+                                      p.lidar_range_min, p.lidar_range_max)
+        self.footprint = _core.FootprintChecker(grid, res, 0.0, 0.0)
+        # A robot pressed against a newly seen wall stands in an inscribed cell: the search may
+        # start from any passable cell within the inflation radius (plus a cell) instead.
+        self.planner = _core.PathPlanner(p.inflated_cost_factor, p.inflation_radius / res + 1.0,
+                                         unknown_cost_factor=p.unknown_cost_factor)
+        self.team_map = TeamMap(grid.shape, res, len(starts), p)
+        self.noise_seed = int(noise_seed)
+        self.always_scan = bool(always_scan)
+        self.step_count = 0
+        self._scan_steps = p.steps(p.scan_period, "scan_period")
+        self.robots: List[Robot] = []
+        for i, start in enumerate(starts):
+            if len(start) not in (2, 3):
+                raise ValueError(f"starts[{i}] must be (x, y[, yaw]), got {start!r}")
+            yaw = float(start[2]) if len(start) == 3 else 0.0
+            gx, gy, gyaw = self.frame.pose_to_grid(float(start[0]), float(start[1]), yaw)
+            if self.footprint.collides(gx, gy, p.robot_radius):
+                raise ValueError(f"starts[{i}] = ({start[0]}, {start[1]}): the robot's disc "
+                                 f"(radius {p.robot_radius} m) overlaps an obstacle or the map edge")
+            rng = np.random.default_rng([self.noise_seed, i, 1]) if p.actuation_noise > 0 else None
+            robot = Robot(index=i, name=f"robot_{i}", x=gx, y=gy, yaw=gyaw,
+                          navigator=Navigator(p, res), actuation_rng=rng)
+            robot.trajectory.append((gx, gy))
+            self.robots.append(robot)
+        for robot in self.robots:
+            self._scan(robot)
+
+    # -- time --------------------------------------------------------------------------------------
+    @property
+    def time(self) -> float:
+        """Simulated time (s) since the start."""
+        return self.step_count * self.params.time_step
+
+    @property
+    def n_robots(self) -> int:
+        return len(self.robots)
+
+    def step(self, dt: Optional[float] = None) -> None:
+        """Advance by ``dt`` (default one ``time_step``; must be a multiple of it)."""
+        n = 1 if dt is None else self.params.steps(dt, "dt")
+        for _ in range(n):
+            self._step_once()
+
+    def _step_once(self) -> None:
+        p = self.params
+        dt = p.time_step
+        now = self.time
+        for robot in self.robots:
+            if not robot.alive:
+                continue
+            nav = robot.navigator
+            if robot.cmd_vel is not None:
+                bx, by, wz = robot.cmd_vel
+                c, s = math.cos(robot.yaw), math.sin(robot.yaw)
+                vx, vy = c * bx - s * by, s * bx + c * by
+                turn = wz
+            else:
+                was_active = nav.active
+                vx, vy, turn = nav.command(robot.x, robot.y, robot.yaw, now, self.team_map,
+                                           self.planner)
+                if was_active and nav.status == GoalStatus.SUCCEEDED and self.params.integrate_at_goal:
+                    robot.integrate_next = True
+            commanded, moved = self._move(robot, vx, vy, turn, dt)
+            nav.report_motion(robot.x, robot.y, commanded, moved, now + dt)
+        self.step_count += 1
+        if self.step_count % self._scan_steps == 0:
+            for robot in self.robots:
+                if robot.alive:
+                    self._scan(robot)
+
+    # -- kinematics --------------------------------------------------------------------------------
+    def _move(self, robot: Robot, vx: float, vy: float, turn: Optional[float],
+              dt: float) -> Tuple[float, float]:
+        """Moves ``robot`` by the velocity for ``dt``; returns (commanded, moved) distances."""
+        p = self.params
+        speed = math.hypot(vx, vy)
+        if speed > p.max_speed:
+            vx, vy = vx * p.max_speed / speed, vy * p.max_speed / speed
+            speed = p.max_speed
+        if robot.actuation_rng is not None and speed > 0:
+            factor = max(0.0, 1.0 + p.actuation_noise * float(robot.actuation_rng.standard_normal()))
+            vx, vy = vx * factor, vy * factor
+        # Holonomic: translate freely, turn towards the direction of travel (or as commanded).
+        if turn is None:
+            turn = 0.0
+            if speed > 1e-9:
+                turn = wrap_angle(math.atan2(vy, vx) - robot.yaw) / dt
+        turn = max(-p.max_turn, min(p.max_turn, turn))
+        robot.yaw = wrap_angle(robot.yaw + turn * dt)
+        dx, dy = vx * dt, vy * dt
+        commanded = math.hypot(dx, dy)
+        moved_x, moved_y = 0.0, 0.0
+        if commanded > 0:
+            for cx, cy in ((dx, dy), (dx, 0.0), (0.0, dy), (0.5 * dx, 0.5 * dy)):
+                if (cx or cy) and not self.footprint.collides(robot.x + cx, robot.y + cy, p.robot_radius):
+                    moved_x, moved_y = cx, cy
+                    break
+        robot.x += moved_x
+        robot.y += moved_y
+        moved = math.hypot(moved_x, moved_y)
+        robot.vx, robot.vy, robot.wz = moved_x / dt, moved_y / dt, turn
+        robot.blocked = commanded > 1e-9 and moved < 0.5 * commanded
+        robot.distance += moved
+        if moved > 0:
+            robot.trajectory.append((robot.x, robot.y))
+        return commanded, moved
+
+    # -- lidar and mapping -------------------------------------------------------------------------
+    def _integration_due(self, robot: Robot) -> bool:
+        p = self.params
+        if p.scan_integration == "every_scan" or robot.integrated_pose is None:
+            return True
+        if robot.integrate_next or (robot.blocked and p.integrate_when_blocked):
+            return True
+        x0, y0, yaw0 = robot.integrated_pose
+        return (math.hypot(robot.x - x0, robot.y - y0) >= p.integration_distance
+                or abs(wrap_angle(robot.yaw - yaw0)) >= p.integration_angle)
+
+    def _scan(self, robot: Robot) -> None:
+        due = self._integration_due(robot)
+        if not (due or self.always_scan):
+            return
+        ranges = self.caster.scan(robot.x, robot.y, robot.yaw)
+        if self.params.range_noise > 0:
+            ranges = self._add_noise(robot, ranges)
+        robot.last_scan = ranges
+        robot.last_scan_time = self.time
+        if due:
+            self.team_map.integrate(robot.index, robot.x, robot.y, robot.yaw, ranges)
+            robot.integrated_pose = (robot.x, robot.y, robot.yaw)
+            robot.scans_integrated += 1
+            robot.integrate_next = False
+
+    def _add_noise(self, robot: Robot, ranges: np.ndarray) -> np.ndarray:
+        """Gaussian range noise on hits, keyed by (noise_seed, robot, scan index)."""
+        p = self.params
+        scan_index = self.step_count // self._scan_steps
+        rng = np.random.Generator(np.random.Philox(key=[self.noise_seed & 0xFFFFFFFFFFFFFFFF,
+                                                        robot.index], counter=scan_index))
+        hits = ranges < np.float32(p.lidar_range_max)
+        noisy = ranges + (p.range_noise * rng.standard_normal(ranges.shape[0])).astype(np.float32)
+        noisy = np.clip(noisy, np.float32(p.lidar_range_min), np.float32(p.lidar_range_max))
+        return np.where(hits, noisy, ranges).astype(np.float32)
+
+    # -- driver API (map frame) ----------------------------------------------------------------
+    def _robot(self, index: int) -> Robot:
+        if not 0 <= int(index) < len(self.robots):
+            raise ValueError(f"robot index {index} out of range 0..{len(self.robots) - 1}")
+        return self.robots[int(index)]
+
+    def pose(self, index: int) -> Pose:
+        """Ground-truth pose ``(x, y, yaw)`` of robot ``index`` in the map frame."""
+        r = self._robot(index)
+        return self.frame.pose_to_map(r.x, r.y, r.yaw)
+
+    def velocity(self, index: int) -> Tuple[float, float, float]:
+        """Last velocity ``(vx, vy, wz)`` of robot ``index`` in its body frame (odometry twist)."""
+        r = self._robot(index)
+        c, s = math.cos(r.yaw), math.sin(r.yaw)
+        return c * r.vx + s * r.vy, -s * r.vx + c * r.vy, r.wz
+
+    def distance(self, index: int) -> float:
+        """Cumulative distance travelled by robot ``index`` (m)."""
+        return self._robot(index).distance
+
+    def scan(self, index: int) -> Optional[np.ndarray]:
+        """The latest scan of robot ``index`` (float32 ranges, LaserScan conventions: beam k at
+        ``angle_min + k * angle_increment`` from the heading; ``range_max`` = no return)."""
+        r = self._robot(index)
+        if r.alive and (r.last_scan is None or r.last_scan_time < self.time - 1e-9):
+            ranges = self.caster.scan(r.x, r.y, r.yaw)
+            if self.params.range_noise > 0:
+                ranges = self._add_noise(r, ranges)
+            r.last_scan, r.last_scan_time = ranges, self.time
+        return r.last_scan
+
+    def lidar_info(self) -> dict:
+        """LaserScan metadata: angle_min, angle_max, angle_increment, range_min, range_max, period."""
+        c = self.caster
+        return {"angle_min": c.angle_min, "angle_max": c.angle_min + c.angle_increment * (c.beam_count - 1),
+                "angle_increment": c.angle_increment, "range_min": c.range_min,
+                "range_max": c.range_max, "scan_time": self.params.scan_period}
+
+    def robot_map(self, index: int) -> np.ndarray:
+        """Robot ``index``'s own map (int8 grid of the world's geometry; ``per_robot`` mode)."""
+        self._robot(index)
+        return self.team_map.robot_map(index)
+
+    @property
+    def merged_map(self) -> np.ndarray:
+        """The team map: cell-wise max of the robots' maps (do not modify)."""
+        return self.team_map.merged
+
+    def send_goal(self, index: int, x: float, y: float) -> None:
+        """Navigate robot ``index`` to map-frame point (x, y) (preempts a running goal)."""
+        r = self._robot(index)
+        gx, gy = self.frame.to_grid(float(x), float(y))
+        if not r.alive:
+            r.navigator.send_goal(gx, gy, self.time, (r.x, r.y))
+            r.navigator.abort("robot is dead")
+            return
+        r.navigator.send_goal(gx, gy, self.time, (r.x, r.y))
+
+    def goal_status(self, index: int) -> GoalStatus:
+        """Navigation status of robot ``index``."""
+        return self._robot(index).navigator.status
+
+    def goal(self, index: int) -> Optional[Tuple[float, float]]:
+        """Robot ``index``'s current (or last) goal in the map frame, None if it never had one."""
+        g = self._robot(index).navigator.goal
+        return None if g is None else self.frame.to_map(*g)
+
+    def cancel_goal(self, index: int) -> None:
+        """Stop robot ``index``'s navigation (status PREEMPTED)."""
+        self._robot(index).navigator.cancel()
+
+    def set_cmd_vel(self, index: int, cmd: Optional[Tuple[float, float, float]]) -> None:
+        """Override navigation with a body-frame velocity ``(vx, vy, wz)`` until cleared with None
+        (a ROS driver clears it after its ``~base_watchdog_timeout``)."""
+        r = self._robot(index)
+        if cmd is None:
+            r.cmd_vel = None
+            return
+        vx, vy, wz = (float(v) for v in cmd)
+        if not all(math.isfinite(v) for v in (vx, vy, wz)):
+            raise ValueError(f"cmd_vel must be finite, got {cmd!r}")
+        r.cmd_vel = (vx, vy, wz)
+
+    def kill(self, index: int) -> None:
+        """Stop robot ``index`` for good: it no longer moves, scans or maps; its goal aborts."""
+        r = self._robot(index)
+        r.alive = False
+        r.vx = r.vy = r.wz = 0.0
+        r.cmd_vel = None
+        r.navigator.abort("robot was killed")
+
+    def alive(self, index: int) -> bool:
+        """Whether robot ``index`` is still running."""
+        return self._robot(index).alive
+
+    def robot_cell(self, index: int) -> Tuple[int, int]:
+        """``(row, col)`` of the cell robot ``index`` stands in."""
+        r = self._robot(index)
+        return self.frame.cell(r.x, r.y)
+
+    def trajectory(self, index: int) -> np.ndarray:
+        """(K, 2) map-frame positions robot ``index`` has visited (one per step it moved)."""
+        r = self._robot(index)
+        pts = np.asarray(r.trajectory, dtype=np.float64).reshape(-1, 2)
+        if self.frame.origin == (self.frame.origin[0], self.frame.origin[1], 0.0):
+            return pts + np.asarray(self.frame.origin[:2])
+        return np.array([self.frame.to_map(x, y) for x, y in pts]).reshape(-1, 2)

@@ -1,0 +1,243 @@
+#include "coexplore/path_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace coexplore
+{
+
+namespace
+{
+constexpr uint32_t kUnreached = std::numeric_limits<uint32_t>::max();
+constexpr uint8_t kSeed = 8;
+constexpr uint32_t kStraight = 70;
+constexpr uint32_t kDiagonal = 99;
+// Largest ratio of the octile to the Euclidean distance (at 22.5 degrees).
+constexpr double kOctileOverEuclid = 1.0823922002923940;
+// Directions: 0 up(-row) 1 down 2 left 3 right 4 up-left 5 up-right 6 down-left 7 down-right.
+constexpr int kDr[8] = { -1, 1, 0, 0, -1, -1, 1, 1 };
+constexpr int kDc[8] = { 0, 0, -1, 1, -1, 1, -1, 1 };
+}  // namespace
+
+InflationLayer::InflationLayer(int height, int width, double inscribed_radius, double inflation_radius)
+  : height_(height), width_(width), inscribed_radius_(inscribed_radius), inflation_radius_(inflation_radius)
+{
+  if (height < 0 || width < 0)
+    throw std::invalid_argument("inflation layer shape must be non-negative");
+  if (!(inscribed_radius >= 0.0) || !(inflation_radius >= inscribed_radius) || !std::isfinite(inflation_radius))
+    throw std::invalid_argument("inflation radii must satisfy 0 <= inscribed_radius <= inflation_radius < inf, got " +
+                                std::to_string(inscribed_radius) + ", " + std::to_string(inflation_radius));
+  levels_.assign(static_cast<std::size_t>(height) * static_cast<std::size_t>(width), kLevelNone);
+  const int reach = static_cast<int>(std::ceil(inflation_radius + 0.5));
+  for (int dr = -reach; dr <= reach; ++dr)
+    for (int dc = -reach; dc <= reach; ++dc)
+    {
+      // Distance from the centre of cell (dr, dc) to the square of the occupied cell (0, 0).
+      const double ex = std::max(std::abs(dc) - 0.5, 0.0), ey = std::max(std::abs(dr) - 0.5, 0.0);
+      const double d = std::sqrt(ex * ex + ey * ey);
+      if (d < inscribed_radius)
+        stencil_.push_back(Offset{ dr, dc, kLevelInscribed });
+      else if (d < inflation_radius)
+        stencil_.push_back(Offset{ dr, dc, kLevelInflated });
+    }
+}
+
+void InflationLayer::stamp(std::size_t index)
+{
+  const int r = static_cast<int>(index / static_cast<std::size_t>(width_));
+  const int c = static_cast<int>(index % static_cast<std::size_t>(width_));
+  for (const Offset& o : stencil_)
+  {
+    const int rr = r + o.dr, cc = c + o.dc;
+    if (rr < 0 || cc < 0 || rr >= height_ || cc >= width_)
+      continue;
+    uint8_t& level = levels_[static_cast<std::size_t>(rr) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(cc)];
+    if (level < o.level)
+      level = o.level;
+  }
+}
+
+void InflationLayer::rebuild(const GridView& map, int occupied_threshold)
+{
+  if (map.height != height_ || map.width != width_)
+    throw std::invalid_argument("map shape differs from the inflation layer's");
+  std::fill(levels_.begin(), levels_.end(), kLevelNone);
+  for (int r = 0; r < height_; ++r)
+    for (int c = 0; c < width_; ++c)
+    {
+      if (map.at(r, c) < occupied_threshold)
+        continue;
+      // The occupied cell nearest to any other cell has a non-occupied 8-neighbour: only those
+      // boundary cells need stamping.
+      bool boundary = false;
+      for (int k = 0; k < 8 && !boundary; ++k)
+      {
+        const int rr = r + kDr[k], cc = c + kDc[k];
+        boundary = map.contains(rr, cc) && map.at(rr, cc) < occupied_threshold;
+      }
+      if (boundary)
+        stamp(map.index(r, c));
+    }
+}
+
+void InflationLayer::costmap(const GridView& map, int occupied_threshold, uint8_t* out) const
+{
+  if (map.height != height_ || map.width != width_)
+    throw std::invalid_argument("map shape differs from the inflation layer's");
+  for (std::size_t i = 0; i < levels_.size(); ++i)
+  {
+    const int8_t v = map.data[i];
+    if (v < 0)
+      out[i] = kCostUnknown;
+    else if (v >= occupied_threshold)
+      out[i] = kCostLethal;
+    else
+      out[i] = levels_[i] == kLevelInscribed ? kCostInscribed : (levels_[i] == kLevelInflated ? kCostInflated : kCostFree);
+  }
+}
+
+PathPlanner::PathPlanner(PlannerOptions options) : options_(options)
+{
+  if (options.inflated_cost_factor < 1)
+    throw std::invalid_argument("inflated_cost_factor must be >= 1, got " +
+                                std::to_string(options.inflated_cost_factor));
+  if (!(options.escape_radius >= 0.0) || !std::isfinite(options.escape_radius))
+    throw std::invalid_argument("escape_radius must be a finite number >= 0");
+  if (options.unknown_cost_factor < 0)
+    throw std::invalid_argument("unknown_cost_factor must be >= 0 (0: unknown is impassable)");
+}
+
+void PathPlanner::resetTouched()
+{
+  for (uint32_t i : touched_)
+  {
+    g_[i] = kUnreached;
+    state_[i] = 0;
+  }
+  touched_.clear();
+  heap_.clear();
+}
+
+bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const Cell& start, double goal_row,
+                       double goal_col, double tolerance, std::vector<Cell>& path)
+{
+  path.clear();
+  expanded_ = 0;
+  const int h = map.height, w = map.width;
+  const std::size_t n = map.size();
+  if (layer.height() != h || layer.width() != w)
+    throw std::invalid_argument("map shape differs from the inflation layer's");
+  if (!map.contains(start))
+    return false;
+  if (g_.size() != n)
+  {
+    g_.assign(n, kUnreached);
+    state_.assign(n, 0);
+    parent_.assign(n, kSeed);
+    touched_.clear();
+  }
+  resetTouched();
+  const double tol2 = tolerance * tolerance;
+  const double h_slack = tolerance * kOctileOverEuclid;
+  auto goalCell = [&](int r, int c) {
+    const double dr = r + 0.5 - goal_row, dc = c + 0.5 - goal_col;
+    return dr * dr + dc * dc <= tol2;
+  };
+  auto heuristic = [&](int r, int c) -> uint32_t {
+    const double dr = std::abs(r + 0.5 - goal_row), dc = std::abs(c + 0.5 - goal_col);
+    const double lo = std::min(dr, dc), hi = std::max(dr, dc);
+    const double octile = kStraight * (hi - lo) + kDiagonal * lo;
+    const double d = octile - kStraight * h_slack;
+    return d > 0.0 ? static_cast<uint32_t>(d) : 0u;
+  };
+  auto open = [&](int r, int c, uint32_t g, uint8_t dir) {
+    const uint32_t i = static_cast<uint32_t>(r * w + c);
+    if (g >= g_[i] || state_[i] == 2)
+      return;
+    if (g_[i] == kUnreached)
+      touched_.push_back(i);
+    g_[i] = g;
+    state_[i] = 1;
+    parent_[i] = dir;
+    heap_.push_back(HeapEntry{ g + heuristic(r, c), g, i });
+    std::push_heap(heap_.begin(), heap_.end(), std::greater<HeapEntry>());
+  };
+
+  if (passable(map, layer, map.index(start.row, start.col)))
+    open(start.row, start.col, 0, kSeed);
+  else
+  {
+    const int reach = static_cast<int>(std::ceil(options_.escape_radius));
+    const double e2 = options_.escape_radius * options_.escape_radius;
+    for (int dr = -reach; dr <= reach; ++dr)
+      for (int dc = -reach; dc <= reach; ++dc)
+      {
+        const int r = start.row + dr, c = start.col + dc;
+        if (!map.contains(r, c) || dr * dr + dc * dc > e2 || !passable(map, layer, map.index(r, c)))
+          continue;
+        open(r, c, static_cast<uint32_t>(std::sqrt(static_cast<double>(dr * dr + dc * dc)) * kStraight), kSeed);
+      }
+  }
+
+  const uint32_t factor = static_cast<uint32_t>(options_.inflated_cost_factor);
+  const uint32_t unknown_factor = static_cast<uint32_t>(options_.unknown_cost_factor);
+  while (!heap_.empty())
+  {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<HeapEntry>());
+    const uint32_t i = heap_.back().index;
+    heap_.pop_back();
+    if (state_[i] == 2)
+      continue;
+    state_[i] = 2;
+    ++expanded_;
+    const int r = static_cast<int>(i / static_cast<uint32_t>(w)), c = static_cast<int>(i % static_cast<uint32_t>(w));
+    if (goalCell(r, c))
+    {
+      uint32_t cur = i;  // walk the parents back to a seed
+      while (true)
+      {
+        const int cr = static_cast<int>(cur / static_cast<uint32_t>(w));
+        const int cc = static_cast<int>(cur % static_cast<uint32_t>(w));
+        path.push_back(Cell{ cr, cc });
+        const uint8_t dir = parent_[cur];
+        if (dir == kSeed)
+          break;
+        cur = static_cast<uint32_t>((cr - kDr[dir]) * w + (cc - kDc[dir]));
+      }
+      if (!(path.back() == start))
+        path.push_back(start);
+      std::reverse(path.begin(), path.end());
+      return true;
+    }
+    const uint32_t g = g_[i];
+    bool pass[8];
+    for (int k = 0; k < 8; ++k)
+    {
+      const int rr = r + kDr[k], cc = c + kDc[k];
+      pass[k] = rr >= 0 && cc >= 0 && rr < h && cc < w && passable(map, layer, static_cast<std::size_t>(rr * w + cc));
+    }
+    for (int k = 0; k < 8; ++k)
+    {
+      if (!pass[k])
+        continue;
+      // A diagonal step needs both side cells passable (no cutting of corners).
+      if (k >= 4 && !(pass[kDr[k] < 0 ? 0 : 1] && pass[kDc[k] < 0 ? 2 : 3]))
+        continue;
+      const int rr = r + kDr[k], cc = c + kDc[k];
+      const std::size_t j = static_cast<std::size_t>(rr * w + cc);
+      uint32_t step = k < 4 ? kStraight : kDiagonal;
+      if (layer.level(j) == kLevelInflated)
+        step *= factor;
+      if (map.data[j] < 0)
+        step *= unknown_factor;
+      open(rr, cc, g + step, static_cast<uint8_t>(k));
+    }
+  }
+  return false;
+}
+
+}  // namespace coexplore
