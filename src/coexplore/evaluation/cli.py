@@ -1,0 +1,171 @@
+"""Entry points of ``coexplore bench`` and ``coexplore report`` (argparse; no rospy).
+
+``bench_main(argv)`` and ``report_main(argv)`` take the arguments after the sub-command and
+return the exit code: 0 success, 1 some runs failed (bench; the failures are recorded), 2 bad
+arguments, sweep file or database (one-line error on stderr, nothing run). Also runnable as
+``python3 -m coexplore.evaluation.cli bench|report ...``.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import List, Optional, Sequence
+
+__all__ = ["bench_main", "report_main", "bench_parser", "report_parser", "main"]
+
+
+def bench_parser() -> argparse.ArgumentParser:
+    """The ``coexplore bench`` argument parser."""
+    parser = argparse.ArgumentParser(
+        prog="coexplore bench",
+        description="Run a sweep (worlds x strategies x robots x seeds) into a SQLite results "
+                    "database. Rerunning skips runs already stored; failed runs are recorded.")
+    parser.add_argument("sweep", help="sweep YAML file (keys: worlds, strategies, robots, "
+                                      "seeds, optional params)")
+    parser.add_argument("--db", default="results.sqlite",
+                        help="results database (default: %(default)s)")
+    parser.add_argument("--workers", type=int, default=None,
+                        help="local worker processes (default: one per core; 1 = in this "
+                             "process)")
+    parser.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                        help="dask.distributed scheduler address (tcp://host:port) to run on "
+                             "instead of local processes")
+    parser.add_argument("--retry-failed", action="store_true",
+                        help="rerun runs stored as failed")
+    parser.add_argument("--dry-run", action="store_true",
+                        help="validate the sweep, print what would run, run nothing")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--limit", type=int, default=None, help=argparse.SUPPRESS)
+    parser.add_argument("--engine", default=None, metavar="MODULE:FUNCTION",
+                        help="episode-run callable instead of the in-process engine (e.g. "
+                             "coexplore.evaluation.synthetic:synthetic_run for a quick try)")
+    return parser
+
+
+def report_parser() -> argparse.ArgumentParser:
+    """The ``coexplore report`` argument parser."""
+    parser = argparse.ArgumentParser(
+        prog="coexplore report",
+        description="Plots and tables (mean ± std, coverage bands, distances, % vs the "
+                    "baseline with Mann-Whitney U p-values) from a results database.")
+    parser.add_argument("--db", default="results.sqlite",
+                        help="results database (default: %(default)s)")
+    parser.add_argument("--out", required=True, help="output directory (README.md index)")
+    parser.add_argument("--metric", default="T_complete",
+                        help="T_complete (default), T_90, T_95, T_99, or any registered metric")
+    parser.add_argument("--baseline", default="nextfrontier",
+                        help="strategy the %% differences are against (default: %(default)s)")
+    parser.add_argument("--sweep", default=None, help="only runs of this sweep name")
+    parser.add_argument("--plugin", action="append", default=[], metavar="FILE_OR_MODULE",
+                        help="Python file or module to import first (registers metrics)")
+    parser.add_argument("--no-plots", action="store_true", help="write the tables only")
+    return parser
+
+
+def _parse(parser: argparse.ArgumentParser, argv: Optional[Sequence[str]]):
+    try:
+        return parser.parse_args(list(argv) if argv is not None else None), None
+    except SystemExit as exc:   # --help (0) or a usage error (2, message already printed)
+        return None, int(exc.code or 0)
+
+
+def _error(prog: str, message: str) -> int:
+    print(f"{prog}: error: {message}", file=sys.stderr)
+    return 2
+
+
+def bench_main(argv: Optional[Sequence[str]] = None) -> int:
+    """``coexplore bench SWEEP.yaml [--db F] [--workers N] [--scheduler ADDR] ...``."""
+    from coexplore.evaluation.runner import (engine_param_names, resolve_callable,
+                                             run_sweep)
+    from coexplore.evaluation.store import ResultStore
+    from coexplore.evaluation.sweep import SweepError, load_sweep
+
+    prog = "coexplore bench"
+    args, code = _parse(bench_parser(), argv)
+    if args is None:
+        return code
+    if args.workers is not None and args.workers < 1:
+        return _error(prog, f"--workers must be >= 1, got {args.workers}")
+    if args.scheduler is not None and "://" not in args.scheduler:
+        return _error(prog, f"--scheduler must be an address like tcp://host:8786, "
+                            f"got {args.scheduler!r}")
+    known_params = None
+    if args.engine:
+        try:
+            run_fn = resolve_callable(args.engine)
+        except ValueError as exc:
+            return _error(prog, str(exc))
+    else:
+        run_fn = None
+        try:
+            from coexplore.sim import Episode  # noqa: F401 - availability check only
+        except ImportError as exc:
+            return _error(prog, f"the in-process engine (coexplore.sim.Episode) is not "
+                                f"available: {exc}")
+        known_params = engine_param_names()
+    try:
+        sweep = load_sweep(args.sweep, known_params=known_params)
+    except SweepError as exc:
+        return _error(prog, str(exc))
+
+    if args.dry_run:
+        stored = set()
+        if Path(args.db).is_file():     # a dry run never creates the database
+            with ResultStore(args.db) as store:
+                stored = store.keys()
+        runs = sweep.runs()
+        pending = sum(r.key() not in stored for r in runs)
+        print(f"sweep {sweep.name!r}: {len(sweep.worlds)} worlds x {len(sweep.strategies)} "
+              f"strategies x {len(sweep.robots)} robot counts x {len(sweep.seeds)} seeds = "
+              f"{len(runs)} runs; {pending} not yet in {args.db}")
+        print("  worlds:     " + ", ".join(label for label, _ in sweep.worlds))
+        print("  strategies: " + ", ".join(label for label, _ in sweep.strategies))
+        print("  robots:     " + ", ".join(map(str, sweep.robots)))
+        print(f"  seeds:      {sweep.seeds[0]}..{sweep.seeds[-1]} ({len(sweep.seeds)})")
+        print(f"  params:     {sweep.params}")
+        return 0
+
+    try:
+        outcome = run_sweep(sweep, args.db, workers=args.workers, scheduler=args.scheduler,
+                            run_fn=run_fn, progress=not args.no_progress,
+                            retry_failed=args.retry_failed, limit=args.limit)
+    except OSError as exc:
+        return _error(prog, f"cannot reach the scheduler or database: {exc}")
+    print(f"{prog}: {outcome.line()}", file=sys.stderr)
+    return 1 if outcome.failed else 0
+
+
+def report_main(argv: Optional[Sequence[str]] = None) -> int:
+    """``coexplore report --db F --out DIR [--metric T_complete|T_90|T_95|T_99] ...``."""
+    from coexplore.evaluation.metrics import load_plugin
+    from coexplore.evaluation.report import ReportError, write_report
+
+    prog = "coexplore report"
+    args, code = _parse(report_parser(), argv)
+    if args is None:
+        return code
+    try:
+        for plugin in args.plugin:
+            load_plugin(plugin)
+        files = write_report(args.db, args.out, metric=args.metric, baseline=args.baseline,
+                             sweep=args.sweep, plots=not args.no_plots)
+    except (ReportError, ValueError) as exc:
+        return _error(prog, str(exc))
+    print(f"{prog}: wrote {len(files)} files; index: {files[0]}", file=sys.stderr)
+    return 0
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    """``python3 -m coexplore.evaluation.cli bench|report ...``."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    commands = {"bench": bench_main, "report": report_main}
+    if not argv or argv[0] not in commands:
+        print("usage: python3 -m coexplore.evaluation.cli {bench,report} ...", file=sys.stderr)
+        return 2
+    return commands[argv[0]](argv[1:])
+
+
+if __name__ == "__main__":
+    sys.exit(main())
