@@ -43,6 +43,10 @@ def test_frontier_array_to_data_row_major():
     np.testing.assert_array_equal(data.centroids, [[0.0, 1.5], [1.0, 1.5]])
     np.testing.assert_array_equal(data.robot_xy, [[0.0, 0.0], [10.0, 0.0]])
     assert frontier_array_to_data(make_array([1.0] * 4, poses=False)).robot_xy is None
+    unplaced = make_array([1.0, 2.0, math.inf, math.inf])
+    unplaced.robot_poses[1].position.x = float("nan")  # frontier_node could not place robot_1
+    xy = frontier_array_to_data(unplaced).robot_xy
+    assert xy[0].tolist() == [0.0, 0.0] and np.isnan(xy[1]).all()
 
 
 @pytest.mark.parametrize("distances,match", [

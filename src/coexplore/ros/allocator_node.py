@@ -127,16 +127,22 @@ def read_params() -> AllocatorParams:
 
 
 class RobotState:
-    """What the allocator knows about one robot."""
+    """What the allocator knows about one robot, and its ``<robot>/move_base`` action client.
+
+    A plain ``actionlib.ActionClient`` (not the SimpleActionClient, which logs an error for every
+    transition of a goal it replaced): only the latest goal handle is kept, so replaced goals go
+    quiet once their handle is dropped.
+    """
 
     def __init__(self, name: str) -> None:
         self.name = name
-        self.client = actionlib.SimpleActionClient(f"{name}/move_base", MoveBaseAction)
+        self.client = actionlib.ActionClient(f"{name}/move_base", MoveBaseAction)
         self.server_ready = threading.Event()
         # wait_for_server() loops on the ROS clock; in lockstep the clock may stand still while
         # the simulator waits for us, so wait in a thread instead of blocking a planning tick.
         threading.Thread(target=self._wait_for_server, daemon=True,
                          name=f"{name}_move_base_wait").start()
+        self.goal_handle = None
         self.goal_xy: Optional[np.ndarray] = None   # the goal being pursued (map frame, m)
         self.goal_serial = 0                        # increments per goal sent or cancelled
         self.active = False
@@ -145,7 +151,25 @@ class RobotState:
         if self.client.wait_for_server():
             self.server_ready.set()
 
+    def send(self, goal, on_done) -> int:
+        """Send ``goal``; ``on_done(status)`` is called once when it reaches a terminal state."""
+        self.goal_serial += 1
+        reported = []
+
+        def transition(handle):
+            if handle.get_comm_state() == actionlib.CommState.DONE and not reported:
+                reported.append(True)
+                on_done(handle.get_goal_status())
+
+        self.goal_handle = self.client.send_goal(goal, transition_cb=transition)
+        return self.goal_serial
+
+    def cancel(self) -> None:
+        if self.goal_handle is not None:
+            self.goal_handle.cancel()
+
     def forget_goal(self) -> None:
+        self.goal_handle = None
         self.goal_xy = None
         self.goal_serial += 1
 
@@ -290,7 +314,13 @@ class AllocatorNode:
                 self.replan = True
 
     def positions(self, data: FrontierArrayData, names, frame: str):
-        """Per robot: (xy from the message or tf, live tf xy, fresh?)."""
+        """Per robot: (xy the plan uses, live tf xy, active?).
+
+        Active: listed in the FrontierArray, placed by frontier_node (finite pose, when poses are
+        given) and, unless ``~robot_timeout <= 0``, a ``frame -> robot/base_link`` transform newer
+        than ``~robot_timeout``. The plan uses the message's pose (the one D was computed from),
+        else tf.
+        """
         rows = {n: i for i, n in enumerate(data.robot_names)}
         now = rospy.get_time()
         result = {}
@@ -298,9 +328,13 @@ class AllocatorNode:
             tf_xy, stamp = self.tf_pose(name, frame)
             fresh = self.params.robot_timeout <= 0 or \
                 (stamp is not None and now - stamp <= self.params.robot_timeout)
-            msg_xy = data.robot_xy[rows[name]] if (data.robot_xy is not None and name in rows) \
-                else None
-            result[name] = (msg_xy if msg_xy is not None else tf_xy, tf_xy, fresh and name in rows)
+            msg_xy = None
+            placed = name in rows
+            if placed and data.robot_xy is not None:
+                msg_xy = data.robot_xy[rows[name]]
+                placed = bool(np.isfinite(msg_xy).all())
+                msg_xy = msg_xy if placed else None
+            result[name] = (msg_xy if msg_xy is not None else tf_xy, tf_xy, fresh and placed)
         return result
 
     def check_progress(self, data: FrontierArrayData, poses=None) -> None:
@@ -322,7 +356,7 @@ class AllocatorNode:
                               f"({state.goal_xy[0]:.2f}, {state.goal_xy[1]:.2f}) for "
                               f"{self.params.progress_timeout:g} s; blacklisted")
                 self.blacklist.add(state.goal_xy, now)
-                state.client.cancel_goal()
+                state.cancel()
                 state.forget_goal()
                 self.progress.clear(name)
                 self.replan = True
@@ -355,14 +389,16 @@ class AllocatorNode:
         open_columns = np.flatnonzero(~self.blacklist.mask(data.goals, now))
         active_rows = [rows[n] for n in active]
         D = data.distances[np.ix_(active_rows, open_columns)]
-        assignable = np.isfinite(D).any(axis=0) if D.size else np.zeros(open_columns.size, bool)
 
         indices = np.full(len(names), NO_FRONTIER, dtype=np.int64)
-        if active and not assignable.any():
+        # Done: every frontier blacklisted (or none at all) while a robot is active. Frontiers
+        # that are merely unreachable right now (e.g. frontier_node lost a robot's tf) are not
+        # the end of the exploration.
+        if active and open_columns.size == 0:
             if self.seen_frontiers:
                 self.declare_done()
             return self.finish(data, names, indices, poses)
-        if self.done and assignable.any():
+        if self.done and open_columns.size:
             self.done = False
             rospy.loginfo("allocator_node: assignable frontiers again; exploration resumed")
             self.done_pub.publish(Bool(data=False))
@@ -377,11 +413,7 @@ class AllocatorNode:
         for name, goal in zip(active, goals):
             state = self.robots[name]
             if goal < 0:
-                if state.goal_xy is not None:
-                    state.client.cancel_goal()
-                    state.forget_goal()
-                    self.progress.clear(name)
-                continue
+                continue  # reaches no frontier now: keep its goal (move_base aborts if hopeless)
             column = int(open_columns[goal])
             indices[names.index(name)] = column
             self.send_if_moved(state, data, frame, data.goals[column], poses[name][0])
@@ -398,11 +430,10 @@ class AllocatorNode:
             return
         yaw = 0.0 if robot_xy is None else math.atan2(goal_xy[1] - robot_xy[1],
                                                       goal_xy[0] - robot_xy[0])
-        state.goal_serial += 1
-        serial, goal_copy, name = state.goal_serial, np.array(goal_xy, dtype=float), state.name
-        state.client.send_goal(
-            move_base_goal(frame, data.header.stamp, goal_xy[0], goal_xy[1], yaw),
-            done_cb=lambda status, _result: self.on_goal_done(name, serial, goal_copy, status))
+        goal_copy, name = np.array(goal_xy, dtype=float), state.name
+        serial = state.goal_serial + 1
+        state.send(move_base_goal(frame, data.header.stamp, goal_xy[0], goal_xy[1], yaw),
+                   lambda status: self.on_goal_done(name, serial, goal_copy, status))
         state.goal_xy = goal_copy
         self.progress.clear(name)  # the next tick starts watching from the current distance
 
@@ -412,7 +443,7 @@ class AllocatorNode:
         self.done = True
         for state in self.robots.values():
             if state.goal_xy is not None:
-                state.client.cancel_goal()
+                state.cancel()
             state.forget_goal()
             self.progress.clear(state.name)
         rospy.loginfo("allocator_node: no assignable frontier left; exploration done")

@@ -23,7 +23,8 @@ class FrontierArrayData:
 
     ``distances`` (N, M) metres, ``+inf`` unreachable; ``sizes`` (M,) cells; ``goals`` and
     ``centroids`` (M, 2) metres in ``header.frame_id``; ``robot_xy`` (N, 2) from ``robot_poses``
-    or ``None`` when the message carries no poses.
+    (NaN rows for robots frontier_node could not place) or ``None`` when the message carries no
+    poses.
     """
 
     header: Header
@@ -63,8 +64,7 @@ def frontier_array_to_data(msg: FrontierArray) -> FrontierArrayData:
     if msg.robot_poses:
         robot_xy = np.array([(p.position.x, p.position.y) for p in msg.robot_poses],
                             dtype=np.float64).reshape(n, 2)
-        if not np.isfinite(robot_xy).all():
-            robot_xy = None
+        robot_xy[~np.isfinite(robot_xy).all(axis=1)] = np.nan
     return FrontierArrayData(msg.header, list(msg.robot_names), D, sizes, goals, centroids,
                              robot_xy)
 
