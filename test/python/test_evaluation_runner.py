@@ -121,7 +121,7 @@ def _env_with_package():
 
 
 def test_sigkill_mid_sweep_then_resume_gives_exactly_the_expected_rows(tmp_path):
-    data = dict(TINY_SWEEP, params={"max_time": 240, "sleep": 0.25})
+    data = dict(TINY_SWEEP, params={"max_time": 240, "sleep": 0.4})
     path = write_sweep(tmp_path, data)
     sweep = load_sweep(path)
     db = tmp_path / "results.sqlite"

@@ -92,11 +92,14 @@ class _Data:
         for run in self.ok:
             self.groups.setdefault((run["world"], run["strategy"], int(run["n_robots"])),
                                    []).append(run)
-        self.values: Dict[Group, List[Optional[float]]] = {
-            g: [metric(r, self.samples.get(r["id"], [])) for r in runs]
-            for g, runs in self.groups.items()}
+        self.values = self.evaluate(metric)
         self.mixed = sorted(g for g, runs in self.groups.items()
                             if len({repr(r["overrides"]) for r in runs}) > 1)
+
+    def evaluate(self, metric: Metric) -> Dict[Group, List[Optional[float]]]:
+        """Group -> the metric's value for each of its runs."""
+        return {g: [metric(r, self.samples.get(r["id"], [])) for r in runs]
+                for g, runs in self.groups.items()}
 
     def robots_of(self, world: str) -> List[int]:
         return sorted({g[2] for g in self.groups if g[0] == world})
@@ -307,15 +310,14 @@ def _dodge(index: int, count: int, width: float = 0.2) -> float:
     return 0.0 if count <= 1 else width * (index / (count - 1) - 0.5)
 
 
-def _time_panel(ax, data: _Data, world: str, colours: Mapping[str, Any]) -> None:
+def _metric_panel(ax, data: _Data, world: str, colours: Mapping[str, Any],
+                  values: Mapping[Group, Sequence[Optional[float]]], ylabel: str) -> None:
+    """Mean ± std of ``values`` against the number of robots, one line per strategy."""
     for index, strategy in enumerate(data.strategies):
         offset = _dodge(index, len(data.strategies))
         xs, means, stds = [], [], []
         for n in data.robots_of(world):
-            values = data.values.get((world, strategy, n))
-            if values is None:
-                continue
-            d = describe(values)
+            d = describe(values.get((world, strategy, n), []))
             if d.mean is None:
                 continue
             xs.append(n + offset)
@@ -323,10 +325,10 @@ def _time_panel(ax, data: _Data, world: str, colours: Mapping[str, Any]) -> None
             stds.append(d.std)
         if xs:
             ax.errorbar(xs, means, yerr=stds, label=strategy, color=colours[strategy],
-                        marker="o", markersize=4, capsize=3, linewidth=1.5)
+                        marker="o", markersize=4, capsize=3, linewidth=1.4)
     ax.set_title(world)
     ax.set_xlabel("robots")
-    ax.set_ylabel(data.metric.axis_label)
+    ax.set_ylabel(ylabel)
     ax.set_xticks(data.robots_of(world))
     ax.grid(alpha=0.3)
 
@@ -338,7 +340,7 @@ def _plot_time_vs_robots(out: Path, data: _Data) -> List[Path]:
     fig, axes = plt.subplots(1, len(data.worlds), figsize=(4.8 * len(data.worlds), 4.0),
                              squeeze=False)
     for ax, world in zip(axes[0], data.worlds):
-        _time_panel(ax, data, world, colours)
+        _metric_panel(ax, data, world, colours, data.values, data.metric.axis_label)
     axes[0][-1].legend(fontsize=8)
     fig.tight_layout()
     paths.append(out / "time_vs_robots.png")
@@ -346,7 +348,7 @@ def _plot_time_vs_robots(out: Path, data: _Data) -> List[Path]:
     plt.close(fig)
     for world in data.worlds:
         fig, ax = plt.subplots(figsize=(5.5, 4.2))
-        _time_panel(ax, data, world, colours)
+        _metric_panel(ax, data, world, colours, data.values, data.metric.axis_label)
         ax.set_title(f"{world}: mean ± std over runs")
         ax.legend(fontsize=8)
         fig.tight_layout()
@@ -411,35 +413,15 @@ def _plot_coverage(out: Path, data: _Data) -> List[Path]:
 
 def _plot_distance(out: Path, data: _Data) -> List[Path]:
     import matplotlib.pyplot as plt
-    from coexplore.evaluation.metrics import get_metric as metric_of
     colours = _colours(data.strategies)
-    per_robot, spread = metric_of("distance_per_robot"), metric_of("distance_imbalance")
+    metrics = [get_metric("distance_per_robot"), get_metric("distance_imbalance")]
     fig, axes = plt.subplots(2, len(data.worlds), figsize=(4.8 * len(data.worlds), 7.0),
                              squeeze=False)
-    for col, world in enumerate(data.worlds):
-        for row, metric in enumerate((per_robot, spread)):
-            ax = axes[row][col]
-            for index, strategy in enumerate(data.strategies):
-                offset = _dodge(index, len(data.strategies))
-                xs, means, stds = [], [], []
-                for n in data.robots_of(world):
-                    runs = data.groups.get((world, strategy, n))
-                    if not runs:
-                        continue
-                    d = describe([metric(r, ()) for r in runs])
-                    if d.mean is None:
-                        continue
-                    xs.append(n + offset)
-                    means.append(d.mean)
-                    stds.append(d.std)
-                if xs:
-                    ax.errorbar(xs, means, yerr=stds, label=strategy, color=colours[strategy],
-                                marker="o", markersize=4, capsize=3, linewidth=1.3)
-            ax.set_title(world)
-            ax.set_xlabel("robots")
-            ax.set_ylabel(metric.axis_label if col == 0 else "")
-            ax.set_xticks(data.robots_of(world))
-            ax.grid(alpha=0.3)
+    for row, metric in enumerate(metrics):
+        values = data.evaluate(metric)
+        for col, world in enumerate(data.worlds):
+            _metric_panel(axes[row][col], data, world, colours, values,
+                          metric.axis_label if col == 0 else "")
     axes[0][-1].legend(fontsize=7)
     fig.tight_layout()
     path = out / "distance.png"
