@@ -172,7 +172,8 @@ def test_plugin_metric_through_the_cli(tmp_path):
     plugin.write_text(
         "from coexplore.evaluation.metrics import register_metric\n"
         "def time_to_half(run, samples):\n"
-        "    hits = [s['t'] for s in samples if s['coverage'] is not None and s['coverage'] >= 0.5]\n"
+        "    hits = [s['t'] for s in samples\n"
+        "            if s['coverage'] is not None and s['coverage'] >= 0.5]\n"
         "    return hits[0] if hits else None\n"
         "register_metric('t_50', time_to_half, label='time to 50 % coverage', unit='s',\n"
         "                replace=True)\n")
