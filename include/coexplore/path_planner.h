@@ -101,8 +101,9 @@ struct PlannerOptions
 /**
  * @brief A* from a start cell to the passable cells within a tolerance of a goal point.
  *
- * The heuristic is the octile distance to the goal point minus the tolerance (admissible), ties
- * go to the deeper node and then to the smaller cell index, so results are deterministic.
+ * The heuristic is the octile distance to the goal point minus the tolerance (admissible and
+ * consistent); among cells of equal f the most recently queued goes first. Results are
+ * deterministic.
  * Buffers are kept between calls and reset only where the last search touched them.
  */
 class PathPlanner
@@ -144,20 +145,14 @@ private:
   std::vector<uint8_t> state_;     ///< 0 untouched, 1 open, 2 closed
   std::vector<uint8_t> parent_;    ///< direction index of the step into the cell, kSeed for seeds
   std::vector<uint32_t> touched_;  ///< cells to reset before the next search
-  struct HeapEntry
-  {
-    uint32_t f, g, index;
-    /** Min-heap order: smaller f, then larger g (deeper), then smaller index. */
-    bool operator>(const HeapEntry& o) const
-    {
-      if (f != o.f)
-        return f > o.f;
-      if (g != o.g)
-        return g < o.g;
-      return index > o.index;
-    }
-  };
-  std::vector<HeapEntry> heap_;
+  /**
+   * Monotone bucket queue over f = g + h: the heuristic is consistent, so f never decreases
+   * along the search and one f value's cells wait in one bucket (LIFO: deeper cells first).
+   * A step raises f by at most twice its cost, so kBucketCount circular buckets suffice.
+   */
+  static constexpr std::size_t kBucketCount = 4096;
+  std::vector<std::vector<uint32_t>> buckets_;
+  std::vector<uint32_t> f_;        ///< f value a cell was queued with (stale entries are skipped)
   std::size_t expanded_ = 0;
 };
 

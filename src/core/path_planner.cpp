@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -100,7 +99,7 @@ void InflationLayer::costmap(const GridView& map, int occupied_threshold, uint8_
   }
 }
 
-PathPlanner::PathPlanner(PlannerOptions options) : options_(options)
+PathPlanner::PathPlanner(PlannerOptions options) : options_(options), buckets_(kBucketCount)
 {
   if (options.inflated_cost_factor < 1)
     throw std::invalid_argument("inflated_cost_factor must be >= 1, got " +
@@ -109,6 +108,13 @@ PathPlanner::PathPlanner(PlannerOptions options) : options_(options)
     throw std::invalid_argument("escape_radius must be a finite number >= 0");
   if (options.unknown_cost_factor < 0)
     throw std::invalid_argument("unknown_cost_factor must be >= 0 (0: unknown is impassable)");
+  const uint64_t max_step = static_cast<uint64_t>(kDiagonal) * static_cast<uint64_t>(options.inflated_cost_factor) *
+                            static_cast<uint64_t>(std::max(1, options.unknown_cost_factor));
+  // Every queued f must stay within kBucketCount of the smallest: a step adds at most its cost
+  // plus one straight-or-diagonal heuristic change, escape seeds differ by their offsets.
+  const double seed_spread = options.escape_radius * (kStraight + 2.0 * kDiagonal);
+  if (2.0 * static_cast<double>(max_step) + seed_spread >= static_cast<double>(kBucketCount))
+    throw std::invalid_argument("inflated_cost_factor * unknown_cost_factor or escape_radius too large for the planner");
 }
 
 void PathPlanner::resetTouched()
@@ -119,7 +125,8 @@ void PathPlanner::resetTouched()
     state_[i] = 0;
   }
   touched_.clear();
-  heap_.clear();
+  for (auto& b : buckets_)
+    b.clear();
 }
 
 bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const Cell& start, double goal_row,
@@ -136,6 +143,7 @@ bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const C
   if (g_.size() != n)
   {
     g_.assign(n, kUnreached);
+    f_.assign(n, 0);
     state_.assign(n, 0);
     parent_.assign(n, kSeed);
     touched_.clear();
@@ -154,6 +162,8 @@ bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const C
     const double d = octile - kStraight * h_slack;
     return d > 0.0 ? static_cast<uint32_t>(d) : 0u;
   };
+  std::size_t pending = 0;
+  uint32_t current = kUnreached;  // smallest f queued so far (the bucket scan starts there)
   auto open = [&](int r, int c, uint32_t g, uint8_t dir) {
     const uint32_t i = static_cast<uint32_t>(r * w + c);
     if (g >= g_[i] || state_[i] == 2)
@@ -163,8 +173,12 @@ bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const C
     g_[i] = g;
     state_[i] = 1;
     parent_[i] = dir;
-    heap_.push_back(HeapEntry{ g + heuristic(r, c), g, i });
-    std::push_heap(heap_.begin(), heap_.end(), std::greater<HeapEntry>());
+    const uint32_t f = g + heuristic(r, c);
+    f_[i] = f;
+    buckets_[f % kBucketCount].push_back(i);
+    ++pending;
+    if (f < current)
+      current = f;
   };
 
   if (passable(map, layer, map.index(start.row, start.col)))
@@ -185,13 +199,19 @@ bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const C
 
   const uint32_t factor = static_cast<uint32_t>(options_.inflated_cost_factor);
   const uint32_t unknown_factor = static_cast<uint32_t>(options_.unknown_cost_factor);
-  while (!heap_.empty())
+  while (pending > 0)
   {
-    std::pop_heap(heap_.begin(), heap_.end(), std::greater<HeapEntry>());
-    const uint32_t i = heap_.back().index;
-    heap_.pop_back();
-    if (state_[i] == 2)
+    std::vector<uint32_t>& bucket = buckets_[current % kBucketCount];
+    if (bucket.empty())
+    {
+      ++current;
       continue;
+    }
+    const uint32_t i = bucket.back();
+    bucket.pop_back();
+    --pending;
+    if (state_[i] == 2 || f_[i] != current)
+      continue;  // settled already, or re-queued with a smaller f
     state_[i] = 2;
     ++expanded_;
     const int r = static_cast<int>(i / static_cast<uint32_t>(w)), c = static_cast<int>(i % static_cast<uint32_t>(w));

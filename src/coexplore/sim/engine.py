@@ -7,14 +7,14 @@ the ROS graph uses (DESIGN §2):
   casts their scans and integrates them into the maps;
 - every ``planning_period`` (2 s) a planning tick runs ``frontiers_with_distances`` on the team
   map (exactly what ``frontier_node`` does: frontiers, wavefront distances, unreachable ones
-  dropped) and the allocation strategy's ``assign`` on distances in metres, as the allocator
-  does with a ``FrontierArray``; each robot whose assigned frontier goal differs from the goal it
-  is pursuing (or that is not pursuing one) gets it as a navigation goal;
+  dropped), then :class:`~coexplore.sim.allocator.TeamAllocator` decides as ``allocator_node``
+  does with that ``FrontierArray`` (blacklist, progress timeout, strategy on distances in
+  metres, goal change tolerance) and sends the navigation goals;
 - every ``coverage_period`` (1 s) coverage is evaluated (for t_90/t_95/t_99), every
   ``sample_period`` (5 s) a series sample is recorded.
 
-The episode ends at the first tick with no reachable frontier (``t_complete``) or at
-``max_time``. Within one step the order is: coverage, tick, sample, then the simulator step; so
+The episode ends at the first tick with no reachable frontier (``t_complete``; as for
+``allocator_node``, frontiers that are all blacklisted count as none) or at ``max_time``. Within one step the order is: coverage, tick, sample, then the simulator step; so
 the tick at time t sees every scan taken up to t.
 
 Determinism: all randomness comes from the seed: start poses for worlds without ``starts`` and
@@ -37,7 +37,7 @@ import numpy as np
 from coexplore import _core
 from coexplore.frontiers import frontiers_with_distances, min_size_cells
 from coexplore.sim.frame import GridFrame
-from coexplore.sim.navigation import GoalStatus
+from coexplore.sim.allocator import TeamAllocator
 from coexplore.sim.params import SimParams
 from coexplore.sim.simulator import Simulator
 
@@ -145,10 +145,10 @@ class Episode:
         self.n_robots = int(n_robots)
         self.seed = int(seed)
         self.params = SimParams.from_overrides(params)
-        seeds = np.random.SeedSequence(self.seed).spawn(3)
+        # The allocation uses numpy.random.default_rng(seed) itself, as allocator_node's ~seed.
+        seeds = np.random.SeedSequence(self.seed).spawn(2)
         self._start_rng = np.random.default_rng(seeds[0])
         self._jitter_rng = np.random.default_rng(seeds[1])
-        self._allocation_rng = np.random.default_rng(seeds[2])
         self.frame = GridFrame(self.world.resolution, self.world.origin)
         if starts is not None:
             if len(starts) != self.n_robots:
@@ -189,6 +189,7 @@ class Episode:
         world = self.world
         res = world.resolution
         sim = Simulator(world, self.starts, p, noise_seed=self.seed)
+        allocator = TeamAllocator(self.strategy, self.n_robots, self.seed, p)
         start_cells = [world.cell_of(x, y) for x, y, _ in self.starts]
         explorable = np.flatnonzero(world.explorable_mask(start_cells).ravel())
         n_explorable = max(1, int(explorable.size))
@@ -201,7 +202,7 @@ class Episode:
         reached: Dict[float, Optional[float]] = {level: None for level in COVERAGE_LEVELS}
         series: List[Dict[str, Any]] = []
         cycle_ms: List[float] = []
-        stats = {"ticks": 0, "goals_sent": 0}
+        stats = {"ticks": 0}
         n_frontiers = 0
         completed = False
         coverage = 0.0
@@ -216,9 +217,10 @@ class Episode:
                         reached[level] = t
             if k % tick_steps == 0 and not finished:
                 tick_start = time.perf_counter()
-                n_frontiers = self._tick(sim, min_size, stats)
+                result = self._tick(sim, allocator, min_size, stats)
                 cycle_ms.append((time.perf_counter() - tick_start) * 1e3)
-                completed = n_frontiers == 0
+                completed = result is None
+                n_frontiers = 0 if result is None else result
             if completed and k % coverage_steps != 0:
                 coverage = sim.team_map.known_count(explorable) / n_explorable
                 for level in COVERAGE_LEVELS:
@@ -260,7 +262,8 @@ class Episode:
             "explorable_cells": int(explorable.size),
             "min_frontier_size_cells": int(min_size),
             "n_ticks": stats["ticks"],
-            "goals_sent": stats["goals_sent"],
+            "goals_sent": allocator.goals_sent,
+            "goals_blacklisted": allocator.blacklisted,
             "goals_succeeded": int(sum(n.succeeded for n in navs)),
             "goals_aborted": int(sum(n.aborted for n in navs)),
             "plans": int(sum(n.plans for n in navs)),
@@ -272,8 +275,10 @@ class Episode:
             starts=list(self.starts), final_poses=[sim.pose(i) for i in range(sim.n_robots)],
             world=world)
 
-    def _tick(self, sim: Simulator, min_size: int, stats: Dict[str, int]) -> int:
-        """One planning tick; returns the number of reachable frontiers (0 = complete)."""
+    def _tick(self, sim: Simulator, allocator: TeamAllocator, min_size: int,
+              stats: Dict[str, int]) -> Optional[int]:
+        """One planning tick: frontier_node's work, then allocator_node's. Returns the number of
+        reachable frontiers, or None when exploration is done."""
         world = self.world
         res = world.resolution
         stats["ticks"] += 1
@@ -281,26 +286,13 @@ class Episode:
                           for i in range(sim.n_robots)], dtype=np.int64).reshape(-1, 2)
         frontiers, dist_cells = frontiers_with_distances(
             sim.merged_map, cells, min_size=min_size, downsample=self.params.distance_downsample)
-        if not frontiers:
-            return 0
         sizes = np.array([f.size for f in frontiers], dtype=np.int64)
-        goal_cells = np.array([f.goal for f in frontiers], dtype=np.int64)
+        goal_cells = np.array([f.goal for f in frontiers], dtype=np.int64).reshape(-1, 2)
         gx, gy = world.point_of(goal_cells[:, 0], goal_cells[:, 1])
-        frontier_xy = np.column_stack([gx, gy])
-        robot_xy = np.array([sim.pose(i)[:2] for i in range(sim.n_robots)], dtype=np.float64)
-        goals = self.strategy.assign(dist_cells * res, sizes, rng=self._allocation_rng,
-                                     robot_xy=robot_xy, frontier_xy=frontier_xy)
-        for i, j in enumerate(goals):
-            if j < 0 or not sim.alive(i):
-                continue
-            target = (float(frontier_xy[j, 0]), float(frontier_xy[j, 1]))
-            current = sim.goal(i)
-            if sim.goal_status(i) == GoalStatus.ACTIVE and current is not None and \
-                    math.hypot(current[0] - target[0], current[1] - target[1]) < 1e-6:
-                continue
-            sim.send_goal(i, *target)
-            stats["goals_sent"] += 1
-        return len(frontiers)
+        frontier_xy = np.column_stack([np.asarray(gx, dtype=float).reshape(-1),
+                                       np.asarray(gy, dtype=float).reshape(-1)])
+        decision = allocator.plan(sim, sim.time, frontier_xy, sizes, dist_cells * res)
+        return None if decision is None else len(frontiers)
 
 
 def _plain(value):

@@ -11,9 +11,10 @@ its direction of travel at up to ``max_turn``).
 Replanning happens when a goal arrives, every ``replan_period``, and when the robot is
 blocked (its move was cut short by a wall the map did not show yet). The goal is ABORTED when
 no path exists or when the robot makes no 0.1 m of progress for ``stuck_timeout`` seconds, and
-SUCCEEDED once the robot is within ``goal_tolerance`` of it and faces it (within
-``goal_yaw_tolerance``; it turns on the spot if needed, so a frontier goal that lies behind the
-robot is looked at, as move_base turns to a goal's orientation). Robots do not see each other as
+SUCCEEDED once the robot is within ``goal_tolerance`` of it and has turned on the spot to the
+goal's yaw (within ``goal_yaw_tolerance``; without a yaw: to face the goal point). The allocator
+sends yaw = bearing from the robot to the frontier, so a frontier that lies behind the robot
+gets looked at, as with move_base. Robots do not see each other as
 obstacles (they are not in the map and do not block each other's motion).
 
 All coordinates here are in the grid frame (see :mod:`coexplore.sim.frame`).
@@ -60,6 +61,7 @@ class Navigator:
         self.resolution = float(resolution)
         self.status = GoalStatus.IDLE
         self.goal: Optional[Tuple[float, float]] = None
+        self.goal_yaw: Optional[float] = None
         self.abort_reason = ""
         self.path: Optional[np.ndarray] = None       # (K, 2) grid-frame points (m)
         self.plans = 0
@@ -73,11 +75,16 @@ class Navigator:
         self._last_blocked_plan = -math.inf
 
     # -- goal API (what a move_base action server needs) -----------------------------------------
-    def send_goal(self, gx: float, gy: float, now: float, robot_xy: Tuple[float, float]) -> None:
-        """Start navigating to grid-frame point (gx, gy); a running goal is preempted."""
+    def send_goal(self, gx: float, gy: float, now: float, robot_xy: Tuple[float, float],
+                  yaw: Optional[float] = None) -> None:
+        """Start navigating to grid-frame point (gx, gy), ending at grid-frame ``yaw`` (None: face
+        the goal point); a running goal is preempted."""
         if not (math.isfinite(gx) and math.isfinite(gy)):
             raise ValueError(f"navigation goal must be finite, got ({gx}, {gy})")
+        if yaw is not None and not math.isfinite(yaw):
+            raise ValueError(f"navigation goal yaw must be finite or None, got {yaw}")
         self.goal = (float(gx), float(gy))
+        self.goal_yaw = None if yaw is None else float(yaw)
         self.status = GoalStatus.ACTIVE
         self.abort_reason = ""
         self.path = None
@@ -144,11 +151,14 @@ class Navigator:
 
     # -- internals -------------------------------------------------------------------------------
     def _arrive(self, x: float, y: float, yaw: float) -> Tuple[float, float, float]:
-        """Within tolerance: turn to face the goal point, then succeed."""
+        """Within tolerance: turn to the goal yaw (or to face the goal point), then succeed."""
         p = self.params
         gx, gy = self.goal
-        if math.hypot(gx - x, gy - y) > FACING_MIN_DISTANCE:
-            error = math.atan2(gy - y, gx - x) - yaw
+        target = self.goal_yaw
+        if target is None and math.hypot(gx - x, gy - y) > FACING_MIN_DISTANCE:
+            target = math.atan2(gy - y, gx - x)
+        if target is not None:
+            error = target - yaw
             error = (error + math.pi) % (2.0 * math.pi) - math.pi
             if abs(error) > p.goal_yaw_tolerance:
                 turn = max(-p.max_turn, min(p.max_turn, error / p.time_step))

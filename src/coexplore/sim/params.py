@@ -74,6 +74,11 @@ class SimParams:
     # -- frontiers and allocation ----------------------------------------------------------------
     min_frontier_size: float = 0.5     #: frontiers shorter than this many metres of cells dropped
     distance_downsample: int = 1       #: wavefront on a grid coarsened by this factor (big maps)
+    # allocator_node's rules (config/allocator.yaml): see coexplore.sim.allocator
+    goal_change_tolerance: float = 0.5  #: a goal is re-sent only if it moved farther than this (m)
+    progress_timeout: float = 30.0      #: no 0.05 m closer for this long: goal blacklisted (<= 0 off)
+    blacklist_radius: float = 0.5       #: frontiers within this of a blacklisted goal are skipped (m)
+    blacklist_timeout: float = 60.0     #: blacklist entries expire after this (s; <= 0 never)
     # -- starts ----------------------------------------------------------------------------------
     start_jitter: float = 0.0          #: seeded uniform offset of each start within this radius (m)
     start_yaw_jitter: float = 0.0      #: seeded uniform yaw offset within +- this (rad)
@@ -142,11 +147,16 @@ class SimParams:
                 raise ValueError(f"parameter {name} must be a positive number, got {value!r}")
         non_negative = ("actuation_noise", "range_noise", "lidar_range_min", "integration_distance",
                         "integration_angle", "inflation_margin", "min_frontier_size",
-                        "start_jitter", "start_yaw_jitter")
+                        "start_jitter", "start_yaw_jitter", "goal_change_tolerance",
+                        "blacklist_radius")
         for name in non_negative:
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
                 raise ValueError(f"parameter {name} must be a number >= 0, got {value!r}")
+        for name in ("progress_timeout", "blacklist_timeout"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+                raise ValueError(f"parameter {name} must be a finite number (<= 0: off), got {value!r}")
         if not 0 < self.lidar_fov <= 2 * math.pi:
             raise ValueError(f"parameter lidar_fov must be in (0, 2 pi] radians, got {self.lidar_fov!r}")
         if self.lidar_range_min >= self.lidar_range_max:

@@ -273,15 +273,15 @@ class Simulator:
         """The team map: cell-wise max of the robots' maps (do not modify)."""
         return self.team_map.merged
 
-    def send_goal(self, index: int, x: float, y: float) -> None:
-        """Navigate robot ``index`` to map-frame point (x, y) (preempts a running goal)."""
+    def send_goal(self, index: int, x: float, y: float, yaw: Optional[float] = None) -> None:
+        """Navigate robot ``index`` to map-frame point (x, y), ending at map-frame ``yaw`` (None:
+        facing the goal point); preempts a running goal. A dead robot's goal aborts at once."""
         r = self._robot(index)
         gx, gy = self.frame.to_grid(float(x), float(y))
+        gyaw = None if yaw is None else wrap_angle(float(yaw) - self.frame.origin[2])
+        r.navigator.send_goal(gx, gy, self.time, (r.x, r.y), gyaw)
         if not r.alive:
-            r.navigator.send_goal(gx, gy, self.time, (r.x, r.y))
             r.navigator.abort("robot is dead")
-            return
-        r.navigator.send_goal(gx, gy, self.time, (r.x, r.y))
 
     def goal_status(self, index: int) -> GoalStatus:
         """Navigation status of robot ``index``."""

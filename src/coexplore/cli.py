@@ -1,0 +1,197 @@
+"""The ``coexplore`` command.
+
+::
+
+    coexplore run --world W --strategy S --robots N --seed K [--max-time T] [--out DIR]
+                  [--param key=value ...]
+    coexplore strategies
+    coexplore bench SWEEP.yaml ...      (coexplore.evaluation.cli.bench_main)
+    coexplore report ...                (coexplore.evaluation.cli.report_main)
+
+``run`` prints the episode summary as one JSON object on stdout (logs go to stderr) and, with
+``--out``, writes ``series.csv``, ``summary.json`` and ``map.png`` (the final merged map with each
+robot's trajectory and start) there. Bad arguments, worlds, strategies or parameters give a
+one-line error on stderr and exit code 2.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import math
+import sys
+from pathlib import Path
+from typing import List, Optional, Sequence
+
+__all__ = ["main", "run_main", "strategies_main"]
+
+LOG = logging.getLogger("coexplore")
+USAGE_ERROR = 2
+
+
+class _UsageError(Exception):
+    """A bad command line: reported in one line, exit code 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that raises instead of printing usage and exiting."""
+
+    def error(self, message: str) -> None:  # noqa: D401 - argparse API
+        raise _UsageError(message)
+
+
+def _run_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="coexplore run", description="Run one exploration episode in-process.")
+    p.add_argument("--world", required=True,
+                   help="shipped world name (maze, office, open) or a map_server world YAML")
+    p.add_argument("--strategy", default="coexplore",
+                   help="strategy name (see 'coexplore strategies'), a strategy YAML file, or an "
+                        "inline spec such as '{name: mine, weights: {size: 1, rank: 1, dist: 2}}'")
+    p.add_argument("--robots", type=int, default=3, help="number of robots (default 3)")
+    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("--max-time", type=float, default=None,
+                   help="sim seconds before giving up (default: the max_time parameter, 1800)")
+    p.add_argument("--out", default=None, help="directory for series.csv, summary.json, map.png")
+    p.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
+                   help="engine parameter override (repeatable); 'coexplore run --list-params' "
+                        "shows them")
+    p.add_argument("--list-params", action="store_true", help=argparse.SUPPRESS)
+    p.add_argument("--quiet", action="store_true", help="no progress logs on stderr")
+    return p
+
+
+def _strategy_arg(text: str):
+    """A name / YAML file path stays a string; an inline ``{...}`` spec becomes a dict."""
+    stripped = text.strip()
+    if stripped.startswith("{"):
+        import yaml
+        try:
+            spec = yaml.safe_load(stripped)
+        except yaml.YAMLError as exc:
+            raise _UsageError(f"--strategy: inline spec is not valid YAML: "
+                              f"{str(exc).splitlines()[0]}") from None
+        if not isinstance(spec, dict):
+            raise _UsageError("--strategy: an inline spec must be a mapping")
+        return spec
+    return stripped
+
+
+def run_main(argv: Optional[Sequence[str]] = None) -> int:
+    """``coexplore run``; returns the exit code."""
+    args = _run_parser().parse_args(list(argv) if argv is not None else None)
+    from coexplore.sim.params import SimParams, parse_param_overrides
+    if args.list_params:
+        for name, value in SimParams.defaults().items():
+            print(f"{name}={json.dumps(value)}")
+        return 0
+    if args.robots < 1:
+        raise _UsageError(f"--robots must be >= 1, got {args.robots}")
+    if args.seed < 0:
+        raise _UsageError(f"--seed must be >= 0, got {args.seed}")
+    try:
+        overrides = parse_param_overrides(args.param)
+    except ValueError as exc:
+        raise _UsageError(str(exc)) from None
+    if args.max_time is not None:
+        if not (math.isfinite(args.max_time) and args.max_time > 0):
+            raise _UsageError(f"--max-time must be a positive number of seconds, got {args.max_time}")
+        overrides["max_time"] = args.max_time
+    out = Path(args.out) if args.out else None
+    if out is not None and out.exists() and not out.is_dir():
+        raise _UsageError(f"--out {out} exists and is not a directory")
+
+    from coexplore.sim.engine import Episode
+    try:
+        episode = Episode(args.world, strategy=_strategy_arg(args.strategy), n_robots=args.robots,
+                          seed=args.seed, **overrides)
+    except ValueError as exc:   # WorldError is a ValueError too
+        raise _UsageError(str(exc).splitlines()[0] if str(exc) else type(exc).__name__) from None
+    if not args.quiet:
+        LOG.info("running %s with %s, %d robots, seed %d", episode.world.name,
+                 episode.strategy.name, args.robots, args.seed)
+    result = episode.run()
+    summary = result.summary()
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+        result.write_series_csv(out / "series.csv")
+        (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+        result.plot(out / "map.png")
+        if not args.quiet:
+            LOG.info("wrote %s, %s and %s", out / "series.csv", out / "summary.json", out / "map.png")
+    if not args.quiet:
+        state = "complete" if summary["completed"] else "not complete"
+        LOG.info("%s at %.0f s sim time, coverage %.3f, %.1f s wall (%.0fx real time)", state,
+                 summary["sim_time"], summary["final_coverage"], summary["wall_time"],
+                 summary["sim_time"] / max(summary["wall_time"], 1e-9))
+    print(json.dumps(summary))
+    return 0
+
+
+def strategies_main(argv: Optional[Sequence[str]] = None) -> int:
+    """``coexplore strategies``: one registered strategy per line, with its description."""
+    parser = _Parser(prog="coexplore strategies", description="List the allocation strategies.")
+    parser.parse_args(list(argv) if argv is not None else None)
+    from coexplore.allocation import get_strategy, strategy_names
+    for name in strategy_names():
+        description = str(get_strategy(name).to_spec().get("description", "")).strip()
+        print(f"{name:14s} {description}".rstrip())
+    return 0
+
+
+def _evaluation(name: str):
+    def run(argv: Sequence[str]) -> int:
+        try:
+            from coexplore.evaluation import cli as evaluation_cli
+        except ImportError as exc:
+            raise _UsageError(f"'coexplore {name}' needs coexplore.evaluation: {exc}") from None
+        return int(getattr(evaluation_cli, f"{name}_main")(list(argv)) or 0)
+    return run
+
+
+COMMANDS = {
+    "run": run_main,
+    "strategies": strategies_main,
+    "bench": _evaluation("bench"),
+    "report": _evaluation("report"),
+}
+
+HELP = """usage: coexplore <command> [options]
+
+commands:
+  run         run one exploration episode in-process and print its summary (JSON)
+  strategies  list the allocation strategies
+  bench       run a sweep of episodes (coexplore bench SWEEP.yaml)
+  report      tables and plots from sweep results
+
+'coexplore <command> --help' describes each command."""
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    """Entry point of ``scripts/coexplore``; returns the exit code."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    logging.basicConfig(stream=sys.stderr, level=logging.INFO, format="coexplore: %(message)s")
+    if not argv or argv[0] in ("-h", "--help", "help"):
+        print(HELP)
+        return 0 if argv else USAGE_ERROR
+    command, rest = argv[0], argv[1:]
+    if command not in COMMANDS:
+        print(f"coexplore: error: unknown command {command!r} (choose from "
+              f"{', '.join(COMMANDS)})", file=sys.stderr)
+        return USAGE_ERROR
+    try:
+        return COMMANDS[command](rest)
+    except _UsageError as exc:
+        print(f"coexplore {command}: error: {exc}", file=sys.stderr)
+        return USAGE_ERROR
+    except KeyboardInterrupt:
+        print("coexplore: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        # stdout was closed early (e.g. piped into head): not an error worth a traceback
+        import os
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
