@@ -57,7 +57,7 @@ struct PyRayCaster
 {
   RayCaster caster;
   LidarConfig config;
-  std::vector<float> buffer;
+  std::vector<double> buffer;
 };
 
 constexpr double kDefaultFov = 240.0 * M_PI / 180.0;
@@ -156,12 +156,13 @@ void bindSimulation(py::module_& m)
               py::gil_scoped_release release;
               self.caster.scan(x, y, yaw, self.config, self.buffer);
             }
-            py::array_t<float> out(static_cast<py::ssize_t>(self.buffer.size()));
+            py::array_t<double> out(static_cast<py::ssize_t>(self.buffer.size()));
             std::copy(self.buffer.begin(), self.buffer.end(), out.mutable_data());
             return out;
           },
           py::arg("x"), py::arg("y"), py::arg("yaw"),
-          "Ranges (float32, metres) of one scan from (x, y, yaw); range_max where a beam has no return.")
+          "Ranges (float64, metres) of one scan from (x, y, yaw); range_max where a beam has no return. "
+          "Integrate these (exact); a sensor_msgs/LaserScan takes them as float32.")
       .def(
           "cast_beam",
           [](const PyRayCaster& self, double x, double y, double angle, double max_range) {
@@ -247,22 +248,33 @@ void bindSimulation(py::module_& m)
             MutableGridView view = mutableGridFromArray(map, "map");
             if (ranges.ndim() != 1)
               throw py::value_error("ranges must be a 1-D array of beam_count readings in metres");
-            py::array_t<float, py::array::c_style | py::array::forcecast> r(ranges);
             const int beams = self.integrator.config().beam_count;
-            if (static_cast<int>(r.shape(0)) != beams)
-              throw py::value_error("ranges has " + std::to_string(r.shape(0)) + " readings, the lidar has " +
+            if (static_cast<int>(ranges.shape(0)) != beams)
+              throw py::value_error("ranges has " + std::to_string(ranges.shape(0)) + " readings, the lidar has " +
                                     std::to_string(beams) + " beams");
             MergeTargets targets = mergeTargets(view, merged, inflation);
-            py::gil_scoped_release release;
             self.changed.clear();
-            const std::size_t n = self.integrator.integrate(view, x, y, yaw, r.data(), static_cast<std::size_t>(beams),
-                                                            &self.changed);
-            applyChanges(self, view, targets);
+            std::size_t n;
+            if (ranges.dtype().is(py::dtype::of<float>()))
+            {
+              py::array_t<float, py::array::c_style | py::array::forcecast> r(ranges);
+              py::gil_scoped_release release;
+              n = self.integrator.integrate(view, x, y, yaw, r.data(), static_cast<std::size_t>(beams), &self.changed);
+              applyChanges(self, view, targets);
+            }
+            else
+            {
+              py::array_t<double, py::array::c_style | py::array::forcecast> r(ranges);
+              py::gil_scoped_release release;
+              n = self.integrator.integrate(view, x, y, yaw, r.data(), static_cast<std::size_t>(beams), &self.changed);
+              applyChanges(self, view, targets);
+            }
             return n;
           },
           py::arg("map"), py::arg("x"), py::arg("y"), py::arg("yaw"), py::arg("ranges"), py::arg("merged") = py::none(),
           py::arg("inflation") = py::none(),
-          "Integrates one scan into map (int8, in place); returns the number of cells changed in map. The "
+          "Integrates one scan into map (int8, in place); returns the number of cells changed in map. float64 "
+          "ranges (from RayCaster.scan) are exact; float32 ones (LaserScan) use a 1e-4-cell tolerance. The "
           "changed cells are also merged (cell-wise max) into merged when given, and cells that became "
           "occupied (in merged, else in map) are stamped into the InflationLayer inflation when given.")
       .def(

@@ -165,8 +165,13 @@ public:
 
   /**
    * @brief One scan from a sensor at (x, y) with heading @p yaw (map frame).
-   * @param ranges resized to config.beam_count; beams without a hit hold exactly range_max
+   * @param ranges resized to config.beam_count; beams without a hit hold exactly range_max, hits
+   *        lie strictly below it. Double ranges are exact to rounding, so integrating them marks
+   *        exactly the cells cast through; float ranges (sensor_msgs/LaserScan) lose about 1e-5
+   *        cells, which matters only for beams that clip a cell's corner (see ScanIntegrator).
    */
+  void scan(double x, double y, double yaw, const LidarConfig& config, std::vector<double>& ranges);
+  /** @brief Same with float ranges, as sensor_msgs/LaserScan holds them. */
   void scan(double x, double y, double yaw, const LidarConfig& config, std::vector<float>& ranges);
 
   /** @brief True when cell (row, col) is solid; cells outside the grid are not. */
@@ -183,6 +188,8 @@ public:
 private:
   /** Cast in cell units with a unit direction; returns the hit distance in cells or max_cells. */
   double castCells(double cx, double cy, double dx, double dy, double max_cells) const;
+  template <typename T>
+  void scanImpl(double x, double y, double yaw, const LidarConfig& config, std::vector<T>& ranges);
   void cacheDirections(const LidarConfig& config);
 
   int height_ = 0;
@@ -210,14 +217,15 @@ inline void beamDirection(double cos_yaw, double sin_yaw, double cos_offset, dou
 }
 
 /**
- * @brief Converts a hit distance in cells to the float range a scan reports: strictly below
- * range_max, because a reading of exactly range_max means "no return".
+ * @brief Converts a hit distance in cells to the range a scan reports (metres, as T): strictly
+ * below range_max, because a reading of exactly range_max means "no return".
  */
-inline float hitRange(double t_cells, double resolution, double range_max)
+template <typename T>
+inline T hitRange(double t_cells, double resolution, double range_max)
 {
-  const float r = static_cast<float>(t_cells * resolution);
-  const float r_max = static_cast<float>(range_max);
-  return r < r_max ? r : std::nextafter(r_max, 0.0f);
+  const T r = static_cast<T>(t_cells * resolution);
+  const T r_max = static_cast<T>(range_max);
+  return r < r_max ? r : std::nextafter(r_max, static_cast<T>(0));
 }
 
 }  // namespace coexplore

@@ -46,8 +46,8 @@ struct MutableGridView
  * Beam k of a scan is traced with GridRay exactly as RayCaster cast it. A reading r:
  * - NaN or r < range_min: invalid, ignored;
  * - r >= range_max (also +inf): no return, the cells the beam enters before range_max turn free;
- * - otherwise a hit: the cells the beam leaves before r turn free and the cell it is in at r
- *   becomes occupied. Cells outside the grid are skipped (the beam stops there).
+ * - otherwise a hit: the cells the beam leaves before r turn free and the cell it is in just
+ *   after r becomes occupied. Cells outside the grid are skipped (the beam stops there).
  */
 class ScanIntegrator
 {
@@ -60,6 +60,9 @@ public:
    * @param changed when given, the flat index of every cell whose value changed is appended
    * @return the number of cells whose value changed
    */
+  std::size_t integrate(MutableGridView map, double x, double y, double yaw, const double* ranges,
+                        std::size_t range_count, std::vector<uint32_t>* changed = nullptr);
+  /** @brief Same with float ranges (sensor_msgs/LaserScan); see kFloatHitTolerance. */
   std::size_t integrate(MutableGridView map, double x, double y, double yaw, const float* ranges,
                         std::size_t range_count, std::vector<uint32_t>* changed = nullptr);
 
@@ -75,6 +78,10 @@ public:
   const GridGeometry& geometry() const { return geometry_; }
 
 private:
+  template <typename T>
+  std::size_t integrateImpl(MutableGridView map, double x, double y, double yaw, const T* ranges,
+                            std::size_t range_count, std::vector<uint32_t>* changed, double tolerance);
+
   GridGeometry geometry_;
   LidarConfig config_;
   std::vector<double> cos_offsets_, sin_offsets_;
@@ -91,10 +98,16 @@ std::size_t mergeCells(const int8_t* source, MutableGridView merged, const std::
                        std::vector<uint32_t>* newly_occupied = nullptr);
 
 /**
- * @brief Tolerance (cells) for locating a hit cell from a float range: float32 rounding of a
- * 10.6 m range at 0.05 m/cell is below 2e-5 cells.
+ * @brief Tolerance (cells) for locating a hit cell: the hit cell is the first cell the beam
+ * leaves beyond range + tolerance. A range cast by RayCaster ends exactly on the hit cell's
+ * boundary; with double ranges the rounding is ~1e-13 cells.
  */
-constexpr double kHitTolerance = 1e-4;
+constexpr double kDoubleHitTolerance = 1e-9;
+/**
+ * @brief The same for float ranges: float32 rounding of a 10.6 m range at 0.05 m/cell is below
+ * 2e-5 cells. A beam that clips a solid cell's corner by less than this is mapped one cell late.
+ */
+constexpr double kFloatHitTolerance = 1e-4;
 
 }  // namespace coexplore
 

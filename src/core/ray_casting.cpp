@@ -79,7 +79,18 @@ void RayCaster::cacheDirections(const LidarConfig& config)
   have_cache_ = true;
 }
 
+void RayCaster::scan(double x, double y, double yaw, const LidarConfig& config, std::vector<double>& ranges)
+{
+  scanImpl(x, y, yaw, config, ranges);
+}
+
 void RayCaster::scan(double x, double y, double yaw, const LidarConfig& config, std::vector<float>& ranges)
+{
+  scanImpl(x, y, yaw, config, ranges);
+}
+
+template <typename T>
+void RayCaster::scanImpl(double x, double y, double yaw, const LidarConfig& config, std::vector<T>& ranges)
 {
   cacheDirections(config);
   const std::size_t n = static_cast<std::size_t>(config.beam_count);
@@ -93,7 +104,7 @@ void RayCaster::scan(double x, double y, double yaw, const LidarConfig& config, 
     double dx, dy;
     beamDirection(cyaw, syaw, cos_offsets_[k], sin_offsets_[k], dx, dy);
     const double t = castCells(cx, cy, dx, dy, max_cells);
-    ranges[k] = t >= max_cells ? static_cast<float>(config.range_max) : hitRange(t, res, config.range_max);
+    ranges[k] = t >= max_cells ? static_cast<T>(config.range_max) : hitRange<T>(t, res, config.range_max);
   }
 }
 

@@ -17,8 +17,22 @@ ScanIntegrator::ScanIntegrator(const GridGeometry& geometry, const LidarConfig& 
   beamOffsets(config_, cos_offsets_, sin_offsets_);
 }
 
+std::size_t ScanIntegrator::integrate(MutableGridView map, double x, double y, double yaw, const double* ranges,
+                                      std::size_t range_count, std::vector<uint32_t>* changed_cells)
+{
+  return integrateImpl(map, x, y, yaw, ranges, range_count, changed_cells, kDoubleHitTolerance);
+}
+
 std::size_t ScanIntegrator::integrate(MutableGridView map, double x, double y, double yaw, const float* ranges,
                                       std::size_t range_count, std::vector<uint32_t>* changed_cells)
+{
+  return integrateImpl(map, x, y, yaw, ranges, range_count, changed_cells, kFloatHitTolerance);
+}
+
+template <typename T>
+std::size_t ScanIntegrator::integrateImpl(MutableGridView map, double x, double y, double yaw, const T* ranges,
+                                          std::size_t range_count, std::vector<uint32_t>* changed_cells,
+                                          double tolerance)
 {
   if (range_count != cos_offsets_.size())
     throw std::invalid_argument("scan has " + std::to_string(range_count) + " ranges, the lidar has " +
@@ -26,8 +40,8 @@ std::size_t ScanIntegrator::integrate(MutableGridView map, double x, double y, d
   const double res = geometry_.resolution;
   const double cx = geometry_.toCellX(x), cy = geometry_.toCellY(y);
   const double cyaw = std::cos(yaw), syaw = std::sin(yaw);
-  const float range_min = static_cast<float>(config_.range_min);
-  const float range_max = static_cast<float>(config_.range_max);
+  const T range_min = static_cast<T>(config_.range_min);
+  const T range_max = static_cast<T>(config_.range_max);
   const double max_cells = config_.range_max / res;
   std::size_t changed = 0;
   const std::size_t w = static_cast<std::size_t>(map.width);
@@ -39,7 +53,7 @@ std::size_t ScanIntegrator::integrate(MutableGridView map, double x, double y, d
   };
   for (std::size_t k = 0; k < range_count; ++k)
   {
-    const float r = ranges[k];
+    const T r = ranges[k];
     if (std::isnan(r) || r < range_min)
       continue;
     double dx, dy;
@@ -56,7 +70,7 @@ std::size_t ScanIntegrator::integrate(MutableGridView map, double x, double y, d
       }
       continue;
     }
-    const double end = static_cast<double>(r) / res + kHitTolerance;
+    const double end = static_cast<double>(r) / res + tolerance;
     while (map.contains(ray.row(), ray.col()))
     {
       int8_t& v = map.at(ray.row(), ray.col());

@@ -214,15 +214,16 @@ class Simulator:
             robot.integrate_next = False
 
     def _add_noise(self, robot: Robot, ranges: np.ndarray) -> np.ndarray:
-        """Gaussian range noise on hits, keyed by (noise_seed, robot, scan index)."""
+        """Gaussian range noise on hits, keyed by (noise_seed, robot, scan index). A noisy hit
+        stays a hit (clipped into [range_min, range_max)); beams without a return stay so."""
         p = self.params
         scan_index = self.step_count // self._scan_steps
         rng = np.random.Generator(np.random.Philox(key=[self.noise_seed & 0xFFFFFFFFFFFFFFFF,
                                                         robot.index], counter=scan_index))
-        hits = ranges < np.float32(p.lidar_range_max)
-        noisy = ranges + (p.range_noise * rng.standard_normal(ranges.shape[0])).astype(np.float32)
-        noisy = np.clip(noisy, np.float32(p.lidar_range_min), np.float32(p.lidar_range_max))
-        return np.where(hits, noisy, ranges).astype(np.float32)
+        hits = ranges < p.lidar_range_max
+        noisy = ranges + p.range_noise * rng.standard_normal(ranges.shape[0])
+        noisy = np.clip(noisy, p.lidar_range_min, np.nextafter(p.lidar_range_max, 0.0))
+        return np.where(hits, noisy, ranges)
 
     # -- driver API (map frame) ----------------------------------------------------------------
     def _robot(self, index: int) -> Robot:
@@ -246,8 +247,9 @@ class Simulator:
         return self._robot(index).distance
 
     def scan(self, index: int) -> Optional[np.ndarray]:
-        """The latest scan of robot ``index`` (float32 ranges, LaserScan conventions: beam k at
-        ``angle_min + k * angle_increment`` from the heading; ``range_max`` = no return)."""
+        """The latest scan of robot ``index``: float64 ranges in metres with LaserScan conventions
+        (beam k at ``angle_min + k * angle_increment`` from the heading; ``range_max`` = no
+        return). Cast on demand when the mapping skipped this step's scan."""
         r = self._robot(index)
         if r.alive and (r.last_scan is None or r.last_scan_time < self.time - 1e-9):
             ranges = self.caster.scan(r.x, r.y, r.yaw)

@@ -1,0 +1,250 @@
+// Inflation layer and A* against brute-force references.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <random>
+#include <vector>
+
+#include "coexplore/path_planner.h"
+
+using coexplore::Cell;
+using coexplore::GridView;
+using coexplore::InflationLayer;
+using coexplore::PathPlanner;
+using coexplore::PlannerOptions;
+
+namespace
+{
+constexpr int kDr[8] = { -1, 1, 0, 0, -1, -1, 1, 1 };
+constexpr int kDc[8] = { 0, 0, -1, 1, -1, 1, -1, 1 };
+
+std::vector<int8_t> randomMap(std::mt19937& rng, int h, int w, int occupied_per_mille, int unknown_per_mille)
+{
+  std::vector<int8_t> g(static_cast<std::size_t>(h * w), 0);
+  for (auto& v : g)
+  {
+    const int u = static_cast<int>(rng() % 1000);
+    v = u < occupied_per_mille ? 100 : (u < occupied_per_mille + unknown_per_mille ? -1 : 0);
+  }
+  return g;
+}
+
+/** Brute force: inflation level of every cell from its distance to every occupied square. */
+std::vector<uint8_t> referenceLevels(const std::vector<int8_t>& g, int h, int w, double inscribed, double inflation)
+{
+  std::vector<uint8_t> out(g.size(), coexplore::kLevelNone);
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c)
+    {
+      double best = std::numeric_limits<double>::infinity();
+      for (int rr = 0; rr < h; ++rr)
+        for (int cc = 0; cc < w; ++cc)
+        {
+          if (g[static_cast<std::size_t>(rr * w + cc)] < 65)
+            continue;
+          const double ex = std::max(std::abs(cc - c) - 0.5, 0.0), ey = std::max(std::abs(rr - r) - 0.5, 0.0);
+          best = std::min(best, std::sqrt(ex * ex + ey * ey));
+        }
+      out[static_cast<std::size_t>(r * w + c)] =
+          best < inscribed ? coexplore::kLevelInscribed : (best < inflation ? coexplore::kLevelInflated : coexplore::kLevelNone);
+    }
+  return out;
+}
+
+/** Reference Dijkstra with the planner's costs; returns the cheapest cost to any goal cell. */
+double referenceCost(const std::vector<int8_t>& g, const InflationLayer& layer, int h, int w, Cell start,
+                     double goal_row, double goal_col, double tol, int inflated_factor, int unknown_factor)
+{
+  auto passable = [&](int r, int c) {
+    const int8_t v = g[static_cast<std::size_t>(r * w + c)];
+    return v < 65 && (v >= 0 || unknown_factor > 0) &&
+           layer.level(static_cast<std::size_t>(r * w + c)) != coexplore::kLevelInscribed;
+  };
+  auto inside = [&](int r, int c) { return r >= 0 && c >= 0 && r < h && c < w; };
+  std::vector<double> dist(g.size(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+  if (!passable(start.row, start.col))
+    return -1.0;  // escape case not covered by this reference
+  dist[static_cast<std::size_t>(start.row * w + start.col)] = 0;
+  q.push({ 0.0, start.row * w + start.col });
+  while (!q.empty())
+  {
+    auto [d, i] = q.top();
+    q.pop();
+    if (d > dist[static_cast<std::size_t>(i)])
+      continue;
+    const int r = i / w, c = i % w;
+    if (std::hypot(r + 0.5 - goal_row, c + 0.5 - goal_col) <= tol)
+      return d;
+    for (int k = 0; k < 8; ++k)
+    {
+      const int rr = r + kDr[k], cc = c + kDc[k];
+      if (!inside(rr, cc) || !passable(rr, cc))
+        continue;
+      if (k >= 4 && !(inside(r + kDr[k], c) && passable(r + kDr[k], c) && inside(r, c + kDc[k]) && passable(r, c + kDc[k])))
+        continue;
+      double step = k < 4 ? 70.0 : 99.0;
+      if (layer.level(static_cast<std::size_t>(rr * w + cc)) == coexplore::kLevelInflated)
+        step *= inflated_factor;
+      if (g[static_cast<std::size_t>(rr * w + cc)] < 0)
+        step *= unknown_factor;
+      if (d + step < dist[static_cast<std::size_t>(rr * w + cc)])
+      {
+        dist[static_cast<std::size_t>(rr * w + cc)] = d + step;
+        q.push({ d + step, rr * w + cc });
+      }
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+/** Cost of a returned path; checks adjacency, passability and corners on the way. */
+double pathCost(const std::vector<Cell>& path, const std::vector<int8_t>& g, const InflationLayer& layer, int w,
+                const PathPlanner& planner, int inflated_factor, int unknown_factor)
+{
+  const GridView view(g.data(), static_cast<int>(g.size() / w), w);
+  double cost = 0;
+  for (std::size_t k = 1; k < path.size(); ++k)
+  {
+    const Cell a = path[k - 1], b = path[k];
+    const int dr = b.row - a.row, dc = b.col - a.col;
+    EXPECT_TRUE(std::abs(dr) <= 1 && std::abs(dc) <= 1 && (dr || dc)) << "path cells not adjacent";
+    EXPECT_TRUE(planner.passable(view, layer, view.index(b.row, b.col))) << "path through impassable cell";
+    if (dr && dc)
+    {
+      EXPECT_TRUE(planner.passable(view, layer, view.index(a.row + dr, a.col)) &&
+                  planner.passable(view, layer, view.index(a.row, a.col + dc)))
+          << "diagonal step cuts a corner";
+    }
+    double step = (dr && dc) ? 99.0 : 70.0;
+    if (layer.level(view.index(b.row, b.col)) == coexplore::kLevelInflated)
+      step *= inflated_factor;
+    if (g[view.index(b.row, b.col)] < 0)
+      step *= unknown_factor;
+    cost += step;
+  }
+  return cost;
+}
+}  // namespace
+
+TEST(InflationLayer, LevelsMatchBruteForce)
+{
+  std::mt19937 rng(1);
+  for (int trial = 0; trial < 4; ++trial)
+  {
+    const int h = 25 + trial, w = 30 - trial;
+    const auto g = randomMap(rng, h, w, 20 + 10 * trial, 100);
+    InflationLayer layer(h, w, 3.6, 5.6);
+    layer.rebuild(GridView(g.data(), h, w));
+    const auto expected = referenceLevels(g, h, w, 3.6, 5.6);
+    for (std::size_t i = 0; i < g.size(); ++i)
+      ASSERT_EQ(layer.level(i), expected[i]) << "trial " << trial << " cell " << i;
+    // Stamping the occupied cells one by one gives the same layer.
+    InflationLayer incremental(h, w, 3.6, 5.6);
+    for (std::size_t i = 0; i < g.size(); ++i)
+      if (g[i] >= 65)
+        incremental.stamp(i);
+    for (std::size_t i = 0; i < g.size(); ++i)
+      ASSERT_EQ(incremental.level(i), expected[i]);
+  }
+}
+
+TEST(PathPlanner, OptimalOnRandomMaps)
+{
+  std::mt19937 rng(2);
+  int found = 0, unreachable = 0;
+  for (int trial = 0; trial < 60; ++trial)
+  {
+    const int h = 30, w = 40;
+    const int unknown_factor = trial % 3 == 0 ? 2 : 0;
+    const auto g = randomMap(rng, h, w, 30, 150);
+    InflationLayer layer(h, w, 1.2, 2.2);
+    layer.rebuild(GridView(g.data(), h, w));
+    PathPlanner planner(PlannerOptions{ 3, 2.0, 65, unknown_factor });
+    const GridView view(g.data(), h, w);
+    Cell start{ static_cast<int>(rng() % h), static_cast<int>(rng() % w) };
+    if (!planner.passable(view, layer, view.index(start.row, start.col)))
+      continue;
+    const double gr = (rng() % (h * 100)) / 100.0, gc = (rng() % (w * 100)) / 100.0;
+    std::vector<Cell> path;
+    const bool ok = planner.plan(view, layer, start, gr, gc, 1.5, path);
+    const double ref = referenceCost(g, layer, h, w, start, gr, gc, 1.5, 3, unknown_factor);
+    if (std::isinf(ref))
+    {
+      EXPECT_FALSE(ok);
+      EXPECT_TRUE(path.empty());
+      ++unreachable;
+      continue;
+    }
+    ASSERT_TRUE(ok) << "trial " << trial;
+    ASSERT_FALSE(path.empty());
+    EXPECT_EQ(path.front(), start);
+    EXPECT_LE(std::hypot(path.back().row + 0.5 - gr, path.back().col + 0.5 - gc), 1.5);
+    EXPECT_NEAR(pathCost(path, g, layer, w, planner, 3, unknown_factor), ref, 1e-9) << "trial " << trial;
+    ++found;
+  }
+  EXPECT_GT(found, 20);
+  EXPECT_GT(unreachable, 0);
+}
+
+TEST(PathPlanner, WallWithoutGapIsUnreachable)
+{
+  const int h = 20, w = 30;
+  std::vector<int8_t> g(static_cast<std::size_t>(h * w), 0);
+  for (int r = 0; r < h; ++r)
+    g[static_cast<std::size_t>(r * w + 15)] = 100;
+  InflationLayer layer(h, w, 3.6, 5.6);
+  layer.rebuild(GridView(g.data(), h, w));
+  PathPlanner planner;
+  std::vector<Cell> path;
+  EXPECT_FALSE(planner.plan(GridView(g.data(), h, w), layer, Cell{ 10, 3 }, 10.5, 25.5, 2.0, path));
+  // Open a gap of 10 cells: now there is a path through it.
+  for (int r = 5; r < 15; ++r)
+    g[static_cast<std::size_t>(r * w + 15)] = 0;
+  layer.rebuild(GridView(g.data(), h, w));
+  EXPECT_TRUE(planner.plan(GridView(g.data(), h, w), layer, Cell{ 10, 3 }, 10.5, 25.5, 2.0, path));
+  // A gap narrower than the robot stays closed.
+  for (int r = 5; r < 15; ++r)
+    g[static_cast<std::size_t>(r * w + 15)] = (r >= 8 && r < 12) ? 0 : 100;
+  layer.rebuild(GridView(g.data(), h, w));
+  EXPECT_FALSE(planner.plan(GridView(g.data(), h, w), layer, Cell{ 10, 3 }, 10.5, 25.5, 2.0, path));
+}
+
+TEST(PathPlanner, EscapesFromAnInscribedStart)
+{
+  const int h = 20, w = 20;
+  std::vector<int8_t> g(static_cast<std::size_t>(h * w), 0);
+  for (int c = 0; c < w; ++c)
+    g[static_cast<std::size_t>(0 * w + c)] = 100;  // wall along row 0
+  InflationLayer layer(h, w, 3.6, 5.6);
+  layer.rebuild(GridView(g.data(), h, w));
+  PathPlanner planner(PlannerOptions{ 3, 6.0, 65, 0 });
+  const GridView view(g.data(), h, w);
+  ASSERT_FALSE(planner.passable(view, layer, view.index(2, 10)));
+  std::vector<Cell> path;
+  ASSERT_TRUE(planner.plan(view, layer, Cell{ 2, 10 }, 15.5, 10.5, 1.0, path));
+  EXPECT_EQ(path.front(), (Cell{ 2, 10 }));
+  for (std::size_t k = 1; k < path.size(); ++k)
+    EXPECT_TRUE(planner.passable(view, layer, view.index(path[k].row, path[k].col)));
+}
+
+TEST(PathPlanner, UnknownCellsOnlyWhenAllowed)
+{
+  const int h = 10, w = 30;
+  std::vector<int8_t> g(static_cast<std::size_t>(h * w), 0);
+  for (int r = 0; r < h; ++r)
+    for (int c = 10; c < 20; ++c)
+      g[static_cast<std::size_t>(r * w + c)] = -1;
+  InflationLayer layer(h, w, 1.0, 2.0);
+  layer.rebuild(GridView(g.data(), h, w));
+  std::vector<Cell> path;
+  PathPlanner strict(PlannerOptions{ 3, 2.0, 65, 0 });
+  EXPECT_FALSE(strict.plan(GridView(g.data(), h, w), layer, Cell{ 5, 2 }, 5.5, 27.5, 1.0, path));
+  PathPlanner lenient(PlannerOptions{ 3, 2.0, 65, 2 });
+  EXPECT_TRUE(lenient.plan(GridView(g.data(), h, w), layer, Cell{ 5, 2 }, 5.5, 27.5, 1.0, path));
+  EXPECT_GT(lenient.lastExpanded(), 0u);
+}
