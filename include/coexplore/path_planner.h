@@ -78,15 +78,19 @@ private:
   std::vector<uint8_t> levels_;
 };
 
+/** @brief Step cost multiplier through inscribed cells near an impassable start. */
+constexpr int kEscapeCostFactor = 10;
+
 /** @brief Planner tuning. */
 struct PlannerOptions
 {
   /** Step cost multiplier inside inflated cells (>= 1). */
   int inflated_cost_factor = 3;
   /**
-   * When the start cell is impassable (the robot stands next to an obstacle seen late, or its
-   * cell is still unknown), the search starts from every passable cell within this many cells
-   * instead, as move_base's recovery would first free the robot.
+   * When the start cell is impassable (the robot stands next to an obstacle seen late), the
+   * search may also cross inscribed cells within this many cells of the start, at
+   * kEscapeCostFactor times the step cost, so the path first leads the robot away from the
+   * obstacle (as move_base's recovery would first free it). Lethal cells are never entered.
    */
   double escape_radius = 6.0;
   int occupied_threshold = kDefaultOccupiedThreshold;
@@ -150,7 +154,7 @@ private:
    * along the search and one f value's cells wait in one bucket (LIFO: deeper cells first).
    * A step raises f by at most twice its cost, so kBucketCount circular buckets suffice.
    */
-  static constexpr std::size_t kBucketCount = 4096;
+  static constexpr std::size_t kBucketCount = 8192;
   std::vector<std::vector<uint32_t>> buckets_;
   std::vector<uint32_t> f_;        ///< f value a cell was queued with (stale entries are skipped)
   std::size_t expanded_ = 0;

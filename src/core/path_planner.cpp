@@ -108,13 +108,13 @@ PathPlanner::PathPlanner(PlannerOptions options) : options_(options), buckets_(k
     throw std::invalid_argument("escape_radius must be a finite number >= 0");
   if (options.unknown_cost_factor < 0)
     throw std::invalid_argument("unknown_cost_factor must be >= 0 (0: unknown is impassable)");
-  const uint64_t max_step = static_cast<uint64_t>(kDiagonal) * static_cast<uint64_t>(options.inflated_cost_factor) *
+  const uint64_t max_step = static_cast<uint64_t>(kDiagonal) *
+                            static_cast<uint64_t>(std::max(options.inflated_cost_factor, kEscapeCostFactor)) *
                             static_cast<uint64_t>(std::max(1, options.unknown_cost_factor));
   // Every queued f must stay within kBucketCount of the smallest: a step adds at most its cost
-  // plus one straight-or-diagonal heuristic change, escape seeds differ by their offsets.
-  const double seed_spread = options.escape_radius * (kStraight + 2.0 * kDiagonal);
-  if (2.0 * static_cast<double>(max_step) + seed_spread >= static_cast<double>(kBucketCount))
-    throw std::invalid_argument("inflated_cost_factor * unknown_cost_factor or escape_radius too large for the planner");
+  // plus one diagonal's heuristic change.
+  if (max_step + kDiagonal >= kBucketCount)
+    throw std::invalid_argument("inflated_cost_factor * unknown_cost_factor too large for the planner");
 }
 
 void PathPlanner::resetTouched()
@@ -181,21 +181,23 @@ bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const C
       current = f;
   };
 
-  if (passable(map, layer, map.index(start.row, start.col)))
-    open(start.row, start.col, 0, kSeed);
-  else
-  {
-    const int reach = static_cast<int>(std::ceil(options_.escape_radius));
-    const double e2 = options_.escape_radius * options_.escape_radius;
-    for (int dr = -reach; dr <= reach; ++dr)
-      for (int dc = -reach; dc <= reach; ++dc)
-      {
-        const int r = start.row + dr, c = start.col + dc;
-        if (!map.contains(r, c) || dr * dr + dc * dc > e2 || !passable(map, layer, map.index(r, c)))
-          continue;
-        open(r, c, static_cast<uint32_t>(std::sqrt(static_cast<double>(dr * dr + dc * dc)) * kStraight), kSeed);
-      }
-  }
+  open(start.row, start.col, 0, kSeed);
+  // From an impassable start, inscribed (not lethal) cells near the start may be crossed too.
+  const bool escaping = !passable(map, layer, map.index(start.row, start.col));
+  const double escape2 = options_.escape_radius * options_.escape_radius;
+  const int occ = options_.occupied_threshold;
+  const bool unknown_ok = options_.unknown_cost_factor > 0;
+  auto enterable = [&](int rr, int cc, std::size_t j) {
+    if (passable(map, layer, j))
+      return true;
+    if (!escaping || layer.level(j) != kLevelInscribed)
+      return false;
+    const int8_t v = map.data[j];
+    if (v >= occ || (v < 0 && !unknown_ok))
+      return false;
+    const double dr = rr - start.row, dc = cc - start.col;
+    return dr * dr + dc * dc <= escape2;
+  };
 
   const uint32_t factor = static_cast<uint32_t>(options_.inflated_cost_factor);
   const uint32_t unknown_factor = static_cast<uint32_t>(options_.unknown_cost_factor);
@@ -238,7 +240,7 @@ bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const C
     for (int k = 0; k < 8; ++k)
     {
       const int rr = r + kDr[k], cc = c + kDc[k];
-      pass[k] = rr >= 0 && cc >= 0 && rr < h && cc < w && passable(map, layer, static_cast<std::size_t>(rr * w + cc));
+      pass[k] = rr >= 0 && cc >= 0 && rr < h && cc < w && enterable(rr, cc, static_cast<std::size_t>(rr * w + cc));
     }
     for (int k = 0; k < 8; ++k)
     {
@@ -250,8 +252,11 @@ bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const C
       const int rr = r + kDr[k], cc = c + kDc[k];
       const std::size_t j = static_cast<std::size_t>(rr * w + cc);
       uint32_t step = k < 4 ? kStraight : kDiagonal;
-      if (layer.level(j) == kLevelInflated)
+      const uint8_t level = layer.level(j);
+      if (level == kLevelInflated)
         step *= factor;
+      else if (level == kLevelInscribed)
+        step *= kEscapeCostFactor;
       if (map.data[j] < 0)
         step *= unknown_factor;
       open(rr, cc, g + step, static_cast<uint8_t>(k));

@@ -228,8 +228,25 @@ TEST(PathPlanner, EscapesFromAnInscribedStart)
   std::vector<Cell> path;
   ASSERT_TRUE(planner.plan(view, layer, Cell{ 2, 10 }, 15.5, 10.5, 1.0, path));
   EXPECT_EQ(path.front(), (Cell{ 2, 10 }));
+  // The path leaves the wall straight away: inscribed cells only next to the start, then
+  // passable ones, never a lethal one.
+  bool left = false;
   for (std::size_t k = 1; k < path.size(); ++k)
-    EXPECT_TRUE(planner.passable(view, layer, view.index(path[k].row, path[k].col)));
+  {
+    const bool ok = planner.passable(view, layer, view.index(path[k].row, path[k].col));
+    EXPECT_TRUE(ok || !left) << "back into the inscribed band at " << k;
+    left = left || ok;
+    EXPECT_NE(g[view.index(path[k].row, path[k].col)], 100);
+  }
+  EXPECT_TRUE(left);
+  EXPECT_EQ(path[1].col, 10);  // straight away from the wall
+  // Far from the start, inscribed cells stay closed: a robot-narrow gap is not a way through.
+  std::vector<int8_t> g2(static_cast<std::size_t>(h * w), 0);
+  for (int r = 0; r < h; ++r)
+    g2[static_cast<std::size_t>(r * w + 10)] = (r >= 9 && r < 12) ? 0 : 100;
+  InflationLayer layer2(h, w, 3.6, 5.6);
+  layer2.rebuild(GridView(g2.data(), h, w));
+  EXPECT_FALSE(planner.plan(GridView(g2.data(), h, w), layer2, Cell{ 10, 1 }, 10.5, 18.5, 1.0, path));
 }
 
 TEST(PathPlanner, UnknownCellsOnlyWhenAllowed)

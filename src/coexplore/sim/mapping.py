@@ -72,6 +72,20 @@ class TeamMap:
             self.version += 1
         return changed
 
+    def preload(self, grid: np.ndarray) -> None:
+        """Merges a known map (e.g. a prior map, or the ground truth for navigation tests) into
+        every robot map and the team map (cell-wise max) and updates the inflation layer."""
+        grid = np.asarray(grid)
+        if grid.shape != self.shape:
+            raise ValueError(f"preload: map of shape {grid.shape} does not match {self.shape}")
+        known = np.where(grid < 0, UNKNOWN, np.where(grid >= 65, OCCUPIED, FREE)).astype(np.int8)
+        for own in self.robot_maps:
+            if own is not None:
+                np.maximum(own, known, out=own)
+        np.maximum(self.merged, known, out=self.merged)
+        self.inflation.rebuild(self.merged)
+        self.version += 1
+
     def costmap(self) -> np.ndarray:
         """The navigation costmap of the team map (uint8 ``_core.COST_*`` classes), for display."""
         return self.inflation.costmap(self.merged)

@@ -2,9 +2,9 @@
 
 :class:`Simulator` advances in fixed steps (``time_step``, 0.1 s). Each step, every live robot
 takes a velocity (an external ``cmd_vel`` override if set, else its :class:`Navigator`), moves
-without ever overlapping a solid ground-truth cell (the exact disc test of the C++ core; a move
-into a wall slides along it or is cut short), and at the lidar rate (``scan_period``) casts a
-scan that the mapping integrates according to ``scan_integration``. Robots do not block each
+without ever overlapping a solid ground-truth cell (the exact disc test of the C++ core), and at the lidar rate (``scan_period``) casts a
+scan that the mapping integrates according to ``scan_integration``. A blocked step slides: it
+is projected onto directions up to 75 degrees off the commanded one, the first free one wins. Robots do not block each
 other and do not appear in each other's scans or maps (a documented simplification: the
 paper's planners do not model other robots either).
 
@@ -31,6 +31,11 @@ from coexplore.sim.params import SimParams
 __all__ = ["Robot", "Simulator", "Pose"]
 
 Pose = Tuple[float, float, float]
+
+#: (cos, sin) of the turns tried, in order, when a step would overlap a wall: the step is
+#: projected onto the turned direction (so a robot slides along a wall instead of sticking).
+_SLIDE_DIRECTIONS = [(math.cos(a), math.sin(a)) for deg in (15, 30, 45, 60, 75)
+                     for a in (math.radians(deg), -math.radians(deg))]
 
 
 @dataclass
@@ -173,10 +178,16 @@ class Simulator:
         commanded = math.hypot(dx, dy)
         moved_x, moved_y = 0.0, 0.0
         if commanded > 0:
-            for cx, cy in ((dx, dy), (dx, 0.0), (0.0, dy), (0.5 * dx, 0.5 * dy)):
-                if (cx or cy) and not self.footprint.collides(robot.x + cx, robot.y + cy, p.robot_radius):
-                    moved_x, moved_y = cx, cy
-                    break
+            collides = self.footprint.collides
+            if not collides(robot.x + dx, robot.y + dy, p.robot_radius):
+                moved_x, moved_y = dx, dy
+            else:
+                # Slide: the commanded step projected onto directions turned away from it.
+                for c, s in _SLIDE_DIRECTIONS:
+                    sx, sy = c * (c * dx - s * dy), c * (s * dx + c * dy)
+                    if not collides(robot.x + sx, robot.y + sy, p.robot_radius):
+                        moved_x, moved_y = sx, sy
+                        break
         robot.x += moved_x
         robot.y += moved_y
         moved = math.hypot(moved_x, moved_y)
