@@ -1,6 +1,6 @@
 # coexplore: `make demo` runs one headless exploration, `make test` runs every test.
 SHELL := /bin/bash
-.SHELLFLAGS := -eu -o pipefail -c
+.SHELLFLAGS := -e -o pipefail -c
 # ROS's Python is Debian's /usr/bin/python3: keep /usr/bin first so nothing picks another python3.
 export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
 export ROS_PYTHON_VERSION := 3
@@ -13,7 +13,10 @@ SETUP := source $(WS)/devel/setup.bash
 CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=$(PY) -DCATKIN_ENABLE_TESTING=ON
 export ROS_HOME ?= $(WS)/ros_home
 
-.PHONY: deps build test test-python test-catkin demo clean
+# Python tests that exercise the C++ core through the bindings (run under the sanitizers too)
+SAN_PYTESTS ?= test/python/test_frontiers.py
+
+.PHONY: deps build test test-python test-catkin demo clean sanitize
 
 deps:
 	@if [ "$$(id -u)" -ne 0 ]; then echo "make deps: run as root (apt-get install)"; exit 1; fi
@@ -23,15 +26,35 @@ deps:
 # The workspace's src/coexplore links every top-level entry of the repository but build/: a link
 # to the whole repository would contain the workspace itself, and roslib's resource search
 # (rosrun, rostest, roslaunch) follows links without end.
-build:
-	mkdir -p $(WS)/src
-	if [ -L $(WS)/src/coexplore ]; then rm $(WS)/src/coexplore; fi
-	mkdir -p $(WS)/src/coexplore
-	find $(WS)/src/coexplore -maxdepth 1 -type l -delete
+define link_workspace
+	mkdir -p $(1)/src
+	if [ -L $(1)/src/coexplore ]; then rm $(1)/src/coexplore; fi
+	mkdir -p $(1)/src/coexplore
+	find $(1)/src/coexplore -maxdepth 1 -type l -delete
 	for entry in $(REPO)/*; do \
-	  if [ "$$(basename "$$entry")" != build ]; then ln -sfn "$$entry" $(WS)/src/coexplore/; fi; \
+	  if [ "$$(basename "$$entry")" != build ]; then ln -sfn "$$entry" $(1)/src/coexplore/; fi; \
 	done
+endef
+
+build:
+	$(call link_workspace,$(WS))
 	cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) 2>&1 | tail -n 40
+
+# AddressSanitizer + UndefinedBehaviorSanitizer build of the C++ core, its gtests and the Python
+# bindings in a workspace of its own; runs the gtests and the binding tests under the sanitizers.
+SAN_WS ?= $(REPO)/build/sanitize
+SAN_RUNTIME = $$(gcc -print-file-name=libasan.so):$$(gcc -print-file-name=libubsan.so)
+sanitize:
+	$(call link_workspace,$(SAN_WS))
+	cd $(SAN_WS) && catkin_make -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOEXPLORE_SANITIZE=ON \
+	  -DPYTHON_EXECUTABLE=$(PY) -DCATKIN_ENABLE_TESTING=ON -j$(JOBS) 2>&1 | tail -n 5
+	cd $(SAN_WS) && catkin_make tests -DCOEXPLORE_SANITIZE=ON -j$(JOBS) 2>&1 | tail -n 3
+	export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1; \
+	for t in $(SAN_WS)/devel/lib/coexplore/test_*; do echo "== $$t"; $$t --gtest_brief=1; done
+	source $(SAN_WS)/devel/setup.bash && cd $(REPO) && \
+	  ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 LD_PRELOAD=$(SAN_RUNTIME) \
+	  $(PY) -m pytest -q -p no:cacheprovider $(SAN_PYTESTS)
+	@echo "== make sanitize: C++ core gtests and Python binding tests clean under ASan + UBSan =="
 
 test-catkin:
 	cd $(WS) && catkin_make run_tests $(CATKIN_ARGS) -j$(JOBS) > $(WS)/run_tests.log 2>&1 || true

@@ -77,13 +77,23 @@ FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
            min_frontier_size_m_, options_.distance_downsample);
 }
 
-bool FrontierNode::lookupRobot(const std::string& robot, const std::string& map_frame, geometry_msgs::Pose& pose)
+bool FrontierNode::lookupRobot(const std::string& robot, const std::string& map_frame, const ros::Time& stamp,
+                               geometry_msgs::Pose& pose)
 {
   const std::string frame = robot + "/" + robot_base_frame_;
   try
   {
+    // Prefer the pose at the map's stamp, polled on the wall clock: under a paused (lockstep)
+    // /clock a tf timeout measured in ROS time would never expire. Fall back to the latest pose.
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(transform_timeout_);
+    bool at_stamp = tf_buffer_.canTransform(map_frame, frame, stamp);
+    while (!at_stamp && ros::WallTime::now() < deadline && ros::ok())
+    {
+      ros::WallDuration(0.002).sleep();
+      at_stamp = tf_buffer_.canTransform(map_frame, frame, stamp);
+    }
     const geometry_msgs::TransformStamped t =
-        tf_buffer_.lookupTransform(map_frame, frame, ros::Time(0), ros::Duration(transform_timeout_));
+        tf_buffer_.lookupTransform(map_frame, frame, at_stamp ? stamp : ros::Time(0));
     pose.position.x = t.transform.translation.x;
     pose.position.y = t.transform.translation.y;
     pose.position.z = t.transform.translation.z;
@@ -103,8 +113,14 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
   const std::string problem = occupancyGridProblem(*map);
   if (!problem.empty())
   {
-    ROS_ERROR_THROTTLE(5.0, "frontier_node: dropping map on topic %s: %s", map_sub_.getTopic().c_str(),
-                       problem.c_str());
+    // Throttled per kind of problem, so a different fault is reported at once.
+    const ros::WallTime now = ros::WallTime::now();
+    if (problem.substr(0, 12) != last_map_problem_.substr(0, 12) || (now - last_map_problem_time_).toSec() > 5.0)
+    {
+      ROS_ERROR("frontier_node: dropping map on topic %s: %s", map_sub_.getTopic().c_str(), problem.c_str());
+      last_map_problem_ = problem;
+      last_map_problem_time_ = now;
+    }
     return;
   }
   const GridView grid = gridView(*map);
@@ -122,7 +138,7 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
     geometry_msgs::Pose pose;
     pose.position.x = pose.position.y = pose.position.z = nan;
     pose.orientation.w = 1.0;
-    if (lookupRobot(robots_[i], map->header.frame_id, pose))
+    if (lookupRobot(robots_[i], map->header.frame_id, map->header.stamp, pose))
     {
       const Cell c = pointToCell(map->info, pose.position.x, pose.position.y);
       if (!grid.contains(c))

@@ -29,8 +29,12 @@ public:
 
 private:
   void mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map);
-  /** Looks up the robot's base frame in the map frame; false (and a throttled error) when it can't. */
-  bool lookupRobot(const std::string& robot, const std::string& map_frame, geometry_msgs::Pose& pose);
+  /**
+   * Looks up the robot's base frame in the map frame at @p stamp (waiting up to ~transform_timeout
+   * of wall time), else its latest pose; false (and a throttled error) when there is none.
+   */
+  bool lookupRobot(const std::string& robot, const std::string& map_frame, const ros::Time& stamp,
+                   geometry_msgs::Pose& pose);
 
   ros::NodeHandle nh_;
   ros::Subscriber map_sub_;
@@ -49,6 +53,8 @@ private:
   FrontierCycle cycle_;
   FrontierCycleResult result_;
   std::vector<Cell> robot_cells_;
+  std::string last_map_problem_;
+  ros::WallTime last_map_problem_time_;
 };
 
 }  // namespace coexplore
