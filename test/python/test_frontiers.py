@@ -27,7 +27,10 @@ def reference_frontiers(grid, min_size):
     touches = pad[:-2, 1:-1] | pad[2:, 1:-1] | pad[1:-1, :-2] | pad[1:-1, 2:]
     cells = free & touches
     labels, n = ndimage.label(cells, structure=np.ones((3, 3)))
-    groups = [np.argwhere(labels == k) for k in range(1, n + 1)]  # argwhere is row-major
+    where = np.argwhere(labels > 0)  # row-major
+    order = np.argsort(labels[labels > 0], kind="stable")  # stable: row-major within each label
+    bounds = np.searchsorted(labels[labels > 0][order], np.arange(1, n + 2))
+    groups = [where[order[bounds[k]:bounds[k + 1]]] for k in range(n)]
     groups = [g for g in groups if len(g) >= min_size]
     groups.sort(key=lambda g: (g[0][0], g[0][1]))
     return groups
