@@ -191,8 +191,8 @@ class Episode:
         sim = Simulator(world, self.starts, p, noise_seed=self.seed)
         allocator = TeamAllocator(self.strategy, self.n_robots, self.seed, p)
         start_cells = [world.cell_of(x, y) for x, y, _ in self.starts]
-        explorable = np.flatnonzero(world.explorable_mask(start_cells).ravel())
-        n_explorable = max(1, int(explorable.size))
+        explorable = world.explorable_mask(start_cells)
+        n_explorable = max(1, int(np.count_nonzero(explorable)))
         min_size = min_size_cells(p.min_frontier_size, res)
         tick_steps = p.steps(p.planning_period, "planning_period")
         sample_steps = p.steps(p.sample_period, "sample_period")
@@ -259,7 +259,7 @@ class Episode:
             "strategy_spec": _plain(self.strategy.to_spec()),
             "starts": [list(map(float, s)) for s in self.starts],
             "world_file": str(getattr(world, "path", "")),
-            "explorable_cells": int(explorable.size),
+            "explorable_cells": int(n_explorable),
             "min_frontier_size_cells": int(min_size),
             "n_ticks": stats["ticks"],
             "goals_sent": allocator.goals_sent,

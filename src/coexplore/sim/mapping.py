@@ -47,6 +47,7 @@ class TeamMap:
         self.robot_versions = [0] * n_robots
         self.version = 0
         self.integrations = 0
+        self._count_buffer: Optional[np.ndarray] = None
 
     def robot_map(self, index: int) -> np.ndarray:
         """Robot ``index``'s own map (``map_mode="per_robot"`` only; do not modify it)."""
@@ -90,6 +91,12 @@ class TeamMap:
         """The navigation costmap of the team map (uint8 ``_core.COST_*`` classes), for display."""
         return self.inflation.costmap(self.merged)
 
-    def known_count(self, cells: np.ndarray) -> int:
-        """How many of the flat cell indices ``cells`` are known (free or occupied) in the team map."""
-        return int(np.count_nonzero(self.merged.ravel()[cells] >= 0))
+    def known_count(self, mask: np.ndarray) -> int:
+        """How many cells of the boolean ``mask`` (the team map's shape) are known (free or
+        occupied) in the team map."""
+        if self._count_buffer is None:
+            self._count_buffer = np.empty(self.shape, dtype=bool)
+        buf = self._count_buffer
+        np.greater_equal(self.merged, 0, out=buf)
+        np.logical_and(buf, mask, out=buf)
+        return int(np.count_nonzero(buf))

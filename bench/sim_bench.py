@@ -1,0 +1,150 @@
+#!/usr/bin/python3
+"""Simulator and engine benchmark (issue 4). Prints numbers against the targets; asserts nothing.
+
+1. Ray casting: wall time of one 683-beam, 240 degree, 10.6 m scan (``RayCaster.scan`` through
+   the Python binding, i.e. including the call overhead) at random free poses of the shipped
+   worlds, and of one scan integration.                                 target <= 0.25 ms/scan
+2. Engine real-time factor on office with 5 robots, planning included (sim time / wall time of
+   whole ``Episode.run()`` calls to completion, several seeds).          target >= 100x
+3. Scale: a generated 4000 x 4000-cell office (coexplore.sim.procedural.office_grid, 200 x 200 m)
+   with 50 robots scattered over it, ``map_mode=shared`` (one team map instead of 50 copies) and
+   ``distance_downsample=4`` (wavefront distances on a 4x coarser grid), run for ``--big-time``
+   sim seconds in a child process whose peak RSS is read from getrusage.
+                                                      target >= 1x real time, peak <= 1.5 GB
+
+Run: source <ws>/devel/setup.bash && /usr/bin/python3 bench/sim_bench.py [--quick] [--skip-big]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import resource
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from coexplore import _core
+from coexplore.sim import Episode, load_world
+
+BIG_SIZE = 4000
+BIG_ROBOTS = 50
+
+
+def bench_ray_casting(scans: int) -> None:
+    print("== ray casting (683 beams, 240 deg, 10.6 m) ==")
+    for name in ("office", "maze", "open"):
+        world = load_world(name)
+        caster = _core.RayCaster(world.grid, world.resolution)
+        integrator = _core.ScanIntegrator(world.resolution)
+        checker = _core.FootprintChecker(world.grid, world.resolution)
+        rng = np.random.default_rng(0)
+        free = np.argwhere(world.free_mask)
+        poses = []
+        while len(poses) < 200:
+            r, c = free[rng.integers(len(free))]
+            x, y = (c + 0.5) * world.resolution, (r + 0.5) * world.resolution
+            if not checker.collides(x, y, 0.18):
+                poses.append((x, y, rng.uniform(-math.pi, math.pi)))
+        for pose in poses[:20]:
+            caster.scan(*pose)          # warm up
+        t0 = time.perf_counter()
+        ranges = []
+        for k in range(scans):
+            ranges.append(caster.scan(*poses[k % len(poses)]))
+        cast_ms = (time.perf_counter() - t0) / scans * 1e3
+        grid = np.full(world.grid.shape, -1, dtype=np.int8)
+        t0 = time.perf_counter()
+        for k in range(scans):
+            integrator.integrate(grid, *poses[k % len(poses)], ranges[k])
+        integrate_ms = (time.perf_counter() - t0) / scans * 1e3
+        hits = float(np.mean([np.mean(r < 10.6) for r in ranges[:200]]))
+        print(f"{name:7s} cast {cast_ms:.3f} ms/scan (target <= 0.25: "
+              f"{'ok' if cast_ms <= 0.25 else 'MISSED'}), integrate {integrate_ms:.3f} ms/scan, "
+              f"{hits:.0%} of beams hit")
+
+
+def bench_engine(seeds: int) -> None:
+    print("== engine on office, 5 robots, coexplore, planning included ==")
+    factors = []
+    for seed in range(seeds):
+        s = Episode("office", "coexplore", 5, seed, start_jitter=0.3).run().summary()
+        factor = s["sim_time"] / s["wall_time"]
+        factors.append(factor)
+        print(f"seed {seed}: {s['sim_time']:.0f} s sim in {s['wall_time']:.2f} s wall = "
+              f"{factor:.0f}x real time (completed {s['completed']}, coverage "
+              f"{s['final_coverage']:.3f}, planning cycle p50 {s['cycle_ms_p50']:.1f} ms, "
+              f"p95 {s['cycle_ms_p95']:.1f} ms, {s['plans']} path plans)")
+    total = float(np.mean(factors))
+    print(f"mean {total:.0f}x, min {min(factors):.0f}x real time (target >= 100x: "
+          f"{'ok' if total >= 100 else 'MISSED'})")
+
+
+def big_child(sim_time: float) -> None:
+    """Runs in a child process: the scale benchmark, printing one JSON line."""
+    from coexplore.sim.procedural import office_grid
+    from coexplore.sim.world import World
+    t0 = time.perf_counter()
+    grid = office_grid(BIG_SIZE, BIG_SIZE, 0)
+    world = World(name=f"office{BIG_SIZE}", path=Path(f"<office_grid({BIG_SIZE}, {BIG_SIZE}, 0)>"),
+                  grid=grid, resolution=0.05)
+    checker = _core.FootprintChecker(grid, world.resolution)
+    rng = np.random.default_rng(0)
+    free = np.argwhere(grid == 0)
+    starts = []
+    while len(starts) < BIG_ROBOTS:
+        r, c = free[rng.integers(len(free))]
+        x, y = (c + 0.5) * world.resolution, (r + 0.5) * world.resolution
+        if not checker.collides(x, y, 0.4):
+            starts.append((float(x), float(y), float(rng.uniform(-math.pi, math.pi))))
+    episode = Episode(world, "coexplore", BIG_ROBOTS, 0, starts=starts, max_time=sim_time,
+                      map_mode="shared", distance_downsample=4)
+    setup = time.perf_counter() - t0
+    s = episode.run().summary()
+    peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    print(json.dumps({"setup_s": setup, "sim_time": s["sim_time"], "wall_time": s["wall_time"],
+                      "coverage": s["final_coverage"], "completed": s["completed"],
+                      "cycle_ms_p50": s["cycle_ms_p50"], "cycle_ms_p95": s["cycle_ms_p95"],
+                      "plans": s["plans"], "peak_mb": peak_mb}))
+
+
+def bench_big(sim_time: float) -> None:
+    print(f"== scale: {BIG_SIZE} x {BIG_SIZE} cells, {BIG_ROBOTS} robots, map_mode=shared, "
+          f"distance_downsample=4, {sim_time:.0f} s sim ==")
+    proc = subprocess.run([sys.executable, __file__, "--big-child", str(sim_time)],
+                          capture_output=True, text=True)
+    if proc.returncode != 0:
+        print("scale run failed:\n" + proc.stderr[-2000:])
+        return
+    r = json.loads(proc.stdout.strip().splitlines()[-1])
+    factor = r["sim_time"] / r["wall_time"]
+    print(f"{r['sim_time']:.0f} s sim in {r['wall_time']:.1f} s wall = {factor:.2f}x real time "
+          f"(target >= 1x: {'ok' if factor >= 1 else 'MISSED'}); coverage {r['coverage']:.3f}; "
+          f"planning cycle p50 {r['cycle_ms_p50']:.0f} ms, p95 {r['cycle_ms_p95']:.0f} ms; "
+          f"{r['plans']} path plans; world set-up {r['setup_s']:.1f} s")
+    print(f"peak memory {r['peak_mb']:.0f} MB (target <= 1536 MB: "
+          f"{'ok' if r['peak_mb'] <= 1536 else 'MISSED'})")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--quick", action="store_true", help="fewer scans/seeds, short scale run")
+    parser.add_argument("--skip-big", action="store_true", help="skip the 4000^2 scale run")
+    parser.add_argument("--big-time", type=float, default=None,
+                        help="sim seconds of the scale run (default 300; 60 with --quick)")
+    parser.add_argument("--big-child", type=float, default=None, help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.big_child is not None:
+        big_child(args.big_child)
+        return
+    bench_ray_casting(500 if args.quick else 3000)
+    bench_engine(1 if args.quick else 3)
+    if not args.skip_big:
+        bench_big(args.big_time or (60.0 if args.quick else 300.0))
+
+
+if __name__ == "__main__":
+    main()
