@@ -62,3 +62,85 @@ def free_cells_near(grid: np.ndarray, count: int, seed: int) -> np.ndarray:
         raise ValueError(f"grid has {len(free)} free cells, fewer than the {count} requested")
     rng = np.random.default_rng(seed)
     return free[rng.choice(len(free), size=count, replace=False)]
+
+
+def corridor_grid(height: int, width: int, seed: int, *, corridor: int = 20, wall: int = 20) -> np.ndarray:
+    """A maze of ``corridor``-cell corridors between ``wall``-cell walls (randomised depth-first
+    carving on a lattice of ``corridor + wall`` cells, plus a few extra openings for loops)."""
+    pitch = corridor + wall
+    rows, cols = (height - wall) // pitch, (width - wall) // pitch
+    if rows < 1 or cols < 1:
+        raise ValueError(f"corridor_grid needs at least {pitch + wall} cells per side, got {height}x{width}")
+    rng = np.random.default_rng(seed)
+    grid = np.full((height, width), 100, dtype=np.int8)
+
+    def carve(r0: int, c0: int, r1: int, c1: int) -> None:
+        grid[r0:r1, c0:c1] = 0
+
+    def cell_box(r: int, c: int):
+        top, left = wall + r * pitch, wall + c * pitch
+        return top, left, top + corridor, left + corridor
+
+    visited = np.zeros((rows, cols), dtype=bool)
+    stack = [(int(rng.integers(rows)), int(rng.integers(cols)))]
+    visited[stack[0]] = True
+    carve(*cell_box(*stack[0]))
+    while stack:
+        r, c = stack[-1]
+        options = [(r + dr, c + dc) for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1))
+                   if 0 <= r + dr < rows and 0 <= c + dc < cols and not visited[r + dr, c + dc]]
+        if not options:
+            stack.pop()
+            continue
+        nr, nc = options[int(rng.integers(len(options)))]
+        a, b = cell_box(r, c), cell_box(nr, nc)
+        carve(min(a[0], b[0]), min(a[1], b[1]), max(a[2], b[2]), max(a[3], b[3]))
+        visited[nr, nc] = True
+        stack.append((nr, nc))
+    for _ in range(max(1, rows * cols // 8)):  # loops
+        r, c = int(rng.integers(rows)), int(rng.integers(cols))
+        nr, nc = (r + 1, c) if rng.uniform() < 0.5 else (r, c + 1)
+        if nr < rows and nc < cols:
+            a, b = cell_box(r, c), cell_box(nr, nc)
+            carve(min(a[0], b[0]), min(a[1], b[1]), max(a[2], b[2]), max(a[3], b[3]))
+    return grid
+
+
+def cave_grid(height: int, width: int, seed: int, *, fill: float = 0.45, smoothing: int = 5,
+              scale: int = 10) -> np.ndarray:
+    """A cave: cellular-automaton smoothing of random rock on a ``scale``-times coarser lattice,
+    upsampled, with a closed outer wall. Only the component connected to the largest open area
+    stays free (the rest becomes rock) so that every free cell is explorable."""
+    from scipy import ndimage
+
+    rng = np.random.default_rng(seed)
+    h, w = max(3, height // scale), max(3, width // scale)
+    rock = rng.uniform(size=(h, w)) < fill
+    for _ in range(smoothing):
+        neighbours = ndimage.convolve(rock.astype(np.int8), np.ones((3, 3), dtype=np.int8), mode="constant", cval=1)
+        rock = neighbours >= 5
+    rock[0, :] = rock[-1, :] = rock[:, 0] = rock[:, -1] = True
+    labels, n = ndimage.label(~rock)
+    if n == 0:
+        raise ValueError(f"cave_grid(seed={seed}) produced no open space; try a lower fill")
+    largest = 1 + int(np.argmax(ndimage.sum_labels(np.ones_like(labels), labels, index=np.arange(1, n + 1))))
+    open_coarse = labels == largest
+    grid = np.where(np.kron(open_coarse, np.ones((scale, scale), dtype=bool)), 0, 100).astype(np.int8)
+    out = np.full((height, width), 100, dtype=np.int8)
+    out[:min(height, grid.shape[0]), :min(width, grid.shape[1])] = grid[:height, :width]
+    out[:2, :] = out[-2:, :] = 100
+    out[:, :2] = out[:, -2:] = 100
+    return out
+
+
+#: Generators of :func:`random_grid`, by name.
+KINDS = {"rooms": office_grid, "corridors": corridor_grid, "caves": cave_grid}
+
+
+def random_grid(kind: str, height: int, width: int, seed: int) -> np.ndarray:
+    """A procedurally generated ground-truth grid of the given ``kind`` (rooms, corridors, caves)."""
+    try:
+        generator = KINDS[kind]
+    except KeyError:
+        raise ValueError(f"unknown world kind {kind!r}; valid: {', '.join(KINDS)}") from None
+    return generator(height, width, seed)
