@@ -64,6 +64,7 @@ class Navigator:
         self.goal_yaw: Optional[float] = None
         self.abort_reason = ""
         self.path: Optional[np.ndarray] = None       # (K, 2) grid-frame points (m)
+        self._points: list = []                      # the same as tuples (fast to scan)
         self.plans = 0
         self.aborted = 0
         self.succeeded = 0
@@ -188,20 +189,26 @@ class Navigator:
             return False
         self.path = (cells[:, ::-1].astype(np.float64) + 0.5) * res   # (row, col) -> (x, y) centres
         self.path[0] = (x, y)                                            # start from where we are
+        self._points = [tuple(p) for p in self.path.tolist()]
         self._index = 0
         return True
 
     def _carrot(self, x: float, y: float) -> Tuple[float, float]:
         """The path point ``lookahead`` ahead of the robot's progress along the path."""
-        path = self.path
-        k = path.shape[0]
+        pts = self._points
+        k = len(pts)
         lo = self._index
-        hi = min(k, lo + PROGRESS_WINDOW)
-        window = path[lo:hi]
-        d2 = (window[:, 0] - x) ** 2 + (window[:, 1] - y) ** 2
-        self._index = lo + int(np.argmin(d2))
-        ahead = path[self._index:min(k, self._index + PROGRESS_WINDOW)]
-        far = np.flatnonzero((ahead[:, 0] - x) ** 2 + (ahead[:, 1] - y) ** 2
-                             >= self.params.lookahead ** 2)
-        j = self._index + int(far[0]) if far.size else min(k, self._index + PROGRESS_WINDOW) - 1
-        return float(path[j, 0]), float(path[j, 1])
+        best, best_d2 = lo, math.inf
+        for j in range(lo, min(k, lo + PROGRESS_WINDOW)):     # progress: nearest path point ahead
+            px, py = pts[j]
+            d2 = (px - x) * (px - x) + (py - y) * (py - y)
+            if d2 < best_d2:
+                best, best_d2 = j, d2
+        self._index = best
+        reach2 = self.params.lookahead ** 2
+        end = min(k, best + PROGRESS_WINDOW)
+        for j in range(best, end):
+            px, py = pts[j]
+            if (px - x) * (px - x) + (py - y) * (py - y) >= reach2:
+                return px, py
+        return pts[end - 1]
