@@ -16,7 +16,7 @@ export ROS_HOME ?= $(WS)/ros_home
 # Python tests that exercise the C++ core through the bindings (run under the sanitizers too)
 SAN_PYTESTS ?= test/python/test_frontiers.py test/python/test_property_frontiers.py
 
-.PHONY: deps build test test-python test-catkin demo clean sanitize
+.PHONY: deps build test test-python test-catkin demo clean sanitize test-slow
 
 deps:
 	@if [ "$$(id -u)" -ne 0 ]; then echo "make deps: run as root (apt-get install)"; exit 1; fi
@@ -63,6 +63,11 @@ test-catkin:
 
 test-python:
 	$(SETUP) && cd $(REPO) && $(PY) -m pytest -q test/python
+
+# Slow checks kept out of `make test`: every shipped world explored by every strategy (issue 4).
+SLOW_ARGS ?=
+test-slow: build
+	$(SETUP) && cd $(REPO) && $(PY) test/slow/sim_exploration.py --workers $(JOBS) $(SLOW_ARGS)
 
 test: deps build
 	@status=0; \

@@ -5,7 +5,8 @@ max_time, across strategies, team sizes and seeds. Exit code 1 if any run falls 
 The default `make test` runs a light version (test/python/test_sim_engine.py: 3 robots, seed 0,
 coexplore and nearest). This one runs, by default, every registered strategy with 3 robots on
 seeds 0-2 (72 runs); ``--full`` adds 2, 4 and 5 robots and seeds 0-4 (480 runs, the paper's
-configurations); ``--jitter`` turns start jitter on so seeds differ.
+configurations); ``--paper`` uses bench/paper.yaml's randomness (start jitter 0.3 m / 0.5 rad
+and 0.01 m range noise), so seeds differ.
 
 Run: source <ws>/devel/setup.bash && /usr/bin/python3 test/slow/sim_exploration.py [--full]
      [--workers 2] [--worlds maze office] [--strategies coexplore nearest]
@@ -37,13 +38,14 @@ def main() -> int:
                         help="default: every registered strategy")
     parser.add_argument("--robots", nargs="+", type=int, default=None)
     parser.add_argument("--seeds", type=int, default=None, help="number of seeds")
-    parser.add_argument("--jitter", action="store_true", help="start_jitter=0.3, start_yaw_jitter=0.5")
+    parser.add_argument("--paper", action="store_true",
+                        help="start_jitter=0.3, start_yaw_jitter=0.5, range_noise=0.01")
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args()
     strategies = args.strategies or strategy_names()
     robots = args.robots or ([2, 3, 4, 5] if args.full else [3])
     seeds = range(args.seeds if args.seeds is not None else (5 if args.full else 3))
-    params = {"start_jitter": 0.3, "start_yaw_jitter": 0.5} if args.jitter else {}
+    params = {"start_jitter": 0.3, "start_yaw_jitter": 0.5, "range_noise": 0.01} if args.paper else {}
     jobs = [(w, s, n, k, params) for w, s, n, k in itertools.product(args.worlds, strategies, robots, seeds)]
     print(f"{len(jobs)} runs on {args.workers} workers", flush=True)
     start = time.perf_counter()

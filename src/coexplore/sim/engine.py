@@ -41,7 +41,8 @@ from coexplore.sim.allocator import TeamAllocator
 from coexplore.sim.params import SimParams
 from coexplore.sim.simulator import Simulator
 
-__all__ = ["Episode", "EpisodeResult", "COVERAGE_LEVELS", "resolve_strategy", "resolve_world"]
+__all__ = ["Episode", "EpisodeResult", "COVERAGE_LEVELS", "resolve_strategy", "resolve_world",
+           "start_poses"]
 
 #: Coverage levels whose first reaching time is reported as t_90, t_95, t_99.
 COVERAGE_LEVELS = (0.90, 0.95, 0.99)
@@ -117,6 +118,52 @@ def _copy(value):
     return value
 
 
+def start_poses(world, n_robots: int, seed: int, params: SimParams,
+                starts: Optional[Sequence[Sequence[float]]] = None) -> List[tuple]:
+    """The map-frame start poses of a run: ``starts`` if given, else the world's (or, for a world
+    without ``starts``, seeded ones, see ``World.starts_for``), then moved by the seeded start
+    jitter (``start_jitter`` m, ``start_yaw_jitter`` rad; a moved start keeps clear of walls and is
+    reachable from the original by a straight collision-free move, so it stays in the same free
+    space). The same arguments always give the same poses (a ROS driver can call this too)."""
+    # The allocation uses numpy.random.default_rng(seed) itself, as allocator_node's ~seed does.
+    start_seed, jitter_seed = np.random.SeedSequence(int(seed)).spawn(2)
+    if starts is not None:
+        if len(starts) != n_robots:
+            raise ValueError(f"starts: {len(starts)} poses given for {n_robots} robots")
+        base = [tuple(float(v) for v in s) + ((0.0,) if len(s) == 2 else ()) for s in starts]
+    else:
+        base = [tuple(map(float, s)) for s in world.starts_for(n_robots, np.random.default_rng(start_seed))]
+    if params.start_jitter <= 0 and params.start_yaw_jitter <= 0:
+        return base
+    rng = np.random.default_rng(jitter_seed)
+    frame = GridFrame(world.resolution, world.origin)
+    checker = _core.FootprintChecker(np.ascontiguousarray(world.grid, dtype=np.int8), world.resolution)
+    clearance = params.robot_radius + JITTER_CLEARANCE
+
+    def reachable(x0, y0, x1, y1) -> bool:
+        steps = max(1, int(math.ceil(math.hypot(x1 - x0, y1 - y0) / 0.02)))
+        for k in range(1, steps + 1):
+            gx, gy = frame.to_grid(x0 + (x1 - x0) * k / steps, y0 + (y1 - y0) * k / steps)
+            if checker.collides(gx, gy, clearance):
+                return False
+        return True
+
+    out = []
+    for x, y, yaw in base:
+        chosen = (x, y, yaw)
+        for _ in range(JITTER_TRIES):
+            r = params.start_jitter * math.sqrt(rng.uniform())
+            a = rng.uniform(-math.pi, math.pi)
+            dyaw = rng.uniform(-params.start_yaw_jitter, params.start_yaw_jitter) \
+                if params.start_yaw_jitter > 0 else 0.0
+            cx, cy = x + r * math.cos(a), y + r * math.sin(a)
+            if reachable(x, y, cx, cy):
+                chosen = (cx, cy, math.atan2(math.sin(yaw + dyaw), math.cos(yaw + dyaw)))
+                break
+        out.append(chosen)
+    return out
+
+
 class Episode:
     """One exploration run. See the module docstring for the schedule.
 
@@ -145,41 +192,7 @@ class Episode:
         self.n_robots = int(n_robots)
         self.seed = int(seed)
         self.params = SimParams.from_overrides(params)
-        # The allocation uses numpy.random.default_rng(seed) itself, as allocator_node's ~seed.
-        seeds = np.random.SeedSequence(self.seed).spawn(2)
-        self._start_rng = np.random.default_rng(seeds[0])
-        self._jitter_rng = np.random.default_rng(seeds[1])
-        self.frame = GridFrame(self.world.resolution, self.world.origin)
-        if starts is not None:
-            if len(starts) != self.n_robots:
-                raise ValueError(f"starts: {len(starts)} poses given for {self.n_robots} robots")
-            base = [tuple(float(v) for v in s) + ((0.0,) if len(s) == 2 else ()) for s in starts]
-        else:
-            base = list(self.world.starts_for(self.n_robots, self._start_rng))
-        self.starts = self._jitter(base)
-
-    # -- set-up ------------------------------------------------------------------------------------
-    def _jitter(self, starts: List[tuple]) -> List[tuple]:
-        p = self.params
-        if p.start_jitter <= 0 and p.start_yaw_jitter <= 0:
-            return [tuple(map(float, s)) for s in starts]
-        checker = _core.FootprintChecker(np.ascontiguousarray(self.world.grid, dtype=np.int8),
-                                         self.world.resolution)
-        out = []
-        for x, y, yaw in starts:
-            chosen = (float(x), float(y), float(yaw))
-            for _ in range(JITTER_TRIES):
-                r = p.start_jitter * math.sqrt(self._jitter_rng.uniform())
-                a = self._jitter_rng.uniform(-math.pi, math.pi)
-                dyaw = self._jitter_rng.uniform(-p.start_yaw_jitter, p.start_yaw_jitter) \
-                    if p.start_yaw_jitter > 0 else 0.0
-                cx, cy = x + r * math.cos(a), y + r * math.sin(a)
-                gx, gy = self.frame.to_grid(cx, cy)
-                if not checker.collides(gx, gy, p.robot_radius + JITTER_CLEARANCE):
-                    chosen = (cx, cy, math.atan2(math.sin(yaw + dyaw), math.cos(yaw + dyaw)))
-                    break
-            out.append(chosen)
-        return out
+        self.starts = start_poses(self.world, self.n_robots, self.seed, self.params, starts)
 
     # -- the run -----------------------------------------------------------------------------------
     def run(self) -> EpisodeResult:
