@@ -5,7 +5,8 @@
  *
  * Costs are integers (70 per straight step, 99 per diagonal step), so a bucket queue (Dial's
  * algorithm) replaces the binary heap; 99/70 = 1.414286 overestimates sqrt(2) by 0.005 %, which
- * bounds the relative error of every returned distance.
+ * bounds the relative error of every returned distance. One padded array holds both the
+ * distances and the obstacles (blocked = 0), so the hot loop touches a single array.
  */
 #ifndef COEXPLORE_WAVEFRONT_H
 #define COEXPLORE_WAVEFRONT_H
@@ -74,8 +75,12 @@ public:
 
 private:
   static constexpr uint32_t kInfinity = std::numeric_limits<uint32_t>::max();
-  static constexpr uint8_t kPass = 1;    ///< flag: the wave may enter the cell
-  static constexpr uint8_t kTarget = 2;  ///< flag: a target of the current search, not yet settled
+  /** Distance value of cells the wave may not enter (and of the padding border). */
+  static constexpr uint32_t kBlocked = 0;
+  /** Distances are stored offset by one so that 0 can mean "blocked". */
+  static constexpr uint32_t kOrigin = 1;
+  /** Bucket steps between two checks of whether every target is settled (one straight step). */
+  static constexpr uint32_t kTargetCheckInterval = kStraightCost;
 
   bool traversable(int8_t v) const
   {
@@ -86,20 +91,22 @@ private:
   {
     return static_cast<std::size_t>(c.row + 1) * padded_width_ + static_cast<std::size_t>(c.col + 1);
   }
-  void buildFlags(const GridView& grid);
-  /** Runs Dial's algorithm from the seeded buckets; stops once targets_left_ reaches 0 if stop_at_targets. */
-  void propagate(bool stop_at_targets);
+  /** Builds template_: kInfinity on enterable cells, kBlocked elsewhere and on the border. */
+  void buildTemplate(const GridView& grid);
+  /** Runs Dial's algorithm from the seeded buckets; stops once every pending target is settled. */
+  void propagate();
+  /** Starts the wave at @p source (a source on an unknown cell expands without being enterable). */
   void seed(const GridView& grid, const Cell& source);
-  /** One early-stopping search; flags_ must already describe @p grid. */
+  /** One early-stopping search; template_ must already describe @p grid. */
   void searchFrom(const GridView& grid, const Cell& source, const std::vector<Cell>& targets,
                   std::vector<double>& out);
 
   TraversalOptions options_;
   std::size_t padded_width_ = 0;
-  std::vector<uint32_t> dist_;                  ///< padded layout, integer cost units
-  std::vector<uint8_t> flags_;                  ///< padded layout, kPass | kTarget
+  std::vector<uint32_t> template_;              ///< padded layout, kInfinity or kBlocked
+  std::vector<uint32_t> dist_;                  ///< padded layout, kOrigin + integer cost
+  std::vector<uint32_t> pending_targets_;       ///< padded indices of targets not yet settled
   std::vector<std::vector<uint32_t>> buckets_;  ///< circular bucket queue, kDiagonalCost + 1 buckets
-  std::size_t targets_left_ = 0;
   std::size_t settled_ = 0;
 };
 

@@ -23,16 +23,16 @@ void requireInside(const GridView& grid, const Cell& c, const char* what)
 
 Wavefront::Wavefront(TraversalOptions options) : options_(options), buckets_(kBucketCount) {}
 
-void Wavefront::buildFlags(const GridView& grid)
+void Wavefront::buildTemplate(const GridView& grid)
 {
   padded_width_ = static_cast<std::size_t>(grid.width) + 2;
-  flags_.assign(padded_width_ * (static_cast<std::size_t>(grid.height) + 2), 0);
+  template_.assign(padded_width_ * (static_cast<std::size_t>(grid.height) + 2), kBlocked);
   for (int r = 0; r < grid.height; ++r)
   {
     const int8_t* row = grid.data + grid.index(r, 0);
-    uint8_t* out = flags_.data() + padded(Cell{ r, 0 });
+    uint32_t* out = template_.data() + padded(Cell{ r, 0 });
     for (int c = 0; c < grid.width; ++c)
-      out[c] = traversable(row[c]) ? kPass : 0;
+      out[c] = traversable(row[c]) ? kInfinity : kBlocked;
   }
 }
 
@@ -40,30 +40,79 @@ void Wavefront::seed(const GridView& grid, const Cell& source)
 {
   if (isOccupied(grid.at(source.row, source.col), options_.occupied_threshold))
     return;  // a source inside an obstacle reaches nothing
-  const std::size_t i = padded(source);
-  if (dist_[i] != 0)
+  const uint32_t i = static_cast<uint32_t>(padded(source));
+  uint32_t* dist = dist_.data();
+  if (dist[i] != kBlocked)
   {
-    dist_[i] = 0;
-    buckets_[0].push_back(static_cast<uint32_t>(i));
+    if (dist[i] != kOrigin)
+    {
+      dist[i] = kOrigin;
+      buckets_[kOrigin].push_back(i);
+    }
+    return;
   }
+  // The robot stands on a cell the wave may not enter (e.g. still unknown): expand it by hand,
+  // leaving it blocked so that it never opens a corner for a diagonal step.
+  const uint32_t w = static_cast<uint32_t>(padded_width_);
+  const bool pu = dist[i - w] != kBlocked, pd = dist[i + w] != kBlocked;
+  const bool pl = dist[i - 1] != kBlocked, pr = dist[i + 1] != kBlocked;
+  auto relax = [&](uint32_t j, uint32_t nd) {
+    if (nd < dist[j])
+    {
+      dist[j] = nd;
+      buckets_[nd % kBucketCount].push_back(j);
+    }
+  };
+  const uint32_t ds = kOrigin + kStraightCost, dd = kOrigin + kDiagonalCost;
+  if (pu)
+    relax(i - w, ds);
+  if (pd)
+    relax(i + w, ds);
+  if (pl)
+    relax(i - 1, ds);
+  if (pr)
+    relax(i + 1, ds);
+  if (pu && pl && dist[i - w - 1] != kBlocked)
+    relax(i - w - 1, dd);
+  if (pu && pr && dist[i - w + 1] != kBlocked)
+    relax(i - w + 1, dd);
+  if (pd && pl && dist[i + w - 1] != kBlocked)
+    relax(i + w - 1, dd);
+  if (pd && pr && dist[i + w + 1] != kBlocked)
+    relax(i + w + 1, dd);
 }
 
-void Wavefront::propagate(bool stop_at_targets)
+void Wavefront::propagate()
 {
-  // The border of the padded layout is never passable, so neighbours need no bounds checks.
-  // Buckets are drained whole: every step costs more than 0 and less than kBucketCount, so
-  // neighbours always land in two other buckets, whose references are hoisted out of the loop.
+  // Blocked cells and the padding border hold 0, so "nd < dist[j]" never enters them and the
+  // neighbours need no bounds checks. Buckets are drained whole: every step costs more than 0
+  // and less than kBucketCount, so neighbours always land in two other buckets.
   const uint32_t w = static_cast<uint32_t>(padded_width_);
-  const uint8_t* flags = flags_.data();
-  uint8_t* target_flags = flags_.data();
   uint32_t* dist = dist_.data();
   std::size_t pending = 0;
   for (const auto& b : buckets_)
     pending += b.size();
   settled_ = 0;
-  bool done = false;
-  for (uint32_t current = 0; pending > 0 && !done; ++current)
+  const bool stop_at_targets = !pending_targets_.empty();
+  // Live distances always lie in [current, current + kDiagonalCost]: exactly kBucketCount buckets.
+  for (uint32_t current = kOrigin; pending > 0; ++current)
   {
+    if (stop_at_targets && current % kTargetCheckInterval == 0)
+    {
+      // Every bucket below `current` is drained: targets with smaller distances are settled.
+      for (std::size_t k = 0; k < pending_targets_.size();)
+      {
+        if (dist[pending_targets_[k]] < current)
+        {
+          pending_targets_[k] = pending_targets_.back();
+          pending_targets_.pop_back();
+        }
+        else
+          ++k;
+      }
+      if (pending_targets_.empty())
+        break;
+    }
     std::vector<uint32_t>& bucket = buckets_[current % kBucketCount];
     if (bucket.empty())
       continue;
@@ -78,17 +127,8 @@ void Wavefront::propagate(bool stop_at_targets)
       if (dist[i] != current)
         continue;  // stale entry: the cell was settled earlier at a smaller distance
       ++settled_;
-      if (stop_at_targets && (target_flags[i] & kTarget))
-      {
-        target_flags[i] &= static_cast<uint8_t>(~kTarget);
-        if (--targets_left_ == 0)
-        {
-          done = true;
-          break;
-        }
-      }
-      const bool pu = flags[i - w] & kPass, pd = flags[i + w] & kPass;
-      const bool pl = flags[i - 1] & kPass, pr = flags[i + 1] & kPass;
+      const bool pu = dist[i - w] != kBlocked, pd = dist[i + w] != kBlocked;
+      const bool pl = dist[i - 1] != kBlocked, pr = dist[i + 1] != kBlocked;
       std::size_t pushed = 0;
       auto relax = [&](std::vector<uint32_t>& into, uint32_t j, uint32_t nd) {
         if (nd < dist[j])
@@ -98,22 +138,18 @@ void Wavefront::propagate(bool stop_at_targets)
           ++pushed;
         }
       };
-      if (pu)
-        relax(straight, i - w, ds);
-      if (pd)
-        relax(straight, i + w, ds);
-      if (pl)
-        relax(straight, i - 1, ds);
-      if (pr)
-        relax(straight, i + 1, ds);
+      relax(straight, i - w, ds);
+      relax(straight, i + w, ds);
+      relax(straight, i - 1, ds);
+      relax(straight, i + 1, ds);
       // A diagonal step needs both side cells open: it may not cut a blocked corner.
-      if (pu && pl && (flags[i - w - 1] & kPass))
+      if (pu && pl)
         relax(diagonal, i - w - 1, dd);
-      if (pu && pr && (flags[i - w + 1] & kPass))
+      if (pu && pr)
         relax(diagonal, i - w + 1, dd);
-      if (pd && pl && (flags[i + w - 1] & kPass))
+      if (pd && pl)
         relax(diagonal, i + w - 1, dd);
-      if (pd && pr && (flags[i + w + 1] & kPass))
+      if (pd && pr)
         relax(diagonal, i + w + 1, dd);
       pending += pushed;
     }
@@ -129,7 +165,7 @@ void Wavefront::distancesFrom(const GridView& grid, const Cell& source, const st
   requireInside(grid, source, "source");
   for (const Cell& t : targets)
     requireInside(grid, t, "target");
-  buildFlags(grid);
+  buildTemplate(grid);
   searchFrom(grid, source, targets, out);
 }
 
@@ -139,28 +175,28 @@ void Wavefront::searchFrom(const GridView& grid, const Cell& source, const std::
   out.assign(targets.size(), std::numeric_limits<double>::infinity());
   if (targets.empty())
     return;
-  dist_.assign(flags_.size(), kInfinity);
-  targets_left_ = 0;
+  dist_ = template_;
+  const bool source_usable = !isOccupied(grid.at(source.row, source.col), options_.occupied_threshold);
+  pending_targets_.clear();
   for (const Cell& t : targets)
-  {
-    uint8_t& f = flags_[padded(t)];
-    if (!(f & kTarget))
-    {
-      f |= kTarget;
-      ++targets_left_;
-    }
-  }
+    if (template_[padded(t)] != kBlocked && !(t == source))
+      pending_targets_.push_back(static_cast<uint32_t>(padded(t)));
+  if (pending_targets_.empty())
+    pending_targets_.push_back(static_cast<uint32_t>(padded(source)));  // nothing to wait for: settles at once
   seed(grid, source);
-  propagate(true);
+  propagate();
   const double scale = 1.0 / kStraightCost;
   for (std::size_t k = 0; k < targets.size(); ++k)
   {
-    const std::size_t i = padded(targets[k]);
-    if (dist_[i] != kInfinity)
-      out[k] = dist_[i] * scale;
+    if (targets[k] == source)
+    {
+      out[k] = source_usable ? 0.0 : std::numeric_limits<double>::infinity();
+      continue;
+    }
+    const uint32_t d = dist_[padded(targets[k])];
+    if (d != kInfinity && d != kBlocked)
+      out[k] = (d - kOrigin) * scale;
   }
-  for (const Cell& t : targets)  // unsettled (unreachable) targets keep their flag otherwise
-    flags_[padded(t)] &= static_cast<uint8_t>(~kTarget);
 }
 
 void Wavefront::distances(const GridView& grid, const std::vector<Cell>& sources, const std::vector<Cell>& targets,
@@ -173,7 +209,7 @@ void Wavefront::distances(const GridView& grid, const std::vector<Cell>& sources
   out.assign(sources.size() * targets.size(), std::numeric_limits<double>::infinity());
   if (sources.empty() || targets.empty())
     return;
-  buildFlags(grid);
+  buildTemplate(grid);
   std::vector<double> row;
   for (std::size_t s = 0; s < sources.size(); ++s)
   {
@@ -186,20 +222,25 @@ void Wavefront::field(const GridView& grid, const std::vector<Cell>& sources, st
 {
   for (const Cell& s : sources)
     requireInside(grid, s, "source");
-  buildFlags(grid);
-  dist_.assign(flags_.size(), kInfinity);
+  buildTemplate(grid);
+  dist_ = template_;
+  pending_targets_.clear();
   for (const Cell& s : sources)
     seed(grid, s);
-  propagate(false);
+  propagate();
   out.resize(grid.size());
   const float scale = 1.0f / kStraightCost;
+  const float inf = std::numeric_limits<float>::infinity();
   for (int r = 0; r < grid.height; ++r)
   {
     const uint32_t* d = dist_.data() + padded(Cell{ r, 0 });
     float* o = out.data() + grid.index(r, 0);
     for (int c = 0; c < grid.width; ++c)
-      o[c] = d[c] == kInfinity ? std::numeric_limits<float>::infinity() : d[c] * scale;
+      o[c] = (d[c] == kInfinity || d[c] == kBlocked) ? inf : (d[c] - kOrigin) * scale;
   }
+  for (const Cell& s : sources)  // a source on a cell the wave may not enter is still at 0
+    if (!isOccupied(grid.at(s.row, s.col), options_.occupied_threshold))
+      out[grid.index(s.row, s.col)] = 0.0f;
 }
 
 }  // namespace coexplore
