@@ -9,6 +9,9 @@ RngLike = Union[np.random.Generator, int, np.integer, None]
 
 #: Seed used when a caller passes ``rng=None``: results stay reproducible even then.
 DEFAULT_SEED = 0
+#: Largest accepted cost weight. Only the ratios of the weights matter; the bound keeps the cost
+#: matrix and the Hungarian penalty (N times the largest cost, plus 1) finite and exact enough.
+MAX_WEIGHT = 1e6
 
 
 def check_distances(distances) -> np.ndarray:
@@ -81,13 +84,14 @@ def as_rng(rng: RngLike) -> np.random.Generator:
 
 
 def check_weight(value, name: str) -> float:
-    """A weight must be a finite number ``>= 0``."""
+    """A weight must be a finite number in ``[0, MAX_WEIGHT]``."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer,
                                                                       np.floating)):
         raise ValueError(f"weight {name!r} must be a number, got {value!r}")
     value = float(value)
-    if not np.isfinite(value) or value < 0:
-        raise ValueError(f"weight {name!r} must be a finite number >= 0, got {value!r}")
+    if not np.isfinite(value) or value < 0 or value > MAX_WEIGHT:
+        raise ValueError(f"weight {name!r} must be a finite number in [0, {MAX_WEIGHT:g}] (only "
+                         f"ratios matter), got {value!r}")
     return value
 
 
