@@ -1,0 +1,6 @@
+# recorder_node defaults (docs/ros_nodes.md)
+results_dir: ""            # where summary.json, series.csv, goals.csv, map.png go; empty: $ROS_HOME/coexplore_results/<world>_<strategy>_<N>robots_seed<seed>
+max_time: 1800.0           # s (sim): the run ends here when exploration is not done before
+sim_node: sim_node         # node whose private parameters describe the run (world, robots, seed, engine parameters)
+allocator_node: allocator_node  # strategy and allocation parameters are read from here
+frontier_node: frontier_node    # min_frontier_size and distance_downsample are read from here

@@ -1,0 +1,25 @@
+# sim_node defaults (loaded into the node's private namespace by launch/sim.launch; docs/ros_nodes.md)
+world: office              # shipped world name (maze, office, open) or a map_server world YAML path
+robots: 3                  # robots robot_0 ... robot_{N-1}
+seed: 0                    # start poses/jitter and noise (the allocator's ~seed seeds the allocation)
+realtime_factor: 1.0       # sim seconds per wall second; 0 = as fast as possible
+lockstep: false            # true: hold /clock at each planning tick until its coexplore/assignment and goals are in
+lockstep_timeout: 30.0     # wall s a lockstep tick waits before it logs and continues
+startup_timeout: 30.0      # wall s the first lockstep tick waits for map merge, frontier_node, allocator and recorder
+map_update_interval: 1.0   # s (sim): robot_i/map period when not in lockstep (lockstep: every planning tick)
+base_watchdog_timeout: 0.2 # s (sim): a robot_i/cmd_vel command overrides navigation this long
+global_frame: map          # frame of the maps, ground truth and goals
+odom_at_start: false       # false: robot_i/odom coincides with map (exact lockstep); true: it starts at the robot's start pose
+# Engine parameters (any name of `coexplore run --list-params` may be set here; defaults shown):
+time_step: 0.1             # s per simulation step (/clock advances by this)
+planning_period: 2.0       # s: the lockstep planning tick (the allocator's ~rate is 1 / this)
+scan_period: 0.1           # s: robot_i/base_scan period (10 Hz)
+robot_radius: 0.18         # m
+max_speed: 0.45            # m/s
+max_turn: 1.0              # rad/s
+lidar_beams: 683
+lidar_range_max: 10.6      # m
+range_noise: 0.0           # m: std of the range noise
+actuation_noise: 0.0       # fraction: std of the multiplicative speed error
+scan_integration: travel   # travel (0.5 m / 0.5 rad, like slam_toolbox) or every_scan
+goal_tolerance: 0.3        # m: move_base goal tolerance

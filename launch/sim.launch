@@ -1,0 +1,69 @@
+<!-- The whole simulated stack: sim_node (world, robots, lidar, mapping, move_base stand-in),
+     map_merge_node, frontier_node, allocator_node and recorder_node, on sim time.
+     roslaunch cannot loop, so there are no per-robot <group>s: every node handles all robots
+     itself under the relative names robot_0/... robot_{N-1}/... (topics, tf frames, the
+     robot_i/move_base actions and robot_i/kill services), for any robots:=N.
+     headless:=true runs without rviz, in lockstep and as fast as possible; the recorder writes
+     the results and ends the launch (docs/ros_nodes.md). -->
+<launch>
+  <arg name="world" default="office" doc="shipped world (maze, office, open) or a world YAML path"/>
+  <arg name="robots" default="3" doc="number of robots robot_0 ... robot_{N-1}"/>
+  <arg name="strategy" default="coexplore" doc="allocation strategy name or strategy YAML file"/>
+  <arg name="seed" default="0" doc="seed of start poses, noise and the allocation's random fallback"/>
+  <arg name="headless" default="false" doc="true: no rviz"/>
+  <arg name="lockstep" default="$(arg headless)"
+       doc="true: the clock waits for each planning tick's assignment (deterministic, same goals as coexplore run)"/>
+  <arg name="realtime_factor" default="$(eval 0.0 if headless else 1.0)"
+       doc="sim seconds per wall second; 0 = as fast as possible"/>
+  <arg name="max_time" default="1800" doc="sim seconds after which an unfinished run is recorded and ends"/>
+  <arg name="results_dir" default=""
+       doc="where the recorder writes summary.json, series.csv, goals.csv, map.png (empty: $ROS_HOME/coexplore_results/...)"/>
+  <arg name="record" default="false" doc="true: rosbag record the main topics"/>
+  <arg name="required" default="true" doc="true: the launch ends when the recorder has written the results"/>
+  <arg name="rviz_config" default="$(find coexplore)/rviz/coexplore.rviz" doc="rviz display config"/>
+
+  <param name="/use_sim_time" value="true"/>
+
+  <node pkg="coexplore" type="sim_node" name="sim_node" output="screen" required="true">
+    <rosparam command="load" file="$(find coexplore)/config/sim.yaml"/>
+    <param name="world" value="$(arg world)"/>
+    <param name="robots" value="$(arg robots)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="realtime_factor" value="$(arg realtime_factor)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+  </node>
+
+  <node pkg="coexplore" type="map_merge_node" name="map_merge_node" output="screen">
+    <rosparam command="load" file="$(find coexplore)/config/map_merge.yaml"/>
+    <param name="robots" value="$(arg robots)"/>
+  </node>
+
+  <node pkg="coexplore" type="frontier_node" name="frontier_node" output="screen">
+    <rosparam command="load" file="$(find coexplore)/config/frontier.yaml"/>
+    <param name="robot_count" value="$(arg robots)"/>
+  </node>
+
+  <node pkg="coexplore" type="allocator_node" name="allocator_node" output="screen">
+    <rosparam command="load" file="$(find coexplore)/config/allocator.yaml"/>
+    <param name="strategy" value="$(arg strategy)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="robots" value="$(arg robots)"/>
+  </node>
+
+  <node pkg="coexplore" type="recorder_node" name="recorder_node" output="screen"
+        required="$(arg required)">
+    <rosparam command="load" file="$(find coexplore)/config/recorder.yaml"/>
+    <param name="max_time" value="$(arg max_time)"/>
+    <param name="results_dir" value="$(arg results_dir)"/>
+  </node>
+
+  <!-- bag: RESULTS_DIR/run_<date>.bag, or $ROS_HOME/coexplore_<date>.bag without results_dir -->
+  <arg name="bag_prefix" value="$(eval results_dir.rstrip('/') + '/run' if results_dir else 'coexplore')"/>
+  <arg name="bag_dir" value="$(eval results_dir if results_dir else '.')"/>
+  <node if="$(arg record)" pkg="rosbag" type="record" name="rosbag_record"
+        launch-prefix="bash -c 'mkdir -p &quot;$1&quot; &amp;&amp; shift &amp;&amp; exec &quot;$@&quot;' mkdir_then $(arg bag_dir)"
+        args="-o $(arg bag_prefix) -e '/clock|/tf|/tf_static|/map|/coexplore/.*|/robot_[0-9]+/odom|/robot_[0-9]+/base_scan|/robot_[0-9]+/base_pose_ground_truth|/robot_[0-9]+/map|/robot_[0-9]+/move_base/.*'"/>
+
+  <node unless="$(arg headless)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
+</launch>

@@ -1,0 +1,420 @@
+"""recorder_node: records a simulated ROS run like ``coexplore run`` does, then ends the launch.
+
+It builds the run's :class:`coexplore.sim.Episode` from the simulator's parameters (``~sim_node``
+namespace, see :mod:`coexplore.ros.run_setup`; allocator and frontier settings from
+``~allocator_node`` / ``~frontier_node``), so it knows the world's ground truth, the start poses
+and therefore the explorable cells. While the run goes it keeps time-stamped histories of:
+
+- coverage of every merged ``map`` (the engine's coverage function: known cells of the merged
+  map among the explorable cells), which gives t_90 / t_95 / t_99;
+- the frontier count of every ``coexplore/frontiers``;
+- each robot's travelled distance and trajectory from ``robot_i/base_pose_ground_truth``;
+- the goals sent on ``robot_i/move_base/goal`` and the planning cycle time (wall time from a
+  ``map`` to the ``coexplore/assignment`` with its stamp).
+
+On ``coexplore/exploration_done`` (the run completes at the planning tick that declared it:
+``t_complete``) or when sim time reaches ``~max_time`` it writes ``summary.json``,
+``series.csv`` (the 5 s samples; the formats of ``coexplore run``), ``goals.csv`` and ``map.png``
+into ``~results_dir`` (each written to a temporary file and renamed), prints the summary as one
+JSON line, publishes ``coexplore/metrics`` one last time and exits; it is ``required`` in
+``launch/sim.launch``, so the launch ends with it. ROS API: ``docs/ros_nodes.md``.
+"""
+from __future__ import annotations
+
+import bisect
+import json
+import math
+import os
+import sys
+import threading
+import time
+from pathlib import Path
+from typing import Any, Callable, Dict, List, Optional, Tuple
+
+import numpy as np
+import rospy
+from move_base_msgs.msg import MoveBaseActionGoal
+from nav_msgs.msg import Odometry
+from std_msgs.msg import Bool, String
+
+from coexplore.frontiers import min_size_cells
+from coexplore.msg import Assignment, FrontierArray
+from coexplore.ros.allocator_node import strategy_from_params
+from coexplore.ros.conversions import assignment_goals, grid_of, numpy_grid_class, yaw_of
+from coexplore.ros.run_setup import episode_from_params, read_number
+from coexplore.sim.engine import COVERAGE_LEVELS, EpisodeResult
+
+try:  # TEMPORARY until the engine exports them
+    from coexplore.sim.engine import coverage_of, explorable_mask
+except ImportError:
+    def explorable_mask(world, starts):
+        return world.explorable_mask([world.cell_of(x, y) for x, y, _ in starts])
+
+    def coverage_of(grid, mask, n):
+        return int(np.count_nonzero((grid >= 0) & mask)) / n
+
+__all__ = ["RecorderNode", "History", "main"]
+
+#: allocator_node / frontier_node parameters that are also engine parameters (same names).
+ALLOCATOR_KEYS = ("goal_change_tolerance", "progress_timeout", "blacklist_radius",
+                  "blacklist_timeout")
+FRONTIER_KEYS = ("min_frontier_size", "distance_downsample")
+#: How long (wall s) after exploration_done to wait for the assignment of the deciding tick.
+DONE_GRACE = 2.0
+
+
+class History:
+    """Values with non-decreasing integer-nanosecond stamps; ``at(t)`` = the latest value stamped
+    at or before ``t`` (``default`` before the first)."""
+
+    def __init__(self, default: Any = None) -> None:
+        self.stamps: List[int] = []
+        self.values: List[Any] = []
+        self.default = default
+
+    def add(self, stamp_ns: int, value: Any) -> None:
+        if self.stamps and stamp_ns < self.stamps[-1]:
+            return   # out of order (a late duplicate): keep the history monotone
+        if self.stamps and stamp_ns == self.stamps[-1]:
+            self.values[-1] = value
+            return
+        self.stamps.append(stamp_ns)
+        self.values.append(value)
+
+    def at(self, stamp_ns: int) -> Any:
+        k = bisect.bisect_right(self.stamps, stamp_ns)
+        return self.values[k - 1] if k else self.default
+
+    def last(self) -> Any:
+        return self.values[-1] if self.values else self.default
+
+
+def write_atomically(path: Path, write: Callable[[Path], Any]) -> Path:
+    """``write(tmp)`` to a temporary file next to ``path`` (same suffix), then rename it."""
+    tmp = path.with_name(f".{path.stem}.{os.getpid()}.tmp{path.suffix}")
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+    return path
+
+
+def ns(t: float) -> int:
+    """Seconds -> integer nanoseconds."""
+    return int(round(t * 1e9))
+
+
+class RobotTrack:
+    """Distance travelled and trajectory of one robot from its ground-truth odometry."""
+
+    def __init__(self, start) -> None:
+        self.distance = History(0.0)
+        self.total = 0.0
+        self.last_xy = (float(start[0]), float(start[1]))
+        self.pose = tuple(map(float, start))
+        self.points: List[Tuple[float, float]] = [self.last_xy]
+
+    def on_pose(self, stamp_ns: int, x: float, y: float, yaw: float) -> None:
+        step = math.hypot(x - self.last_xy[0], y - self.last_xy[1])
+        if step > 0:
+            self.total += step
+            self.last_xy = (x, y)
+            self.points.append((x, y))
+        self.pose = (x, y, yaw)
+        self.distance.add(stamp_ns, self.total)
+
+
+class RecorderNode:
+    """See the module docstring."""
+
+    def __init__(self) -> None:
+        sim_ns = str(rospy.get_param("~sim_node", "sim_node"))
+        allocator_ns = str(rospy.get_param("~allocator_node", "allocator_node"))
+        frontier_ns = str(rospy.get_param("~frontier_node", "frontier_node"))
+        extra: Dict[str, Any] = {}
+        for ns_name, keys in ((allocator_ns, ALLOCATOR_KEYS), (frontier_ns, FRONTIER_KEYS)):
+            for key in keys:
+                if rospy.has_param(f"{ns_name}/{key}"):
+                    extra[key] = rospy.get_param(f"{ns_name}/{key}")
+        strategy = strategy_from_params(rospy.get_param(f"{allocator_ns}/strategy", "coexplore"),
+                                        rospy.get_param(f"{allocator_ns}/strategy_spec", ""))
+        default_max_time = float(rospy.get_param(f"{sim_ns}/max_time", 1800.0))
+        self.max_time = read_number("~max_time", default_max_time, positive=True)
+        extra["max_time"] = self.max_time
+        self.episode = episode_from_params(sim_ns, strategy=strategy, extra_overrides=extra)
+        ep = self.episode
+        self.params = ep.params
+        self.world = ep.world
+        self.lockstep = bool(rospy.get_param(f"{sim_ns}/lockstep", False))
+        self.realtime_factor = float(rospy.get_param(f"{sim_ns}/realtime_factor", 1.0))
+        self.strategy_name = ep.strategy.name or str(ep.strategy.to_spec().get("name", ""))
+        self.results_dir = self.resolve_results_dir(str(rospy.get_param("~results_dir", "")))
+        self.explorable = explorable_mask(self.world, ep.starts)
+        self.n_explorable = max(1, int(np.count_nonzero(self.explorable)))
+
+        self.lock = threading.Lock()
+        self.names = [f"robot_{i}" for i in range(ep.n_robots)]
+        self.tracks = [RobotTrack(s) for s in ep.starts]
+        self.coverage = History(0.0)
+        self.frontiers = History(0)
+        self.reached: Dict[float, Optional[float]] = {level: None for level in COVERAGE_LEVELS}
+        self.map_wall: Dict[int, float] = {}
+        self.cycle_ms: List[float] = []
+        self.n_ticks = 0
+        self.goals: List[Tuple[int, str, float, float, float]] = []
+        self.assignments: List[Tuple[int, bool, float]] = []   # stamp, no goals at all, wall
+        self.last_grid: Optional[np.ndarray] = None
+        self.done_wall: Optional[float] = None
+        self.wall_start: Optional[float] = None
+        self.finished = False
+
+        self.metrics_pub = rospy.Publisher("coexplore/metrics", String, queue_size=10, latch=True)
+        self.subs = [
+            rospy.Subscriber(f"{name}/move_base/goal", MoveBaseActionGoal,
+                             lambda msg, n=name: self.on_goal(n, msg), queue_size=100)
+            for name in self.names]
+        self.subs += [
+            rospy.Subscriber("coexplore/assignment", Assignment, self.on_assignment,
+                             queue_size=100),
+            rospy.Subscriber("coexplore/frontiers", FrontierArray, self.on_frontiers,
+                             queue_size=100),
+            rospy.Subscriber("coexplore/exploration_done", Bool, self.on_done, queue_size=10),
+            rospy.Subscriber("map", numpy_grid_class(), self.on_map, queue_size=10),
+        ]
+        # Last: sim_node's lockstep start waits for these subscribers (see sim_node).
+        self.subs += [
+            rospy.Subscriber(f"{name}/base_pose_ground_truth", Odometry,
+                             lambda msg, k=k: self.on_truth(k, msg), queue_size=1000)
+            for k, name in enumerate(self.names)]
+        rospy.loginfo("recorder_node: %s, %s, %d robots, seed %d, max_time %g s -> %s",
+                      self.world.name, self.strategy_name, ep.n_robots, ep.seed, self.max_time,
+                      self.results_dir)
+
+    def resolve_results_dir(self, text: str) -> Path:
+        if text.strip():
+            return Path(os.path.expanduser(text.strip()))
+        home = os.environ.get("ROS_HOME") or os.path.join(os.path.expanduser("~"), ".ros")
+        ep = self.episode
+        return Path(home) / "coexplore_results" / \
+            f"{self.world.name}_{self.strategy_name}_{ep.n_robots}robots_seed{ep.seed}"
+
+    # ---- inputs -------------------------------------------------------------------------------
+
+    def on_truth(self, index: int, msg: Odometry) -> None:
+        p = msg.pose.pose
+        with self.lock:
+            self.tracks[index].on_pose(msg.header.stamp.to_nsec(), p.position.x, p.position.y,
+                                       yaw_of(p.orientation))
+
+    def on_map(self, msg) -> None:
+        wall = time.monotonic()
+        try:
+            grid = grid_of(msg)
+        except ValueError as exc:
+            rospy.logerr_throttle(10.0, f"recorder_node: dropping map: {exc}")
+            return
+        if grid.shape != self.explorable.shape:
+            rospy.logerr_throttle(10.0, f"recorder_node: map of {grid.shape[1]}x{grid.shape[0]} "
+                                  f"cells does not match the world ({self.world.width}x"
+                                  f"{self.world.height}); dropped")
+            return
+        stamp = msg.header.stamp.to_nsec()
+        value = coverage_of(grid, self.explorable, self.n_explorable)
+        with self.lock:
+            if self.wall_start is None:
+                self.wall_start = wall
+            self.map_wall[stamp] = wall
+            self.coverage.add(stamp, value)
+            self.last_grid = grid
+            for level in COVERAGE_LEVELS:
+                if self.reached[level] is None and value >= level - 1e-12:
+                    self.reached[level] = round(stamp * 1e-9, 9)
+            distances = [t.total for t in self.tracks]
+            n_frontiers = self.frontiers.last()
+        self.metrics_pub.publish(String(data=json.dumps({
+            "t": round(stamp * 1e-9, 9), "coverage": value, "n_frontiers": n_frontiers,
+            "distance_total": float(sum(distances)), "distance_per_robot": distances})))
+
+    def on_frontiers(self, msg: FrontierArray) -> None:
+        with self.lock:
+            self.frontiers.add(msg.header.stamp.to_nsec(), len(msg.frontiers))
+
+    def on_assignment(self, msg: Assignment) -> None:
+        wall = time.monotonic()
+        stamp = msg.header.stamp.to_nsec()
+        no_goals = all(g is None for g in assignment_goals(msg).values())
+        with self.lock:
+            self.n_ticks += 1
+            self.assignments.append((stamp, no_goals, wall))
+            start = self.map_wall.pop(stamp, None)
+            if start is not None:
+                self.cycle_ms.append((wall - start) * 1e3)
+
+    def on_goal(self, name: str, msg: MoveBaseActionGoal) -> None:
+        pose = msg.goal.target_pose
+        with self.lock:
+            self.goals.append((pose.header.stamp.to_nsec(), name, float(pose.pose.position.x),
+                               float(pose.pose.position.y), yaw_of(pose.pose.orientation)))
+
+    def on_done(self, msg: Bool) -> None:
+        with self.lock:
+            if msg.data and self.done_wall is None:
+                self.done_wall = time.monotonic()
+            elif not msg.data:
+                self.done_wall = None
+
+    # ---- the end ------------------------------------------------------------------------------
+
+    def completion_stamp(self, wall: float) -> Optional[int]:
+        """The stamp of the tick that declared exploration done: its assignment (published right
+        after exploration_done) assigns nothing. None while it has not arrived yet."""
+        for stamp, no_goals, arrived in self.assignments:
+            if no_goals and arrived >= self.done_wall - 0.5:
+                return stamp
+        if wall - self.done_wall > DONE_GRACE:
+            return self.frontiers.stamps[-1] if self.frontiers.stamps else ns(rospy.get_time())
+        return None
+
+    def spin(self) -> None:
+        """Waits (wall clock) for the end of the run, then records it."""
+        while not rospy.is_shutdown():
+            time.sleep(0.02)
+            with self.lock:
+                if self.done_wall is not None:
+                    stamp = self.completion_stamp(time.monotonic())
+                    if stamp is not None:
+                        break
+                if rospy.get_time() >= self.max_time - 1e-9:
+                    stamp = None
+                    break
+        else:
+            return
+        self.finish(stamp)
+
+    def finish(self, complete_ns: Optional[int]) -> Dict[str, Any]:
+        """Writes the results; ``complete_ns``: the completing tick, None at max_time."""
+        with self.lock:
+            completed = complete_ns is not None
+            end_ns = complete_ns if completed else ns(self.max_time)
+            summary, series = self.summarise(end_ns, completed)
+            result = EpisodeResult(
+                summary_data=summary, series=series,
+                merged_map=self.last_grid if self.last_grid is not None
+                else np.full(self.explorable.shape, -1, np.int8),
+                trajectories=[np.array(t.points, dtype=np.float64).reshape(-1, 2)
+                              for t in self.tracks],
+                starts=list(self.episode.starts), final_poses=[t.pose for t in self.tracks],
+                world=self.world)
+            goals = list(self.goals)
+        self.write(result, goals)
+        line = json.dumps(result.summary())
+        print(line, flush=True)
+        rospy.loginfo(f"recorder_node: {'complete' if completed else 'not complete'} at "
+                      f"{summary['sim_time']:.0f} s sim time, coverage "
+                      f"{summary['final_coverage']:.3f}; results in {self.results_dir}")
+        self.metrics_pub.publish(String(data=line))
+        self.finished = True
+        return summary
+
+    def summarise(self, end_ns: int, completed: bool):
+        """(summary, series) with the keys and samples of ``coexplore run``."""
+        p = self.params
+        end = round(end_ns * 1e-9, 9)
+        sample_ns = ns(p.sample_period)
+        times = list(range(0, end_ns + 1, sample_ns))
+        if not times or times[-1] != end_ns:
+            times.append(end_ns)
+        series = []
+        for t in times:
+            distances = [float(track.distance.at(t)) for track in self.tracks]
+            n_frontiers = 0 if (completed and t == end_ns) else int(self.frontiers.at(t))
+            series.append({"t": round(t * 1e-9, 9), "coverage": float(self.coverage.at(t)),
+                           "n_frontiers": n_frontiers, "distance_total": float(sum(distances)),
+                           "distance_per_robot": distances})
+        final = series[-1]
+        ep = self.episode
+        wall = time.monotonic() - self.wall_start if self.wall_start is not None else 0.0
+        summary = {
+            "world": self.world.name,
+            "strategy": self.strategy_name,
+            "n_robots": ep.n_robots,
+            "seed": ep.seed,
+            "t_90": self.reached_by(0.90, end_ns),
+            "t_95": self.reached_by(0.95, end_ns),
+            "t_99": self.reached_by(0.99, end_ns),
+            "t_complete": end if completed else None,
+            "completed": bool(completed),
+            "final_coverage": final["coverage"],
+            "distance_total": final["distance_total"],
+            "distance_per_robot": final["distance_per_robot"],
+            "sim_time": end,
+            "wall_time": wall,
+            "cycle_ms_p50": float(np.percentile(self.cycle_ms, 50)) if self.cycle_ms else None,
+            "cycle_ms_p95": float(np.percentile(self.cycle_ms, 95)) if self.cycle_ms else None,
+            "params": p.as_dict(),
+            "strategy_spec": json.loads(json.dumps(ep.strategy.to_spec(), default=_plain)),
+            "starts": [list(map(float, s)) for s in ep.starts],
+            "world_file": str(getattr(self.world, "path", "")),
+            "explorable_cells": int(self.n_explorable),
+            "min_frontier_size_cells": int(min_size_cells(p.min_frontier_size,
+                                                          self.world.resolution)),
+            "n_ticks": sum(1 for s, _, _ in self.assignments if s <= end_ns),
+            "goals_sent": sum(1 for g in self.goals if g[0] <= end_ns),
+            "driver": "ros",
+            "lockstep": self.lockstep,
+            "realtime_factor": self.realtime_factor,
+        }
+        return summary, series
+
+    def reached_by(self, level: float, end_ns: int) -> Optional[float]:
+        t = self.reached[level]
+        return t if t is not None and ns(t) <= end_ns else None
+
+    def write(self, result: EpisodeResult, goals) -> None:
+        out = self.results_dir
+        out.mkdir(parents=True, exist_ok=True)
+        summary = result.summary()
+        write_atomically(out / "summary.json",
+                         lambda p: p.write_text(json.dumps(summary, indent=2) + "\n"))
+        write_atomically(out / "series.csv", result.write_series_csv)
+
+        def write_goals(path: Path) -> None:
+            with path.open("w") as fh:
+                fh.write("t,robot,x,y,yaw\n")
+                for stamp, name, x, y, yaw in goals:
+                    fh.write(f"{stamp * 1e-9:.9f},{name},{x!r},{y!r},{yaw!r}\n")
+
+        write_atomically(out / "goals.csv", write_goals)
+        try:
+            write_atomically(out / "map.png", result.plot)
+        except Exception as exc:  # noqa: BLE001 - a plotting problem must not lose the results
+            rospy.logerr(f"recorder_node: could not draw map.png: {exc!r}")
+
+
+def _plain(value):
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    return str(value)
+
+
+def main() -> int:
+    """Entry point of ``rosrun coexplore recorder_node``."""
+    rospy.init_node("recorder_node")
+    try:
+        node = RecorderNode()
+    except ValueError as exc:
+        rospy.logfatal(f"recorder_node: {exc}")
+        return 1
+    node.spin()
+    if node.finished:
+        rospy.signal_shutdown("recorder_node: run recorded")
+        return 0
+    return 1 if not rospy.is_shutdown() else 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,495 @@
+"""sim_node: the stage-like simulator of :mod:`coexplore.sim` on ROS (DESIGN §7).
+
+Thin: one :class:`coexplore.sim.simulator.Simulator` (built exactly as ``coexplore run`` builds
+it, see :mod:`coexplore.ros.run_setup`) is stepped by the node's main thread in fixed steps of
+``time_step`` (0.1 s); after each step the node publishes ``/clock`` and the robots' tf, odometry,
+ground truth, scans and (every ``~map_update_interval``) maps, and answers the ``move_base``
+actions from the simulator's navigation. Every ROS callback (goals, cancels, ``cmd_vel``,
+``kill``) only queues a request that the main thread applies between steps, so the simulator is
+single-threaded and a run is reproducible.
+
+Lockstep (``~lockstep: true``): at every planning tick (every ``planning_period`` = 2 s of sim
+time, at the instants the in-process engine ticks) the node publishes tf and the robots' maps
+for that instant and holds ``/clock`` until the allocator's ``coexplore/assignment`` with that
+stamp has arrived and every goal it implies has reached its robot's action server (topics are
+not ordered with respect to each other). The goals then take effect before the next step, as in
+the engine, so a lockstep ROS run makes the decisions of ``coexplore run``. A wall-clock
+``~lockstep_timeout`` logs and continues. The ROS API is documented in ``docs/ros_nodes.md``.
+"""
+from __future__ import annotations
+
+import collections
+import math
+import threading
+import time
+from typing import Deque, Dict, List, Optional, Tuple
+
+import actionlib
+import numpy as np
+import rospy
+import tf2_ros
+from actionlib_msgs.msg import GoalStatus as ActionStatus
+from geometry_msgs.msg import Twist
+from move_base_msgs.msg import MoveBaseAction, MoveBaseFeedback, MoveBaseResult
+from nav_msgs.msg import Odometry, Path
+from rosgraph_msgs.msg import Clock
+from std_srvs.srv import Trigger, TriggerResponse
+
+from coexplore.msg import Assignment
+from coexplore.ros.conversions import (assignment_goals, laser_scan, numpy_grid_class,
+                                       numpy_scan_class, occupancy_grid, odometry, path_message,
+                                       pose_stamped, transform_stamped, yaw_of)
+from coexplore.ros.run_setup import episode_from_params, read_bool, read_number
+from coexplore.sim.navigation import GoalStatus
+from coexplore.sim.simulator import Simulator
+
+__all__ = ["SimNode", "main"]
+
+#: Goal positions closer than this (m) are the same goal (they are copied, not computed).
+SAME_GOAL = 1e-9
+#: Goal states after which allocator_node keeps the goal as the robot's current one.
+KEPT_STATES = ("ACTIVE", "SUCCEEDED")
+#: Action goal states from which a goal may still be cancelled.
+CANCELLABLE = (ActionStatus.PENDING, ActionStatus.ACTIVE, ActionStatus.PREEMPTING,
+               ActionStatus.RECALLING)
+
+
+class RobotIO:
+    """One robot's topics, action server, services and the node's view of its goal."""
+
+    def __init__(self, node: "SimNode", index: int) -> None:
+        self.index = index
+        self.name = f"robot_{index}"
+        self.odom_frame = f"{self.name}/odom"
+        self.base_frame = f"{self.name}/base_link"
+        self.laser_frame = f"{self.name}/base_laser_link"
+        self.dead = False
+        self.active_handle = None              # the ServerGoalHandle being driven to
+        self.active_id = ""
+        self.last_goal_xy: Optional[Tuple[float, float]] = None   # latest accepted goal (map)
+        self.last_goal_state = ""              # ACTIVE, SUCCEEDED, ABORTED, PREEMPTED
+        self.window_goals: List[Tuple[float, float]] = []   # goals received this lockstep tick
+        self.cmd_time: Optional[float] = None  # sim time of the last applied cmd_vel
+        self.pending_cmd: Optional[Tuple[float, float, float]] = None
+        self.cmd_serial = 0
+        self.applied_cmd_serial = 0
+        grid_class, scan_class = numpy_grid_class(), numpy_scan_class()
+        self.odom_pub = rospy.Publisher(f"{self.name}/odom", Odometry, queue_size=50)
+        self.truth_pub = rospy.Publisher(f"{self.name}/base_pose_ground_truth", Odometry,
+                                         queue_size=50)
+        self.scan_pub = rospy.Publisher(f"{self.name}/base_scan", scan_class, queue_size=10)
+        self.map_pub = rospy.Publisher(f"{self.name}/map", grid_class, queue_size=5, latch=True)
+        self.trajectory_pub = rospy.Publisher(f"{self.name}/trajectory", Path, queue_size=1,
+                                              latch=True)
+        self.plan_pub = rospy.Publisher(f"{self.name}/move_base/plan", Path, queue_size=1,
+                                        latch=True)
+        self.server = actionlib.ActionServer(
+            f"{self.name}/move_base", MoveBaseAction,
+            goal_cb=lambda gh: node.request("goal", index, gh),
+            cancel_cb=lambda gh: node.request("cancel", index, gh), auto_start=False)
+        self.server.start()
+        self.cmd_sub = rospy.Subscriber(f"{self.name}/cmd_vel", Twist, self.on_cmd_vel,
+                                        queue_size=1)
+        self.kill_srv = rospy.Service(f"{self.name}/kill", Trigger,
+                                      lambda req: node.on_kill(index))
+        self._node = node
+
+    def on_cmd_vel(self, msg: Twist) -> None:
+        self.pending_cmd = (msg.linear.x, msg.linear.y, msg.angular.z)
+        self.cmd_serial += 1
+        self._node.wake()
+
+
+class SimNode:
+    """The simulator node (see the module docstring)."""
+
+    def __init__(self) -> None:
+        self.episode = episode_from_params("~")
+        self.params = self.episode.params
+        p = self.params
+        self.world = self.episode.world
+        self.realtime_factor = read_number("~realtime_factor", 1.0, minimum=0.0)
+        self.lockstep = read_bool("~lockstep", False)
+        self.lockstep_timeout = read_number("~lockstep_timeout", 30.0, positive=True)
+        self.lockstep_settle = read_number("~lockstep_settle", 0.005, minimum=0.0)
+        self.startup_timeout = read_number("~startup_timeout", 30.0, minimum=0.0)
+        self.startup_settle = read_number("~startup_settle", 1.0, minimum=0.0)
+        self.watchdog = read_number("~base_watchdog_timeout", 0.2, positive=True)
+        self.odom_at_start = read_bool("~odom_at_start", False)
+        self.global_frame = str(rospy.get_param("~global_frame", "map")).lstrip("/") or "map"
+        self.step_ns = int(round(p.time_step * 1e9))
+        self.map_steps = p.steps(read_number("~map_update_interval", 1.0, positive=True),
+                                 "~map_update_interval")
+        self.tick_steps = p.steps(p.planning_period, "planning_period")
+        self.scan_steps = p.steps(p.scan_period, "scan_period")
+
+        self.sim = Simulator(self.world, self.episode.starts, p, noise_seed=self.episode.seed)
+        self.lidar = self.sim.lidar_info()
+        self.grid_class = numpy_grid_class()
+        self.scan_class = numpy_scan_class()
+
+        self._requests: Deque[tuple] = collections.deque()
+        self._wake = threading.Condition()
+        self._assignments: Dict[int, Assignment] = {}
+        self._results_since_tick = False
+
+        self.clock_pub = rospy.Publisher("/clock", Clock, queue_size=10)
+        self.tf_pub = tf2_ros.TransformBroadcaster()
+        self.static_tf_pub = tf2_ros.StaticTransformBroadcaster()
+        self.robots = [RobotIO(self, i) for i in range(self.sim.n_robots)]
+        self.index_by_name = {r.name: r.index for r in self.robots}
+        self.assignment_sub = rospy.Subscriber("coexplore/assignment", Assignment,
+                                               self.on_assignment, queue_size=50)
+        self.frontier_sub = rospy.Subscriber("coexplore/frontiers", rospy.AnyMsg,
+                                             lambda _msg: None, queue_size=1)
+        rospy.loginfo("sim_node: %s, %d robots, seed %d, %s, realtime_factor %g%s",
+                      self.world.name, self.sim.n_robots, self.episode.seed,
+                      "lockstep" if self.lockstep else "free-running", self.realtime_factor,
+                      " (as fast as possible)" if self.realtime_factor == 0 else "")
+
+    # ---- callbacks (other threads): queue only ------------------------------------------------
+
+    def wake(self) -> None:
+        with self._wake:
+            self._wake.notify_all()
+
+    def request(self, kind: str, index: int, payload) -> None:
+        with self._wake:
+            self._requests.append((kind, index, payload))
+            self._wake.notify_all()
+
+    def on_assignment(self, msg: Assignment) -> None:
+        with self._wake:
+            self._assignments[msg.header.stamp.to_nsec()] = msg
+            self._wake.notify_all()
+
+    def on_kill(self, index: int) -> TriggerResponse:
+        reply = {"event": threading.Event()}
+        self.request("kill", index, reply)
+        if not reply["event"].wait(10.0):
+            return TriggerResponse(success=False, message="sim_node is not stepping")
+        ok, text = reply["result"]
+        return TriggerResponse(success=ok, message=text)
+
+    # ---- time ---------------------------------------------------------------------------------
+
+    def stamp(self, step: Optional[int] = None) -> rospy.Time:
+        """The ROS time of ``step`` (default: now), exact in nanoseconds."""
+        ns = (self.sim.step_count if step is None else step) * self.step_ns
+        return rospy.Time(ns // 1_000_000_000, ns % 1_000_000_000)
+
+    # ---- the main loop ------------------------------------------------------------------------
+
+    def run(self) -> None:
+        """Steps and publishes until shutdown."""
+        self.publish_static_transforms()
+        wall_ref, step_ref = time.monotonic(), 0
+        first = True
+        while not rospy.is_shutdown():
+            k = self.sim.step_count
+            self.publish_state(k)
+            if self.lockstep:
+                if k % self.tick_steps == 0:
+                    if first:
+                        self.wait_for_pipeline()
+                        self.publish_state(k)   # again: nobody listened to the first one
+                    self.lockstep_tick(k)
+                    wall_ref, step_ref = time.monotonic(), k
+            elif k % self.map_steps == 0:
+                self.publish_maps(self.stamp(k))
+            first = False
+            self.process_requests()
+            self.sim.step()
+            self.report_goal_outcomes()
+            if self.realtime_factor > 0:
+                target = wall_ref + (self.sim.step_count - step_ref) * self.params.time_step \
+                    / self.realtime_factor
+                delay = target - time.monotonic()
+                if delay > 0:
+                    self.sleep_processing(delay)
+                elif delay < -1.0:   # far behind (a slow machine): do not try to catch up
+                    wall_ref, step_ref = time.monotonic(), self.sim.step_count
+
+    def sleep_processing(self, seconds: float) -> None:
+        """Wall-clock sleep that applies requests as they come."""
+        deadline = time.monotonic() + seconds
+        while not rospy.is_shutdown():
+            self.process_requests()
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                return
+            with self._wake:
+                if not self._requests:
+                    self._wake.wait(remaining)
+
+    # ---- publishing ---------------------------------------------------------------------------
+
+    def odom_pose(self, robot: RobotIO, pose) -> Tuple[float, float, float]:
+        """A map-frame pose in the robot's odom frame."""
+        if not self.odom_at_start:
+            return pose
+        sx, sy, syaw = self.episode.starts[robot.index]
+        c, s = math.cos(syaw), math.sin(syaw)
+        dx, dy = pose[0] - sx, pose[1] - sy
+        return c * dx + s * dy, -s * dx + c * dy, math.atan2(math.sin(pose[2] - syaw),
+                                                             math.cos(pose[2] - syaw))
+
+    def publish_static_transforms(self) -> None:
+        stamp = self.stamp(0)
+        transforms = []
+        for robot in self.robots:
+            start = self.episode.starts[robot.index] if self.odom_at_start else (0.0, 0.0, 0.0)
+            transforms.append(transform_stamped(self.global_frame, robot.odom_frame, stamp,
+                                                *start))
+            transforms.append(transform_stamped(robot.base_frame, robot.laser_frame, stamp,
+                                                0.0, 0.0, 0.0))
+        self.static_tf_pub.sendTransform(transforms)
+
+    def publish_state(self, k: int) -> None:
+        """/clock, tf, odometry, ground truth, scans and goal feedback of step ``k``."""
+        stamp = self.stamp(k)
+        self.clock_pub.publish(Clock(clock=stamp))
+        scan_due = k % self.scan_steps == 0
+        transforms = []
+        for robot in self.robots:
+            if robot.dead:
+                continue
+            i = robot.index
+            pose = self.sim.pose(i)
+            odom = self.odom_pose(robot, pose)
+            twist = self.sim.velocity(i)
+            transforms.append(transform_stamped(robot.odom_frame, robot.base_frame, stamp, *odom))
+            robot.odom_pub.publish(odometry(robot.odom_frame, robot.base_frame, stamp, odom, twist))
+            if robot.truth_pub.get_num_connections():
+                robot.truth_pub.publish(odometry(self.global_frame, robot.base_frame, stamp, pose,
+                                                 twist))
+            if scan_due and robot.scan_pub.get_num_connections():
+                robot.scan_pub.publish(laser_scan(self.sim.scan(i), self.lidar, robot.laser_frame,
+                                                  stamp, self.scan_class))
+            if robot.active_handle is not None:
+                feedback = MoveBaseFeedback(base_position=pose_stamped(self.global_frame, stamp,
+                                                                       *pose))
+                robot.active_handle.publish_feedback(feedback)
+        if transforms:
+            self.tf_pub.sendTransform(transforms)
+
+    def publish_maps(self, stamp: rospy.Time) -> None:
+        """Each live robot's map (and, when someone listens, its trajectory and plan)."""
+        world = self.world
+        for robot in self.robots:
+            if robot.dead:
+                continue
+            i = robot.index
+            grid = self.sim.robot_map(i) if self.sim.team_map.per_robot else self.sim.merged_map
+            robot.map_pub.publish(occupancy_grid(grid, world.resolution, world.origin,
+                                                 self.global_frame, stamp, self.grid_class))
+            if robot.trajectory_pub.get_num_connections():
+                robot.trajectory_pub.publish(path_message(self.global_frame, stamp,
+                                                          self.sim.trajectory(i)))
+            if robot.plan_pub.get_num_connections():
+                path = self.sim.robots[i].navigator.path
+                xy = np.zeros((0, 2)) if path is None or not self.sim.robots[i].navigator.active \
+                    else np.column_stack(self.sim.frame.to_map(path[:, 0], path[:, 1]))
+                robot.plan_pub.publish(path_message(self.global_frame, stamp, xy))
+
+    # ---- requests (main thread) ---------------------------------------------------------------
+
+    def process_requests(self) -> None:
+        """Applies queued goals, cancels, kills and cmd_vel commands; runs the watchdog."""
+        while True:
+            try:
+                kind, index, payload = self._requests.popleft()
+            except IndexError:
+                break
+            robot = self.robots[index]
+            if kind == "goal":
+                self.apply_goal(robot, payload)
+            elif kind == "cancel":
+                self.apply_cancel(robot, payload)
+            elif kind == "kill":
+                payload["result"] = self.apply_kill(robot)
+                payload["event"].set()
+        now = self.sim.time
+        for robot in self.robots:
+            if robot.dead:
+                continue
+            if robot.cmd_serial != robot.applied_cmd_serial:
+                robot.applied_cmd_serial = robot.cmd_serial
+                try:
+                    self.sim.set_cmd_vel(robot.index, robot.pending_cmd)
+                    robot.cmd_time = now
+                except ValueError as exc:
+                    rospy.logwarn_throttle(5.0, f"sim_node: {robot.name}/cmd_vel ignored: {exc}")
+            elif robot.cmd_time is not None and now - robot.cmd_time > self.watchdog + 1e-9:
+                self.sim.set_cmd_vel(robot.index, None)   # watchdog: back to navigation
+                robot.cmd_time = None
+
+    def apply_goal(self, robot: RobotIO, gh) -> None:
+        target = gh.get_goal().target_pose
+        x, y = float(target.pose.position.x), float(target.pose.position.y)
+        robot.window_goals.append((x, y))
+        if robot.dead:
+            return   # a killed robot is silent: the goal stays PENDING
+        frame = target.header.frame_id.lstrip("/")
+        yaw = yaw_of(target.pose.orientation)
+        if frame == robot.odom_frame and self.odom_at_start:
+            sx, sy, syaw = self.episode.starts[robot.index]
+            c, s = math.cos(syaw), math.sin(syaw)
+            x, y = sx + c * x - s * y, sy + s * x + c * y
+            yaw = yaw + syaw if math.isfinite(yaw) else yaw
+        elif frame not in ("", self.global_frame, robot.odom_frame):
+            gh.set_rejected(MoveBaseResult(), f"goal frame '{frame}' is not "
+                            f"'{self.global_frame}' or '{robot.odom_frame}'")
+            return
+        if not (math.isfinite(x) and math.isfinite(y)):
+            gh.set_rejected(MoveBaseResult(), f"goal position ({x}, {y}) is not finite")
+            return
+        previous = robot.active_handle
+        gh.set_accepted("")
+        self.sim.send_goal(robot.index, x, y, yaw if math.isfinite(yaw) else None)
+        robot.active_handle, robot.active_id = gh, gh.get_goal_id().id
+        robot.last_goal_xy, robot.last_goal_state = (x, y), "ACTIVE"
+        if previous is not None and previous.get_goal_status().status in CANCELLABLE:
+            previous.set_canceled(MoveBaseResult(), "preempted by a newer goal")
+
+    def apply_cancel(self, robot: RobotIO, gh) -> None:
+        if robot.dead:
+            return
+        if gh.get_goal_id().id == robot.active_id and robot.active_handle is not None:
+            self.sim.cancel_goal(robot.index)
+            robot.active_handle, robot.active_id = None, ""
+            robot.last_goal_state = "PREEMPTED"
+        if gh.get_goal_status().status in CANCELLABLE:
+            gh.set_canceled(MoveBaseResult(), "cancelled")
+
+    def apply_kill(self, robot: RobotIO) -> Tuple[bool, str]:
+        if robot.dead:
+            return False, f"{robot.name} was already killed"
+        self.sim.kill(robot.index)
+        robot.dead = True
+        robot.active_handle, robot.active_id = None, ""   # silent: no result is ever sent
+        rospy.logwarn(f"sim_node: {robot.name} killed at t = {self.sim.time:.1f} s; it no "
+                      "longer moves, publishes or answers")
+        return True, f"{robot.name} stopped and silenced"
+
+    def report_goal_outcomes(self) -> None:
+        """SUCCEEDED / ABORTED results for goals the navigation finished in the last step."""
+        for robot in self.robots:
+            if robot.dead or robot.active_handle is None:
+                continue
+            status = self.sim.goal_status(robot.index)
+            if status == GoalStatus.SUCCEEDED:
+                robot.active_handle.set_succeeded(MoveBaseResult(), "goal reached")
+                robot.last_goal_state = "SUCCEEDED"
+            elif status == GoalStatus.ABORTED:
+                reason = self.sim.robots[robot.index].navigator.abort_reason or "aborted"
+                robot.active_handle.set_aborted(MoveBaseResult(), reason)
+                robot.last_goal_state = "ABORTED"
+            elif status == GoalStatus.PREEMPTED:
+                robot.active_handle.set_canceled(MoveBaseResult(), "preempted")
+                robot.last_goal_state = "PREEMPTED"
+            else:
+                continue
+            robot.active_handle, robot.active_id = None, ""
+            self._results_since_tick = True
+
+    # ---- lockstep -----------------------------------------------------------------------------
+
+    def wait_for_pipeline(self) -> None:
+        """Before the first tick: wait (wall clock) until map merge, the recorder, frontier_node
+        and the allocator (its action clients and assignment publisher) are connected."""
+        deadline = time.monotonic() + self.startup_timeout
+        next_log = time.monotonic() + 5.0
+        missing: List[str] = []
+        while not rospy.is_shutdown():
+            missing = []
+            for robot in self.robots:
+                if not robot.map_pub.get_num_connections():
+                    missing.append(f"a subscriber of {robot.name}/map (map_merge_node)")
+                if not robot.truth_pub.get_num_connections():
+                    missing.append(f"a subscriber of {robot.name}/base_pose_ground_truth "
+                                   "(recorder_node)")
+                if not robot.server.goal_sub.get_num_connections():
+                    missing.append(f"a {robot.name}/move_base client (allocator_node)")
+            if not self.assignment_sub.get_num_connections():
+                missing.append("a coexplore/assignment publisher (allocator_node)")
+            if not self.frontier_sub.get_num_connections():
+                missing.append("a coexplore/frontiers publisher (frontier_node)")
+            now = time.monotonic()
+            if not missing or now >= deadline:
+                break
+            if now >= next_log:
+                rospy.loginfo("sim_node: lockstep start waits for " + "; ".join(missing[:3]))
+                next_log = now + 5.0
+            time.sleep(0.05)
+        if missing:
+            rospy.logwarn(f"sim_node: starting after {self.startup_timeout:g} s without "
+                          + "; ".join(missing))
+        else:
+            self.sleep_processing(self.startup_settle)   # let the connections finish both ways
+
+    def lockstep_tick(self, k: int) -> None:
+        """Publish the maps of tick ``k`` and hold the clock until its assignment is in."""
+        stamp = self.stamp(k)
+        for robot in self.robots:
+            robot.window_goals.clear()
+        if self._results_since_tick and self.lockstep_settle > 0:
+            time.sleep(self.lockstep_settle)   # results travel one hop, the maps three
+        self._results_since_tick = False
+        self.publish_maps(stamp)
+        deadline = time.monotonic() + self.lockstep_timeout
+        while not rospy.is_shutdown():
+            self.process_requests()
+            missing = self.tick_missing(stamp)
+            if missing is None:
+                break
+            now = time.monotonic()
+            if now >= deadline:
+                rospy.logwarn(f"sim_node: lockstep tick t = {stamp.to_sec():.1f} s: no {missing} "
+                              f"after {self.lockstep_timeout:g} s (wall); continuing")
+                break
+            with self._wake:
+                if not self._requests:
+                    self._wake.wait(min(0.05, deadline - now))
+        with self._wake:
+            for key in [s for s in self._assignments if s <= stamp.to_nsec()]:
+                del self._assignments[key]
+
+    def tick_missing(self, stamp: rospy.Time) -> Optional[str]:
+        """None when the assignment of ``stamp`` and every goal it implies are in, else what is
+        missing. allocator_node sends a robot its assigned goal unless it already pursues (or
+        reached) a goal within ``goal_change_tolerance`` of it."""
+        with self._wake:
+            msg = self._assignments.get(stamp.to_nsec())
+        if msg is None:
+            return "coexplore/assignment"
+        tolerance = self.params.goal_change_tolerance + SAME_GOAL
+        for name, goal in assignment_goals(msg).items():
+            index = self.index_by_name.get(name)
+            if goal is None or index is None or self.robots[index].dead:
+                continue
+            robot = self.robots[index]
+            if any(math.hypot(goal[0] - gx, goal[1] - gy) <= SAME_GOAL
+                   for gx, gy in robot.window_goals):
+                continue
+            if robot.last_goal_xy is not None and robot.last_goal_state in KEPT_STATES and \
+                    math.hypot(goal[0] - robot.last_goal_xy[0],
+                               goal[1] - robot.last_goal_xy[1]) <= tolerance:
+                continue
+            return f"goal ({goal[0]:.2f}, {goal[1]:.2f}) at {name}/move_base"
+        return None
+
+
+def main() -> int:
+    """Entry point of ``rosrun coexplore sim_node``."""
+    rospy.init_node("sim_node")
+    try:
+        node = SimNode()
+    except ValueError as exc:
+        rospy.logfatal(f"sim_node: {exc}")
+        return 1
+    try:
+        node.run()
+    except rospy.ROSInterruptException:
+        pass
+    return 0
