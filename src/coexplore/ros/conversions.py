@@ -123,3 +123,185 @@ def assignment_markers(header: Header, robot_indices: Sequence[int], starts: np.
                               Point(x=float(end[0]), y=float(end[1]), z=0.05)])
         marker.colors.extend([colour, colour])
     return MarkerArray(markers=[marker])
+
+
+# ---- simulator, map merge and recorder (sim_node, map_merge_node, recorder_node) ---------------
+# Maps and scans go through rospy.numpy_msg classes: their int8 / float32 arrays are serialised
+# from and deserialised into numpy buffers directly (a 400 x 400 map is 160 000 cells, which the
+# plain genpy classes would pack and unpack one Python int at a time).
+
+def yaw_of(q) -> float:
+    """Yaw (rotation about z, radians) of a geometry_msgs/Quaternion; an all-zero (unset)
+    quaternion gives NaN."""
+    x, y, z, w = float(q.x), float(q.y), float(q.z), float(q.w)
+    if x == 0.0 and y == 0.0 and z == 0.0 and w == 0.0:
+        return float("nan")
+    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
+def numpy_grid_class():
+    """``rospy.numpy_msg`` flavour of nav_msgs/OccupancyGrid (``data`` as an int8 array)."""
+    from nav_msgs.msg import OccupancyGrid
+    from rospy.numpy_msg import numpy_msg
+    return numpy_msg(OccupancyGrid)
+
+
+def numpy_scan_class():
+    """``rospy.numpy_msg`` flavour of sensor_msgs/LaserScan (``ranges`` as a float32 array)."""
+    from rospy.numpy_msg import numpy_msg
+    from sensor_msgs.msg import LaserScan
+    return numpy_msg(LaserScan)
+
+
+def occupancy_grid(grid: np.ndarray, resolution: float, origin: Sequence[float], frame_id: str,
+                   stamp, msg_class=None):
+    """An OccupancyGrid of the int8 ``grid`` (H, W), row 0 at ``origin`` = (x, y, yaw) of cell
+    (0, 0)'s corner. ``msg_class`` defaults to :func:`numpy_grid_class` (``data`` is then a flat
+    view of ``grid``; rospy serialises it during ``publish``)."""
+    grid = np.asarray(grid)
+    if grid.ndim != 2 or grid.dtype != np.int8:
+        raise ValueError(f"occupancy_grid: grid must be an int8 (H, W) array, got {grid.dtype} "
+                         f"{grid.shape}")
+    msg = (msg_class or numpy_grid_class())()
+    msg.header = Header(stamp=stamp, frame_id=frame_id)
+    msg.info.map_load_time = stamp
+    msg.info.resolution = float(resolution)
+    msg.info.height, msg.info.width = int(grid.shape[0]), int(grid.shape[1])
+    msg.info.origin.position = Point(x=float(origin[0]), y=float(origin[1]), z=0.0)
+    msg.info.origin.orientation = yaw_to_quaternion(float(origin[2]) if len(origin) > 2 else 0.0)
+    msg.data = np.ascontiguousarray(grid).reshape(-1)
+    return msg
+
+
+@dataclass(frozen=True)
+class GridGeometry:
+    """Size, resolution and origin of an OccupancyGrid: what must agree for a cell-wise merge."""
+
+    width: int
+    height: int
+    resolution: float
+    origin: tuple   # (x, y, yaw)
+
+    def differences(self, other: "GridGeometry") -> List[str]:
+        """Human-readable list of what differs from ``other`` (empty when they match)."""
+        out = []
+        if (self.width, self.height) != (other.width, other.height):
+            out.append(f"size {self.width}x{self.height} != {other.width}x{other.height}")
+        if not math.isclose(self.resolution, other.resolution, rel_tol=1e-6):
+            out.append(f"resolution {self.resolution:g} != {other.resolution:g}")
+        if any(abs(a - b) > 1e-6 for a, b in zip(self.origin, other.origin)):
+            out.append("origin ({:.3f}, {:.3f}, {:.3f}) != ({:.3f}, {:.3f}, {:.3f})".format(
+                *self.origin, *other.origin))
+        return out
+
+
+def grid_geometry(msg) -> GridGeometry:
+    """The :class:`GridGeometry` of an OccupancyGrid."""
+    info = msg.info
+    o = info.origin
+    return GridGeometry(int(info.width), int(info.height), float(info.resolution),
+                        (float(o.position.x), float(o.position.y), yaw_of(o.orientation)
+                         if any((o.orientation.x, o.orientation.y, o.orientation.z,
+                                 o.orientation.w)) else 0.0))
+
+
+def grid_of(msg) -> np.ndarray:
+    """The (H, W) int8 array of an OccupancyGrid (plain or numpy_msg); ``ValueError`` when
+    ``data`` does not hold width x height cells."""
+    h, w = int(msg.info.height), int(msg.info.width)
+    data = msg.data
+    if isinstance(data, np.ndarray):
+        arr = data.astype(np.int8, copy=False)
+    elif isinstance(data, (bytes, bytearray)):
+        arr = np.frombuffer(data, dtype=np.int8)
+    else:
+        arr = np.asarray(data, dtype=np.int8)
+    if arr.size != h * w:
+        raise ValueError(f"OccupancyGrid: data has {arr.size} cells but width x height = "
+                         f"{w} x {h} = {w * h}")
+    return arr.reshape(h, w)
+
+
+def laser_scan(ranges: np.ndarray, lidar: dict, frame_id: str, stamp, msg_class=None):
+    """A LaserScan from ``ranges`` (metres; values >= ``range_max`` mean no return and become
+    +inf, REP 117) and ``lidar`` = Simulator.lidar_info()."""
+    msg = (msg_class or numpy_scan_class())()
+    msg.header = Header(stamp=stamp, frame_id=frame_id)
+    msg.angle_min = float(lidar["angle_min"])
+    msg.angle_max = float(lidar["angle_max"])
+    msg.angle_increment = float(lidar["angle_increment"])
+    msg.time_increment = 0.0
+    msg.scan_time = float(lidar["scan_time"])
+    msg.range_min = float(lidar["range_min"])
+    msg.range_max = float(lidar["range_max"])
+    r = np.asarray(ranges, dtype=np.float32)
+    msg.ranges = np.where(r >= np.float32(lidar["range_max"]), np.float32(np.inf), r)
+    msg.intensities = np.zeros(0, dtype=np.float32)
+    return msg
+
+
+def transform_stamped(parent: str, child: str, stamp, x: float, y: float, yaw: float):
+    """A geometry_msgs/TransformStamped parent -> child: translation (x, y, 0), rotation yaw."""
+    from geometry_msgs.msg import TransformStamped
+    t = TransformStamped()
+    t.header = Header(stamp=stamp, frame_id=parent)
+    t.child_frame_id = child
+    t.transform.translation.x = float(x)
+    t.transform.translation.y = float(y)
+    t.transform.translation.z = 0.0
+    t.transform.rotation = yaw_to_quaternion(float(yaw))
+    return t
+
+
+def odometry(frame_id: str, child: str, stamp, pose: Sequence[float],
+             twist: Sequence[float]):
+    """A nav_msgs/Odometry: ``pose`` (x, y, yaw) in ``frame_id``, ``twist`` (vx, vy, wz) in
+    ``child``'s frame."""
+    from nav_msgs.msg import Odometry
+    msg = Odometry()
+    msg.header = Header(stamp=stamp, frame_id=frame_id)
+    msg.child_frame_id = child
+    msg.pose.pose.position = Point(x=float(pose[0]), y=float(pose[1]), z=0.0)
+    msg.pose.pose.orientation = yaw_to_quaternion(float(pose[2]))
+    msg.twist.twist.linear.x = float(twist[0])
+    msg.twist.twist.linear.y = float(twist[1])
+    msg.twist.twist.angular.z = float(twist[2])
+    return msg
+
+
+def pose_stamped(frame_id: str, stamp, x: float, y: float, yaw: float = 0.0):
+    """A geometry_msgs/PoseStamped at (x, y) facing ``yaw``."""
+    from geometry_msgs.msg import PoseStamped
+    msg = PoseStamped()
+    msg.header = Header(stamp=stamp, frame_id=frame_id)
+    msg.pose.position = Point(x=float(x), y=float(y), z=0.0)
+    msg.pose.orientation = yaw_to_quaternion(float(yaw))
+    return msg
+
+
+def path_message(frame_id: str, stamp, xy: np.ndarray):
+    """A nav_msgs/Path through the (K, 2) points ``xy`` (orientation: identity)."""
+    from geometry_msgs.msg import PoseStamped
+    from nav_msgs.msg import Path
+    msg = Path()
+    msg.header = Header(stamp=stamp, frame_id=frame_id)
+    identity = Quaternion(x=0.0, y=0.0, z=0.0, w=1.0)
+    for x, y in np.asarray(xy, dtype=np.float64).reshape(-1, 2):
+        p = PoseStamped()
+        p.header = msg.header
+        p.pose.position = Point(x=float(x), y=float(y), z=0.0)
+        p.pose.orientation = identity
+        msg.poses.append(p)
+    return msg
+
+
+def assignment_goals(msg: Assignment) -> dict:
+    """``{robot name: (x, y) or None}`` of an Assignment (None: no goal for that robot)."""
+    out = {}
+    for k, name in enumerate(msg.robot_names):
+        goal = msg.goals[k] if k < len(msg.goals) else None
+        if goal is None or not (math.isfinite(goal.x) and math.isfinite(goal.y)):
+            out[name] = None
+        else:
+            out[name] = (float(goal.x), float(goal.y))
+    return out
