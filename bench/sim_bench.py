@@ -51,36 +51,46 @@ def bench_ray_casting(scans: int) -> None:
                 poses.append((x, y, rng.uniform(-math.pi, math.pi)))
         for pose in poses[:20]:
             caster.scan(*pose)          # warm up
-        t0 = time.perf_counter()
-        ranges = []
-        for k in range(scans):
-            ranges.append(caster.scan(*poses[k % len(poses)]))
-        cast_ms = (time.perf_counter() - t0) / scans * 1e3
+        # Median over blocks: the VM is shared, a median shrugs off other jobs' bursts.
+        blocks = 5
+        per_block = max(1, scans // blocks)
+        cast_times, integrate_times, ranges = [], [], []
         grid = np.full(world.grid.shape, -1, dtype=np.int8)
-        t0 = time.perf_counter()
-        for k in range(scans):
-            integrator.integrate(grid, *poses[k % len(poses)], ranges[k])
-        integrate_ms = (time.perf_counter() - t0) / scans * 1e3
+        for b in range(blocks):
+            t0 = time.perf_counter()
+            block = [caster.scan(*poses[(b * per_block + k) % len(poses)]) for k in range(per_block)]
+            cast_times.append((time.perf_counter() - t0) / per_block * 1e3)
+            t0 = time.perf_counter()
+            for k in range(per_block):
+                integrator.integrate(grid, *poses[(b * per_block + k) % len(poses)], block[k])
+            integrate_times.append((time.perf_counter() - t0) / per_block * 1e3)
+            ranges.extend(block)
+        cast_ms, integrate_ms = float(np.median(cast_times)), float(np.median(integrate_times))
         hits = float(np.mean([np.mean(r < 10.6) for r in ranges[:200]]))
-        print(f"{name:7s} cast {cast_ms:.3f} ms/scan (target <= 0.25: "
-              f"{'ok' if cast_ms <= 0.25 else 'MISSED'}), integrate {integrate_ms:.3f} ms/scan, "
-              f"{hits:.0%} of beams hit")
+        print(f"{name:7s} cast {cast_ms:.3f} ms/scan (median of {blocks} blocks, min "
+              f"{min(cast_times):.3f}; target <= 0.25: {'ok' if cast_ms <= 0.25 else 'MISSED'}), "
+              f"integrate {integrate_ms:.3f} ms/scan, {hits:.0%} of beams hit")
 
 
-def bench_engine(seeds: int) -> None:
+def bench_engine(seeds: int, repeats: int) -> None:
     print("== engine on office, 5 robots, coexplore, planning included ==")
-    factors = []
+    factors, best = [], []
     for seed in range(seeds):
-        s = Episode("office", "coexplore", 5, seed, start_jitter=0.3).run().summary()
-        factor = s["sim_time"] / s["wall_time"]
+        runs = [Episode("office", "coexplore", 5, seed, start_jitter=0.3).run().summary()
+                for _ in range(repeats)]
+        walls = [s["wall_time"] for s in runs]
+        s = runs[int(np.argmin(walls))]
+        factor = s["sim_time"] / float(np.median(walls))
         factors.append(factor)
-        print(f"seed {seed}: {s['sim_time']:.0f} s sim in {s['wall_time']:.2f} s wall = "
-              f"{factor:.0f}x real time (completed {s['completed']}, coverage "
-              f"{s['final_coverage']:.3f}, planning cycle p50 {s['cycle_ms_p50']:.1f} ms, "
-              f"p95 {s['cycle_ms_p95']:.1f} ms, {s['plans']} path plans)")
+        best.append(s["sim_time"] / min(walls))
+        print(f"seed {seed}: {s['sim_time']:.0f} s sim in {np.median(walls):.2f} s wall "
+              f"(median of {repeats}) = {factor:.0f}x real time, best {best[-1]:.0f}x "
+              f"(completed {s['completed']}, coverage {s['final_coverage']:.3f}, planning cycle "
+              f"p50 {s['cycle_ms_p50']:.1f} ms, p95 {s['cycle_ms_p95']:.1f} ms, "
+              f"{s['plans']} path plans)")
     total = float(np.mean(factors))
-    print(f"mean {total:.0f}x, min {min(factors):.0f}x real time (target >= 100x: "
-          f"{'ok' if total >= 100 else 'MISSED'})")
+    print(f"mean {total:.0f}x (best runs {np.mean(best):.0f}x), min {min(factors):.0f}x real time "
+          f"(target >= 100x: {'ok' if total >= 100 else 'MISSED'})")
 
 
 def big_child(sim_time: float) -> None:
@@ -141,7 +151,7 @@ def main() -> None:
         big_child(args.big_child)
         return
     bench_ray_casting(500 if args.quick else 3000)
-    bench_engine(1 if args.quick else 3)
+    bench_engine(1 if args.quick else 3, 1 if args.quick else 3)
     if not args.skip_big:
         bench_big(args.big_time or (60.0 if args.quick else 300.0))
 

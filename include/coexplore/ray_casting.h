@@ -110,6 +110,12 @@ public:
 
   int row() const { return row_; }
   int col() const { return col_; }
+  int stepRow() const { return step_row_; }
+  int stepCol() const { return step_col_; }
+  double tMaxX() const { return t_max_x_; }
+  double tMaxY() const { return t_max_y_; }
+  double tDeltaX() const { return t_delta_x_; }
+  double tDeltaY() const { return t_delta_y_; }
   /** @brief Distance along the ray (cell units) at which it enters the current cell. */
   double entry() const { return t_entry_; }
   /** @brief Distance along the ray (cell units) at which it leaves the current cell. */
@@ -177,8 +183,7 @@ public:
   /** @brief True when cell (row, col) is solid; cells outside the grid are not. */
   bool solid(int row, int col) const
   {
-    return row >= 0 && col >= 0 && row < height_ && col < width_ &&
-           solid_[static_cast<std::size_t>(row) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(col)];
+    return row >= 0 && col >= 0 && row < height_ && col < width_ && mask_[paddedIndex(row, col)] == kSolid;
   }
 
   int height() const { return height_; }
@@ -192,10 +197,17 @@ private:
   void scanImpl(double x, double y, double yaw, const LidarConfig& config, std::vector<T>& ranges);
   void cacheDirections(const LidarConfig& config);
 
+  static constexpr uint8_t kOpen = 0, kSolid = 1, kOutside = 2;
+  /** Index into mask_, which has a one-cell kOutside border around the grid. */
+  std::size_t paddedIndex(int row, int col) const
+  {
+    return static_cast<std::size_t>(row + 1) * static_cast<std::size_t>(width_ + 2) + static_cast<std::size_t>(col + 1);
+  }
+
   int height_ = 0;
   int width_ = 0;
   GridGeometry geometry_;
-  std::vector<uint8_t> solid_;
+  std::vector<uint8_t> mask_;  ///< kOpen / kSolid per cell, kOutside on the border
   // Beam angle table of the last config used by scan().
   LidarConfig cached_config_;
   bool have_cache_ = false;

@@ -33,31 +33,54 @@ void beamOffsets(const LidarConfig& config, std::vector<double>& cos_offsets, st
 }
 
 RayCaster::RayCaster(const GridView& world, const GridGeometry& geometry, int occupied_threshold)
-  : height_(world.height), width_(world.width), geometry_(geometry), solid_(world.size())
+  : height_(world.height), width_(world.width), geometry_(geometry)
 {
   if (!(geometry.resolution > 0.0) || !std::isfinite(geometry.resolution))
     throw std::invalid_argument("resolution must be a positive number of metres per cell, got " +
                                 std::to_string(geometry.resolution));
-  const std::size_t n = world.size();
-  for (std::size_t i = 0; i < n; ++i)
-    solid_[i] = isFree(world.data[i], occupied_threshold) ? 0 : 1;
+  mask_.assign(static_cast<std::size_t>(height_ + 2) * static_cast<std::size_t>(width_ + 2), kOutside);
+  for (int r = 0; r < height_; ++r)
+    for (int c = 0; c < width_; ++c)
+      mask_[paddedIndex(r, c)] = isFree(world.at(r, c), occupied_threshold) ? kOpen : kSolid;
 }
 
 double RayCaster::castCells(double cx, double cy, double dx, double dy, double max_cells) const
 {
-  GridRay ray(cx, cy, dx, dy);
-  if (solid(ray.row(), ray.col()))
+  // GridRay's traversal with a linear index into the padded mask: no bounds checks per step.
+  // The arithmetic (t_max += t_delta, ties to x) is GridRay's exactly, so ScanIntegrator, which
+  // uses GridRay, walks the very same cells.
+  const GridRay ray(cx, cy, dx, dy);
+  const int r0 = ray.row(), c0 = ray.col();
+  if (r0 < 0 || c0 < 0 || r0 >= height_ || c0 >= width_)
+    return max_cells;  // a sensor outside the grid sees nothing
+  std::ptrdiff_t index = static_cast<std::ptrdiff_t>(paddedIndex(r0, c0));
+  if (mask_[static_cast<std::size_t>(index)] == kSolid)
     return 0.0;
+  const std::ptrdiff_t step_x = ray.stepCol();
+  const std::ptrdiff_t step_y = static_cast<std::ptrdiff_t>(ray.stepRow()) * (width_ + 2);
+  double t_max_x = ray.tMaxX(), t_max_y = ray.tMaxY();
+  const double t_delta_x = ray.tDeltaX(), t_delta_y = ray.tDeltaY();
+  const uint8_t* mask = mask_.data();
   while (true)
   {
-    ray.advance();
-    if (ray.entry() > max_cells)
+    double t;
+    if (t_max_x <= t_max_y)
+    {
+      t = t_max_x;
+      t_max_x += t_delta_x;
+      index += step_x;
+    }
+    else
+    {
+      t = t_max_y;
+      t_max_y += t_delta_y;
+      index += step_y;
+    }
+    if (t > max_cells)
       return max_cells;
-    const int r = ray.row(), c = ray.col();
-    if (r < 0 || c < 0 || r >= height_ || c >= width_)
-      return max_cells;  // the grid is convex: a ray that left it never comes back
-    if (solid_[static_cast<std::size_t>(r) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(c)])
-      return ray.entry();
+    const uint8_t v = mask[index];
+    if (v != kOpen)
+      return v == kSolid ? t : max_cells;  // kOutside: the ray left the (convex) grid
   }
 }
 
