@@ -16,7 +16,7 @@ export ROS_HOME ?= $(WS)/ros_home
 # Python tests that exercise the C++ core through the bindings (run under the sanitizers too)
 SAN_PYTESTS ?= test/python/test_frontiers.py test/python/test_property_frontiers.py
 
-.PHONY: deps build test test-python test-catkin demo clean sanitize test-slow
+.PHONY: deps build test test-python test-catkin demo clean sanitize screenshot test-slow
 
 deps:
 	@if [ "$$(id -u)" -ne 0 ]; then echo "make deps: run as root (apt-get install)"; exit 1; fi
@@ -80,6 +80,10 @@ test: deps build
 	  *) echo "== make test: FAILED: catkin tests and python tests ==";; \
 	esac; \
 	exit $$status
+
+# rviz under Xvfb during a short exploration -> docs/rviz.png
+screenshot: build
+	$(SETUP) && $(REPO)/rviz/screenshot.sh $(REPO)/docs/rviz.png office 3 35
 
 clean:
 	rm -rf $(REPO)/build

@@ -25,7 +25,7 @@ def robot_group(i: int) -> dict:
         "Class": "rviz/Group", "Name": ns, "Enabled": True,
         "Displays": [
             {"Class": "rviz/LaserScan", "Name": "scan", "Enabled": True, "Topic": f"/{ns}/base_scan",
-             "Style": "Points", "Size (Pixels)": 3, "Color Transformer": "FlatColor", "Color": rgb(colour),
+             "Style": "Flat Squares", "Size (m)": 0.06, "Size (Pixels)": 3, "Color Transformer": "FlatColor", "Color": rgb(colour),
              "Alpha": 0.8, "Decay Time": 0, "Queue Size": 10, "Unreliable": False,
              "Position Transformer": "XYZ", "Use Fixed Frame": True, "Use rainbow": False},
             {"Class": "rviz/Odometry", "Name": "pose", "Enabled": True, "Topic": f"/{ns}/odom",

@@ -126,9 +126,9 @@ visualization_msgs::MarkerArray frontierMarkers(const std::vector<GridFrontier>&
     // Diameter grows with the square root of the size: 0.15 m for tiny frontiers, ~0.6 m at 400 cells.
     const double d = 0.15 + 0.0225 * std::sqrt(static_cast<double>(f.size()));
     sphere.scale.x = sphere.scale.y = sphere.scale.z = std::min(d, 1.0);
-    sphere.color.g = 0.85f;
+    sphere.color.g = 0.8f;
     sphere.color.r = 0.1f;
-    sphere.color.a = 0.7f;
+    sphere.color.a = 0.45f;
     out.markers.push_back(sphere);
 
     visualization_msgs::Marker text;
@@ -137,11 +137,16 @@ visualization_msgs::MarkerArray frontierMarkers(const std::vector<GridFrontier>&
     text.id = id;
     text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
     text.action = visualization_msgs::Marker::ADD;
+    // Beside the sphere rather than above it: rviz is mostly viewed top-down.
     text.pose.position = goal;
+    text.pose.position.x += 0.5 * sphere.scale.x + 0.25;
+    text.pose.position.y += 0.5 * sphere.scale.y + 0.15;
     text.pose.position.z = 0.5;
     text.pose.orientation.w = 1.0;
-    text.scale.z = 0.4;
+    text.scale.z = 0.45;
+    text.color.r = 0.3f;
     text.color.g = 1.0f;
+    text.color.b = 0.3f;
     text.color.a = 1.0f;
     text.text = std::to_string(f.size());
     out.markers.push_back(text);
