@@ -36,6 +36,8 @@
   <node pkg="coexplore" type="map_merge_node" name="map_merge_node" output="screen">
     <rosparam command="load" file="$(find coexplore)/config/map_merge.yaml"/>
     <param name="robots" value="$(arg robots)"/>
+    <!-- lockstep: one /map (so one FrontierArray and one plan) per 2 s planning tick -->
+    <param if="$(arg lockstep)" name="publish_period" value="2.0"/>
   </node>
 
   <node pkg="coexplore" type="frontier_node" name="frontier_node" output="screen">

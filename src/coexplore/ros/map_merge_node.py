@@ -1,25 +1,30 @@
 """map_merge_node: ``/map`` as the cell-wise maximum of the robots' ``robot_i/map`` (DESIGN §7).
 
 With known initial poses every robot map shares one grid (size, resolution, origin), so the merge
-is ``numpy.maximum`` over the latest map of every robot: occupied (100) > free (0) > unknown (-1).
-The first accepted map fixes the geometry; a map of another size, resolution or origin is
-rejected with a (throttled) error and that robot is left out until it sends a matching one.
+is ``numpy.maximum`` over the robots' maps: occupied (100) > free (0) > unknown (-1). The first
+accepted map fixes the geometry; a map of another size, resolution or origin is rejected with a
+(throttled) error and that robot is left out until it sends a matching one.
 
-When to publish: once every robot that is *awaited* has sent a map since the last publication;
-the merged map is stamped with the newest of those maps. A robot is awaited unless it is known to
-be silent -- it has never sent a map and the node already gave up waiting for it, or its newest
-map is more than ``~robot_timeout`` (sim time) older than the newest map of the team, or it
-missed a publication by ``~wait_timeout`` (wall clock). A silent robot's last map stays in the
-merge; it is awaited again as soon as it sends a map. So with the simulator, which publishes all
-robot maps with one stamp, one ``/map`` is published per stamp (in lockstep: one per planning
-tick, stamped with the tick), and late or killed robots cost at most one ``~wait_timeout``.
-The ROS API is documented in ``docs/ros_nodes.md``.
+Merges are stamped: every stamp a robot map arrives with is a merge to publish, in stamp order,
+once every *awaited* robot has sent a map stamped at or after it (topics are not ordered with
+respect to each other, so robot_1's map of t + 1 may come before robot_2's map of t). The merge
+of stamp t takes each robot's newest map stamped at or before t. A robot is awaited unless it is
+silent: its newest map is more than ``~robot_timeout`` (sim time) older than the team's newest,
+or it kept a merge waiting for ``~wait_timeout`` (wall clock), or its maps are rejected. A silent
+robot's last map stays in the merge; it is awaited again as soon as it sends a map. A robot that
+never sent a map is awaited until it makes a merge wait ``~wait_timeout``. ``~publish_period``
+(sim s, 0 = off) skips merges stamped sooner than that after the last published one.
+
+So with the simulator, which publishes all robot maps with one stamp, ``/map`` is exactly the
+cell-wise max of the robot maps of each stamp (in lockstep, with ``~publish_period`` = the
+planning period: one per planning tick, stamped with the tick), and a late or killed robot costs
+at most one ``~wait_timeout``. The ROS API is documented in ``docs/ros_nodes.md``.
 """
 from __future__ import annotations
 
 import threading
 import time
-from typing import Dict, List, Optional, Set
+from typing import Dict, List, Optional, Set, Tuple
 
 import numpy as np
 import rospy
@@ -49,22 +54,25 @@ def robot_names_param(value) -> List[str]:
 class MapMerger:
     """The merge and publication rule of the module docstring, without ROS I/O (testable).
 
-    Stamps are integer nanoseconds (exact, like ROS times). ``feed`` returns the stamp to publish
-    now, or None; ``due_by_timeout`` does the same for the wall-clock fallback. ``merged`` is the
-    cell-wise max of every robot's map. ``robot_timeout`` is in seconds of sim time,
-    ``wait_timeout`` in wall-clock seconds.
+    Stamps are integer nanoseconds (exact, like ROS times); ``robot_timeout`` and
+    ``publish_period`` are seconds of sim time, ``wait_timeout`` wall-clock seconds. :meth:`feed`
+    and :meth:`due` return the merges now due as ``[(stamp, grid), ...]`` in stamp order.
     """
 
-    def __init__(self, names: List[str], robot_timeout: float, wait_timeout: float) -> None:
+    def __init__(self, names: List[str], robot_timeout: float, wait_timeout: float,
+                 publish_period: float = 0.0) -> None:
         self.names = list(names)
         self.robot_timeout_ns = int(round(float(robot_timeout) * 1e9))
         self.wait_timeout = float(wait_timeout)
+        self.publish_period_ns = int(round(float(publish_period) * 1e9))
         self.geometry: Optional[GridGeometry] = None
-        self.grids: Dict[str, np.ndarray] = {}
-        self.stamps: Dict[str, int] = {}
-        self.fresh: Set[str] = set()
+        self.maps: Dict[str, Dict[int, np.ndarray]] = {n: {} for n in self.names}
+        self.newest: Dict[str, int] = {}
+        self.pending: Dict[int, float] = {}    # stamp -> wall time it was first seen
         self.silent: Set[str] = set()
-        self.pending_since: Optional[float] = None   # wall time of the first fresh map
+        self.newly_silent: List[str] = []      # for the node's log
+        self.last_published: Optional[int] = None
+        self.last_processed: Optional[int] = None
 
     def check_geometry(self, geometry: GridGeometry) -> List[str]:
         """What differs from the merge's geometry (the first accepted map's)."""
@@ -73,64 +81,77 @@ class MapMerger:
         return geometry.differences(self.geometry)
 
     def feed(self, name: str, grid: np.ndarray, stamp: int, geometry: GridGeometry,
-             wall: float) -> Optional[int]:
-        """A map from robot ``name``; returns the stamp to publish or None."""
+             wall: float) -> List[Tuple[int, np.ndarray]]:
+        """A map of robot ``name`` (already geometry-checked); the merges now due."""
         if self.geometry is None:
             self.geometry = geometry
-        self.grids[name] = grid
-        self.stamps[name] = stamp
-        self.fresh.add(name)
+        self.maps.setdefault(name, {})[stamp] = grid
+        self.newest[name] = max(stamp, self.newest.get(name, stamp))
         self.silent.discard(name)
-        if self.pending_since is None:
-            self.pending_since = wall
-        return self.stamp_if_complete()
+        if self.last_processed is None or stamp > self.last_processed:
+            self.pending.setdefault(stamp, wall)
+        return self.due(wall)
 
-    def reject(self, name: str) -> None:
+    def reject(self, name: str, wall: float) -> List[Tuple[int, np.ndarray]]:
         """Robot ``name`` sent a map that cannot be merged: do not wait for it."""
         self.silent.add(name)
+        return self.due(wall)
 
     def awaited(self) -> List[str]:
-        """Robots whose next map a publication waits for."""
-        newest = max(self.stamps.values()) if self.stamps else 0
+        """Robots whose maps a merge waits for."""
+        team_newest = max(self.newest.values()) if self.newest else 0
+        return [n for n in self.names if n not in self.silent and
+                (n not in self.newest or self.newest[n] >= team_newest - self.robot_timeout_ns)]
+
+    def missing(self, stamp: int) -> List[str]:
+        """Awaited robots without a map stamped at or after ``stamp``."""
+        return [n for n in self.awaited() if self.newest.get(n, -1) < stamp]
+
+    def due(self, wall: float) -> List[Tuple[int, np.ndarray]]:
+        """The merges that are complete, or have waited ``wait_timeout`` (their missing robots
+        become silent), oldest first; throttled ones are dropped."""
         out = []
-        for name in self.names:
-            if name in self.silent:
+        while self.pending:
+            stamp = min(self.pending)
+            missing = self.missing(stamp)
+            if missing:
+                if wall - self.pending[stamp] < self.wait_timeout:
+                    break
+                self.silent.update(missing)
+                self.newly_silent.extend(missing)
+            del self.pending[stamp]
+            self.last_processed = stamp
+            if self.publish_period_ns > 0 and self.last_published is not None and \
+                    stamp < self.last_published + self.publish_period_ns:
                 continue
-            stamp = self.stamps.get(name)
-            if stamp is not None and stamp < newest - self.robot_timeout_ns:
-                continue
-            out.append(name)
+            self.last_published = stamp
+            out.append((stamp, self.merged(stamp)))
+        self.prune()
         return out
 
-    def stamp_if_complete(self) -> Optional[int]:
-        if not self.fresh or any(n not in self.fresh for n in self.awaited()):
-            return None
-        return self.published()
+    def merged(self, stamp: Optional[int] = None) -> np.ndarray:
+        """Cell-wise max of each robot's newest map stamped at or before ``stamp`` (default:
+        its newest map)."""
+        grids = []
+        for maps in self.maps.values():
+            usable = [s for s in maps if stamp is None or s <= stamp]
+            if usable:
+                grids.append(maps[max(usable)])
+        if not grids:
+            raise ValueError("no robot map to merge")
+        return np.array(grids[0], dtype=np.int8) if len(grids) == 1 else np.maximum.reduce(grids)
 
-    def due_by_timeout(self, wall: float) -> Optional[int]:
-        """After ``wait_timeout`` of waiting: mark the missing robots silent and publish."""
-        if self.pending_since is None or not self.fresh or \
-                wall - self.pending_since < self.wait_timeout:
-            return None
-        for name in self.awaited():
-            if name not in self.fresh:
-                self.silent.add(name)
-        return self.published()
-
-    def missing(self) -> List[str]:
-        return [n for n in self.awaited() if n not in self.fresh]
-
-    def published(self) -> int:
-        stamp = max(self.stamps[n] for n in self.fresh)
-        self.fresh.clear()
-        self.pending_since = None
-        return stamp
-
-    def merged(self) -> np.ndarray:
-        grids = list(self.grids.values())
-        if len(grids) == 1:
-            return np.array(grids[0], dtype=np.int8)
-        return np.maximum.reduce(grids)
+    def prune(self) -> None:
+        """Keep, per robot, its newest map at or before the oldest merge still to come, and the
+        newer ones."""
+        floor = min(self.pending) if self.pending else self.last_processed
+        if floor is None:
+            return
+        for maps in self.maps.values():
+            older = [s for s in maps if s <= floor]
+            for s in older:
+                if s != max(older):
+                    del maps[s]
 
 
 class MapMergeNode:
@@ -141,11 +162,11 @@ class MapMergeNode:
         self.frame_id = str(rospy.get_param("~global_frame", "")).lstrip("/")
         self.merger = MapMerger(self.names,
                                 read_number("~robot_timeout", 3.0, positive=True),
-                                read_number("~wait_timeout", 1.0, positive=True))
+                                read_number("~wait_timeout", 1.0, positive=True),
+                                read_number("~publish_period", 0.0, minimum=0.0))
         self.lock = threading.Lock()
         self.grid_class = numpy_grid_class()
-        self.last_header = None
-        self.warned: Set[str] = set()
+        self.frame = self.frame_id or "map"
         self.pub = rospy.Publisher("map", self.grid_class, queue_size=5, latch=True)
         self.subs = [rospy.Subscriber(f"{name}/map", self.grid_class,
                                       lambda msg, n=name: self.on_map(n, msg), queue_size=5)
@@ -157,49 +178,41 @@ class MapMergeNode:
                       self.pub.resolved_name)
 
     def on_map(self, name: str, msg) -> None:
+        wall = time.monotonic()
         try:
             grid = grid_of(msg)
+            problems = []
         except ValueError as exc:
-            rospy.logerr_throttle(10.0, f"map_merge_node: rejected {name}/map: {exc}")
-            with self.lock:
-                self.merger.reject(name)
-            return
+            grid, problems = None, [str(exc)]
         geometry = grid_geometry(msg)
         with self.lock:
-            problems = self.merger.check_geometry(geometry)
+            if grid is not None:
+                problems = self.merger.check_geometry(geometry)
             if problems:
                 rospy.logerr_throttle(10.0, f"map_merge_node: rejected {name}/map: "
                                       + "; ".join(problems) + " (robot maps must share one grid)")
-                self.merger.reject(name)
-                stamp = self.merger.stamp_if_complete()
+                due = self.merger.reject(name, wall)
             else:
-                self.last_header = msg.header
-                stamp = self.merger.feed(name, grid, msg.header.stamp.to_nsec(), geometry,
-                                         time.monotonic())
-            if stamp is not None:
-                self.publish(stamp)
+                self.frame = self.frame_id or msg.header.frame_id.lstrip("/") or "map"
+                due = self.merger.feed(name, grid, msg.header.stamp.to_nsec(), geometry, wall)
+            self.publish(due)
 
     def watch_timeouts(self) -> None:
         while not rospy.is_shutdown():
             time.sleep(0.05)
             with self.lock:
-                missing = self.merger.missing()
-                stamp = self.merger.due_by_timeout(time.monotonic())
-                if stamp is not None:
-                    for name in missing:
-                        rospy.logwarn(f"map_merge_node: {name}/map did not come within "
-                                      f"{self.merger.wait_timeout:g} s (wall); merging without "
-                                      "it until it sends a map again")
-                    self.publish(stamp)
+                self.publish(self.merger.due(time.monotonic()))
 
-    def publish(self, stamp_ns: int) -> None:
+    def publish(self, due) -> None:
+        for name in self.merger.newly_silent:
+            rospy.logwarn(f"map_merge_node: no {name}/map within {self.merger.wait_timeout:g} s "
+                          "(wall); merging without waiting for it until it sends one again")
+        self.merger.newly_silent.clear()
         g = self.merger.geometry
-        header = self.last_header
-        frame = self.frame_id or (header.frame_id if header is not None else "map") or "map"
-        stamp = rospy.Time(stamp_ns // 1_000_000_000, stamp_ns % 1_000_000_000)
-        msg = occupancy_grid(self.merger.merged(), g.resolution, g.origin, frame, stamp,
-                             self.grid_class)
-        self.pub.publish(msg)
+        for stamp_ns, grid in due:
+            stamp = rospy.Time(stamp_ns // 1_000_000_000, stamp_ns % 1_000_000_000)
+            self.pub.publish(occupancy_grid(grid, g.resolution, g.origin, self.frame, stamp,
+                                            self.grid_class))
 
 
 def main() -> int:

@@ -5,12 +5,15 @@ namespace, see :mod:`coexplore.ros.run_setup`; allocator and frontier settings f
 ``~allocator_node`` / ``~frontier_node``), so it knows the world's ground truth, the start poses
 and therefore the explorable cells. While the run goes it keeps time-stamped histories of:
 
-- coverage of every merged ``map`` (the engine's coverage function: known cells of the merged
-  map among the explorable cells), which gives t_90 / t_95 / t_99;
+- coverage (the engine's coverage function: known cells of the team map among the explorable
+  cells) of every set of ``robot_i/map`` with one stamp, merged by cell-wise max as
+  map_merge_node does (the robot maps come every second, while ``/map`` is one per planning tick
+  in lockstep), which gives t_90 / t_95 / t_99 at the engine's 1 s resolution;
 - the frontier count of every ``coexplore/frontiers``;
 - each robot's travelled distance and trajectory from ``robot_i/base_pose_ground_truth``;
-- the goals sent on ``robot_i/move_base/goal`` and the planning cycle time (wall time from a
-  ``map`` to the ``coexplore/assignment`` with its stamp).
+- the goals sent on ``robot_i/move_base/goal`` and the planning cycle time (wall time from the
+  last robot map of a stamp to the ``coexplore/assignment`` with that stamp: merge, frontiers
+  and allocation).
 
 On ``coexplore/exploration_done`` (the run completes at the planning tick that declared it:
 ``t_complete``) or when sim time reaches ``~max_time`` it writes ``summary.json``,
@@ -40,7 +43,9 @@ from std_msgs.msg import Bool, String
 from coexplore.frontiers import min_size_cells
 from coexplore.msg import Assignment, FrontierArray
 from coexplore.ros.allocator_node import strategy_from_params
-from coexplore.ros.conversions import assignment_goals, grid_of, numpy_grid_class, yaw_of
+from coexplore.ros.conversions import (assignment_goals, grid_geometry, grid_of,
+                                       numpy_grid_class, yaw_of)
+from coexplore.ros.map_merge_node import MapMerger
 from coexplore.ros.run_setup import episode_from_params, read_number
 from coexplore.sim.engine import COVERAGE_LEVELS, EpisodeResult
 
@@ -61,6 +66,10 @@ ALLOCATOR_KEYS = ("goal_change_tolerance", "progress_timeout", "blacklist_radius
 FRONTIER_KEYS = ("min_frontier_size", "distance_downsample")
 #: How long (wall s) after exploration_done to wait for the assignment of the deciding tick.
 DONE_GRACE = 2.0
+#: A robot without ground truth for this long (wall s) is not waited for at the end (killed).
+QUIET = 0.5
+#: At most this long (wall s) the end waits for the robots' poses up to the end time.
+CATCH_UP = 5.0
 
 
 class History:
@@ -115,6 +124,7 @@ class RobotTrack:
         self.last_xy = (float(start[0]), float(start[1]))
         self.pose = tuple(map(float, start))
         self.points: List[Tuple[float, float]] = [self.last_xy]
+        self.last_wall = -math.inf
 
     def on_pose(self, stamp_ns: int, x: float, y: float, yaw: float) -> None:
         step = math.hypot(x - self.last_xy[0], y - self.last_xy[1])
@@ -124,6 +134,12 @@ class RobotTrack:
             self.points.append((x, y))
         self.pose = (x, y, yaw)
         self.distance.add(stamp_ns, self.total)
+        self.last_wall = time.monotonic()
+
+    def caught_up(self, stamp_ns: int, wall: float) -> bool:
+        """Whether the pose of ``stamp_ns`` is in (or the robot went quiet: killed)."""
+        stamps = self.distance.stamps
+        return bool(stamps) and stamps[-1] >= stamp_ns or wall - self.last_wall > QUIET
 
 
 class RecorderNode:
@@ -166,6 +182,8 @@ class RecorderNode:
         self.goals: List[Tuple[int, str, float, float, float]] = []
         self.assignments: List[Tuple[int, bool, float]] = []   # stamp, no goals at all, wall
         self.last_grid: Optional[np.ndarray] = None
+        self.merger = MapMerger(self.names, read_number("~robot_timeout", 3.0, positive=True),
+                                read_number("~wait_timeout", 1.0, positive=True))
         self.done_wall: Optional[float] = None
         self.wall_start: Optional[float] = None
         self.finished = False
@@ -181,8 +199,12 @@ class RecorderNode:
             rospy.Subscriber("coexplore/frontiers", FrontierArray, self.on_frontiers,
                              queue_size=100),
             rospy.Subscriber("coexplore/exploration_done", Bool, self.on_done, queue_size=10),
-            rospy.Subscriber("map", numpy_grid_class(), self.on_map, queue_size=10),
         ]
+        grid_class = numpy_grid_class()
+        self.subs += [rospy.Subscriber(f"{name}/map", grid_class,
+                                       lambda msg, n=name: self.on_robot_map(n, msg),
+                                       queue_size=20)
+                      for name in self.names]
         # Last: sim_node's lockstep start waits for these subscribers (see sim_node).
         self.subs += [
             rospy.Subscriber(f"{name}/base_pose_ground_truth", Odometry,
@@ -208,33 +230,39 @@ class RecorderNode:
             self.tracks[index].on_pose(msg.header.stamp.to_nsec(), p.position.x, p.position.y,
                                        yaw_of(p.orientation))
 
-    def on_map(self, msg) -> None:
+    def on_robot_map(self, name: str, msg) -> None:
         wall = time.monotonic()
         try:
             grid = grid_of(msg)
         except ValueError as exc:
-            rospy.logerr_throttle(10.0, f"recorder_node: dropping map: {exc}")
+            rospy.logerr_throttle(10.0, f"recorder_node: dropping {name}/map: {exc}")
             return
         if grid.shape != self.explorable.shape:
-            rospy.logerr_throttle(10.0, f"recorder_node: map of {grid.shape[1]}x{grid.shape[0]} "
-                                  f"cells does not match the world ({self.world.width}x"
-                                  f"{self.world.height}); dropped")
+            rospy.logerr_throttle(10.0, f"recorder_node: {name}/map has {grid.shape[1]}x"
+                                  f"{grid.shape[0]} cells, the world {self.world.width}x"
+                                  f"{self.world.height}; dropped")
             return
-        stamp = msg.header.stamp.to_nsec()
-        value = coverage_of(grid, self.explorable, self.n_explorable)
         with self.lock:
-            if self.wall_start is None:
-                self.wall_start = wall
-            self.map_wall[stamp] = wall
-            self.coverage.add(stamp, value)
-            self.last_grid = grid
-            for level in COVERAGE_LEVELS:
-                if self.reached[level] is None and value >= level - 1e-12:
-                    self.reached[level] = round(stamp * 1e-9, 9)
-            distances = [t.total for t in self.tracks]
-            n_frontiers = self.frontiers.last()
+            for stamp, merged in self.merger.feed(name, grid, msg.header.stamp.to_nsec(),
+                                                  grid_geometry(msg), wall):
+                self.record_coverage(stamp, merged, wall)
+
+    def record_coverage(self, stamp: int, grid: np.ndarray, wall: float) -> None:
+        """Coverage of the team map once a stamp's robot maps are in (lock held)."""
+        value = coverage_of(grid, self.explorable, self.n_explorable)
+        if self.wall_start is None:
+            self.wall_start = wall
+        self.map_wall[stamp] = wall
+        for old in [s for s in self.map_wall if s < stamp - ns(30.0)]:
+            del self.map_wall[old]   # stamps no assignment came for (maps between ticks)
+        self.coverage.add(stamp, value)
+        self.last_grid = grid
+        for level in COVERAGE_LEVELS:
+            if self.reached[level] is None and value >= level - 1e-12:
+                self.reached[level] = round(stamp * 1e-9, 9)
+        distances = [float(t.distance.at(stamp)) for t in self.tracks]
         self.metrics_pub.publish(String(data=json.dumps({
-            "t": round(stamp * 1e-9, 9), "coverage": value, "n_frontiers": n_frontiers,
+            "t": round(stamp * 1e-9, 9), "coverage": value, "n_frontiers": self.frontiers.at(stamp),
             "distance_total": float(sum(distances)), "distance_per_robot": distances})))
 
     def on_frontiers(self, msg: FrontierArray) -> None:
@@ -282,6 +310,9 @@ class RecorderNode:
         while not rospy.is_shutdown():
             time.sleep(0.02)
             with self.lock:
+                wall = time.monotonic()
+                for stamp, merged in self.merger.due(wall):
+                    self.record_coverage(stamp, merged, wall)
                 if self.done_wall is not None:
                     stamp = self.completion_stamp(time.monotonic())
                     if stamp is not None:
@@ -291,6 +322,13 @@ class RecorderNode:
                     break
         else:
             return
+        end_ns = stamp if stamp is not None else ns(self.max_time)
+        deadline = time.monotonic() + CATCH_UP
+        while time.monotonic() < deadline and not rospy.is_shutdown():
+            with self.lock:   # queued poses up to the end still count
+                if all(t.caught_up(end_ns, time.monotonic()) for t in self.tracks):
+                    break
+            time.sleep(0.01)
         self.finish(stamp)
 
     def finish(self, complete_ns: Optional[int]) -> Dict[str, Any]:

@@ -10,7 +10,8 @@ single-threaded and a run is reproducible.
 
 Lockstep (``~lockstep: true``): at every planning tick (every ``planning_period`` = 2 s of sim
 time, at the instants the in-process engine ticks) the node publishes tf and the robots' maps
-for that instant and holds ``/clock`` until the allocator's ``coexplore/assignment`` with that
+for that instant (maps also come every ``~map_update_interval`` in between; map_merge_node's
+``~publish_period`` keeps ``/map`` to one per tick) and holds ``/clock`` until the allocator's ``coexplore/assignment`` with that
 stamp has arrived and every goal it implies has reached its robot's action server (topics are
 not ordered with respect to each other). The goals then take effect before the next step, as in
 the engine, so a lockstep ROS run makes the decisions of ``coexplore run``. A wall-clock
@@ -183,21 +184,18 @@ class SimNode:
     def run(self) -> None:
         """Steps and publishes until shutdown."""
         self.publish_static_transforms()
+        self.clock_pub.publish(Clock(clock=self.stamp(0)))
+        if self.lockstep:
+            self.wait_for_pipeline()
         wall_ref, step_ref = time.monotonic(), 0
-        first = True
         while not rospy.is_shutdown():
             k = self.sim.step_count
             self.publish_state(k)
-            if self.lockstep:
-                if k % self.tick_steps == 0:
-                    if first:
-                        self.wait_for_pipeline()
-                        self.publish_state(k)   # again: nobody listened to the first one
-                    self.lockstep_tick(k)
-                    wall_ref, step_ref = time.monotonic(), k
+            if self.lockstep and k % self.tick_steps == 0:
+                self.lockstep_tick(k)
+                wall_ref, step_ref = time.monotonic(), k
             elif k % self.map_steps == 0:
                 self.publish_maps(self.stamp(k))
-            first = False
             self.process_requests()
             self.sim.step()
             self.report_goal_outcomes()
