@@ -109,3 +109,34 @@ def test_team_map_shape_and_versions():
     ranges = np.full(683, 10.6)
     tm.integrate(1, 0.3, 0.25, 0.0, ranges)
     assert tm.version == 1 and tm.robot_versions == [0, 1]
+
+
+@pytest.mark.parametrize("origin", [(-3.0, 2.0, 0.0), (1.0, -4.0, math.pi / 2), (0.5, 0.5, -0.7)])
+def test_map_origin_offset_and_rotation(origin):
+    # The same room placed with another map_server origin: scans from the same pose relative to
+    # the grid are identical, and goals given in the map frame are reached.
+    grid = room(60, 80)
+    grid[20:40, 30:34] = 100
+    local = (1.0, 1.2, 0.3)            # pose in the grid's own frame
+
+    def to_map(x, y, yaw=0.0):
+        c, s = math.cos(origin[2]), math.sin(origin[2])
+        return origin[0] + c * x - s * y, origin[1] + s * x + c * y, yaw + origin[2]
+
+    plain = Simulator(make_world(grid, starts=[local]), [local])
+    placed_world = make_world(grid, origin=origin)
+    start = to_map(*local[:2], local[2])
+    placed = Simulator(placed_world, [start])
+    np.testing.assert_allclose(plain.scan(0), placed.scan(0), atol=1e-9)   # frame round-off only
+    assert np.count_nonzero(plain.merged_map != placed.merged_map) <= 3
+    x, y, yaw = placed.pose(0)
+    assert (x, y) == pytest.approx(start[:2]) and math.cos(yaw - start[2]) == pytest.approx(1.0)
+    gx, gy, _ = to_map(3.0, 2.2)
+    placed.send_goal(0, gx, gy)
+    for _ in range(400):
+        placed.step()
+    assert placed.goal_status(0).value == "SUCCEEDED"
+    px, py, _ = placed.pose(0)
+    assert math.hypot(px - gx, py - gy) <= 0.3 + 1e-9
+    row, col = placed_world.cell_of(px, py)
+    assert placed.robot_cell(0) == (row, col)
