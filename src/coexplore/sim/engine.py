@@ -14,8 +14,9 @@ the ROS graph uses (DESIGN §2):
   ``sample_period`` (5 s) a series sample is recorded.
 
 The episode ends at the first tick with no reachable frontier (``t_complete``; as for
-``allocator_node``, frontiers that are all blacklisted count as none) or at ``max_time``. Within one step the order is: coverage, tick, sample, then the simulator step; so
-the tick at time t sees every scan taken up to t.
+``allocator_node``, frontiers that are all blacklisted count as none) or at ``max_time``. Within
+one step the order is: coverage, tick, sample, then the simulator step; so the tick at time t sees
+every scan taken up to t.
 
 Determinism: all randomness comes from the seed: start poses for worlds without ``starts`` and
 start jitter (``start_jitter``/``start_yaw_jitter``), range and actuation noise, and the
@@ -90,7 +91,8 @@ class EpisodeResult:
     def series_columns(self) -> List[str]:
         """Column names of :meth:`write_series_csv`."""
         n = len(self.summary_data["distance_per_robot"])
-        return ["t", "coverage", "n_frontiers", "distance_total"] + [f"distance_{i}" for i in range(n)]
+        return ["t", "coverage", "n_frontiers", "distance_total"] + \
+            [f"distance_{i}" for i in range(n)]
 
     def write_series_csv(self, path: Union[str, os.PathLike]) -> Path:
         """Writes the series as CSV (one row per sample; per-robot distances as distance_i)."""
@@ -132,7 +134,8 @@ def start_poses(world, n_robots: int, seed: int, params: SimParams,
             raise ValueError(f"starts: {len(starts)} poses given for {n_robots} robots")
         base = [tuple(float(v) for v in s) + ((0.0,) if len(s) == 2 else ()) for s in starts]
     else:
-        base = [tuple(map(float, s)) for s in world.starts_for(n_robots, np.random.default_rng(start_seed))]
+        generated = world.starts_for(n_robots, np.random.default_rng(start_seed))
+        base = [tuple(map(float, s)) for s in generated]
     if params.start_jitter <= 0 and params.start_yaw_jitter <= 0:
         return base
     rng = np.random.default_rng(jitter_seed)

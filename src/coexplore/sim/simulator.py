@@ -2,11 +2,12 @@
 
 :class:`Simulator` advances in fixed steps (``time_step``, 0.1 s). Each step, every live robot
 takes a velocity (an external ``cmd_vel`` override if set, else its :class:`Navigator`), moves
-without ever overlapping a solid ground-truth cell (the exact disc test of the C++ core), and at the lidar rate (``scan_period``) casts a
-scan that the mapping integrates according to ``scan_integration``. A blocked step slides: it
-is projected onto directions up to 75 degrees off the commanded one, the first free one wins. Robots do not block each
-other and do not appear in each other's scans or maps (a documented simplification: the
-paper's planners do not model other robots either).
+without ever overlapping a solid ground-truth cell (the exact disc test of the C++ core), and at
+the lidar rate (``scan_period``) casts a scan that the mapping integrates according to
+``scan_integration``. A blocked step slides: it is projected onto directions up to 75 degrees off
+the commanded one, the first free one wins. Robots do not block each other and do not appear in
+each other's scans or maps (a documented simplification: the paper's planners do not model other
+robots either).
 
 Driving it from a ROS node: construct, then call :meth:`Simulator.step` at the node's rate;
 read :meth:`pose`, :meth:`velocity`, :meth:`scan`, :meth:`robot_map` / :attr:`team_map`; send
@@ -103,7 +104,8 @@ class Simulator:
             gx, gy, gyaw = self.frame.pose_to_grid(float(start[0]), float(start[1]), yaw)
             if self.footprint.collides(gx, gy, p.robot_radius):
                 raise ValueError(f"starts[{i}] = ({start[0]}, {start[1]}): the robot's disc "
-                                 f"(radius {p.robot_radius} m) overlaps an obstacle or the map edge")
+                                 f"(radius {p.robot_radius} m) overlaps an obstacle or the map "
+                                 "edge")
             rng = np.random.default_rng([self.noise_seed, i, 1]) if p.actuation_noise > 0 else None
             robot = Robot(index=i, name=f"robot_{i}", x=gx, y=gy, yaw=gyaw,
                           navigator=Navigator(p, res), actuation_rng=rng)
@@ -145,7 +147,8 @@ class Simulator:
                 was_active = nav.active
                 vx, vy, turn = nav.command(robot.x, robot.y, robot.yaw, now, self.team_map,
                                            self.planner)
-                if was_active and nav.status == GoalStatus.SUCCEEDED and self.params.integrate_at_goal:
+                if was_active and nav.status == GoalStatus.SUCCEEDED \
+                        and self.params.integrate_at_goal:
                     robot.integrate_next = True
             commanded, moved = self._move(robot, vx, vy, turn, dt)
             nav.report_motion(robot.x, robot.y, commanded, moved, now + dt)
@@ -165,7 +168,8 @@ class Simulator:
             vx, vy = vx * p.max_speed / speed, vy * p.max_speed / speed
             speed = p.max_speed
         if robot.actuation_rng is not None and speed > 0:
-            factor = max(0.0, 1.0 + p.actuation_noise * float(robot.actuation_rng.standard_normal()))
+            noise = float(robot.actuation_rng.standard_normal())
+            factor = max(0.0, 1.0 + p.actuation_noise * noise)
             vx, vy = vx * factor, vy * factor
         # Holonomic: translate freely, turn towards the direction of travel (or as commanded).
         if turn is None:
@@ -270,9 +274,10 @@ class Simulator:
         return r.last_scan
 
     def lidar_info(self) -> dict:
-        """LaserScan metadata: angle_min, angle_max, angle_increment, range_min, range_max, period."""
+        """LaserScan metadata: angle_min/max/increment, range_min/max, scan_time (s)."""
         c = self.caster
-        return {"angle_min": c.angle_min, "angle_max": c.angle_min + c.angle_increment * (c.beam_count - 1),
+        return {"angle_min": c.angle_min,
+                "angle_max": c.angle_min + c.angle_increment * (c.beam_count - 1),
                 "angle_increment": c.angle_increment, "range_min": c.range_min,
                 "range_max": c.range_max, "scan_time": self.params.scan_period}
 
