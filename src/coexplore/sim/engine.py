@@ -218,7 +218,7 @@ class Episode:
         reached: Dict[float, Optional[float]] = {level: None for level in COVERAGE_LEVELS}
         series: List[Dict[str, Any]] = []
         cycle_ms: List[float] = []
-        stats = {"ticks": 0}
+        stats = {"ticks": 0, "frontiers_left": 0}
         n_frontiers = 0
         completed = False
         coverage = 0.0
@@ -278,6 +278,9 @@ class Episode:
             "explorable_cells": int(n_explorable),
             "min_frontier_size_cells": int(min_size),
             "n_ticks": stats["ticks"],
+            # Reachable frontiers at the last tick: > 0 on completion means they were all
+            # blacklisted (allocator_node's rule), so exploration ended with them open.
+            "frontiers_left": int(stats.get("frontiers_left", 0)),
             "goals_sent": allocator.goals_sent,
             "goals_blacklisted": allocator.blacklisted,
             "goals_succeeded": int(sum(n.succeeded for n in navs)),
@@ -308,6 +311,7 @@ class Episode:
         frontier_xy = np.column_stack([np.asarray(gx, dtype=float).reshape(-1),
                                        np.asarray(gy, dtype=float).reshape(-1)])
         decision = allocator.plan(sim, sim.time, frontier_xy, sizes, dist_cells * res)
+        stats["frontiers_left"] = len(frontiers)   # at the end: the blacklisted ones (if any)
         return None if decision is None else len(frontiers)
 
 
