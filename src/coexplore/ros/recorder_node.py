@@ -47,16 +47,7 @@ from coexplore.ros.conversions import (assignment_goals, grid_geometry, grid_of,
                                        numpy_grid_class, yaw_of)
 from coexplore.ros.map_merge_node import MapMerger
 from coexplore.ros.run_setup import episode_from_params, read_number
-from coexplore.sim.engine import COVERAGE_LEVELS, EpisodeResult
-
-try:  # TEMPORARY until the engine exports them
-    from coexplore.sim.engine import coverage_of, explorable_mask
-except ImportError:
-    def explorable_mask(world, starts):
-        return world.explorable_mask([world.cell_of(x, y) for x, y, _ in starts])
-
-    def coverage_of(grid, mask, n):
-        return int(np.count_nonzero((grid >= 0) & mask)) / n
+from coexplore.sim.engine import COVERAGE_LEVELS, EpisodeResult, coverage_of, explorable_area
 
 __all__ = ["RecorderNode", "History", "main"]
 
@@ -167,8 +158,7 @@ class RecorderNode:
         self.realtime_factor = float(rospy.get_param(f"{sim_ns}/realtime_factor", 1.0))
         self.strategy_name = ep.strategy.name or str(ep.strategy.to_spec().get("name", ""))
         self.results_dir = self.resolve_results_dir(str(rospy.get_param("~results_dir", "")))
-        self.explorable = explorable_mask(self.world, ep.starts)
-        self.n_explorable = max(1, int(np.count_nonzero(self.explorable)))
+        self.explorable, self.n_explorable = explorable_area(self.world, ep.starts)
 
         self.lock = threading.Lock()
         self.names = [f"robot_{i}" for i in range(ep.n_robots)]

@@ -89,7 +89,4 @@ def episode_from_params(namespace: str = "~", strategy: Any = "coexplore",
     seed = read_int(_name(namespace, "seed"), 0, minimum=0)
     overrides = engine_overrides(namespace)
     overrides.update(extra_overrides or {})
-    ep = Episode(world.strip(), strategy=strategy, n_robots=robots, seed=seed, **overrides)
-    import dataclasses, numpy as np  # TEMPORARY experiment: float32 resolution
-    ep.world = dataclasses.replace(ep.world, resolution=float(np.float32(ep.world.resolution)))
-    return ep
+    return Episode(world.strip(), strategy=strategy, n_robots=robots, seed=seed, **overrides)

@@ -26,12 +26,13 @@ identical summary (except ``wall_time`` and the cycle times) and series.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import math
 import os
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -39,11 +40,12 @@ from coexplore import _core
 from coexplore.frontiers import frontiers_with_distances, min_size_cells
 from coexplore.sim.frame import GridFrame
 from coexplore.sim.allocator import TeamAllocator
+from coexplore.sim.mapping import known_count
 from coexplore.sim.params import SimParams
 from coexplore.sim.simulator import Simulator
 
 __all__ = ["Episode", "EpisodeResult", "COVERAGE_LEVELS", "resolve_strategy", "resolve_world",
-           "start_poses"]
+           "start_poses", "with_message_resolution", "explorable_area", "coverage_of"]
 
 #: Coverage levels whose first reaching time is reported as t_90, t_95, t_99.
 COVERAGE_LEVELS = (0.90, 0.95, 0.99)
@@ -61,6 +63,31 @@ def resolve_world(world):
         return load_world(world)
     raise ValueError(f"world must be a World, a shipped world name or a world file path, "
                      f"got {type(world).__name__}")
+
+
+def with_message_resolution(world):
+    """``world`` with its resolution rounded to float32, the precision ``nav_msgs/MapMetaData``
+    carries. frontier_node computes goals, distances and robot cells with the resolution of the
+    ROS map it gets; computing with that same number in-process makes a lockstep ROS run
+    bit-identical to ``coexplore run`` (0.05 becomes 0.05000000074505806)."""
+    resolution = float(np.float32(world.resolution))
+    if resolution == world.resolution:
+        return world
+    return dataclasses.replace(world, resolution=resolution)
+
+
+def explorable_area(world, starts) -> Tuple[np.ndarray, int]:
+    """The explorable cells of a run (DESIGN §8): ground-truth free cells 8-connected to the
+    cells of the start poses ``starts`` ((x, y, ...) in the map frame), as a boolean mask, and
+    their number (at least 1)."""
+    mask = world.explorable_mask([world.cell_of(s[0], s[1]) for s in starts])
+    return mask, max(1, int(np.count_nonzero(mask)))
+
+
+def coverage_of(grid: np.ndarray, explorable: np.ndarray, n_explorable: int) -> float:
+    """Coverage of a team map ``grid`` (DESIGN §8): its known cells among the explorable ones
+    (:func:`explorable_area`), as a fraction; what the engine records, for other drivers."""
+    return known_count(grid, explorable) / n_explorable
 
 
 def resolve_strategy(strategy):
@@ -186,7 +213,7 @@ class Episode:
 
     def __init__(self, world, strategy="coexplore", n_robots: int = 3, seed: int = 0, *,
                  starts: Optional[Sequence[Sequence[float]]] = None, **params: Any) -> None:
-        self.world = resolve_world(world)
+        self.world = with_message_resolution(resolve_world(world))
         self.strategy = resolve_strategy(strategy)
         if isinstance(n_robots, bool) or not isinstance(n_robots, (int, np.integer)) or n_robots < 1:
             raise ValueError(f"n_robots must be a positive integer, got {n_robots!r}")
@@ -206,9 +233,7 @@ class Episode:
         res = world.resolution
         sim = Simulator(world, self.starts, p, noise_seed=self.seed)
         allocator = TeamAllocator(self.strategy, self.n_robots, self.seed, p)
-        start_cells = [world.cell_of(x, y) for x, y, _ in self.starts]
-        explorable = world.explorable_mask(start_cells)
-        n_explorable = max(1, int(np.count_nonzero(explorable)))
+        explorable, n_explorable = explorable_area(world, self.starts)
         min_size = min_size_cells(p.min_frontier_size, res)
         tick_steps = p.steps(p.planning_period, "planning_period")
         sample_steps = p.steps(p.sample_period, "sample_period")

@@ -20,7 +20,7 @@ import numpy as np
 from coexplore import _core
 from coexplore.sim.params import SimParams
 
-__all__ = ["TeamMap", "UNKNOWN", "FREE", "OCCUPIED"]
+__all__ = ["TeamMap", "known_count", "UNKNOWN", "FREE", "OCCUPIED"]
 
 UNKNOWN, FREE, OCCUPIED = -1, 0, 100
 
@@ -96,7 +96,13 @@ class TeamMap:
         occupied) in the team map."""
         if self._count_buffer is None:
             self._count_buffer = np.empty(self.shape, dtype=bool)
-        buf = self._count_buffer
-        np.greater_equal(self.merged, 0, out=buf)
-        np.logical_and(buf, mask, out=buf)
-        return int(np.count_nonzero(buf))
+        return known_count(self.merged, mask, self._count_buffer)
+
+
+def known_count(grid: np.ndarray, mask: np.ndarray, buffer: Optional[np.ndarray] = None) -> int:
+    """How many cells of the boolean ``mask`` are known (free or occupied) in ``grid``; ``buffer``
+    (bool, the grid's shape) saves an allocation. Also used by recorder_node on ROS maps."""
+    buf = np.empty(grid.shape, dtype=bool) if buffer is None else buffer
+    np.greater_equal(grid, 0, out=buf)
+    np.logical_and(buf, mask, out=buf)
+    return int(np.count_nonzero(buf))
