@@ -81,6 +81,26 @@ test: deps build
 	esac; \
 	exit $$status
 
+# One headless exploration over ROS: sim.launch (office, 3 robots, coexplore, lockstep, as fast
+# as possible) on a master of its own; the recorder ends the launch, prints the summary and
+# writes summary.json, series.csv, goals.csv and map.png (final map + trajectories) to DEMO_DIR.
+DEMO_DIR ?= $(REPO)/build/demo
+DEMO_ARGS ?= world:=office robots:=3 strategy:=coexplore seed:=0
+demo: deps build
+	rm -rf $(DEMO_DIR) && mkdir -p $(DEMO_DIR)
+	@echo "== make demo: roslaunch coexplore sim.launch headless:=true $(DEMO_ARGS) (log: $(DEMO_DIR)/launch.log)"
+	@$(SETUP) && port=$$($(PY) -c 'import socket; s = socket.socket(); s.bind(("", 0)); print(s.getsockname()[1])') && \
+	  export ROS_MASTER_URI=http://localhost:$$port && \
+	  timeout 300 roslaunch -p $$port coexplore sim.launch headless:=true $(DEMO_ARGS) \
+	    results_dir:=$(DEMO_DIR) > $(DEMO_DIR)/launch.log 2>&1 || \
+	  { echo "== make demo: FAILED, see $(DEMO_DIR)/launch.log"; tail -n 30 $(DEMO_DIR)/launch.log; exit 1; }
+	@test -s $(DEMO_DIR)/summary.json || { echo "== make demo: FAILED: no summary, see $(DEMO_DIR)/launch.log"; exit 1; }
+	@grep '^{"world"' $(DEMO_DIR)/launch.log
+	@$(PY) -c 'import json, sys; s = json.load(open(sys.argv[1])); \
+	  print("== make demo: {world}, {strategy}, {n_robots} robots: {state} at {sim_time:.0f} s sim time, coverage {final_coverage:.3f}, {distance_total:.0f} m driven, {wall_time:.1f} s wall ({rtf:.0f}x real time)".format( \
+	    state="explored" if s["completed"] else "NOT complete", rtf=s["sim_time"] / max(s["wall_time"], 1e-9), **s))' $(DEMO_DIR)/summary.json
+	@echo "== make demo: picture of the explored map: $(DEMO_DIR)/map.png (results: $(DEMO_DIR)/summary.json, series.csv, goals.csv)"
+
 # rviz under Xvfb during a short exploration -> docs/rviz.png
 screenshot: build
 	$(SETUP) && $(REPO)/rviz/screenshot.sh $(REPO)/docs/rviz.png office 3 35

@@ -8,6 +8,7 @@ lockstep_timeout: 30.0     # wall s a lockstep tick waits before it logs and con
 startup_timeout: 30.0      # wall s the first lockstep tick waits for map merge, frontier_node, allocator and recorder
 map_update_interval: 1.0   # s (sim): robot_i/map period when not in lockstep (lockstep: every planning tick)
 base_watchdog_timeout: 0.2 # s (sim): a robot_i/cmd_vel command overrides navigation this long
+feedback_period: 0.5       # s (sim): robot_i/move_base feedback (the robot's pose) period
 global_frame: map          # frame of the maps, ground truth and goals
 odom_at_start: false       # false: robot_i/odom coincides with map (exact lockstep); true: it starts at the robot's start pose
 # Engine parameters (any name of `coexplore run --list-params` may be set here; defaults shown):

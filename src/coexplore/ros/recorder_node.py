@@ -200,6 +200,8 @@ class RecorderNode:
             rospy.Subscriber(f"{name}/base_pose_ground_truth", Odometry,
                              lambda msg, k=k: self.on_truth(k, msg), queue_size=1000)
             for k, name in enumerate(self.names)]
+        # matplotlib takes a second to import: do it while the run goes, not at its end
+        threading.Thread(target=_import_matplotlib, daemon=True, name="warm_up").start()
         rospy.loginfo("recorder_node: %s, %s, %d robots, seed %d, max_time %g s -> %s",
                       self.world.name, self.strategy_name, ep.n_robots, ep.seed, self.max_time,
                       self.results_dir)
@@ -251,9 +253,11 @@ class RecorderNode:
             if self.reached[level] is None and value >= level - 1e-12:
                 self.reached[level] = round(stamp * 1e-9, 9)
         distances = [float(t.distance.at(stamp)) for t in self.tracks]
-        self.metrics_pub.publish(String(data=json.dumps({
-            "t": round(stamp * 1e-9, 9), "coverage": value, "n_frontiers": self.frontiers.at(stamp),
-            "distance_total": float(sum(distances)), "distance_per_robot": distances})))
+        if not self.finished and not rospy.is_shutdown():
+            self.metrics_pub.publish(String(data=json.dumps({
+                "t": round(stamp * 1e-9, 9), "coverage": value,
+                "n_frontiers": self.frontiers.at(stamp), "distance_total": float(sum(distances)),
+                "distance_per_robot": distances})))
 
     def on_frontiers(self, msg: FrontierArray) -> None:
         with self.lock:
@@ -336,14 +340,15 @@ class RecorderNode:
                 starts=list(self.episode.starts), final_poses=[t.pose for t in self.tracks],
                 world=self.world)
             goals = list(self.goals)
+            self.finished = True
         self.write(result, goals)
         line = json.dumps(result.summary())
         print(line, flush=True)
+        self.write_picture(result)
         rospy.loginfo(f"recorder_node: {'complete' if completed else 'not complete'} at "
                       f"{summary['sim_time']:.0f} s sim time, coverage "
                       f"{summary['final_coverage']:.3f}; results in {self.results_dir}")
         self.metrics_pub.publish(String(data=line))
-        self.finished = True
         return summary
 
     def summarise(self, end_ns: int, completed: bool):
@@ -415,10 +420,18 @@ class RecorderNode:
                     fh.write(f"{stamp * 1e-9:.9f},{name},{x!r},{y!r},{yaw!r}\n")
 
         write_atomically(out / "goals.csv", write_goals)
+
+    def write_picture(self, result: EpisodeResult) -> None:
         try:
-            write_atomically(out / "map.png", result.plot)
+            write_atomically(self.results_dir / "map.png", result.plot)
         except Exception as exc:  # noqa: BLE001 - a plotting problem must not lose the results
             rospy.logerr(f"recorder_node: could not draw map.png: {exc!r}")
+
+
+def _import_matplotlib() -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot  # noqa: F401
 
 
 def _plain(value):

@@ -34,6 +34,7 @@ from geometry_msgs.msg import Twist
 from move_base_msgs.msg import MoveBaseAction, MoveBaseFeedback, MoveBaseResult
 from nav_msgs.msg import Odometry, Path
 from rosgraph_msgs.msg import Clock
+from std_msgs.msg import Bool
 from std_srvs.srv import Trigger, TriggerResponse
 
 from coexplore.msg import Assignment
@@ -114,7 +115,7 @@ class SimNode:
         self.lockstep_timeout = read_number("~lockstep_timeout", 30.0, positive=True)
         self.lockstep_settle = read_number("~lockstep_settle", 0.005, minimum=0.0)
         self.startup_timeout = read_number("~startup_timeout", 30.0, minimum=0.0)
-        self.startup_settle = read_number("~startup_settle", 1.0, minimum=0.0)
+        self.startup_settle = read_number("~startup_settle", 0.5, minimum=0.0)
         self.watchdog = read_number("~base_watchdog_timeout", 0.2, positive=True)
         self.odom_at_start = read_bool("~odom_at_start", False)
         self.global_frame = str(rospy.get_param("~global_frame", "map")).lstrip("/") or "map"
@@ -123,6 +124,8 @@ class SimNode:
                                  "~map_update_interval")
         self.tick_steps = p.steps(p.planning_period, "planning_period")
         self.scan_steps = p.steps(p.scan_period, "scan_period")
+        self.feedback_steps = p.steps(read_number("~feedback_period", 0.5, positive=True),
+                                      "~feedback_period")
 
         self.sim = Simulator(self.world, self.episode.starts, p, noise_seed=self.episode.seed)
         self.lidar = self.sim.lidar_info()
@@ -143,6 +146,9 @@ class SimNode:
                                                self.on_assignment, queue_size=50)
         self.frontier_sub = rospy.Subscriber("coexplore/frontiers", rospy.AnyMsg,
                                              lambda _msg: None, queue_size=1)
+        self.exploration_done = False
+        self.done_sub = rospy.Subscriber("coexplore/exploration_done", Bool, self.on_done,
+                                         queue_size=1)
         rospy.loginfo("sim_node: %s, %d robots, seed %d, %s, realtime_factor %g%s",
                       self.world.name, self.sim.n_robots, self.episode.seed,
                       "lockstep" if self.lockstep else "free-running", self.realtime_factor,
@@ -163,6 +169,10 @@ class SimNode:
         with self._wake:
             self._assignments[msg.header.stamp.to_nsec()] = msg
             self._wake.notify_all()
+
+    def on_done(self, msg: Bool) -> None:
+        self.exploration_done = bool(msg.data)
+        self.wake()
 
     def on_kill(self, index: int) -> TriggerResponse:
         reply = {"event": threading.Event()}
@@ -189,6 +199,11 @@ class SimNode:
             self.wait_for_pipeline()
         wall_ref, step_ref = time.monotonic(), 0
         while not rospy.is_shutdown():
+            if self.lockstep and self.exploration_done:
+                # the experiment is over: hold the clock (and the CPU) until told otherwise
+                self.sleep_processing(0.05)
+                wall_ref, step_ref = time.monotonic(), self.sim.step_count
+                continue
             k = self.sim.step_count
             self.publish_state(k)
             if self.lockstep and k % self.tick_steps == 0:
@@ -257,14 +272,16 @@ class SimNode:
             odom = self.odom_pose(robot, pose)
             twist = self.sim.velocity(i)
             transforms.append(transform_stamped(robot.odom_frame, robot.base_frame, stamp, *odom))
-            robot.odom_pub.publish(odometry(robot.odom_frame, robot.base_frame, stamp, odom, twist))
+            if robot.odom_pub.get_num_connections():
+                robot.odom_pub.publish(odometry(robot.odom_frame, robot.base_frame, stamp, odom,
+                                                twist))
             if robot.truth_pub.get_num_connections():
                 robot.truth_pub.publish(odometry(self.global_frame, robot.base_frame, stamp, pose,
                                                  twist))
             if scan_due and robot.scan_pub.get_num_connections():
                 robot.scan_pub.publish(laser_scan(self.sim.scan(i), self.lidar, robot.laser_frame,
                                                   stamp, self.scan_class))
-            if robot.active_handle is not None:
+            if robot.active_handle is not None and k % self.feedback_steps == 0:
                 feedback = MoveBaseFeedback(base_position=pose_stamped(self.global_frame, stamp,
                                                                        *pose))
                 robot.active_handle.publish_feedback(feedback)
