@@ -43,6 +43,7 @@
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-distributed</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>rosbag</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>

@@ -83,6 +83,7 @@ class LaunchRun:
 def results_dir(name):
     """A fresh directory for one run's results (under $ROS_HOME or /tmp)."""
     base = os.environ.get("ROS_HOME") or tempfile.gettempdir()
+    os.makedirs(base, exist_ok=True)
     root = Path(tempfile.mkdtemp(prefix=f"coexplore_{name}_", dir=base))
     return root / "results"
 
