@@ -1,6 +1,7 @@
 /**
  * @file frontier_search.h
- * @brief Frontier extraction: free cells with an unknown 4-neighbour, grouped by 8-connectivity.
+ * @brief Frontier extraction: free cells with an unknown 4-neighbour, grouped by 8-connectivity
+ * (diagonal neighbours only when they do not touch across an occupied corner).
  */
 #ifndef COEXPLORE_FRONTIER_SEARCH_H
 #define COEXPLORE_FRONTIER_SEARCH_H

@@ -1,12 +1,12 @@
 /**
  * @file wavefront.h
  * @brief Wavefront (Dijkstra) distances on occupancy grids: 8-connected, cost 1 straight and
- * about sqrt(2) diagonal, no cutting of blocked corners, early stop once all targets are reached.
+ * about sqrt(2) diagonal, no cutting of occupied corners, early stop once all targets are reached.
  *
  * Costs are integers (70 per straight step, 99 per diagonal step), so a bucket queue (Dial's
  * algorithm) replaces the binary heap; 99/70 = 1.414286 overestimates sqrt(2) by 0.005 %, which
  * bounds the relative error of every returned distance. One padded array holds both the
- * distances and the obstacles (blocked = 0), so the hot loop touches a single array.
+ * distances and the obstacles (small sentinel values), so the hot loop touches a single array.
  */
 #ifndef COEXPLORE_WAVEFRONT_H
 #define COEXPLORE_WAVEFRONT_H
@@ -39,8 +39,10 @@ struct TraversalOptions
  *
  * A wave enters traversable cells only (free, and unknown when allowed). A source may sit on
  * any non-occupied cell (a robot's own cell may still be unknown); a source on an occupied cell
- * reaches nothing. A diagonal step is allowed only when both cells it passes between are
- * traversable. Unreachable targets get +infinity. Distances are in cells.
+ * reaches nothing. A diagonal step may not cut an occupied corner: it is allowed unless one of
+ * the two cells it passes between is occupied (unknown ones do not block it, so a staircase of
+ * free cells traced by a single lidar beam stays connected). Unreachable targets get +infinity.
+ * Distances are in cells.
  */
 class Wavefront
 {
@@ -75,10 +77,12 @@ public:
 
 private:
   static constexpr uint32_t kInfinity = std::numeric_limits<uint32_t>::max();
-  /** Distance value of cells the wave may not enter (and of the padding border). */
-  static constexpr uint32_t kBlocked = 0;
-  /** Distances are stored offset by one so that 0 can mean "blocked". */
-  static constexpr uint32_t kOrigin = 1;
+  /** Value of occupied cells (and of the padding border): never entered, block diagonal corners. */
+  static constexpr uint32_t kOccupied = 0;
+  /** Value of other cells the wave may not enter (unknown): they do not block corners. */
+  static constexpr uint32_t kClosed = 1;
+  /** Distances are stored offset so that values below kOrigin can mark cells. */
+  static constexpr uint32_t kOrigin = 2;
   /** Bucket steps between two checks of whether every target is settled (one straight step). */
   static constexpr uint32_t kTargetCheckInterval = kStraightCost;
 
@@ -91,7 +95,7 @@ private:
   {
     return static_cast<std::size_t>(c.row + 1) * padded_width_ + static_cast<std::size_t>(c.col + 1);
   }
-  /** Builds template_: kInfinity on enterable cells, kBlocked elsewhere and on the border. */
+  /** Builds template_: kInfinity on enterable cells, kOccupied / kClosed elsewhere, kOccupied border. */
   void buildTemplate(const GridView& grid);
   /** Runs Dial's algorithm from the seeded buckets; stops once every pending target is settled. */
   void propagate();
@@ -103,7 +107,7 @@ private:
 
   TraversalOptions options_;
   std::size_t padded_width_ = 0;
-  std::vector<uint32_t> template_;              ///< padded layout, kInfinity or kBlocked
+  std::vector<uint32_t> template_;              ///< padded layout, kInfinity, kClosed or kOccupied
   std::vector<uint32_t> dist_;                  ///< padded layout, kOrigin + integer cost
   std::vector<uint32_t> pending_targets_;       ///< padded indices of targets not yet settled
   std::vector<std::vector<uint32_t>> buckets_;  ///< circular bucket queue, kDiagonalCost + 1 buckets

@@ -98,7 +98,8 @@ def wavefront_distances(grid: np.ndarray, sources, targets, *,
     """``(N, M) float64`` wavefront distances in cells from each source to each target cell.
 
     8-connected through free cells, cost 1 straight and sqrt(2) diagonal (to within
-    ``WAVEFRONT_RELATIVE_ERROR``), no cutting of blocked corners, ``inf`` when unreachable. A
+    ``WAVEFRONT_RELATIVE_ERROR``), no cutting of occupied corners (unknown side cells do not block
+    a diagonal step), ``inf`` when unreachable. A
     source on an occupied cell reaches nothing. ``downsample`` > 1 computes on a coarser grid
     (see ``include/coexplore/coarse_grid.h``).
     """

@@ -106,7 +106,11 @@ std::vector<GridFrontier> FrontierSearch::find(const GridView& grid, std::size_t
           if ((dr == 0 && dc == 0) || nc < 0 || nc >= w)
             continue;
           const std::size_t j = grid.index(nr, nc);
-          if (mask_[j] == 1)
+          // Diagonal neighbours join unless they touch only across an occupied corner (the
+          // wavefront's rule), so a frontier never spans both sides of a wall's corner.
+          if (mask_[j] == 1 && (dr == 0 || dc == 0 ||
+                                (!isOccupied(grid.at(nr, c), occupied_threshold_) &&
+                                 !isOccupied(grid.at(r, nc), occupied_threshold_))))
           {
             mask_[j] = 2;
             stack_.push_back(j);

@@ -26,13 +26,14 @@ Wavefront::Wavefront(TraversalOptions options) : options_(options), buckets_(kBu
 void Wavefront::buildTemplate(const GridView& grid)
 {
   padded_width_ = static_cast<std::size_t>(grid.width) + 2;
-  template_.assign(padded_width_ * (static_cast<std::size_t>(grid.height) + 2), kBlocked);
+  template_.assign(padded_width_ * (static_cast<std::size_t>(grid.height) + 2), kOccupied);
   for (int r = 0; r < grid.height; ++r)
   {
     const int8_t* row = grid.data + grid.index(r, 0);
     uint32_t* out = template_.data() + padded(Cell{ r, 0 });
     for (int c = 0; c < grid.width; ++c)
-      out[c] = traversable(row[c]) ? kInfinity : kBlocked;
+      out[c] = traversable(row[c]) ? kInfinity
+                                   : (isOccupied(row[c], options_.occupied_threshold) ? kOccupied : kClosed);
   }
 }
 
@@ -42,7 +43,7 @@ void Wavefront::seed(const GridView& grid, const Cell& source)
     return;  // a source inside an obstacle reaches nothing
   const uint32_t i = static_cast<uint32_t>(padded(source));
   uint32_t* dist = dist_.data();
-  if (dist[i] != kBlocked)
+  if (dist[i] >= kOrigin)
   {
     if (dist[i] != kOrigin)
     {
@@ -52,10 +53,10 @@ void Wavefront::seed(const GridView& grid, const Cell& source)
     return;
   }
   // The robot stands on a cell the wave may not enter (e.g. still unknown): expand it by hand,
-  // leaving it blocked so that it never opens a corner for a diagonal step.
+  // leaving it closed.
   const uint32_t w = static_cast<uint32_t>(padded_width_);
-  const bool pu = dist[i - w] != kBlocked, pd = dist[i + w] != kBlocked;
-  const bool pl = dist[i - 1] != kBlocked, pr = dist[i + 1] != kBlocked;
+  const bool pu = dist[i - w] != kOccupied, pd = dist[i + w] != kOccupied;
+  const bool pl = dist[i - 1] != kOccupied, pr = dist[i + 1] != kOccupied;
   auto relax = [&](uint32_t j, uint32_t nd) {
     if (nd < dist[j])
     {
@@ -72,20 +73,20 @@ void Wavefront::seed(const GridView& grid, const Cell& source)
     relax(i - 1, ds);
   if (pr)
     relax(i + 1, ds);
-  if (pu && pl && dist[i - w - 1] != kBlocked)
+  if (pu && pl)
     relax(i - w - 1, dd);
-  if (pu && pr && dist[i - w + 1] != kBlocked)
+  if (pu && pr)
     relax(i - w + 1, dd);
-  if (pd && pl && dist[i + w - 1] != kBlocked)
+  if (pd && pl)
     relax(i + w - 1, dd);
-  if (pd && pr && dist[i + w + 1] != kBlocked)
+  if (pd && pr)
     relax(i + w + 1, dd);
 }
 
 void Wavefront::propagate()
 {
-  // Blocked cells and the padding border hold 0, so "nd < dist[j]" never enters them and the
-  // neighbours need no bounds checks. Buckets are drained whole: every step costs more than 0
+  // Occupied and closed cells and the padding border hold values below kOrigin, so
+  // "nd < dist[j]" never enters them and the neighbours need no bounds checks. Buckets are drained whole: every step costs more than 0
   // and less than kBucketCount, so neighbours always land in two other buckets.
   const uint32_t w = static_cast<uint32_t>(padded_width_);
   uint32_t* dist = dist_.data();
@@ -127,8 +128,8 @@ void Wavefront::propagate()
       if (dist[i] != current)
         continue;  // stale entry: the cell was settled earlier at a smaller distance
       ++settled_;
-      const bool pu = dist[i - w] != kBlocked, pd = dist[i + w] != kBlocked;
-      const bool pl = dist[i - 1] != kBlocked, pr = dist[i + 1] != kBlocked;
+      const bool pu = dist[i - w] != kOccupied, pd = dist[i + w] != kOccupied;
+      const bool pl = dist[i - 1] != kOccupied, pr = dist[i + 1] != kOccupied;
       std::size_t pushed = 0;
       auto relax = [&](std::vector<uint32_t>& into, uint32_t j, uint32_t nd) {
         if (nd < dist[j])
@@ -142,7 +143,7 @@ void Wavefront::propagate()
       relax(straight, i + w, ds);
       relax(straight, i - 1, ds);
       relax(straight, i + 1, ds);
-      // A diagonal step needs both side cells open: it may not cut a blocked corner.
+      // A diagonal step may not cut an occupied corner (unknown side cells are fine).
       if (pu && pl)
         relax(diagonal, i - w - 1, dd);
       if (pu && pr)
@@ -179,7 +180,7 @@ void Wavefront::searchFrom(const GridView& grid, const Cell& source, const std::
   const bool source_usable = !isOccupied(grid.at(source.row, source.col), options_.occupied_threshold);
   pending_targets_.clear();
   for (const Cell& t : targets)
-    if (template_[padded(t)] != kBlocked && !(t == source))
+    if (template_[padded(t)] == kInfinity && !(t == source))
       pending_targets_.push_back(static_cast<uint32_t>(padded(t)));
   if (pending_targets_.empty())
     pending_targets_.push_back(static_cast<uint32_t>(padded(source)));  // nothing to wait for: settles at once
@@ -194,7 +195,7 @@ void Wavefront::searchFrom(const GridView& grid, const Cell& source, const std::
       continue;
     }
     const uint32_t d = dist_[padded(targets[k])];
-    if (d != kInfinity && d != kBlocked)
+    if (d != kInfinity && d >= kOrigin)
       out[k] = (d - kOrigin) * scale;
   }
 }
@@ -236,7 +237,7 @@ void Wavefront::field(const GridView& grid, const std::vector<Cell>& sources, st
     const uint32_t* d = dist_.data() + padded(Cell{ r, 0 });
     float* o = out.data() + grid.index(r, 0);
     for (int c = 0; c < grid.width; ++c)
-      o[c] = (d[c] == kInfinity || d[c] == kBlocked) ? inf : (d[c] - kOrigin) * scale;
+      o[c] = (d[c] == kInfinity || d[c] < kOrigin) ? inf : (d[c] - kOrigin) * scale;
   }
   for (const Cell& s : sources)  // a source on a cell the wave may not enter is still at 0
     if (!isOccupied(grid.at(s.row, s.col), options_.occupied_threshold))

@@ -35,7 +35,8 @@ inline bool frontierCell(const std::vector<int8_t>& g, int h, int w, int r, int 
   return false;
 }
 
-/** Groups of frontier cells by naive union-find over all pairs of 8-adjacent frontier cells. */
+/** Groups of frontier cells by naive union-find over all pairs of 8-adjacent frontier cells
+ *  (diagonal pairs only when they do not touch across an occupied corner). */
 inline std::vector<std::vector<Cell>> frontierGroups(const std::vector<int8_t>& g, int h, int w, int occ = 65)
 {
   std::vector<Cell> cells;
@@ -46,10 +47,18 @@ inline std::vector<std::vector<Cell>> frontierGroups(const std::vector<int8_t>& 
   std::vector<int> parent(cells.size());
   std::iota(parent.begin(), parent.end(), 0);
   std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
+  auto occupied = [&](int r, int c) { return g[static_cast<std::size_t>(r * w + c)] >= occ; };
   for (std::size_t a = 0; a < cells.size(); ++a)
     for (std::size_t b = a + 1; b < cells.size(); ++b)
-      if (std::abs(cells[a].row - cells[b].row) <= 1 && std::abs(cells[a].col - cells[b].col) <= 1)
-        parent[find(static_cast<int>(a))] = find(static_cast<int>(b));
+    {
+      const int dr = cells[b].row - cells[a].row, dc = cells[b].col - cells[a].col;
+      if (std::abs(dr) > 1 || std::abs(dc) > 1)
+        continue;
+      // diagonal neighbours join only when neither corner cell between them is occupied
+      if (dr != 0 && dc != 0 && (occupied(cells[a].row + dr, cells[a].col) || occupied(cells[a].row, cells[a].col + dc)))
+        continue;
+      parent[find(static_cast<int>(a))] = find(static_cast<int>(b));
+    }
   std::map<int, std::vector<Cell>> groups;
   for (std::size_t a = 0; a < cells.size(); ++a)
     groups[find(static_cast<int>(a))].push_back(cells[a]);  // cells stay in row-major order
@@ -71,6 +80,7 @@ inline std::vector<double> dijkstra(const std::vector<int8_t>& g, int h, int w, 
     const int8_t v = g[static_cast<std::size_t>(r * w + c)];
     return v >= 0 && v < occ;
   };
+  auto occupied = [&](int r, int c) { return g[static_cast<std::size_t>(r * w + c)] >= occ; };
   if (g[static_cast<std::size_t>(source.row * w + source.col)] >= occ)
     return d;
   using Item = std::pair<double, int>;
@@ -92,8 +102,8 @@ inline std::vector<double> dijkstra(const std::vector<int8_t>& g, int h, int w, 
         const int rr = r + dr, cc = c + dc;
         if (rr < 0 || cc < 0 || rr >= h || cc >= w || !open(rr, cc))
           continue;
-        if (dr != 0 && dc != 0 && (!open(r + dr, c) || !open(r, c + dc)))
-          continue;  // no corner cutting
+        if (dr != 0 && dc != 0 && (occupied(r + dr, c) || occupied(r, c + dc)))
+          continue;  // no cutting of occupied corners
         const double nd = dist + ((dr != 0 && dc != 0) ? std::sqrt(2.0) : 1.0);
         if (nd < d[static_cast<std::size_t>(rr * w + cc)])
         {

@@ -160,3 +160,16 @@ TEST(FrontierSearch, MatchesBruteForceOnRandomGrids)
     }
   }
 }
+
+TEST(FrontierSearch, DiagonalNeighboursAcrossAnOccupiedCornerStaySeparate)
+{
+  // (1,1) and (2,2) are frontier cells touching only diagonally; (1,2) is a wall's corner.
+  const auto g = parse({ "?????", "?.#??", "??.??", "?????" });
+  FrontierSearch search;
+  EXPECT_EQ(search.find(GridView(g.data(), 4, 5), 1).size(), 2u);
+  // With the corner unknown instead, they form one frontier.
+  const auto g2 = parse({ "?????", "?.???", "??.??", "?????" });
+  const auto fs = search.find(GridView(g2.data(), 4, 5), 1);
+  ASSERT_EQ(fs.size(), 1u);
+  EXPECT_EQ(fs[0].size(), 2u);
+}

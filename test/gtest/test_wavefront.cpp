@@ -50,16 +50,26 @@ TEST(Wavefront, OpenFieldStraightAndDiagonal)
 TEST(Wavefront, NoCornerCutting)
 {
   // . #
-  // # .   the two free cells touch only at a blocked corner: unreachable.
+  // # .   the two free cells touch only at an occupied corner: unreachable.
   std::vector<int8_t> g = { 0, 100, 100, 0 };
   Wavefront wave;
   std::vector<double> out;
   wave.distances(GridView(g.data(), 2, 2), { Cell{ 0, 0 } }, { Cell{ 1, 1 } }, out);
   EXPECT_TRUE(std::isinf(out[0]));
-  // One side open is still a cut corner: must go around (2 straight steps).
+  // One occupied side is still a cut corner: must go around (2 straight steps).
   std::vector<int8_t> g2 = { 0, 0, 100, 0 };
   wave.distances(GridView(g2.data(), 2, 2), { Cell{ 0, 0 } }, { Cell{ 1, 1 } }, out);
   EXPECT_DOUBLE_EQ(out[0], 2.0);
+  // Unknown sides do not block: a staircase traced by one lidar beam stays connected.
+  std::vector<int8_t> g3 = { 0, -1, -1,  //
+                             -1, 0, -1,  //
+                             -1, -1, 0 };
+  wave.distances(GridView(g3.data(), 3, 3), { Cell{ 0, 0 } }, { Cell{ 2, 2 } }, out);
+  EXPECT_NEAR(out[0], 2.0 * std::sqrt(2.0), 1e-3);
+  // ... but one occupied side among unknown ones does.
+  std::vector<int8_t> g4 = { 0, 100, -1, 0 };
+  wave.distances(GridView(g4.data(), 2, 2), { Cell{ 0, 0 } }, { Cell{ 1, 1 } }, out);
+  EXPECT_TRUE(std::isinf(out[0]));
 }
 
 TEST(Wavefront, UnreachableAndSourceOnObstacle)

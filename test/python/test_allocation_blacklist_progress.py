@@ -48,3 +48,27 @@ def test_progress_monitor_disabled():
     monitor = ProgressMonitor(timeout=0)
     monitor.start("r0", 1.0, 0.0)
     assert not monitor.update("r0", 1.0, 1e6)
+
+
+def test_progress_distance_follows_the_path_of_the_goals_frontier():
+    from coexplore.allocation.progress import ProgressMonitor, progress_distance
+    goal = np.array([5.0, 0.0])
+    frontiers = np.array([[0.0, 9.0], [5.1, 0.1]])
+    # A robot on a detour around a wall: the straight line to the goal grows from 5 m to 7 m
+    # while the wavefront path to the goal's frontier shrinks from 20 m to 12 m.
+    route = [((0.0, 0.0), 20.0), ((-1.0, 3.0), 17.0), ((-1.5, 5.0), 14.5), ((-2.0, 0.5), 12.0)]
+    monitor = ProgressMonitor(timeout=10.0)
+    stalled_by_line, stalled_by_path = False, False
+    line = ProgressMonitor(timeout=10.0)
+    for k, (xy, path) in enumerate(route):
+        now = 8.0 * k
+        d = progress_distance(np.array(xy), goal, frontiers, np.array([3.0, path]), 0.5)
+        assert d == path
+        stalled_by_path |= monitor.update("r", d, now)
+        stalled_by_line |= line.update("r", float(np.hypot(*(np.array(xy) - goal))), now)
+    assert not stalled_by_path
+    assert stalled_by_line  # what the straight line alone would have concluded
+    # No frontier near the goal, or an unreachable one: the straight line.
+    assert progress_distance(np.array([0.0, 0.0]), goal, frontiers[:1], np.array([3.0]), 0.5) == 5.0
+    assert progress_distance(np.array([0.0, 0.0]), goal, frontiers, np.array([3.0, np.inf]), 0.5) == 5.0
+    assert progress_distance(np.array([0.0, 0.0]), goal, np.zeros((0, 2)), np.zeros(0), 0.5) == 5.0

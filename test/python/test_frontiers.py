@@ -4,7 +4,8 @@ import math
 
 import numpy as np
 import pytest
-from scipy import ndimage
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import connected_components
 
 from coexplore import _core
 from coexplore.frontiers import (WAVEFRONT_RELATIVE_ERROR, Frontier, distance_field, find_frontiers,
@@ -21,16 +22,36 @@ def random_grid(rng, h, w):
 
 
 def reference_frontiers(grid, min_size):
+    """Frontier groups: free cells with an unknown 4-neighbour, joined by 4-neighbours and by
+    diagonal neighbours that do not touch across an occupied corner (connected components of
+    that graph, scipy.sparse.csgraph). Cells in row-major order, groups by their first cell."""
     free = (grid >= 0) & (grid < 65)
-    unknown = grid < 0
-    pad = np.pad(unknown, 1, constant_values=False)
-    touches = pad[:-2, 1:-1] | pad[2:, 1:-1] | pad[1:-1, :-2] | pad[1:-1, 2:]
-    cells = free & touches
-    labels, n = ndimage.label(cells, structure=np.ones((3, 3)))
-    where = np.argwhere(labels > 0)  # row-major
-    order = np.argsort(labels[labels > 0], kind="stable")  # stable: row-major within each label
-    bounds = np.searchsorted(labels[labels > 0][order], np.arange(1, n + 2))
-    groups = [where[order[bounds[k]:bounds[k + 1]]] for k in range(n)]
+    occ = grid >= 65
+    pad = np.pad(grid < 0, 1, constant_values=False)
+    cells = free & (pad[:-2, 1:-1] | pad[2:, 1:-1] | pad[1:-1, :-2] | pad[1:-1, 2:])
+    h, w = grid.shape
+    index = np.full((h, w), -1, dtype=np.int64)
+    where = np.argwhere(cells)  # row-major
+    index[cells] = np.arange(len(where))
+    if len(where) == 0:
+        return []
+    rows, cols = [], []
+    for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
+        r0, r1 = max(0, -dr), h - max(0, dr)
+        c0, c1 = max(0, -dc), w - max(0, dc)
+        a = index[r0:r1, c0:c1]
+        b = index[r0 + dr:r1 + dr, c0 + dc:c1 + dc]
+        ok = (a >= 0) & (b >= 0)
+        if dr and dc:
+            ok &= ~occ[r0 + dr:r1 + dr, c0:c1] & ~occ[r0:r1, c0 + dc:c1 + dc]
+        rows.append(a[ok])
+        cols.append(b[ok])
+    rows, cols = np.concatenate(rows), np.concatenate(cols)
+    graph = csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(len(where), len(where)))
+    _, labels = connected_components(graph, directed=False)
+    order = np.argsort(labels, kind="stable")  # stable: row-major within each component
+    bounds = np.flatnonzero(np.diff(labels[order])) + 1
+    groups = [where[g] for g in np.split(order, bounds)]
     groups = [g for g in groups if len(g) >= min_size]
     groups.sort(key=lambda g: (g[0][0], g[0][1]))
     return groups
@@ -52,8 +73,8 @@ def reference_dijkstra(grid, source):
             for dc in (-1, 0, 1):
                 rr, cc = r + dr, c + dc
                 if (dr or dc) and 0 <= rr < h and 0 <= cc < w and free[rr, cc]:
-                    if dr and dc and not (free[r + dr, c] and free[r, c + dc]):
-                        continue
+                    if dr and dc and (grid[r + dr, c] >= 65 or grid[r, c + dc] >= 65):
+                        continue  # no cutting of occupied corners
                     nd = d + (math.sqrt(2) if dr and dc else 1.0)
                     if nd < dist[rr, cc]:
                         dist[rr, cc] = nd

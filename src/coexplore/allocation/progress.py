@@ -4,6 +4,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Dict, Hashable
 
+import numpy as np
+
 from coexplore.allocation.validation import check_positive
 
 #: A robot counts as getting closer when its distance to the goal shrinks by more than this (m).
@@ -52,3 +54,24 @@ class ProgressMonitor:
             track.since = float(now)
             return False
         return self.timeout > 0 and now - track.since > self.timeout
+
+
+def progress_distance(robot_xy: np.ndarray, goal_xy: np.ndarray, frontier_xy: np.ndarray,
+                      path_distances: np.ndarray, match_radius: float) -> float:
+    """The distance the progress check watches for a robot heading to ``goal_xy``.
+
+    The wavefront path distance to the frontier whose goal lies nearest ``goal_xy`` (within
+    ``match_radius``), when the robot reaches it; else the straight line. A straight line alone
+    grows while a robot follows a detour around a wall (mazes), which would blacklist a goal the
+    robot is in fact approaching.
+
+    ``frontier_xy`` (M, 2) frontier goals, ``path_distances`` (M,) the robot's row of D (m).
+    """
+    straight = float(np.hypot(*(np.asarray(robot_xy, dtype=float) - goal_xy)))
+    if frontier_xy.shape[0] == 0:
+        return straight
+    offsets = np.hypot(frontier_xy[:, 0] - goal_xy[0], frontier_xy[:, 1] - goal_xy[1])
+    j = int(np.argmin(offsets))
+    if offsets[j] <= match_radius and np.isfinite(path_distances[j]):
+        return float(path_distances[j])
+    return straight

@@ -26,7 +26,7 @@ from visualization_msgs.msg import MarkerArray
 
 from coexplore.allocation import NO_FRONTIER, Strategy, get_strategy
 from coexplore.allocation.blacklist import Blacklist
-from coexplore.allocation.progress import ProgressMonitor
+from coexplore.allocation.progress import ProgressMonitor, progress_distance
 from coexplore.msg import Assignment, FrontierArray
 from coexplore.ros.conversions import (FrontierArrayData, assignment_markers, assignment_message,
                                        frontier_array_to_data, move_base_goal)
@@ -342,13 +342,17 @@ class AllocatorNode:
         frame = self.frame(data)
         poses = poses or self.positions(data, self.robot_names(data), frame)
         now = rospy.get_time()
+        rows = {n: i for i, n in enumerate(data.robot_names)}
+        no_paths = np.full(data.n_frontiers, np.inf)
         for name, (plan_xy, live_xy, fresh) in poses.items():
             state = self.robot(name)
             xy = live_xy if live_xy is not None else plan_xy
             if not fresh or state.goal_xy is None or xy is None:
                 self.progress.clear(name)
                 continue
-            distance = float(np.hypot(*(xy - state.goal_xy)))
+            paths = data.distances[rows[name]] if name in rows else no_paths
+            distance = progress_distance(xy, state.goal_xy, data.goals, paths,
+                                         self.params.goal_change_tolerance)
             if not self.progress.tracking(name):
                 self.progress.start(name, distance, now)
             elif self.progress.update(name, distance, now):

@@ -8,7 +8,8 @@ same building blocks, so the engine and the ROS graph decide alike:
    ``blacklist_radius``, expiring after ``blacklist_timeout``) and forgotten; a PREEMPTED one is
    forgotten; a SUCCEEDED one is kept as the robot's current goal;
 2. progress: a robot that got no 0.05 m closer to its goal for ``progress_timeout`` seconds
-   (``ProgressMonitor``) has the goal blacklisted and cancelled;
+   (``ProgressMonitor``; the path distance of the goal's frontier, else the straight line:
+   ``progress_distance``) has the goal blacklisted and cancelled;
 3. frontiers whose goal lies within ``blacklist_radius`` of a blacklisted goal are left out; with
    none left (and live robots) exploration is done;
 4. the strategy assigns the live robots to the open frontiers (distances in metres, one
@@ -29,7 +30,7 @@ import numpy as np
 
 from coexplore.allocation import NO_FRONTIER, Strategy
 from coexplore.allocation.blacklist import Blacklist
-from coexplore.allocation.progress import ProgressMonitor
+from coexplore.allocation.progress import ProgressMonitor, progress_distance
 from coexplore.sim.navigation import GoalStatus
 from coexplore.sim.params import SimParams
 
@@ -61,7 +62,7 @@ class TeamAllocator:
         self._handle_outcomes(sim, now)
         active = [i for i in range(n) if sim.alive(i)]
         poses = np.array([sim.pose(i)[:2] for i in range(n)], dtype=np.float64).reshape(-1, 2)
-        self._check_progress(sim, active, poses, now)
+        self._check_progress(sim, active, poses, now, frontier_xy, distances_m)
         if frontier_xy.shape[0]:
             self.seen_frontiers = True
         open_columns = np.flatnonzero(~self.blacklist.mask(frontier_xy, now))
@@ -99,12 +100,14 @@ class TeamAllocator:
             elif status == GoalStatus.SUCCEEDED:
                 self._watching[i] = False     # the goal stays the robot's current goal
 
-    def _check_progress(self, sim, active: List[int], poses: np.ndarray, now: float) -> None:
+    def _check_progress(self, sim, active: List[int], poses: np.ndarray, now: float,
+                        frontier_xy: np.ndarray, distances_m: np.ndarray) -> None:
         for i in range(sim.n_robots):
             if i not in active or self.goal_xy[i] is None:
                 self.progress.clear(i)
                 continue
-            distance = float(np.hypot(*(poses[i] - self.goal_xy[i])))
+            distance = progress_distance(poses[i], self.goal_xy[i], frontier_xy, distances_m[i],
+                                         self.goal_change_tolerance)
             if not self.progress.tracking(i):
                 self.progress.start(i, distance, now)
             elif self.progress.update(i, distance, now):
