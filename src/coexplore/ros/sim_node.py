@@ -113,7 +113,7 @@ class SimNode:
         self.realtime_factor = read_number("~realtime_factor", 1.0, minimum=0.0)
         self.lockstep = read_bool("~lockstep", False)
         self.lockstep_timeout = read_number("~lockstep_timeout", 30.0, positive=True)
-        self.lockstep_settle = read_number("~lockstep_settle", 0.005, minimum=0.0)
+        self.lockstep_settle = read_number("~lockstep_settle", 0.003, minimum=0.0)
         self.startup_timeout = read_number("~startup_timeout", 30.0, minimum=0.0)
         self.startup_settle = read_number("~startup_settle", 0.5, minimum=0.0)
         self.watchdog = read_number("~base_watchdog_timeout", 0.2, positive=True)
@@ -448,8 +448,10 @@ class SimNode:
         stamp = self.stamp(k)
         for robot in self.robots:
             robot.window_goals.clear()
-        if self._results_since_tick and self.lockstep_settle > 0:
-            time.sleep(self.lockstep_settle)   # results travel one hop, the maps three
+        if self.lockstep_settle > 0:
+            # results, tf and /clock travel one hop to the allocator, the maps three: a few
+            # milliseconds more head start (twice as long when results went out)
+            time.sleep(self.lockstep_settle * (2 if self._results_since_tick else 1))
         self._results_since_tick = False
         self.publish_maps(stamp)
         deadline = time.monotonic() + self.lockstep_timeout
