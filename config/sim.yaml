@@ -7,7 +7,7 @@ lockstep: false            # true: hold /clock at each planning tick until its c
 lockstep_timeout: 30.0     # wall s a lockstep tick waits before it logs and continues
 lockstep_settle: 0.003     # wall s a lockstep tick waits before its maps (results, tf, /clock get a head start)
 startup_timeout: 30.0      # wall s the first lockstep tick waits for map merge, frontier_node, allocator and recorder
-startup_settle: 0.5        # wall s after that, for the connections to finish both ways
+startup_settle: 1.0        # wall s after that, for the connections to finish both ways
 map_update_interval: 1.0   # s (sim): robot_i/map period when not in lockstep (lockstep: every planning tick)
 base_watchdog_timeout: 0.2 # s (sim): a robot_i/cmd_vel command overrides navigation this long
 feedback_period: 0.5       # s (sim): robot_i/move_base feedback (the robot's pose) period

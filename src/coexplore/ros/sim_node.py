@@ -115,7 +115,7 @@ class SimNode:
         self.lockstep_timeout = read_number("~lockstep_timeout", 30.0, positive=True)
         self.lockstep_settle = read_number("~lockstep_settle", 0.003, minimum=0.0)
         self.startup_timeout = read_number("~startup_timeout", 30.0, minimum=0.0)
-        self.startup_settle = read_number("~startup_settle", 0.5, minimum=0.0)
+        self.startup_settle = read_number("~startup_settle", 1.0, minimum=0.0)
         self.watchdog = read_number("~base_watchdog_timeout", 0.2, positive=True)
         self.odom_at_start = read_bool("~odom_at_start", False)
         self.global_frame = str(rospy.get_param("~global_frame", "map")).lstrip("/") or "map"
@@ -424,7 +424,10 @@ class SimNode:
                 if not robot.truth_pub.get_num_connections():
                     missing.append(f"a subscriber of {robot.name}/base_pose_ground_truth "
                                    "(recorder_node)")
-                if not robot.server.goal_sub.get_num_connections():
+                server = robot.server   # an action client subscribes 3 topics, publishes 2
+                if not all(t.get_num_connections() for t in (
+                        server.goal_sub, server.cancel_sub, server.status_pub, server.result_pub,
+                        server.feedback_pub)):
                     missing.append(f"a {robot.name}/move_base client (allocator_node)")
             if not self.assignment_sub.get_num_connections():
                 missing.append("a coexplore/assignment publisher (allocator_node)")
