@@ -46,7 +46,8 @@ def ros_run(args, out: Path) -> dict:
                               timeout=args.timeout).returncode
     launch_wall = time.perf_counter() - start
     if code != 0 or not (out / "summary.json").is_file():
-        raise RuntimeError(f"sim.launch failed (exit {code}); see {out.parent / (out.name + '.log')}")
+        log = out.parent / f"{out.name}.log"
+        raise RuntimeError(f"sim.launch failed (exit {code}); see {log}")
     summary = json.loads((out / "summary.json").read_text())
     summary["launch_wall"] = launch_wall
     return summary

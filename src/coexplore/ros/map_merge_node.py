@@ -174,8 +174,8 @@ class MapMergeNode:
         self.timer = threading.Thread(target=self.watch_timeouts, daemon=True,
                                       name="map_merge_timeouts")
         self.timer.start()
-        rospy.loginfo("map_merge_node: merging %s into %s", ", ".join(f"{n}/map" for n in self.names),
-                      self.pub.resolved_name)
+        rospy.loginfo("map_merge_node: merging %s into %s",
+                      ", ".join(f"{n}/map" for n in self.names), self.pub.resolved_name)
 
     def on_map(self, name: str, msg) -> None:
         wall = time.monotonic()

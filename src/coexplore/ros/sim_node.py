@@ -11,9 +11,9 @@ single-threaded and a run is reproducible.
 Lockstep (``~lockstep: true``): at every planning tick (every ``planning_period`` = 2 s of sim
 time, at the instants the in-process engine ticks) the node publishes tf and the robots' maps
 for that instant (maps also come every ``~map_update_interval`` in between; map_merge_node's
-``~publish_period`` keeps ``/map`` to one per tick) and holds ``/clock`` until the allocator's ``coexplore/assignment`` with that
-stamp has arrived and every goal it implies has reached its robot's action server (topics are
-not ordered with respect to each other). The goals then take effect before the next step, as in
+``~publish_period`` keeps ``/map`` to one per tick) and holds ``/clock`` until the allocator's
+``coexplore/assignment`` with that stamp has arrived and every goal it implies has reached its
+robot's action server (topics are not ordered with respect to each other). The goals then take effect before the next step, as in
 the engine, so a lockstep ROS run makes the decisions of ``coexplore run``. A wall-clock
 ``~lockstep_timeout`` logs and continues. The ROS API is documented in ``docs/ros_nodes.md``.
 """
