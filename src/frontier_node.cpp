@@ -1,7 +1,10 @@
 #include "frontier_node.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
+#include <sstream>
 
 #include <coexplore/FrontierArray.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
@@ -14,19 +17,76 @@ namespace coexplore
 
 namespace
 {
+// XML-RPC type checks for readParam: roscpp's param() silently falls back to the default for a
+// value of the wrong type (and rounds doubles given for ints), which hides typos in launch files.
+bool hasType(const XmlRpc::XmlRpcValue& v, int)
+{
+  return v.getType() == XmlRpc::XmlRpcValue::TypeInt;
+}
+bool hasType(const XmlRpc::XmlRpcValue& v, double)
+{
+  return v.getType() == XmlRpc::XmlRpcValue::TypeDouble || v.getType() == XmlRpc::XmlRpcValue::TypeInt;
+}
+bool hasType(const XmlRpc::XmlRpcValue& v, bool)
+{
+  return v.getType() == XmlRpc::XmlRpcValue::TypeBoolean;
+}
+bool hasType(const XmlRpc::XmlRpcValue& v, const std::string&)
+{
+  return v.getType() == XmlRpc::XmlRpcValue::TypeString;
+}
+
+std::string describe(const XmlRpc::XmlRpcValue& v)
+{
+  std::ostringstream out;
+  v.write(out);
+  return v.getType() == XmlRpc::XmlRpcValue::TypeString ? "'" + out.str() + "'" : out.str();
+}
+
+/** @brief ~name if set and of type T, else @p fallback (with a warning naming the parameter when set
+ * to something else). */
+template <typename T>
+T readParam(const ros::NodeHandle& pnh, const std::string& name, const T& fallback, const char* expected)
+{
+  XmlRpc::XmlRpcValue raw;
+  if (!pnh.getParam(name, raw))
+    return fallback;
+  T value = fallback;
+  if (!hasType(raw, fallback) || !pnh.getParam(name, value))
+  {
+    ROS_WARN("~%s must be %s, got %s; using the default", name.c_str(), expected, describe(raw).c_str());
+    return fallback;
+  }
+  return value;
+}
+
 std::vector<std::string> readRobots(ros::NodeHandle& pnh)
 {
   std::vector<std::string> robots;
-  if (pnh.getParam("robots", robots) && !robots.empty())
-    return robots;
-  int count = 1;
-  pnh.param("robot_count", count, 1);
-  if (count < 1)
+  XmlRpc::XmlRpcValue raw;
+  if (pnh.getParam("robots", raw))
   {
-    ROS_WARN("~robot_count must be >= 1, got %d; using 1", count);
-    count = 1;
+    if (raw.getType() != XmlRpc::XmlRpcValue::TypeArray || !pnh.getParam("robots", robots))
+    {
+      ROS_WARN("~robots must be a list of robot names, got %s; using ~robot_count", describe(raw).c_str());
+      robots.clear();
+    }
+    // Empty or repeated names would make FrontierArrays that allocator_node rejects.
+    std::set<std::string> seen;
+    std::vector<std::string> unique;
+    for (const std::string& r : robots)
+      if (!r.empty() && seen.insert(r).second)
+        unique.push_back(r);
+    if (unique.size() != robots.size())
+      ROS_WARN("~robots: dropped %zu empty or repeated name(s)", robots.size() - unique.size());
+    if (!unique.empty())
+      return unique;
   }
-  for (int i = 0; i < count; ++i)
+  const int count = readParam(pnh, "robot_count", 1, "an integer >= 1");
+  if (count < 1)
+    ROS_WARN("~robot_count must be >= 1, got %d; using 1", count);
+  robots.clear();
+  for (int i = 0; i < std::max(count, 1); ++i)
     robots.push_back("robot_" + std::to_string(i));
   return robots;
 }
@@ -34,16 +94,14 @@ std::vector<std::string> readRobots(ros::NodeHandle& pnh)
 FrontierCycleOptions readOptions(ros::NodeHandle& pnh)
 {
   FrontierCycleOptions o;
-  int threshold = kDefaultOccupiedThreshold;
-  pnh.param("occupied_threshold", threshold, kDefaultOccupiedThreshold);
+  int threshold = readParam(pnh, "occupied_threshold", kDefaultOccupiedThreshold, "an integer in 1..101");
   if (threshold < 1 || threshold > 101)
   {
     ROS_WARN("~occupied_threshold must be in 1..101, got %d; using %d", threshold, kDefaultOccupiedThreshold);
     threshold = kDefaultOccupiedThreshold;
   }
   o.occupied_threshold = threshold;
-  int downsample = 1;
-  pnh.param("distance_downsample", downsample, 1);
+  int downsample = readParam(pnh, "distance_downsample", 1, "an integer >= 1");
   if (downsample < 1)
   {
     ROS_WARN("~distance_downsample must be >= 1, got %d; using 1", downsample);
@@ -57,23 +115,33 @@ FrontierCycleOptions readOptions(ros::NodeHandle& pnh)
 FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh), tf_listener_(tf_buffer_), robots_(readRobots(pnh)), options_(readOptions(pnh)), cycle_(options_)
 {
-  pnh.param<std::string>("robot_base_frame", robot_base_frame_, "base_link");
-  pnh.param("min_frontier_size", min_frontier_size_m_, 0.5);
+  robot_base_frame_ = readParam<std::string>(pnh, "robot_base_frame", "base_link", "a frame name");
+  if (robot_base_frame_.empty())
+  {
+    ROS_WARN("~robot_base_frame must not be empty; using base_link");
+    robot_base_frame_ = "base_link";
+  }
+  min_frontier_size_m_ = readParam(pnh, "min_frontier_size", 0.5, "a length in metres");
   if (!(min_frontier_size_m_ >= 0.0) || !std::isfinite(min_frontier_size_m_))
   {
     ROS_WARN("~min_frontier_size must be a non-negative length in metres, got %f; using 0.5", min_frontier_size_m_);
     min_frontier_size_m_ = 0.5;
   }
-  pnh.param("transform_timeout", transform_timeout_, 0.2);
-  pnh.param("publish_cells", publish_cells_, false);
-  pnh.param("publish_markers", publish_markers_, true);
+  transform_timeout_ = readParam(pnh, "transform_timeout", 0.2, "a time in seconds");
+  if (!(transform_timeout_ >= 0.0) || !std::isfinite(transform_timeout_))
+  {
+    ROS_WARN("~transform_timeout must be a non-negative number of seconds, got %f; using 0.2", transform_timeout_);
+    transform_timeout_ = 0.2;
+  }
+  publish_cells_ = readParam(pnh, "publish_cells", false, "true or false");
+  publish_markers_ = readParam(pnh, "publish_markers", true, "true or false");
   frontiers_pub_ = nh_.advertise<coexplore::FrontierArray>("coexplore/frontiers", 1);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("coexplore/frontier_markers", 1);
   map_sub_ = nh_.subscribe("map", 1, &FrontierNode::mapCallback, this);
   std::string names;
   for (const auto& r : robots_)
     names += (names.empty() ? "" : ", ") + r;
-  ROS_INFO("frontier_node: robots [%s], min_frontier_size %.2f m, distance_downsample %d", names.c_str(),
+  ROS_INFO("frontier_node: robots [%s], min_frontier_size %g m, distance_downsample %d", names.c_str(),
            min_frontier_size_m_, options_.distance_downsample);
 }
 
@@ -125,7 +193,10 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
   }
   const GridView grid = gridView(*map);
   const double res = map->info.resolution;
-  options_.min_size = static_cast<std::size_t>(std::ceil(min_frontier_size_m_ / res - 1e-9));
+  // Capped at the number of cells: a tiny resolution (or a huge ~min_frontier_size) would
+  // otherwise overflow the conversion to size_t (undefined behaviour).
+  const double cells = static_cast<double>(map->data.size());
+  options_.min_size = static_cast<std::size_t>(std::min(std::ceil(min_frontier_size_m_ / res - 1e-9), cells + 1.0));
   cycle_ = FrontierCycle(options_);
 
   coexplore::FrontierArray out;

@@ -25,6 +25,9 @@ std::string occupancyGridProblem(const nav_msgs::OccupancyGrid& map)
     s << "width and height must fit in an int";
   else if (!std::isfinite(map.info.origin.position.x) || !std::isfinite(map.info.origin.position.y))
     s << "origin position must be finite";
+  else if (!std::isfinite(map.info.origin.orientation.x) || !std::isfinite(map.info.origin.orientation.y) ||
+           !std::isfinite(map.info.origin.orientation.z) || !std::isfinite(map.info.origin.orientation.w))
+    s << "origin orientation must be finite";  // else every frontier goal would come out NaN
   return s.str();
 }
 

@@ -99,6 +99,13 @@ def run_main(argv: Optional[Sequence[str]] = None) -> int:
     out = Path(args.out) if args.out else None
     if out is not None and out.exists() and not out.is_dir():
         raise _UsageError(f"--out {out} exists and is not a directory")
+    if out is not None:
+        # Before the run, not after it: an unwritable --out must not cost the whole episode.
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise _UsageError(f"--out {out}: cannot create the directory: "
+                              f"{exc.strerror or exc}") from None
 
     from coexplore.sim.engine import Episode
     try:
@@ -109,10 +116,14 @@ def run_main(argv: Optional[Sequence[str]] = None) -> int:
     if not args.quiet:
         LOG.info("running %s with %s, %d robots, seed %d", episode.world.name,
                  episode.strategy.name, args.robots, args.seed)
-    result = episode.run()
+    try:
+        result = episode.run()
+    except ValueError as exc:
+        # Checks that only the simulator makes (e.g. a start pose the robot's disc does not fit
+        # at with --param robot_radius=...) are bad input too.
+        raise _UsageError(str(exc).splitlines()[0] if str(exc) else type(exc).__name__) from None
     summary = result.summary()
     if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
         result.write_series_csv(out / "series.csv")
         (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
         result.plot(out / "map.png")

@@ -8,6 +8,7 @@ arguments, sweep file or database (one-line error on stderr, nothing run). Also 
 from __future__ import annotations
 
 import argparse
+import sqlite3
 import sys
 from pathlib import Path
 from typing import List, Optional, Sequence
@@ -109,6 +110,13 @@ def bench_main(argv: Optional[Sequence[str]] = None) -> int:
         sweep = load_sweep(args.sweep, known_params=known_params)
     except SweepError as exc:
         return _error(prog, str(exc))
+    if run_fn is None:
+        # Values too, before any run starts (else every run of the sweep fails the same way).
+        from coexplore.sim.params import SimParams
+        try:
+            SimParams.from_overrides(sweep.params)
+        except ValueError as exc:
+            return _error(prog, f"{args.sweep}: 'params': {exc}")
 
     if args.dry_run:
         stored = set()
@@ -127,6 +135,11 @@ def bench_main(argv: Optional[Sequence[str]] = None) -> int:
         print(f"  params:     {sweep.params}")
         return 0
 
+    try:
+        with ResultStore(args.db) as store:
+            store.keys()
+    except (sqlite3.Error, OSError) as exc:
+        return _error(prog, f"--db {args.db}: not a usable results database: {exc}")
     try:
         outcome = run_sweep(sweep, args.db, workers=args.workers, scheduler=args.scheduler,
                             run_fn=run_fn, progress=not args.no_progress,
@@ -153,6 +166,8 @@ def report_main(argv: Optional[Sequence[str]] = None) -> int:
                              sweep=args.sweep, plots=not args.no_plots)
     except (ReportError, ValueError) as exc:
         return _error(prog, str(exc))
+    except sqlite3.Error as exc:
+        return _error(prog, f"--db {args.db}: not a usable results database: {exc}")
     print(f"{prog}: wrote {len(files)} files; index: {files[0]}", file=sys.stderr)
     return 0
 

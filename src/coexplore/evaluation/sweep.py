@@ -32,6 +32,10 @@ __all__ = ["SweepError", "RunSpec", "Sweep", "load_sweep", "parse_sweep", "canon
 
 TOP_LEVEL_KEYS = ("name", "description", "worlds", "strategies", "robots", "seeds", "params")
 REQUIRED_KEYS = ("worlds", "strategies", "robots", "seeds")
+#: Upper bounds: a sweep's runs are listed in memory (``seeds: 10000000000`` was a MemoryError),
+#: and seeds are stored as SQLite INTEGERs (signed 64 bit).
+MAX_RUNS = 1_000_000
+MAX_SEED = 2**63 - 1
 
 
 class SweepError(ValueError):
@@ -183,6 +187,9 @@ def parse_sweep(data: Any, where: str = "sweep", base_dir: Union[str, os.PathLik
                   params=params, path=path, description=description)
     if len(sweep) == 0:   # pragma: no cover - every axis is checked non-empty above
         raise SweepError(f"{where}: the sweep has no runs")
+    if len(sweep) > MAX_RUNS:
+        raise SweepError(f"{where}: the sweep has {len(sweep)} runs (worlds x strategies x robots "
+                         f"x seeds); at most {MAX_RUNS}")
     return sweep
 
 
@@ -210,13 +217,15 @@ def _robot_counts(value: Any, where: str) -> List[int]:
 
 def _seeds(value: Any, where: str) -> List[int]:
     if _is_int(value):
-        if value < 1:
-            raise SweepError(f"{where}: 'seeds' as a count must be >= 1, got {value}")
+        if not 1 <= value <= MAX_RUNS:
+            raise SweepError(f"{where}: 'seeds' as a count must be >= 1 and <= {MAX_RUNS}, "
+                             f"got {value}")
         return list(range(value))
     values = _non_empty_list(value, "seeds", where)
     for i, s in enumerate(values):
-        if not _is_int(s) or s < 0:
-            raise SweepError(f"{where}: 'seeds[{i}]' must be a non-negative integer, got {s!r}")
+        if not _is_int(s) or not 0 <= s <= MAX_SEED:
+            raise SweepError(f"{where}: 'seeds[{i}]' must be a non-negative integer below 2**63, "
+                             f"got {s!r}")
     if len(set(values)) != len(values):
         raise SweepError(f"{where}: 'seeds' lists a seed twice: {values}")
     return [int(s) for s in values]

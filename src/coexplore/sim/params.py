@@ -26,6 +26,10 @@ SCAN_INTEGRATION_POLICIES = ("travel", "every_scan")
 #: updates are monotone (see ``include/coexplore/scan_integration.h``) both give the identical
 #: team map; ``shared`` only saves memory and time.
 MAP_MODES = ("per_robot", "shared")
+#: Bounds that keep a run finite: a sub-millisecond step makes an episode take hours of wall
+#: time per simulated second, and the ray caster allocates per beam (1e9 beams: ~24 GB).
+MIN_TIME_STEP = 1e-3
+MAX_LIDAR_BEAMS = 100_000
 
 
 @dataclass(frozen=True)
@@ -157,6 +161,9 @@ class SimParams:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
                 raise ValueError(f"parameter {name} must be a finite number (<= 0: off), got {value!r}")
+        if self.time_step < MIN_TIME_STEP:
+            raise ValueError(f"parameter time_step must be >= {MIN_TIME_STEP} s, got "
+                             f"{self.time_step!r}")
         if not 0 < self.lidar_fov <= 2 * math.pi:
             raise ValueError(f"parameter lidar_fov must be in (0, 2 pi] radians, got {self.lidar_fov!r}")
         if self.lidar_range_min >= self.lidar_range_max:
@@ -166,6 +173,9 @@ class SimParams:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int) or value < 1:
                 raise ValueError(f"parameter {name} must be an integer >= 1, got {value!r}")
+        if self.lidar_beams > MAX_LIDAR_BEAMS:
+            raise ValueError(f"parameter lidar_beams must be <= {MAX_LIDAR_BEAMS}, got "
+                             f"{self.lidar_beams!r}")
         if isinstance(self.unknown_cost_factor, bool) or not isinstance(self.unknown_cost_factor, int) \
                 or self.unknown_cost_factor < 0:
             raise ValueError("parameter unknown_cost_factor must be an integer >= 0 (0: unknown is "
@@ -186,8 +196,17 @@ class SimParams:
 
 
 def _coerce(cls, name: str, value: Any) -> Any:
-    """Ints given for float parameters become floats; floats with integral value for ints."""
+    """Ints given for float parameters become floats; floats with integral value for ints.
+
+    Numeric strings become numbers first: PyYAML (YAML 1.1) reads exponents without a dot or
+    sign, such as ``1e3`` in a sweep file or ``--param max_time=1e3``, as strings.
+    """
     kind = {f.name: f.type for f in dataclasses.fields(cls)}[name]
+    if kind in (float, "float", int, "int") and isinstance(value, str):
+        try:
+            value = float(value.strip())
+        except ValueError:
+            return value
     if kind in (float, "float") and isinstance(value, int) and not isinstance(value, bool):
         return float(value)
     if kind in (int, "int") and isinstance(value, float) and value.is_integer():

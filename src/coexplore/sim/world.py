@@ -257,12 +257,24 @@ def _resolve(name_or_path: Union[str, os.PathLike]) -> Path:
                      "and no such world file")
 
 
+def _yaml_number(value):
+    """A string that reads as a number becomes that number: PyYAML (YAML 1.1) loads exponents
+    without a dot or sign, such as ``1e-3`` or ``1.0e6``, as strings, where map_server's yaml-cpp
+    reads numbers (also quoted ones)."""
+    if isinstance(value, str):
+        try:
+            return float(value.strip())
+        except ValueError:
+            return value
+    return value
+
+
 def _number(path: Path, meta: dict, key: str, default=None, positive: bool = False) -> float:
     if key not in meta or meta[key] is None:
         if default is None:
             raise WorldError(f"{path}: field '{key}' is missing")
         return float(default)
-    value = meta[key]
+    value = _yaml_number(meta[key])
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
         raise WorldError(f"{path}: field '{key}' must be a number, got {value!r}")
     if positive and value <= 0:
@@ -272,6 +284,8 @@ def _number(path: Path, meta: dict, key: str, default=None, positive: bool = Fal
 
 def _pose_list(path: Path, value, key: str, index: Optional[int] = None) -> Pose:
     where = f"'{key}'" if index is None else f"'{key}[{index}]'"
+    if isinstance(value, (list, tuple)):
+        value = [_yaml_number(v) for v in value]
     if (not isinstance(value, (list, tuple)) or len(value) not in (2, 3)
             or not all(isinstance(v, (int, float)) and not isinstance(v, bool)
                        and math.isfinite(v) for v in value)):

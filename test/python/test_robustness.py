@@ -1,0 +1,146 @@
+"""Regression tests of the input validation audit (issue 7 item 5, docs/robustness.md): each case
+crashed, hung, ran out of memory or gave an unclear message before its fix."""
+import shutil
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from coexplore.cli import main as coexplore_main
+from coexplore.evaluation.sweep import MAX_RUNS, SweepError, parse_sweep
+from coexplore.sim.params import MAX_LIDAR_BEAMS, SimParams, parse_param_overrides
+from coexplore.sim.world import load_world
+
+DATA = Path(__file__).resolve().parents[1] / "data"
+SWEEP = {"worlds": ["maze"], "strategies": ["coexplore"], "robots": [2], "seeds": 1}
+
+
+def tiny_world(tmp_path, **fields):
+    """A copy of test/data/tiny_world with some YAML fields replaced by raw text."""
+    shutil.copy(DATA / "tiny_world.pgm", tmp_path / "tiny_world.pgm")
+    lines = {"image": "tiny_world.pgm", "resolution": "0.5", "origin": "[-1.0, 2.0, 0.0]",
+             "starts": "[[-0.25, 2.75, 0.0]]"}
+    lines.update(fields)
+    path = tmp_path / "world.yaml"
+    path.write_text("".join(f"{k}: {v}\n" for k, v in lines.items()))
+    return path
+
+
+# --- world files ----------------------------------------------------------------------------
+
+@pytest.mark.parametrize("fields, expected", [
+    # PyYAML reads exponents without a dot or sign as strings; map_server reads them as numbers
+    ({"resolution": "5e-1"}, 0.5),
+    ({"resolution": "'0.5'"}, 0.5),
+    ({"origin": "[-1.0e0, 2, 0]"}, 0.5),
+])
+def test_world_numbers_written_as_yaml_strings_are_read_as_numbers(tmp_path, fields, expected):
+    world = load_world(tiny_world(tmp_path, **fields))
+    assert world.resolution == expected
+    assert world.origin == (-1.0, 2.0, 0.0)
+
+
+@pytest.mark.parametrize("fields, message", [
+    ({"resolution": "abc"}, "field 'resolution' must be a number, got 'abc'"),
+    ({"resolution": "'nan'"}, "field 'resolution' must be a number, got nan"),
+    ({"resolution": "-5e-1"}, "field 'resolution' must be positive"),
+    ({"origin": "[a, 0, 0]"}, r"field 'origin' must be \[x, y, yaw\]"),
+])
+def test_world_non_numbers_are_still_rejected(tmp_path, fields, message):
+    with pytest.raises(ValueError, match=message):
+        load_world(tiny_world(tmp_path, **fields))
+
+
+# --- simulation parameters --------------------------------------------------------------------
+
+def test_parameter_values_written_as_yaml_strings_are_read_as_numbers():
+    params = SimParams.from_overrides(parse_param_overrides(["max_time=1e3", "lidar_beams=1e2",
+                                                             "range_noise=1e-2"]))
+    assert (params.max_time, params.lidar_beams, params.range_noise) == (1000.0, 100, 0.01)
+    assert isinstance(params.lidar_beams, int)
+    with pytest.raises(ValueError, match="parameter max_time must be a positive number, got 'abc'"):
+        SimParams.from_overrides({"max_time": "abc"})
+    with pytest.raises(ValueError, match="lidar_beams must be an integer >= 1, got 2.5"):
+        SimParams.from_overrides({"lidar_beams": "2.5"})
+
+
+def test_time_step_and_beam_count_are_bounded():
+    """time_step=1e-9 ran for hours; lidar_beams=1e9 allocated ~24 GB and was OOM-killed."""
+    with pytest.raises(ValueError, match=r"time_step must be >= 0.001 s, got 1e-09"):
+        SimParams.from_overrides({"time_step": 1e-9})
+    with pytest.raises(ValueError, match=f"lidar_beams must be <= {MAX_LIDAR_BEAMS}"):
+        SimParams.from_overrides({"lidar_beams": 10**9})
+    assert SimParams.from_overrides({"lidar_beams": MAX_LIDAR_BEAMS}).lidar_beams == MAX_LIDAR_BEAMS
+
+
+# --- sweep files --------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("changes, message", [
+    ({"seeds": 10**10}, r"'seeds' as a count must be >= 1 and <= 1000000, got 10000000000"),
+    ({"seeds": [2**64]}, r"'seeds\[0\]' must be a non-negative integer below 2\*\*63"),
+    ({"seeds": 400_000, "robots": [1, 2, 3]}, r"the sweep has 1200000 runs .* at most 1000000"),
+])
+def test_sweeps_too_large_for_memory_or_sqlite_are_rejected_at_once(changes, message):
+    """seeds: 10000000000 was a MemoryError; a seed of 2**64 an OverflowError in SQLite."""
+    start = time.perf_counter()
+    with pytest.raises(SweepError, match=message):
+        parse_sweep({**SWEEP, **changes}, check_worlds=False, check_strategies=False)
+    assert time.perf_counter() - start < 5.0
+    assert MAX_RUNS == 1_000_000
+
+
+def write_yaml(path, data):
+    path.write_text(yaml.safe_dump(data))
+    return str(path)
+
+
+def test_bench_checks_parameter_values_before_running(tmp_path, capsys):
+    """Bad values used to pass --dry-run and fail every run of the sweep one by one."""
+    sweep = write_yaml(tmp_path / "s.yaml", {**SWEEP, "params": {"max_time": -1}})
+    db = tmp_path / "r.sqlite"
+    assert coexplore_main(["bench", sweep, "--db", str(db), "--dry-run"]) == 2
+    err = capsys.readouterr().err
+    assert "'params': parameter max_time must be a positive number, got -1" in err
+    assert not db.exists()
+
+
+def test_bench_and_report_reject_a_file_that_is_not_a_database(tmp_path, capsys):
+    """Both used to end in a sqlite3.DatabaseError traceback."""
+    not_db = tmp_path / "notes.sqlite"
+    not_db.write_text("hello, not sqlite\n" * 100)
+    sweep = write_yaml(tmp_path / "s.yaml", SWEEP)
+    code = coexplore_main(["bench", sweep, "--db", str(not_db), "--workers", "1", "--no-progress",
+                           "--engine", "coexplore.evaluation.synthetic:synthetic_run"])
+    assert code == 2
+    assert f"--db {not_db}: not a usable results database: file is not a database" in \
+        capsys.readouterr().err
+    assert coexplore_main(["report", "--db", str(not_db), "--out", str(tmp_path / "rep")]) == 2
+    assert "not a usable results database" in capsys.readouterr().err
+    code = coexplore_main(["bench", sweep, "--db", str(tmp_path), "--workers", "1",
+                           "--no-progress", "--engine",
+                           "coexplore.evaluation.synthetic:synthetic_run"])
+    assert code == 2
+    assert "not a usable results database" in capsys.readouterr().err
+
+
+# --- coexplore run ------------------------------------------------------------------------------
+
+def test_run_rejects_an_unusable_out_directory_before_running(tmp_path, capsys):
+    """--out that cannot be created used to raise FileNotFoundError after the whole episode."""
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    start = time.perf_counter()
+    code = coexplore_main(["run", "--world", "maze", "--quiet", "--out", str(blocker / "sub")])
+    assert code == 2
+    assert time.perf_counter() - start < 10.0   # a maze episode takes longer than that
+    assert f"--out {blocker / 'sub'}: cannot create the directory" in capsys.readouterr().err
+
+
+def test_run_reports_a_robot_that_does_not_fit_at_its_start(capsys):
+    """--param robot_radius=5 used to end in a ValueError traceback from the simulator."""
+    code = coexplore_main(["run", "--world", "maze", "--quiet", "--param", "robot_radius=5"])
+    assert code == 2
+    err = capsys.readouterr().err
+    assert "coexplore run: error: starts[0]" in err and "radius 5.0 m" in err
+    assert "Traceback" not in err
