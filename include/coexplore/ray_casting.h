@@ -16,6 +16,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "coexplore/grid.h"
@@ -34,6 +36,13 @@ struct GridGeometry
   double toCellX(double x) const { return (x - origin_x) / resolution; }
   /** @brief Map-frame y (metres) -> continuous row coordinate (cell units). */
   double toCellY(double y) const { return (y - origin_y) / resolution; }
+  /** @brief Throws std::invalid_argument unless the resolution is a positive finite number. */
+  void validate() const
+  {
+    if (!(resolution > 0.0) || !std::isfinite(resolution))
+      throw std::invalid_argument("resolution must be a positive number of metres per cell, got " +
+                                  std::to_string(resolution));
+  }
 };
 
 /**

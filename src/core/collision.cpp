@@ -11,9 +11,7 @@ namespace coexplore
 FootprintChecker::FootprintChecker(const GridView& world, const GridGeometry& geometry, int occupied_threshold)
   : height_(world.height), width_(world.width), geometry_(geometry), solid_(world.size())
 {
-  if (!(geometry.resolution > 0.0) || !std::isfinite(geometry.resolution))
-    throw std::invalid_argument("resolution must be a positive number of metres per cell, got " +
-                                std::to_string(geometry.resolution));
+  geometry.validate();
   const std::size_t n = world.size();
   for (std::size_t i = 0; i < n; ++i)
     solid_[i] = isFree(world.data[i], occupied_threshold) ? 0 : 1;

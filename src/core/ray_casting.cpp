@@ -35,9 +35,7 @@ void beamOffsets(const LidarConfig& config, std::vector<double>& cos_offsets, st
 RayCaster::RayCaster(const GridView& world, const GridGeometry& geometry, int occupied_threshold)
   : height_(world.height), width_(world.width), geometry_(geometry)
 {
-  if (!(geometry.resolution > 0.0) || !std::isfinite(geometry.resolution))
-    throw std::invalid_argument("resolution must be a positive number of metres per cell, got " +
-                                std::to_string(geometry.resolution));
+  geometry.validate();
   mask_.assign(static_cast<std::size_t>(height_ + 2) * static_cast<std::size_t>(width_ + 2), kOutside);
   for (int r = 0; r < height_; ++r)
     for (int c = 0; c < width_; ++c)

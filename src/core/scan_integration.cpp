@@ -10,9 +10,7 @@ namespace coexplore
 ScanIntegrator::ScanIntegrator(const GridGeometry& geometry, const LidarConfig& config)
   : geometry_(geometry), config_(config)
 {
-  if (!(geometry.resolution > 0.0) || !std::isfinite(geometry.resolution))
-    throw std::invalid_argument("resolution must be a positive number of metres per cell, got " +
-                                std::to_string(geometry.resolution));
+  geometry.validate();
   config_.validate();
   beamOffsets(config_, cos_offsets_, sin_offsets_);
 }
