@@ -3,7 +3,7 @@
      move_base per robot, each under its namespace: <ns>/move_base action and the tf frame
      <ns>/base_link. Use with sim time or wall time as the rest of the system does.
      Example: roslaunch coexplore explore.launch robots:="[tb3_0, tb3_1]" map_topic:=/map
-     (docs/ros_nodes.md, "Real robots"). -->
+     (README.md, "Using it on real robots"). -->
 <launch>
   <arg name="robots" default="[robot_0, robot_1, robot_2]" doc="YAML list of robot namespaces"/>
   <arg name="map_topic" default="/map" doc="merged nav_msgs/OccupancyGrid of the team"/>

@@ -4,7 +4,7 @@
      itself under the relative names robot_0/... robot_{N-1}/... (topics, tf frames, the
      robot_i/move_base actions and robot_i/kill services), for any robots:=N.
      headless:=true runs without rviz, in lockstep and as fast as possible; the recorder writes
-     the results and ends the launch (docs/ros_nodes.md). -->
+     the results and ends the launch (README.md, "ROS API"). -->
 <launch>
   <arg name="world" default="office" doc="shipped world (maze, office, open) or a world YAML path"/>
   <arg name="robots" default="3" doc="number of robots robot_0 ... robot_{N-1}"/>

@@ -18,7 +18,7 @@ never sent a map is awaited until it makes a merge wait ``~wait_timeout``. ``~pu
 So with the simulator, which publishes all robot maps with one stamp, ``/map`` is exactly the
 cell-wise max of the robot maps of each stamp (in lockstep, with ``~publish_period`` = the
 planning period: one per planning tick, stamped with the tick), and a late or killed robot costs
-at most one ``~wait_timeout``. The ROS API is documented in ``docs/ros_nodes.md``.
+at most one ``~wait_timeout``. The ROS API is documented in the README ("ROS API").
 """
 from __future__ import annotations
 

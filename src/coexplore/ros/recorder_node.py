@@ -20,7 +20,7 @@ On ``coexplore/exploration_done`` (the run completes at the planning tick that d
 ``series.csv`` (the 5 s samples; the formats of ``coexplore run``), ``goals.csv`` and ``map.png``
 into ``~results_dir`` (each written to a temporary file and renamed), prints the summary as one
 JSON line, publishes ``coexplore/metrics`` one last time and exits; it is ``required`` in
-``launch/sim.launch``, so the launch ends with it. ROS API: ``docs/ros_nodes.md``.
+``launch/sim.launch``, so the launch ends with it. ROS API: the README ("ROS API").
 """
 from __future__ import annotations
 
