@@ -144,3 +144,41 @@ def test_run_reports_a_robot_that_does_not_fit_at_its_start(capsys):
     err = capsys.readouterr().err
     assert "coexplore run: error: starts[0]" in err and "radius 5.0 m" in err
     assert "Traceback" not in err
+
+
+# --- allocator_node parameters (rospy.get_param replaced: no ROS master needed) ---------------
+
+@pytest.fixture
+def allocator_params(monkeypatch):
+    pytest.importorskip("coexplore.msg")
+    import rospy
+    from coexplore.ros import allocator_node
+
+    def read(values):
+        monkeypatch.setattr(rospy, "get_param",
+                            lambda name, default=None: values.get(name.lstrip("~"), default))
+        return allocator_node.read_params()
+    return read
+
+
+@pytest.mark.parametrize("values, message", [
+    # bool("false") is True: the string used to switch lockstep on
+    ({"lockstep": "false"}, "~lockstep must be true or false, got 'false'"),
+    ({"lockstep": 2}, "~lockstep must be true or false, got 2"),
+    # 100000 robots kept the node busy (deaf to SIGINT) for minutes
+    ({"robots": 100000}, r"~robots count must be in 0..1000, got 100000"),
+    # '' made every tf lookup fail (robot_0/), so every robot was left out for ever
+    ({"robot_base_frame": ""}, "~robot_base_frame must be a non-empty frame name, got ''"),
+    ({"global_frame": ["a"]}, r"~global_frame must be a frame name, got \['a'\]"),
+])
+def test_allocator_node_rejects_bad_parameters(allocator_params, values, message):
+    with pytest.raises(ValueError, match=message):
+        allocator_params(values)
+
+
+def test_allocator_node_accepts_what_launch_files_pass(allocator_params):
+    assert allocator_params({"lockstep": True}).lockstep is True
+    assert allocator_params({"lockstep": 0}).lockstep is False   # roslaunch's if= takes 0/1
+    params = allocator_params({"robots": 3, "global_frame": "", "robot_base_frame": "base"})
+    assert params.robots == ("robot_0", "robot_1", "robot_2")
+    assert (params.global_frame, params.robot_base_frame) == ("", "base")

@@ -71,6 +71,11 @@ def strategy_from_params(name, spec) -> Strategy:
     return get_strategy(name)
 
 
+#: Largest ``~robots`` count: each robot gets an action client and a waiting thread, and 100000
+#: robots kept the node busy (deaf to SIGINT) for minutes.
+MAX_ROBOTS = 1000
+
+
 def robot_names_from_param(value) -> Tuple[str, ...]:
     """``~robots``: a list of names, a count N (robot_0 ... robot_{N-1}) or empty (take the
     names from each FrontierArray)."""
@@ -79,8 +84,8 @@ def robot_names_from_param(value) -> Tuple[str, ...]:
     if isinstance(value, bool):
         raise ValueError(f"~robots must be a list of names or a robot count, got {value!r}")
     if isinstance(value, int):
-        if value < 0:
-            raise ValueError(f"~robots count must be >= 0, got {value}")
+        if not 0 <= value <= MAX_ROBOTS:
+            raise ValueError(f"~robots count must be in 0..{MAX_ROBOTS}, got {value}")
         return tuple(f"robot_{i}" for i in range(value))
     if isinstance(value, str):
         value = [v for v in value.replace(",", " ").split()]
@@ -103,6 +108,22 @@ def _number(name: str, default: float, minimum: Optional[float] = None,
     return float(value)
 
 
+def _flag(name: str, default: bool) -> bool:
+    value = rospy.get_param("~" + name, default)
+    # bool("false") is True; roslaunch's if= accepts 0 and 1, so they are fine here too
+    if not isinstance(value, bool) and not (isinstance(value, int) and value in (0, 1)):
+        raise ValueError(f"~{name} must be true or false, got {value!r}")
+    return bool(value)
+
+
+def _frame(name: str, default: str, allow_empty: bool) -> str:
+    value = rospy.get_param("~" + name, default)
+    if not isinstance(value, str) or (not allow_empty and not value.strip()):
+        what = "a frame name" if allow_empty else "a non-empty frame name"
+        raise ValueError(f"~{name} must be {what}, got {value!r}")
+    return value
+
+
 def read_params() -> AllocatorParams:
     """Read and validate the private parameters; ``ValueError`` names the bad one."""
     strategy = strategy_from_params(rospy.get_param("~strategy", "coexplore"),
@@ -114,15 +135,15 @@ def read_params() -> AllocatorParams:
         strategy=strategy,
         seed=seed,
         rate=_number("rate", 0.5, strictly_positive=True),
-        lockstep=bool(rospy.get_param("~lockstep", False)),
+        lockstep=_flag("lockstep", False),
         robots=robot_names_from_param(rospy.get_param("~robots", [])),
         goal_change_tolerance=_number("goal_change_tolerance", 0.5, minimum=0.0),
         progress_timeout=_number("progress_timeout", 30.0),
         blacklist_radius=_number("blacklist_radius", 0.5, minimum=0.0),
         blacklist_timeout=_number("blacklist_timeout", 60.0),
         robot_timeout=_number("robot_timeout", 5.0),
-        robot_base_frame=str(rospy.get_param("~robot_base_frame", "base_link")),
-        global_frame=str(rospy.get_param("~global_frame", "")),
+        robot_base_frame=_frame("robot_base_frame", "base_link", allow_empty=False),
+        global_frame=_frame("global_frame", "", allow_empty=True),
     )
 
 
@@ -229,7 +250,9 @@ class AllocatorNode:
         try:
             data = frontier_array_to_data(msg)
         except ValueError as exc:
-            rospy.logwarn_throttle(10.0, f"allocator_node: dropping malformed FrontierArray: {exc}")
+            # throttled per message text, so a different fault is reported at once
+            rospy.logwarn_throttle_identical(
+                10.0, f"allocator_node: dropping malformed FrontierArray: {exc}")
             if self.params.lockstep:
                 # the simulator waits for one assignment per FrontierArray: answer "no decision"
                 self.assignment_pub.publish(assignment_message(msg.header, self.strategy.name,
