@@ -182,3 +182,9 @@ def test_allocator_node_accepts_what_launch_files_pass(allocator_params):
     params = allocator_params({"robots": 3, "global_frame": "", "robot_base_frame": "base"})
     assert params.robots == ("robot_0", "robot_1", "robot_2")
     assert (params.global_frame, params.robot_base_frame) == ("", "base")
+
+
+def test_world_origin_far_beyond_float_precision_is_rejected(tmp_path):
+    """origin [1e300, 0, 0] loaded, then failed with 'could not find room for 1 robots'."""
+    with pytest.raises(ValueError, match=r"field 'origin' must lie within 1e\+09 m of 0"):
+        load_world(tiny_world(tmp_path, origin="[1.0e+300, 0, 0]"))

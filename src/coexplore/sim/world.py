@@ -33,6 +33,7 @@ START_SPACING = 1.0              # metres between generated start poses
 START_CLEARANCE = 0.5            # metres from any solid cell to the generated group's centre
 ROBOT_START_CLEARANCE = 0.3      # metres from any solid cell to each generated start
 MODES = ("trinary", "scale", "raw")
+MAX_ORIGIN_M = 1e9               # |origin x, y| bound (metres)
 
 Pose = Tuple[float, float, float]
 Cell = Tuple[int, int]
@@ -376,6 +377,10 @@ def load_world(name_or_path: Union[str, os.PathLike]) -> World:
     if "origin" not in meta:
         raise WorldError(f"{path}: field 'origin' is missing (expected [x, y, yaw])")
     origin = _pose_list(path, meta["origin"], "origin")
+    if max(abs(origin[0]), abs(origin[1])) > MAX_ORIGIN_M:
+        # beyond this a cell's offset (resolution) is lost in the origin's float precision
+        raise WorldError(f"{path}: field 'origin' must lie within {MAX_ORIGIN_M:g} m of 0, "
+                         f"got {list(origin)}")
     negate = meta.get("negate", 0)
     if negate not in (0, 1, True, False):
         raise WorldError(f"{path}: field 'negate' must be 0 or 1, got {negate!r}")
