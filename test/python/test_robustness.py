@@ -188,3 +188,16 @@ def test_world_origin_far_beyond_float_precision_is_rejected(tmp_path):
     """origin [1e300, 0, 0] loaded, then failed with 'could not find room for 1 robots'."""
     with pytest.raises(ValueError, match=r"field 'origin' must lie within 1e\+09 m of 0"):
         load_world(tiny_world(tmp_path, origin="[1.0e+300, 0, 0]"))
+
+
+def test_report_into_a_file_is_a_usage_error(tmp_path, capsys):
+    """--out naming an existing file used to end in a FileExistsError traceback."""
+    sweep = write_yaml(tmp_path / "s.yaml", SWEEP)
+    db = str(tmp_path / "r.sqlite")
+    assert coexplore_main(["bench", sweep, "--db", db, "--workers", "1", "--no-progress",
+                           "--engine", "coexplore.evaluation.synthetic:synthetic_run"]) == 0
+    blocker = tmp_path / "report.txt"
+    blocker.write_text("")
+    capsys.readouterr()
+    assert coexplore_main(["report", "--db", db, "--out", str(blocker), "--no-plots"]) == 2
+    assert f"cannot write the report to --out {blocker}" in capsys.readouterr().err

@@ -168,6 +168,9 @@ def report_main(argv: Optional[Sequence[str]] = None) -> int:
         return _error(prog, str(exc))
     except sqlite3.Error as exc:
         return _error(prog, f"--db {args.db}: not a usable results database: {exc}")
+    except OSError as exc:   # e.g. --out names a file
+        return _error(prog, f"cannot write the report to --out {args.out}: "
+                            f"{exc.strerror or exc}")
     print(f"{prog}: wrote {len(files)} files; index: {files[0]}", file=sys.stderr)
     return 0
 
