@@ -201,3 +201,31 @@ def test_report_into_a_file_is_a_usage_error(tmp_path, capsys):
     capsys.readouterr()
     assert coexplore_main(["report", "--db", db, "--out", str(blocker), "--no-plots"]) == 2
     assert f"cannot write the report to --out {blocker}" in capsys.readouterr().err
+
+
+# --- robot maps (map_merge_node, recorder_node) -----------------------------------------------
+
+@pytest.mark.parametrize("field, value, message", [
+    ("resolution", float("nan"), "resolution must be a positive number of metres per cell, got nan"),
+    ("resolution", 0.0, "resolution must be a positive number"),
+    ("origin_x", float("inf"), "origin position and orientation must be finite"),
+    ("orientation_w", float("nan"), "origin position and orientation must be finite"),
+])
+def test_robot_maps_with_invalid_geometry_are_rejected(field, value, message):
+    """A first robot map with a NaN resolution used to fix map_merge_node's grid for good."""
+    pytest.importorskip("nav_msgs.msg")
+    from nav_msgs.msg import OccupancyGrid
+    from coexplore.ros.conversions import grid_of
+    msg = OccupancyGrid()
+    msg.info.resolution, msg.info.width, msg.info.height = 0.05, 3, 2
+    msg.info.origin.orientation.w = 1.0
+    msg.data = [0] * 6
+    assert grid_of(msg).shape == (2, 3)
+    if field == "resolution":
+        msg.info.resolution = value
+    elif field == "origin_x":
+        msg.info.origin.position.x = value
+    else:
+        msg.info.origin.orientation.w = value
+    with pytest.raises(ValueError, match=message):
+        grid_of(msg)

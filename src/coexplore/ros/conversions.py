@@ -219,6 +219,16 @@ def grid_of(msg) -> np.ndarray:
     if arr.size != h * w:
         raise ValueError(f"OccupancyGrid: data has {arr.size} cells but width x height = "
                          f"{w} x {h} = {w * h}")
+    # A first map with a NaN resolution or origin would fix map_merge_node's grid for good
+    # (NaN compares unequal to every later map, or equal to all of them).
+    resolution = float(msg.info.resolution)
+    if not (math.isfinite(resolution) and resolution > 0):
+        raise ValueError(f"OccupancyGrid: resolution must be a positive number of metres per "
+                         f"cell, got {resolution}")
+    o = msg.info.origin
+    if not all(math.isfinite(v) for v in (o.position.x, o.position.y, o.position.z, o.orientation.x,
+                                          o.orientation.y, o.orientation.z, o.orientation.w)):
+        raise ValueError("OccupancyGrid: origin position and orientation must be finite")
     return arr.reshape(h, w)
 
 
