@@ -162,8 +162,8 @@ def allocator_params(monkeypatch):
 
 
 @pytest.mark.parametrize("values, message", [
-    # bool("false") is True: the string used to switch lockstep on
-    ({"lockstep": "false"}, "~lockstep must be true or false, got 'false'"),
+    # bool("yes") is True: any string used to switch lockstep on (also "false", see below)
+    ({"lockstep": "yes"}, "~lockstep must be true or false, got 'yes'"),
     ({"lockstep": 2}, "~lockstep must be true or false, got 2"),
     # 100000 robots kept the node busy (deaf to SIGINT) for minutes
     ({"robots": 100000}, r"~robots count must be in 0..1000, got 100000"),
@@ -178,6 +178,7 @@ def test_allocator_node_rejects_bad_parameters(allocator_params, values, message
 
 def test_allocator_node_accepts_what_launch_files_pass(allocator_params):
     assert allocator_params({"lockstep": True}).lockstep is True
+    assert allocator_params({"lockstep": "false"}).lockstep is False   # as sim_node reads it
     assert allocator_params({"lockstep": 0}).lockstep is False   # roslaunch's if= takes 0/1
     params = allocator_params({"robots": 3, "global_frame": "", "robot_base_frame": "base"})
     assert params.robots == ("robot_0", "robot_1", "robot_2")

@@ -110,7 +110,10 @@ def _number(name: str, default: float, minimum: Optional[float] = None,
 
 def _flag(name: str, default: bool) -> bool:
     value = rospy.get_param("~" + name, default)
-    # bool("false") is True; roslaunch's if= accepts 0 and 1, so they are fine here too
+    # bool("false") is True. The strings true/false are read as sim_node reads them
+    # (run_setup.read_bool); roslaunch's if= accepts 0 and 1, so they are fine here too.
+    if isinstance(value, str) and value.strip().lower() in ("true", "false"):
+        return value.strip().lower() == "true"
     if not isinstance(value, bool) and not (isinstance(value, int) and value in (0, 1)):
         raise ValueError(f"~{name} must be true or false, got {value!r}")
     return bool(value)

@@ -46,7 +46,7 @@ from coexplore.ros.allocator_node import strategy_from_params
 from coexplore.ros.conversions import (assignment_goals, grid_geometry, grid_of,
                                        numpy_grid_class, yaw_of)
 from coexplore.ros.map_merge_node import MapMerger
-from coexplore.ros.run_setup import episode_from_params, read_number
+from coexplore.ros.run_setup import episode_from_params, read_bool, read_number
 from coexplore.sim.engine import COVERAGE_LEVELS, EpisodeResult, coverage_of, explorable_area
 
 __all__ = ["RecorderNode", "History", "main"]
@@ -154,7 +154,7 @@ class RecorderNode:
         ep = self.episode
         self.params = ep.params
         self.world = ep.world
-        self.lockstep = bool(rospy.get_param(f"{sim_ns}/lockstep", False))
+        self.lockstep = read_bool(f"{sim_ns}/lockstep", False)  # as sim_node reads it
         self.realtime_factor = float(rospy.get_param(f"{sim_ns}/realtime_factor", 1.0))
         self.strategy_name = ep.strategy.name or str(ep.strategy.to_spec().get("name", ""))
         self.results_dir = self.resolve_results_dir(str(rospy.get_param("~results_dir", "")))
