@@ -4,7 +4,8 @@
      itself under the relative names robot_0/... robot_{N-1}/... (topics, tf frames, the
      robot_i/move_base actions and robot_i/kill services), for any robots:=N.
      headless:=true runs without rviz, in lockstep and as fast as possible; the recorder writes
-     the results and ends the launch (README.md, "ROS API"). -->
+     the results and ends the launch (README.md, "ROS API"). frontier_node and allocator_node
+     are restarted by roslaunch when they die (respawn_frontier, respawn_allocator). -->
 <launch>
   <arg name="world" default="office" doc="shipped world (maze, office, open) or a world YAML path"/>
   <arg name="robots" default="3" doc="number of robots robot_0 ... robot_{N-1}"/>
@@ -21,6 +22,11 @@
   <arg name="record" default="false" doc="true: rosbag record the main topics"/>
   <arg name="required" default="true" doc="true: the launch ends when the recorder has written the results"/>
   <arg name="rviz_config" default="$(find coexplore)/rviz/coexplore.rviz" doc="rviz display config"/>
+  <arg name="respawn_frontier" default="true"
+       doc="true: roslaunch restarts frontier_node when it dies (fault tolerance)"/>
+  <arg name="respawn_allocator" default="true"
+       doc="true: roslaunch restarts allocator_node when it dies; the new one starts afresh (no goals, empty blacklist) and sends each active robot its assigned goal"/>
+  <arg name="respawn_delay" default="1.0" doc="wall s roslaunch waits before restarting a dead node"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -40,12 +46,14 @@
     <param if="$(arg lockstep)" name="publish_period" value="2.0"/>
   </node>
 
-  <node pkg="coexplore" type="frontier_node" name="frontier_node" output="screen">
+  <node pkg="coexplore" type="frontier_node" name="frontier_node" output="screen"
+        respawn="$(arg respawn_frontier)" respawn_delay="$(arg respawn_delay)">
     <rosparam command="load" file="$(find coexplore)/config/frontier.yaml"/>
     <param name="robot_count" value="$(arg robots)"/>
   </node>
 
-  <node pkg="coexplore" type="allocator_node" name="allocator_node" output="screen">
+  <node pkg="coexplore" type="allocator_node" name="allocator_node" output="screen"
+        respawn="$(arg respawn_allocator)" respawn_delay="$(arg respawn_delay)">
     <rosparam command="load" file="$(find coexplore)/config/allocator.yaml"/>
     <param name="strategy" value="$(arg strategy)"/>
     <param name="seed" value="$(arg seed)"/>

@@ -360,12 +360,14 @@ class SimNode:
             gh.set_rejected(MoveBaseResult(), f"goal position ({x}, {y}) is not finite")
             return
         previous = robot.active_handle
+        # preempt the old goal before accepting the new one (as move_base's SimpleActionServer
+        # does), so robot_i/move_base/status never lists two ACTIVE goals
+        if previous is not None and previous.get_goal_status().status in CANCELLABLE:
+            previous.set_canceled(MoveBaseResult(), "preempted by a newer goal")
         gh.set_accepted("")
         self.sim.send_goal(robot.index, x, y, yaw if math.isfinite(yaw) else None)
         robot.active_handle, robot.active_id = gh, gh.get_goal_id().id
         robot.last_goal_xy, robot.last_goal_state = (x, y), "ACTIVE"
-        if previous is not None and previous.get_goal_status().status in CANCELLABLE:
-            previous.set_canceled(MoveBaseResult(), "preempted by a newer goal")
 
     def apply_cancel(self, robot: RobotIO, gh) -> None:
         if robot.dead:
