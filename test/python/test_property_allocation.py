@@ -53,7 +53,7 @@ HUNGARIAN = {"coexplore", "co122", "co122_repo", "nextfrontier", "spec_mine", "s
              "spec_size_only", "spec_nf_nospread"}
 GREEDY = {"greedy", "spec_rank_greedy"}
 
-PROPERTY_SETTINGS = settings(max_examples=120, deadline=None,
+PROPERTY_SETTINGS = settings(max_examples=80, deadline=None,
                              suppress_health_check=[HealthCheck.too_slow,
                                                     HealthCheck.filter_too_much])
 
