@@ -2,9 +2,9 @@
 """Soak test (issue 7): many episodes on procedurally generated worlds (rooms, corridors, caves),
 random robot counts and every strategy, through the in-process engine.
 
-Every episode must either complete or say why not (max_time reached at some coverage, or a
-world that cannot host that many robots); an exception anywhere else is a crash and makes the
-script exit 1. Resident memory is printed after the first and the last episode (and its growth
+Every episode must either complete or say why not (max_time reached at some coverage; gave up
+because every frontier left is blacklisted after aborted goals; or a world that cannot host that
+many robots); an exception anywhere else is a crash and makes the script exit 1. Resident memory is printed after the first and the last episode (and its growth
 per episode from a linear fit over the second half, where allocator caches are warm).
 Run: source build/ws/devel/setup.bash && /usr/bin/python3 bench/soak.py [--episodes 200] [--seed 0]
 """
@@ -68,11 +68,20 @@ def main() -> int:
             world = make_world(kind, seed, rng)
             result = Episode(world, strategy, n_robots, seed, max_time=args.max_time,
                              start_jitter=0.2, range_noise=0.01).run().summary()
-            record.update(outcome="completed" if result["completed"] else "max_time",
-                          coverage=round(result["final_coverage"], 4), t_complete=result["t_complete"],
-                          sim_time=result["sim_time"], wall_time=round(result["wall_time"], 2))
-            if not result["completed"]:
+            left = int(result.get("frontiers_left", 0))
+            outcome = "max_time" if not result["completed"] else ("gave_up" if left else "completed")
+            record.update(outcome=outcome, coverage=round(result["final_coverage"], 4),
+                          t_complete=result["t_complete"], sim_time=result["sim_time"],
+                          wall_time=round(result["wall_time"], 2))
+            if outcome == "max_time":
                 record["why"] = f"max_time {args.max_time:.0f} s reached at coverage {result['final_coverage']:.3f}"
+            elif outcome == "gave_up":
+                # Ended like allocator_node declares exploration_done: every frontier left is
+                # blacklisted (its goals aborted: no path for the robot's footprint).
+                record["why"] = (f"{left} frontiers left, all blacklisted after "
+                                 f"{result.get('goals_aborted', '?')} aborted and "
+                                 f"{result.get('goals_blacklisted', '?')} blacklisted goals, "
+                                 f"coverage {result['final_coverage']:.3f}")
         except WorldError as e:  # a world too small or cramped for this team: reported, not a crash
             record.update(outcome="world_rejected", why=str(e))
         except Exception as e:  # noqa: BLE001 - the soak exists to find these
@@ -83,13 +92,16 @@ def main() -> int:
         rss.append(rss_mb())
         extra = f" coverage {record.get('coverage')}" if "coverage" in record else ""
         print(f"[{k + 1:>3}/{args.episodes}] {kind:<9} {strategy:<12} N={n_robots} -> {record['outcome']}{extra}"
-              f"{' (' + record['why'] + ')' if 'why' in record and record['outcome'] != 'max_time' else ''}"
+              f"{' (' + record['why'] + ')' if 'why' in record else ''}"
               f"  rss {rss[-1]:.0f} MB", flush=True)
     wall = time.perf_counter() - t0
     counts = Counter(o["outcome"] for o in outcomes)
     half = len(rss) // 2
     slope = float(np.polyfit(np.arange(half, len(rss)), rss[half:], 1)[0]) if len(rss) - half >= 2 else 0.0
     print(f"\nsoak: {args.episodes} episodes in {wall / 60:.1f} min: " + ", ".join(f"{v} {k}" for k, v in counts.items()))
+    finished = [o["coverage"] for o in outcomes if o["outcome"] == "completed"]
+    if finished:
+        print(f"soak: completed episodes reached coverage {min(finished):.4f} at the lowest")
     print(f"soak: RSS after first episode {rss[0]:.0f} MB, after last {rss[-1]:.0f} MB, "
           f"trend over the second half {slope * 1024:+.1f} kB/episode")
     for o in outcomes:
