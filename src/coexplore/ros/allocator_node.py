@@ -30,6 +30,7 @@ from coexplore.allocation.progress import ProgressMonitor, progress_distance
 from coexplore.msg import Assignment, FrontierArray
 from coexplore.ros.conversions import (FrontierArrayData, assignment_markers, assignment_message,
                                        frontier_array_to_data, move_base_goal)
+from coexplore.ros.run_setup import read_bool, read_number
 
 #: Goal states that blacklist the goal (the robot gets a new one at the next tick).
 FAILED_STATES = {GoalStatus.ABORTED: "ABORTED", GoalStatus.REJECTED: "REJECTED"}
@@ -96,29 +97,6 @@ def robot_names_from_param(value) -> Tuple[str, ...]:
     raise ValueError(f"~robots must be a list of names or a robot count, got {value!r}")
 
 
-def _number(name: str, default: float, minimum: Optional[float] = None,
-            strictly_positive: bool = False) -> float:
-    value = rospy.get_param("~" + name, default)
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise ValueError(f"~{name} must be a finite number, got {value!r}")
-    if strictly_positive and value <= 0:
-        raise ValueError(f"~{name} must be > 0, got {value!r}")
-    if minimum is not None and value < minimum:
-        raise ValueError(f"~{name} must be >= {minimum}, got {value!r}")
-    return float(value)
-
-
-def _flag(name: str, default: bool) -> bool:
-    value = rospy.get_param("~" + name, default)
-    # bool("false") is True. The strings true/false are read as sim_node reads them
-    # (run_setup.read_bool); roslaunch's if= accepts 0 and 1, so they are fine here too.
-    if isinstance(value, str) and value.strip().lower() in ("true", "false"):
-        return value.strip().lower() == "true"
-    if not isinstance(value, bool) and not (isinstance(value, int) and value in (0, 1)):
-        raise ValueError(f"~{name} must be true or false, got {value!r}")
-    return bool(value)
-
-
 def _frame(name: str, default: str, allow_empty: bool) -> str:
     value = rospy.get_param("~" + name, default)
     if not isinstance(value, str) or (not allow_empty and not value.strip()):
@@ -137,14 +115,14 @@ def read_params() -> AllocatorParams:
     return AllocatorParams(
         strategy=strategy,
         seed=seed,
-        rate=_number("rate", 0.5, strictly_positive=True),
-        lockstep=_flag("lockstep", False),
+        rate=read_number("~rate", 0.5, positive=True),
+        lockstep=read_bool("~lockstep", False),
         robots=robot_names_from_param(rospy.get_param("~robots", [])),
-        goal_change_tolerance=_number("goal_change_tolerance", 0.5, minimum=0.0),
-        progress_timeout=_number("progress_timeout", 30.0),
-        blacklist_radius=_number("blacklist_radius", 0.5, minimum=0.0),
-        blacklist_timeout=_number("blacklist_timeout", 60.0),
-        robot_timeout=_number("robot_timeout", 5.0),
+        goal_change_tolerance=read_number("~goal_change_tolerance", 0.5, minimum=0.0),
+        progress_timeout=read_number("~progress_timeout", 30.0),
+        blacklist_radius=read_number("~blacklist_radius", 0.5, minimum=0.0),
+        blacklist_timeout=read_number("~blacklist_timeout", 60.0),
+        robot_timeout=read_number("~robot_timeout", 5.0),
         robot_base_frame=_frame("robot_base_frame", "base_link", allow_empty=False),
         global_frame=_frame("global_frame", "", allow_empty=True),
     )

@@ -68,13 +68,15 @@ def read_number(name: str, default: float, minimum: Optional[float] = None,
 
 
 def read_bool(name: str, default: bool) -> bool:
-    """A boolean parameter (also accepts the strings true/false); ``ValueError`` otherwise."""
+    """A boolean parameter (also accepts the strings true/false and 0/1); ``ValueError`` otherwise."""
     value = rospy.get_param(name, default)
+    # bool("false") is True: the strings true/false are read as words; roslaunch's if= accepts
+    # 0 and 1, so they are fine too.
     if isinstance(value, str) and value.strip().lower() in ("true", "false"):
         return value.strip().lower() == "true"
-    if not isinstance(value, bool):
+    if not isinstance(value, bool) and not (isinstance(value, int) and value in (0, 1)):
         raise ValueError(f"{name} must be true or false, got {value!r}")
-    return value
+    return bool(value)
 
 
 def episode_from_params(namespace: str = "~", strategy: Any = "coexplore",
