@@ -38,3 +38,14 @@ def test_write_atomically_leaves_only_the_final_file(tmp_path):
 
 def _fail():
     raise RuntimeError("disk full")
+
+
+def test_results_dir_is_created_and_checked_up_front(tmp_path):
+    from coexplore.ros.recorder_node import prepare_results_dir
+    target = tmp_path / "a" / "b"
+    assert prepare_results_dir(target) == target and target.is_dir()
+    assert list(target.iterdir()) == []  # the write probe leaves nothing behind
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    with pytest.raises(ValueError, match=r"~results_dir .*file/sub.* cannot hold the results"):
+        prepare_results_dir(blocker / "sub")

@@ -29,6 +29,7 @@ import json
 import math
 import os
 import sys
+import tempfile
 import threading
 import time
 from pathlib import Path
@@ -157,7 +158,9 @@ class RecorderNode:
         self.lockstep = read_bool(f"{sim_ns}/lockstep", False)  # as sim_node reads it
         self.realtime_factor = float(rospy.get_param(f"{sim_ns}/realtime_factor", 1.0))
         self.strategy_name = ep.strategy.name or str(ep.strategy.to_spec().get("name", ""))
-        self.results_dir = self.resolve_results_dir(str(rospy.get_param("~results_dir", "")))
+        # Checked now, not when the run is over: an unusable directory would lose the whole run.
+        self.results_dir = prepare_results_dir(
+            self.resolve_results_dir(str(rospy.get_param("~results_dir", ""))))
         self.explorable, self.n_explorable = explorable_area(self.world, ep.starts)
 
         self.lock = threading.Lock()
@@ -440,6 +443,18 @@ def _plain(value):
     if isinstance(value, np.ndarray):
         return value.tolist()
     return str(value)
+
+
+def prepare_results_dir(path: Path) -> Path:
+    """Creates ``path`` (and its parents) and checks that files can be written in it;
+    ``ValueError`` naming ``~results_dir`` otherwise."""
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        with tempfile.NamedTemporaryFile(dir=path, prefix=".write-test-"):
+            pass
+    except OSError as exc:
+        raise ValueError(f"~results_dir {str(path)!r} cannot hold the results: {exc.strerror or exc}") from None
+    return path
 
 
 def main() -> int:
