@@ -99,7 +99,7 @@ private:
   void buildTemplate(const GridView& grid);
   /** Runs Dial's algorithm from the seeded buckets; stops once every pending target is settled. */
   void propagate();
-  /** Starts the wave at @p source (a source on an unknown cell expands without being enterable). */
+  /** Starts the wave at @p source (on any non-occupied cell, enterable or not). */
   void seed(const GridView& grid, const Cell& source);
   /** One early-stopping search; template_ must already describe @p grid. */
   void searchFrom(const GridView& grid, const Cell& source, const std::vector<Cell>& targets,

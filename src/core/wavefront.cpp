@@ -41,46 +41,14 @@ void Wavefront::seed(const GridView& grid, const Cell& source)
 {
   if (isOccupied(grid.at(source.row, source.col), options_.occupied_threshold))
     return;  // a source inside an obstacle reaches nothing
+  // A source may stand on a cell the wave may not enter (e.g. still unknown): it starts there all
+  // the same. Only occupied cells block diagonal corners, so this changes no neighbour's steps.
   const uint32_t i = static_cast<uint32_t>(padded(source));
-  uint32_t* dist = dist_.data();
-  if (dist[i] >= kOrigin)
+  if (dist_[i] != kOrigin)
   {
-    if (dist[i] != kOrigin)
-    {
-      dist[i] = kOrigin;
-      buckets_[kOrigin].push_back(i);
-    }
-    return;
+    dist_[i] = kOrigin;
+    buckets_[kOrigin].push_back(i);
   }
-  // The robot stands on a cell the wave may not enter (e.g. still unknown): expand it by hand,
-  // leaving it closed.
-  const uint32_t w = static_cast<uint32_t>(padded_width_);
-  const bool pu = dist[i - w] != kOccupied, pd = dist[i + w] != kOccupied;
-  const bool pl = dist[i - 1] != kOccupied, pr = dist[i + 1] != kOccupied;
-  auto relax = [&](uint32_t j, uint32_t nd) {
-    if (nd < dist[j])
-    {
-      dist[j] = nd;
-      buckets_[nd % kBucketCount].push_back(j);
-    }
-  };
-  const uint32_t ds = kOrigin + kStraightCost, dd = kOrigin + kDiagonalCost;
-  if (pu)
-    relax(i - w, ds);
-  if (pd)
-    relax(i + w, ds);
-  if (pl)
-    relax(i - 1, ds);
-  if (pr)
-    relax(i + 1, ds);
-  if (pu && pl)
-    relax(i - w - 1, dd);
-  if (pu && pr)
-    relax(i - w + 1, dd);
-  if (pd && pl)
-    relax(i + w - 1, dd);
-  if (pd && pr)
-    relax(i + w + 1, dd);
 }
 
 void Wavefront::propagate()
@@ -177,7 +145,6 @@ void Wavefront::searchFrom(const GridView& grid, const Cell& source, const std::
   if (targets.empty())
     return;
   dist_ = template_;
-  const bool source_usable = !isOccupied(grid.at(source.row, source.col), options_.occupied_threshold);
   pending_targets_.clear();
   for (const Cell& t : targets)
     if (template_[padded(t)] == kInfinity && !(t == source))
@@ -189,11 +156,6 @@ void Wavefront::searchFrom(const GridView& grid, const Cell& source, const std::
   const double scale = 1.0 / kStraightCost;
   for (std::size_t k = 0; k < targets.size(); ++k)
   {
-    if (targets[k] == source)
-    {
-      out[k] = source_usable ? 0.0 : std::numeric_limits<double>::infinity();
-      continue;
-    }
     const uint32_t d = dist_[padded(targets[k])];
     if (d != kInfinity && d >= kOrigin)
       out[k] = (d - kOrigin) * scale;
@@ -239,9 +201,6 @@ void Wavefront::field(const GridView& grid, const std::vector<Cell>& sources, st
     for (int c = 0; c < grid.width; ++c)
       o[c] = (d[c] == kInfinity || d[c] < kOrigin) ? inf : (d[c] - kOrigin) * scale;
   }
-  for (const Cell& s : sources)  // a source on a cell the wave may not enter is still at 0
-    if (!isOccupied(grid.at(s.row, s.col), options_.occupied_threshold))
-      out[grid.index(s.row, s.col)] = 0.0f;
 }
 
 }  // namespace coexplore
