@@ -14,6 +14,7 @@ feedback_period: 0.5       # s (sim): robot_i/move_base feedback (the robot's po
 global_frame: map          # frame of the maps, ground truth and goals
 odom_at_start: false       # false: robot_i/odom coincides with map (exact lockstep); true: it starts at the robot's start pose
 # Engine parameters (any name of `coexplore run --list-params` may be set here; defaults shown):
+fidelity: stage            # stage: robots are bodies (block, seen by lidar, maps clear); ideal: v1's ghosts
 time_step: 0.1             # s per simulation step (/clock advances by this)
 planning_period: 2.0       # s: the lockstep planning tick (the allocator's ~rate is 1 / this)
 scan_period: 0.1           # s: robot_i/base_scan period (10 Hz)

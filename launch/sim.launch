@@ -11,6 +11,8 @@
   <arg name="robots" default="3" doc="number of robots robot_0 ... robot_{N-1}"/>
   <arg name="strategy" default="coexplore" doc="allocation strategy name or strategy YAML file"/>
   <arg name="seed" default="0" doc="seed of start poses, noise and the allocation's random fallback"/>
+  <arg name="fidelity" default="stage"
+       doc="stage: robots are solid, seen by each other's lidar, maps clear; ideal: v1's ghosts"/>
   <arg name="headless" default="false" doc="true: no rviz"/>
   <arg name="lockstep" default="$(arg headless)"
        doc="true: the clock waits for each planning tick's assignment (deterministic, same goals as coexplore run)"/>
@@ -37,6 +39,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="realtime_factor" value="$(arg realtime_factor)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="fidelity" value="$(arg fidelity)"/>
   </node>
 
   <node pkg="coexplore" type="map_merge_node" name="map_merge_node" output="screen">

@@ -14,7 +14,8 @@ from typing import Any, Dict, Iterable, Mapping, Tuple
 
 import yaml
 
-__all__ = ["SimParams", "SCAN_INTEGRATION_POLICIES", "MAP_MODES", "parse_param_overrides"]
+__all__ = ["SimParams", "SCAN_INTEGRATION_POLICIES", "MAP_MODES", "FIDELITY_PROFILES",
+           "parse_param_overrides"]
 
 #: ``travel``: like the paper's slam_toolbox settings, a scan is integrated when the robot moved
 #: at least ``integration_distance`` or turned at least ``integration_angle`` since the last
@@ -26,6 +27,12 @@ SCAN_INTEGRATION_POLICIES = ("travel", "every_scan")
 #: updates are monotone (see ``include/coexplore/scan_integration.h``) both give the identical
 #: team map; ``shared`` only saves memory and time.
 MAP_MODES = ("per_robot", "shared")
+#: Physical fidelity (DESIGN §9). ``stage``: robots are solid discs that block each other and appear
+#: in each other's lidar, maps are probabilistic (log-odds, so a teammate seen as an obstacle is
+#: cleared later) and navigation avoids teammates, as in Stage and Gazebo. ``ideal``: the first
+#: version's behaviour, bit for bit (robots pass through each other, are invisible to each other's
+#: lidar, maps are monotone), kept so that old results stay comparable.
+FIDELITY_PROFILES = ("stage", "ideal")
 #: Bounds that keep a run finite: a sub-millisecond step makes an episode take hours of wall
 #: time per simulated second, and the ray caster allocates per beam (1e9 beams: ~24 GB).
 MIN_TIME_STEP = 1e-3
@@ -36,6 +43,8 @@ MAX_LIDAR_BEAMS = 100_000
 class SimParams:
     """All parameters of the simulator and the in-process engine (SI units: m, s, rad)."""
 
+    #: One of FIDELITY_PROFILES: ``stage`` (robots are bodies) or ``ideal`` (v1's ghosts).
+    fidelity: str = "stage"
     # -- time ------------------------------------------------------------------------------------
     time_step: float = 0.1            #: fixed simulation step (s)
     planning_period: float = 2.0      #: frontier extraction + allocation every ... (s), 0.5 Hz
@@ -187,6 +196,9 @@ class SimParams:
         if self.scan_integration not in SCAN_INTEGRATION_POLICIES:
             raise ValueError(f"parameter scan_integration must be one of "
                              f"{', '.join(SCAN_INTEGRATION_POLICIES)}, got {self.scan_integration!r}")
+        if self.fidelity not in FIDELITY_PROFILES:
+            raise ValueError(f"parameter fidelity must be one of {', '.join(FIDELITY_PROFILES)}, "
+                             f"got {self.fidelity!r}")
         if self.map_mode not in MAP_MODES:
             raise ValueError(f"parameter map_mode must be one of {', '.join(MAP_MODES)}, "
                              f"got {self.map_mode!r}")
