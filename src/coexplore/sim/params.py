@@ -15,7 +15,7 @@ from typing import Any, Dict, Iterable, Mapping, Tuple
 import yaml
 
 __all__ = ["SimParams", "SCAN_INTEGRATION_POLICIES", "MAP_MODES", "FIDELITY_PROFILES",
-           "parse_param_overrides"]
+           "V1_BEHAVIOUR", "parse_param_overrides"]
 
 #: ``travel``: like the paper's slam_toolbox settings, a scan is integrated when the robot moved
 #: at least ``integration_distance`` or turned at least ``integration_angle`` since the last
@@ -33,6 +33,11 @@ MAP_MODES = ("per_robot", "shared")
 #: version's behaviour, bit for bit (robots pass through each other, are invisible to each other's
 #: lidar, maps are monotone), kept so that old results stay comparable.
 FIDELITY_PROFILES = ("stage", "ideal")
+#: The parameter values under which the engine reproduces v1's runs bit for bit (the paper-protocol
+#: sweep in docs/results/runs.csv, engine 5e553cb; test/python/test_v1_reproduction.py checks a
+#: sample). Every change of behaviour comes with a parameter whose v1 value is added here, so old
+#: databases stay comparable: ``coexplore run ... --param fidelity=ideal ...`` with these values.
+V1_BEHAVIOUR: Dict[str, Any] = {"fidelity": "ideal"}
 #: Bounds that keep a run finite: a sub-millisecond step makes an episode take hours of wall
 #: time per simulated second, and the ray caster allocates per beam (1e9 beams: ~24 GB).
 MIN_TIME_STEP = 1e-3
