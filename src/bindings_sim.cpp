@@ -1,10 +1,11 @@
 // Simulator hot loops for Python (coexplore._core): lidar ray casting, scan integration,
-// footprint collision, costmaps and A* planning. Thin: checks arguments, converts arrays.
+// footprint collision, robot bodies, costmaps and A* planning. Thin: checks arguments, converts arrays.
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "bindings_common.h"
+#include "coexplore/bodies.h"
 #include "coexplore/collision.h"
 #include "coexplore/path_planner.h"
 #include "coexplore/ray_casting.h"
@@ -126,6 +127,13 @@ void applyChanges(PyScanIntegrator& self, const MutableGridView& map, const Merg
   }
 }
 
+void checkBody(const DiscBodies& bodies, int index)
+{
+  if (index < 0 || static_cast<std::size_t>(index) >= bodies.size())
+    throw py::value_error("body index " + std::to_string(index) + " out of range 0.." +
+                          std::to_string(static_cast<long>(bodies.size()) - 1));
+}
+
 }  // namespace
 
 void bindSimulation(py::module_& m)
@@ -139,30 +147,36 @@ void bindSimulation(py::module_& m)
   py::class_<PyRayCaster>(m, "RayCaster",
                           "2D lidar ray casting against a ground-truth grid (occupied and unknown cells are solid).")
       .def(py::init([](const py::array& grid, double resolution, double origin_x, double origin_y, int beam_count,
-                       double fov, double range_min, double range_max, int occupied_threshold) {
+                       double fov, double range_min, double range_max, int occupied_threshold, bool edge_is_wall) {
              checkThreshold(occupied_threshold);
              const GridView g = gridFromArray(grid);
-             return new PyRayCaster{ RayCaster(g, geometryOf(resolution, origin_x, origin_y), occupied_threshold),
+             return new PyRayCaster{ RayCaster(g, geometryOf(resolution, origin_x, origin_y), occupied_threshold,
+                                               edge_is_wall),
                                      lidarOf(beam_count, fov, range_min, range_max),
                                      {} };
            }),
            py::arg("grid"), py::arg("resolution"), py::arg("origin_x") = 0.0, py::arg("origin_y") = 0.0,
            py::arg("beam_count") = 683, py::arg("fov") = kDefaultFov, py::arg("range_min") = 0.03,
-           py::arg("range_max") = 10.6, py::arg("occupied_threshold") = kDefaultOccupiedThreshold)
+           py::arg("range_max") = 10.6, py::arg("occupied_threshold") = kDefaultOccupiedThreshold,
+           py::arg("edge_is_wall") = false)
       .def(
           "scan",
-          [](PyRayCaster& self, double x, double y, double yaw) {
+          [](PyRayCaster& self, double x, double y, double yaw, const DiscBodies* bodies, int exclude) {
+            if (bodies != nullptr && (exclude < -1 || exclude >= static_cast<int>(bodies->size())))
+              throw py::value_error("exclude must be -1 or a body index, got " + std::to_string(exclude));
             {
               py::gil_scoped_release release;
-              self.caster.scan(x, y, yaw, self.config, self.buffer);
+              self.caster.scan(x, y, yaw, self.config, self.buffer, bodies, exclude);
             }
             py::array_t<double> out(static_cast<py::ssize_t>(self.buffer.size()));
             std::copy(self.buffer.begin(), self.buffer.end(), out.mutable_data());
             return out;
           },
-          py::arg("x"), py::arg("y"), py::arg("yaw"),
+          py::arg("x"), py::arg("y"), py::arg("yaw"), py::arg("bodies") = nullptr, py::arg("exclude") = -1,
           "Ranges (float64, metres) of one scan from (x, y, yaw); range_max where a beam has no return. "
+          "With bodies (a DiscBodies), the discs of all bodies but exclude (the sensor's own) are seen too. "
           "Integrate these (exact); a sensor_msgs/LaserScan takes them as float32.")
+      .def_property_readonly("edge_is_wall", [](const PyRayCaster& self) { return self.caster.edgeIsWall(); })
       .def(
           "cast_beam",
           [](const PyRayCaster& self, double x, double y, double angle, double max_range) {
@@ -303,6 +317,70 @@ void bindSimulation(py::module_& m)
            py::arg("occupied_threshold") = kDefaultOccupiedThreshold)
       .def("collides", &FootprintChecker::collides, py::arg("x"), py::arg("y"), py::arg("radius"),
            "True when a disc of radius (m) at (x, y) overlaps a solid cell.");
+
+  py::class_<DiscBodies>(m, "DiscBodies",
+                         "The robots as solid discs in a spatial hash: overlap tests, proximity counts, and "
+                         "RayCaster.scan's view of them. Positions in metres in the frame of the world grid.")
+      .def(py::init([](int height, int width, double resolution, double origin_x, double origin_y,
+                       double bucket_size) {
+             if (height < 0 || width < 0)
+               throw py::value_error("height and width must be >= 0");
+             if (!(bucket_size > 0.0) || !std::isfinite(bucket_size))
+               throw py::value_error("bucket_size must be a positive number of metres");
+             return new DiscBodies(geometryOf(resolution, origin_x, origin_y), height, width, bucket_size);
+           }),
+           py::arg("height"), py::arg("width"), py::arg("resolution"), py::arg("origin_x") = 0.0,
+           py::arg("origin_y") = 0.0, py::arg("bucket_size") = 1.0)
+      .def(
+          "add",
+          [](DiscBodies& self, double x, double y, double radius) {
+            if (!(radius >= 0.0) || !std::isfinite(radius) || !std::isfinite(x) || !std::isfinite(y))
+              throw py::value_error("add: position must be finite and radius a finite number >= 0");
+            return self.add(x, y, radius);
+          },
+          py::arg("x"), py::arg("y"), py::arg("radius"), "Adds a live disc; returns its index.")
+      .def(
+          "set_position",
+          [](DiscBodies& self, int index, double x, double y) {
+            checkBody(self, index);
+            if (!std::isfinite(x) || !std::isfinite(y))
+              throw py::value_error("set_position: position must be finite");
+            self.setPosition(index, x, y);
+          },
+          py::arg("index"), py::arg("x"), py::arg("y"))
+      .def(
+          "set_alive",
+          [](DiscBodies& self, int index, bool alive) {
+            checkBody(self, index);
+            self.setAlive(index, alive);
+          },
+          py::arg("index"), py::arg("alive"), "A dead body stays where it is as an obstacle.")
+      .def(
+          "first_overlap",
+          [](const DiscBodies& self, int index, double x, double y) {
+            checkBody(self, index);
+            return self.firstOverlap(index, x, y);
+          },
+          py::arg("index"), py::arg("x"), py::arg("y"),
+          "Lowest index of another body that body index at (x, y) would overlap, or -1.")
+      .def(
+          "overlaps",
+          [](const DiscBodies& self, int index, double x, double y) {
+            checkBody(self, index);
+            return self.overlaps(index, x, y);
+          },
+          py::arg("index"), py::arg("x"), py::arg("y"),
+          "True when body index at (x, y) would overlap another body, live or dead (touching is allowed).")
+      .def("count_near", &DiscBodies::countNear, py::arg("distance"),
+           "Number of live bodies with another live body whose centre lies within distance (m).")
+      .def(
+          "position",
+          [](const DiscBodies& self, int index) {
+            checkBody(self, index);
+            return py::make_tuple(self.x(index), self.y(index));
+          },
+          py::arg("index"))
+      .def("__len__", &DiscBodies::size);
 
   py::class_<PathPlanner>(m, "PathPlanner", "A* on a map with an InflationLayer to the passable cells near a goal point.")
       .def(py::init([](int inflated_cost_factor, double escape_radius, int occupied_threshold,

@@ -7,8 +7,10 @@
  * y in [origin_y + row * res, ...), as in nav_msgs/OccupancyGrid with a zero origin yaw. A beam
  * stops at the boundary of the first *solid* cell it enters; solid means occupied
  * (>= occupied_threshold) or unknown, because unknown cells of a world image count as walls
- * (DESIGN §8). Cells outside the grid are empty space: a beam that leaves the grid without a
- * hit returns no return (range_max).
+ * (DESIGN §8). Cells outside the grid are empty space by default (a beam that leaves the grid
+ * without a hit has no return, range_max); with edge_is_wall the map edge is a wall for rays as it
+ * is for motion (Stage's `boundary 1`). A scan may also see disc bodies (the other robots, see
+ * bodies.h), intersected exactly.
  */
 #ifndef COEXPLORE_RAY_CASTING_H
 #define COEXPLORE_RAY_CASTING_H
@@ -24,6 +26,8 @@
 
 namespace coexplore
 {
+
+class DiscBodies;
 
 /** @brief Metric placement of a grid: metres per cell and the map-frame corner of cell (0, 0). */
 struct GridGeometry
@@ -167,9 +171,10 @@ public:
   /**
    * @param world ground-truth grid (occupied >= occupied_threshold; unknown counts as solid)
    * @param geometry resolution and origin of @p world
+   * @param edge_is_wall a beam reaching the map edge returns a hit there (else no return)
    */
   RayCaster(const GridView& world, const GridGeometry& geometry,
-            int occupied_threshold = kDefaultOccupiedThreshold);
+            int occupied_threshold = kDefaultOccupiedThreshold, bool edge_is_wall = false);
 
   /**
    * @brief Range (metres) from (x, y) along @p angle (map frame) to the first solid cell.
@@ -189,6 +194,19 @@ public:
   /** @brief Same with float ranges, as sensor_msgs/LaserScan holds them. */
   void scan(double x, double y, double yaw, const LidarConfig& config, std::vector<float>& ranges);
 
+  /**
+   * @brief One scan that also sees the discs of @p bodies (all but body @p exclude, the sensor's
+   * own robot; -1 for none): each beam returns the nearer of its grid hit and its exact entry
+   * into a disc. Discs farther than range_max are culled once per scan and each remaining disc
+   * is tested only against the beams of its angular sector, so the cost is O(bodies + beams hit),
+   * not O(bodies) per beam. With @p bodies null this is scan() above exactly.
+   */
+  void scan(double x, double y, double yaw, const LidarConfig& config, std::vector<double>& ranges,
+            const DiscBodies* bodies, int exclude);
+  /** @brief Same with float ranges. */
+  void scan(double x, double y, double yaw, const LidarConfig& config, std::vector<float>& ranges,
+            const DiscBodies* bodies, int exclude);
+
   /** @brief True when cell (row, col) is solid; cells outside the grid are not. */
   bool solid(int row, int col) const
   {
@@ -197,13 +215,18 @@ public:
 
   int height() const { return height_; }
   int width() const { return width_; }
+  bool edgeIsWall() const { return edge_is_wall_; }
   const GridGeometry& geometry() const { return geometry_; }
 
 private:
   /** Cast in cell units with a unit direction; returns the hit distance in cells or max_cells. */
   double castCells(double cx, double cy, double dx, double dy, double max_cells) const;
   template <typename T>
-  void scanImpl(double x, double y, double yaw, const LidarConfig& config, std::vector<T>& ranges);
+  void scanImpl(double x, double y, double yaw, const LidarConfig& config, std::vector<T>& ranges,
+                const DiscBodies* bodies, int exclude);
+  /** Fills limits_ with each beam's nearest disc entry (cells; max_cells without one). */
+  void castBodies(double cx, double cy, double yaw, const LidarConfig& config, double max_cells,
+                  const DiscBodies& bodies, int exclude);
   void cacheDirections(const LidarConfig& config);
 
   static constexpr uint8_t kOpen = 0, kSolid = 1, kOutside = 2;
@@ -216,11 +239,13 @@ private:
   int height_ = 0;
   int width_ = 0;
   GridGeometry geometry_;
+  bool edge_is_wall_ = false;
   std::vector<uint8_t> mask_;  ///< kOpen / kSolid per cell, kOutside on the border
   // Beam angle table of the last config used by scan().
   LidarConfig cached_config_;
   bool have_cache_ = false;
   std::vector<double> cos_offsets_, sin_offsets_;
+  std::vector<double> limits_;  ///< per-beam disc entry (cells) of the current scan
 };
 
 /** @brief Cosines and sines of a lidar's beam offsets (shared by casting and integration). */

@@ -1,6 +1,9 @@
 #include "coexplore/ray_casting.h"
 
+#include <algorithm>
 #include <stdexcept>
+
+#include "coexplore/bodies.h"
 #include <string>
 
 namespace coexplore
@@ -32,8 +35,9 @@ void beamOffsets(const LidarConfig& config, std::vector<double>& cos_offsets, st
   }
 }
 
-RayCaster::RayCaster(const GridView& world, const GridGeometry& geometry, int occupied_threshold)
-  : height_(world.height), width_(world.width), geometry_(geometry)
+RayCaster::RayCaster(const GridView& world, const GridGeometry& geometry, int occupied_threshold,
+                     bool edge_is_wall)
+  : height_(world.height), width_(world.width), geometry_(geometry), edge_is_wall_(edge_is_wall)
 {
   geometry.validate();
   mask_.assign(static_cast<std::size_t>(height_ + 2) * static_cast<std::size_t>(width_ + 2), kOutside);
@@ -78,7 +82,8 @@ double RayCaster::castCells(double cx, double cy, double dx, double dy, double m
       return max_cells;
     const uint8_t v = mask[index];
     if (v != kOpen)
-      return v == kSolid ? t : max_cells;  // kOutside: the ray left the (convex) grid
+      // kOutside: the ray left the (convex) grid, through a wall only if the edge is one.
+      return v == kSolid || edge_is_wall_ ? t : max_cells;
   }
 }
 
@@ -102,16 +107,82 @@ void RayCaster::cacheDirections(const LidarConfig& config)
 
 void RayCaster::scan(double x, double y, double yaw, const LidarConfig& config, std::vector<double>& ranges)
 {
-  scanImpl(x, y, yaw, config, ranges);
+  scanImpl(x, y, yaw, config, ranges, nullptr, -1);
 }
 
 void RayCaster::scan(double x, double y, double yaw, const LidarConfig& config, std::vector<float>& ranges)
 {
-  scanImpl(x, y, yaw, config, ranges);
+  scanImpl(x, y, yaw, config, ranges, nullptr, -1);
+}
+
+void RayCaster::scan(double x, double y, double yaw, const LidarConfig& config, std::vector<double>& ranges,
+                     const DiscBodies* bodies, int exclude)
+{
+  scanImpl(x, y, yaw, config, ranges, bodies, exclude);
+}
+
+void RayCaster::scan(double x, double y, double yaw, const LidarConfig& config, std::vector<float>& ranges,
+                     const DiscBodies* bodies, int exclude)
+{
+  scanImpl(x, y, yaw, config, ranges, bodies, exclude);
+}
+
+void RayCaster::castBodies(double cx, double cy, double yaw, const LidarConfig& config, double max_cells,
+                           const DiscBodies& bodies, int exclude)
+{
+  const std::size_t n = static_cast<std::size_t>(config.beam_count);
+  limits_.assign(n, max_cells);
+  const double res = geometry_.resolution;
+  const double a0 = config.angleMin(), inc = config.angleIncrement();
+  const double cyaw = std::cos(yaw), syaw = std::sin(yaw);
+  const long last = static_cast<long>(n) - 1;
+  for (std::size_t j = 0; j < bodies.size(); ++j)
+  {
+    const int body = static_cast<int>(j);
+    if (body == exclude)
+      continue;
+    const double bx = geometry_.toCellX(bodies.x(body)), by = geometry_.toCellY(bodies.y(body));
+    const double radius = bodies.radius(body) / res;
+    const double ox = bx - cx, oy = by - cy;
+    const double d = std::hypot(ox, oy);
+    if (d - radius > max_cells || !(radius > 0.0))
+      continue;  // out of range (a disc of radius 0 is never hit)
+    // The exact entry into this disc along beams k0..k1, kept where it is the nearest so far.
+    const auto hitBeams = [&](long k0, long k1) {
+      for (long k = k0; k <= k1; ++k)
+      {
+        const std::size_t b = static_cast<std::size_t>(k);
+        double dx, dy;
+        beamDirection(cyaw, syaw, cos_offsets_[b], sin_offsets_[b], dx, dy);
+        limits_[b] = std::min(limits_[b], rayDiscEntry(cx, cy, dx, dy, bx, by, radius));
+      }
+    };
+    // Beams whose offset lies in the disc's angular sector [bearing - half, bearing + half], with
+    // one beam of margin on each side against rounding; hitBeams' exact test decides.
+    if (d > radius && inc > 0.0)
+    {
+      const double half = std::asin(std::min(1.0, radius / d));
+      double lo = std::atan2(oy, ox) - yaw - half - a0;
+      lo = std::fmod(lo, 2.0 * M_PI);
+      if (lo < 0.0)
+        lo += 2.0 * M_PI;
+      // The sector starts at lo (in [0, 2 pi)) past the first beam; it may also wrap to lo - 2 pi.
+      for (const double start : { lo, lo - 2.0 * M_PI })
+      {
+        const double first = std::ceil(start / inc) - 1.0, end = std::floor((start + 2.0 * half) / inc) + 1.0;
+        if (end < 0.0 || first > static_cast<double>(last))
+          continue;
+        hitBeams(std::max(0L, static_cast<long>(first)), std::min(last, static_cast<long>(end)));
+      }
+    }
+    else
+      hitBeams(0, last);  // the sensor inside or on a disc, or a single beam: every beam
+  }
 }
 
 template <typename T>
-void RayCaster::scanImpl(double x, double y, double yaw, const LidarConfig& config, std::vector<T>& ranges)
+void RayCaster::scanImpl(double x, double y, double yaw, const LidarConfig& config, std::vector<T>& ranges,
+                         const DiscBodies* bodies, int exclude)
 {
   cacheDirections(config);
   const std::size_t n = static_cast<std::size_t>(config.beam_count);
@@ -120,11 +191,15 @@ void RayCaster::scanImpl(double x, double y, double yaw, const LidarConfig& conf
   const double cx = geometry_.toCellX(x), cy = geometry_.toCellY(y);
   const double max_cells = config.range_max / res;
   const double cyaw = std::cos(yaw), syaw = std::sin(yaw);
+  const bool with_bodies = bodies != nullptr && bodies->size() > 0;
+  if (with_bodies)
+    castBodies(cx, cy, yaw, config, max_cells, *bodies, exclude);
   for (std::size_t k = 0; k < n; ++k)
   {
     double dx, dy;
     beamDirection(cyaw, syaw, cos_offsets_[k], sin_offsets_[k], dx, dy);
-    const double t = castCells(cx, cy, dx, dy, max_cells);
+    // A disc hit shortens the grid traversal: the grid is cast only up to it.
+    const double t = castCells(cx, cy, dx, dy, with_bodies ? limits_[k] : max_cells);
     ranges[k] = t >= max_cells ? static_cast<T>(config.range_max) : hitRange<T>(t, res, config.range_max);
   }
 }

@@ -151,7 +151,8 @@ def test_robots_never_enter_solid_ground_truth_cells(seed, unknown_map):
     while len(starts) < 2:
         r, c = free[rng.integers(len(free))]
         x, y = (c + 0.5) * RES, (r + 0.5) * RES
-        if not checker.collides(x, y, 0.18):
+        apart = all(np.hypot(x - sx, y - sy) > 0.37 for sx, sy, _ in starts)  # solid robots
+        if not checker.collides(x, y, 0.18) and apart:
             starts.append((x, y, float(rng.uniform(-3, 3))))
     sim = Simulator(world, starts, SimParams(stuck_timeout=3.0))
     if not unknown_map:

@@ -153,7 +153,8 @@ def start_poses(world, n_robots: int, seed: int, params: SimParams,
     without ``starts``, seeded ones, see ``World.starts_for``), then moved by the seeded start
     jitter (``start_jitter`` m, ``start_yaw_jitter`` rad; a moved start keeps clear of walls and is
     reachable from the original by a straight collision-free move, so it stays in the same free
-    space). The same arguments always give the same poses (a ROS driver can call this too)."""
+    space; under ``fidelity=stage`` it also keeps clear of the other robots' discs). The same
+    arguments always give the same poses (a ROS driver can call this too)."""
     # The allocation uses numpy.random.default_rng(seed) itself, as allocator_node's ~seed does.
     start_seed, jitter_seed = np.random.SeedSequence(int(seed)).spawn(2)
     if starts is not None:
@@ -178,8 +179,16 @@ def start_poses(world, n_robots: int, seed: int, params: SimParams,
                 return False
         return True
 
+    # Solid robots (fidelity stage): a moved start keeps clear of the starts chosen before it and
+    # of the unmoved ones after it, so falling back to an unmoved start stays clear too.
+    apart = 2 * params.robot_radius + JITTER_CLEARANCE if params.fidelity == "stage" else None
+
+    def clear_of_others(k: int, cx: float, cy: float) -> bool:
+        others = out[:k] + base[k + 1:]
+        return apart is None or all(math.hypot(cx - o[0], cy - o[1]) >= apart for o in others)
+
     out = []
-    for x, y, yaw in base:
+    for k, (x, y, yaw) in enumerate(base):
         chosen = (x, y, yaw)
         for _ in range(JITTER_TRIES):
             r = params.start_jitter * math.sqrt(rng.uniform())
@@ -187,7 +196,7 @@ def start_poses(world, n_robots: int, seed: int, params: SimParams,
             dyaw = rng.uniform(-params.start_yaw_jitter, params.start_yaw_jitter) \
                 if params.start_yaw_jitter > 0 else 0.0
             cx, cy = x + r * math.cos(a), y + r * math.sin(a)
-            if reachable(x, y, cx, cy):
+            if reachable(x, y, cx, cy) and clear_of_others(k, cx, cy):
                 chosen = (cx, cy, math.atan2(math.sin(yaw + dyaw), math.cos(yaw + dyaw)))
                 break
         out.append(chosen)
@@ -312,6 +321,10 @@ class Episode:
             "goals_aborted": int(sum(n.aborted for n in navs)),
             "plans": int(sum(n.plans for n in navs)),
             "scans_integrated": int(sum(r.scans_integrated for r in sim.robots)),
+            # Robot-robot interaction (coexplore.sim.simulator): the fraction of live robot-steps
+            # within 1 m of a teammate, and the number of robot-robot block events (stage only).
+            "proximity_fraction": float(sim.stats["proximity_fraction"]),
+            "robot_blocks": int(sim.stats["robot_blocks"]),
         }
         return EpisodeResult(
             summary_data=summary, series=series, merged_map=sim.merged_map.copy(),

@@ -5,9 +5,21 @@ takes a velocity (an external ``cmd_vel`` override if set, else its :class:`Navi
 without ever overlapping a solid ground-truth cell (the exact disc test of the C++ core), and at
 the lidar rate (``scan_period``) casts a scan that the mapping integrates according to
 ``scan_integration``. A blocked step slides: it is projected onto directions up to 75 degrees off
-the commanded one, the first free one wins. Robots do not block each other and do not appear in
-each other's scans or maps (a documented simplification: the paper's planners do not model other
-robots either).
+the commanded one, the first free one wins.
+
+Robots as bodies (``fidelity``): under ``stage`` every robot is a solid disc (``_core.DiscBodies``,
+a spatial hash). Robots move one after the other in index order within a step, and a step (or a
+slide candidate) that would make the robot's disc overlap another robot's, live or dead, is
+blocked exactly as one into a wall: so no two discs ever overlap. A killed robot stays where it
+died, as an obstacle. Each lidar scan intersects the other robots' discs exactly (besides the
+grid), so teammates appear in each other's scans and maps. Under ``ideal`` (v1) robots pass
+through each other and are invisible to each other's lidar.
+
+Proximity statistics (both profiles, see :attr:`Simulator.stats`): after every step, each live
+robot counts as *near* when another live robot's centre is within ``PROXIMITY_DISTANCE`` (1 m);
+under ``stage`` a *robot block* is a run of consecutive steps in which a robot's commanded step
+would have overlapped another robot's disc (counted once at its first step, whether or not the
+robot then slid past).
 
 Driving it from a ROS node: construct, then call :meth:`Simulator.step` at the node's rate;
 read :meth:`pose`, :meth:`velocity`, :meth:`scan`, :meth:`robot_map` / :attr:`team_map`; send
@@ -29,9 +41,13 @@ from coexplore.sim.mapping import TeamMap
 from coexplore.sim.navigation import GoalStatus, Navigator
 from coexplore.sim.params import SimParams
 
-__all__ = ["Robot", "Simulator", "Pose"]
+__all__ = ["Robot", "Simulator", "Pose", "PROXIMITY_DISTANCE"]
 
 Pose = Tuple[float, float, float]
+
+#: A live robot whose centre is within this many metres of another live robot's is *near* a
+#: teammate (the ``proximity_fraction`` summary key).
+PROXIMITY_DISTANCE = 1.0
 
 #: (cos, sin) of the turns tried, in order, when a step would overlap a wall: the step is
 #: projected onto the turned direction (so a robot slides along a wall instead of sticking).
@@ -59,7 +75,8 @@ class Robot:
     last_scan_time: float = -math.inf
     scans_integrated: int = 0
     integrated_pose: Optional[Pose] = None
-    blocked: bool = False      #: the last move was cut short by a wall
+    blocked: bool = False      #: the last move was cut short by a wall (or a robot)
+    robot_blocked: bool = False   #: the last commanded step would have overlapped a robot
     integrate_next: bool = False   #: integrate the next scan whatever the policy
     trajectory: List[Tuple[float, float]] = field(default_factory=list)
     actuation_rng: Optional[np.random.Generator] = None
@@ -84,9 +101,20 @@ class Simulator:
         self.frame = GridFrame(world.resolution, world.origin)
         res = self.frame.resolution
         grid = np.ascontiguousarray(world.grid, dtype=np.int8)
+        #: Robots are bodies (block each other, appear in each other's lidar).
+        self.solid_robots = p.fidelity == "stage"
+        self.robots_visible = False
         self.caster = _core.RayCaster(grid, res, 0.0, 0.0, p.lidar_beams, p.lidar_fov,
-                                      p.lidar_range_min, p.lidar_range_max)
+                                      p.lidar_range_min, p.lidar_range_max,
+                                      edge_is_wall=self.solid_robots)
         self.footprint = _core.FootprintChecker(grid, res, 0.0, 0.0)
+        # Kept under both profiles (proximity statistics); collisions and scans use it in stage.
+        self.bodies = _core.DiscBodies(grid.shape[0], grid.shape[1], res,
+                                       bucket_size=max(PROXIMITY_DISTANCE, 2.0 * p.robot_radius))
+        #: Cumulative statistics over the steps so far (see the module docstring).
+        self.robot_steps = 0       #: live robot-steps
+        self.near_steps = 0        #: live robot-steps near a teammate
+        self.robot_blocks = 0      #: robot-robot block events
         # A robot pressed against a newly seen wall stands in an inscribed cell: the search may
         # start from any passable cell within the inflation radius (plus a cell) instead.
         self.planner = _core.PathPlanner(p.inflated_cost_factor, p.inflation_radius / res + 1.0,
@@ -106,6 +134,12 @@ class Simulator:
                 raise ValueError(f"starts[{i}] = ({start[0]}, {start[1]}): the robot's disc "
                                  f"(radius {p.robot_radius} m) overlaps an obstacle or the map "
                                  "edge")
+            body = self.bodies.add(gx, gy, p.robot_radius)
+            other = self.bodies.first_overlap(body, gx, gy)
+            if self.solid_robots and other >= 0:
+                raise ValueError(f"starts[{i}] = ({start[0]}, {start[1]}): the robot's disc "
+                                 f"(radius {p.robot_radius} m) overlaps robot {other}'s (fidelity "
+                                 "stage: robots are solid)")
             rng = np.random.default_rng([self.noise_seed, i, 1]) if p.actuation_noise > 0 else None
             robot = Robot(index=i, name=f"robot_{i}", x=gx, y=gy, yaw=gyaw,
                           navigator=Navigator(p, res), actuation_rng=rng)
@@ -152,6 +186,10 @@ class Simulator:
                     robot.integrate_next = True
             commanded, moved = self._move(robot, vx, vy, turn, dt)
             nav.report_motion(robot.x, robot.y, commanded, moved, now + dt)
+        live = sum(1 for robot in self.robots if robot.alive)
+        self.robot_steps += live
+        if live > 1:
+            self.near_steps += self.bodies.count_near(PROXIMITY_DISTANCE)
         self.step_count += 1
         if self.step_count % self._scan_steps == 0:
             for robot in self.robots:
@@ -181,19 +219,35 @@ class Simulator:
         dx, dy = vx * dt, vy * dt
         commanded = math.hypot(dx, dy)
         moved_x, moved_y = 0.0, 0.0
+        robot_blocked = False
         if commanded > 0:
             collides = self.footprint.collides
-            if not collides(robot.x + dx, robot.y + dy, p.robot_radius):
+            radius = p.robot_radius
+            if self.solid_robots:
+                overlaps, i = self.bodies.overlaps, robot.index
+                robot_blocked = overlaps(i, robot.x + dx, robot.y + dy)
+
+                def blocked(x: float, y: float) -> bool:
+                    return collides(x, y, radius) or overlaps(i, x, y)
+            else:
+                def blocked(x: float, y: float) -> bool:
+                    return collides(x, y, radius)
+            if not robot_blocked and not collides(robot.x + dx, robot.y + dy, radius):
                 moved_x, moved_y = dx, dy
             else:
                 # Slide: the commanded step projected onto directions turned away from it.
                 for c, s in _SLIDE_DIRECTIONS:
                     sx, sy = c * (c * dx - s * dy), c * (s * dx + c * dy)
-                    if not collides(robot.x + sx, robot.y + sy, p.robot_radius):
+                    if not blocked(robot.x + sx, robot.y + sy):
                         moved_x, moved_y = sx, sy
                         break
+        if robot_blocked and not robot.robot_blocked:
+            self.robot_blocks += 1
+        robot.robot_blocked = robot_blocked
         robot.x += moved_x
         robot.y += moved_y
+        if moved_x or moved_y:
+            self.bodies.set_position(robot.index, robot.x, robot.y)
         moved = math.hypot(moved_x, moved_y)
         robot.vx, robot.vy, robot.wz = moved_x / dt, moved_y / dt, turn
         robot.blocked = commanded > 1e-9 and moved < 0.5 * commanded
@@ -217,9 +271,7 @@ class Simulator:
         due = self._integration_due(robot)
         if not (due or self.always_scan):
             return
-        ranges = self.caster.scan(robot.x, robot.y, robot.yaw)
-        if self.params.range_noise > 0:
-            ranges = self._add_noise(robot, ranges)
+        ranges = self._cast(robot)
         robot.last_scan = ranges
         robot.last_scan_time = self.time
         if due:
@@ -227,6 +279,16 @@ class Simulator:
             robot.integrated_pose = (robot.x, robot.y, robot.yaw)
             robot.scans_integrated += 1
             robot.integrate_next = False
+
+    def _cast(self, robot: Robot) -> np.ndarray:
+        """A scan from ``robot``'s pose: the grid, and under ``stage`` the other robots' discs."""
+        if self.robots_visible:
+            ranges = self.caster.scan(robot.x, robot.y, robot.yaw, self.bodies, robot.index)
+        else:
+            ranges = self.caster.scan(robot.x, robot.y, robot.yaw)
+        if self.params.range_noise > 0:
+            ranges = self._add_noise(robot, ranges)
+        return ranges
 
     def _add_noise(self, robot: Robot, ranges: np.ndarray) -> np.ndarray:
         """Gaussian range noise on hits, keyed by (noise_seed, robot, scan index). A noisy hit
@@ -267,10 +329,7 @@ class Simulator:
         return). Cast on demand when the mapping skipped this step's scan."""
         r = self._robot(index)
         if r.alive and (r.last_scan is None or r.last_scan_time < self.time - 1e-9):
-            ranges = self.caster.scan(r.x, r.y, r.yaw)
-            if self.params.range_noise > 0:
-                ranges = self._add_noise(r, ranges)
-            r.last_scan, r.last_scan_time = ranges, self.time
+            r.last_scan, r.last_scan_time = self._cast(r), self.time
         return r.last_scan
 
     def lidar_info(self) -> dict:
@@ -330,6 +389,7 @@ class Simulator:
         """Stop robot ``index`` for good: it no longer moves, scans or maps; its goal aborts."""
         r = self._robot(index)
         r.alive = False
+        self.bodies.set_alive(r.index, False)   # it stays where it died, as an obstacle
         r.vx = r.vy = r.wz = 0.0
         r.cmd_vel = None
         r.navigator.abort("robot was killed")
@@ -337,6 +397,15 @@ class Simulator:
     def alive(self, index: int) -> bool:
         """Whether robot ``index`` is still running."""
         return self._robot(index).alive
+
+    @property
+    def stats(self) -> dict:
+        """Cumulative robot-robot statistics: ``robot_steps`` (live robot-steps), ``near_steps``
+        (of those, near a teammate), ``proximity_fraction`` (their ratio, 0 before any step) and
+        ``robot_blocks`` (block events; 0 under ``ideal``)."""
+        return {"robot_steps": self.robot_steps, "near_steps": self.near_steps,
+                "proximity_fraction": self.near_steps / self.robot_steps if self.robot_steps else 0.0,
+                "robot_blocks": self.robot_blocks}
 
     def robot_cell(self, index: int) -> Tuple[int, int]:
         """``(row, col)`` of the cell robot ``index`` stands in."""

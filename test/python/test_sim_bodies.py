@@ -1,0 +1,195 @@
+"""Robots are solid discs under fidelity=stage (issue 10, item 2): no two discs ever overlap and no
+disc overlaps a wall, in random episodes with many robots in narrow worlds; a killed robot stays
+as an obstacle; the proximity statistics. Under fidelity=ideal robots pass through each other."""
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from coexplore import _core
+from coexplore.sim import SimParams
+from coexplore.sim.simulator import PROXIMITY_DISTANCE, Simulator
+
+from sim_fixtures import RES, disc_clear, make_world, room
+
+RADIUS = SimParams().robot_radius
+#: Few beams: these tests are about bodies, not the lidar, and must stay fast.
+FAST = dict(lidar_beams=31, scan_integration="travel")
+
+
+def _params(fidelity="stage", **more):
+    return SimParams.from_overrides({**FAST, "fidelity": fidelity, **more})
+
+
+def _narrow_world(rng: np.random.Generator):
+    """A 4 x 3 m room cut by walls into 0.6-1 m corridors with random gaps (narrow: robots meet)."""
+    g = room(60, 80, wall=2)
+    for col in (20, 40, 60):
+        g[:, col:col + 2] = 100
+        for _ in range(2):
+            r = int(rng.integers(4, 50))
+            g[r:r + int(rng.integers(10, 18)), col:col + 2] = 0
+    for _ in range(int(rng.integers(0, 6))):
+        r, c = int(rng.integers(4, 54)), int(rng.integers(4, 74))
+        g[r:r + 3, c:c + 3] = 100
+    return make_world(g)
+
+
+def _random_starts(world, rng, n):
+    """n map-frame poses whose discs are clear of walls and of each other (rejection sampling)."""
+    checker = _core.FootprintChecker(world.grid, RES)
+    starts = []
+    h, w = world.grid.shape
+    for _ in range(5000):
+        x, y = rng.uniform(0, w * RES), rng.uniform(0, h * RES)
+        if checker.collides(x, y, RADIUS + 0.01):
+            continue
+        if all(math.hypot(x - sx, y - sy) >= 2 * RADIUS + 0.01 for sx, sy, _ in starts):
+            starts.append((x, y, rng.uniform(-math.pi, math.pi)))
+            if len(starts) == n:
+                return starts
+    pytest.skip("no room for the robots")
+
+
+def _assert_bodies_clear(sim: Simulator, grid: np.ndarray) -> None:
+    pts = [(r.x, r.y) for r in sim.robots]
+    for i, (x, y) in enumerate(pts):
+        assert disc_clear(grid, x, y, RADIUS), f"robot {i} overlaps a wall at ({x}, {y})"
+        for j in range(i):
+            d = math.hypot(x - pts[j][0], y - pts[j][1])
+            assert d >= 2 * RADIUS - 1e-9, f"robots {j} and {i} overlap: centres {d} m apart"
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 2**31 - 1), n=st.integers(6, 14))
+def test_discs_never_overlap_each_other_or_walls(seed, n):
+    rng = np.random.default_rng(seed)
+    world = _narrow_world(rng)
+    starts = _random_starts(world, rng, n)
+    sim = Simulator(world, starts, _params(), noise_seed=seed)
+    h, w = world.grid.shape
+    centre = (w * RES / 2, h * RES / 2)
+    victim, kill_at = int(rng.integers(0, n)), int(rng.integers(5, 60))
+    for k in range(120):
+        if k % 10 == 0:   # new commands: most robots rush the centre, some wander, some navigate
+            for i in range(n):
+                mode = rng.uniform()
+                if mode < 0.5:
+                    sim.set_cmd_vel(i, None)
+                    r = sim.robots[i]
+                    dx, dy = centre[0] - r.x, centre[1] - r.y
+                    c, s = math.cos(r.yaw), math.sin(r.yaw)
+                    sim.set_cmd_vel(i, (c * dx + s * dy, -s * dx + c * dy, 0.0))
+                elif mode < 0.8:
+                    sim.set_cmd_vel(i, tuple(rng.uniform(-0.5, 0.5, size=3)))
+                else:
+                    sim.set_cmd_vel(i, None)
+                    sim.send_goal(i, *rng.uniform((0.2, 0.2), (w * RES - 0.2, h * RES - 0.2)))
+        if k == kill_at:
+            sim.kill(victim)
+            dead_at = (sim.robots[victim].x, sim.robots[victim].y)
+        sim.step()
+        _assert_bodies_clear(sim, world.grid)
+        if k >= kill_at:
+            assert (sim.robots[victim].x, sim.robots[victim].y) == dead_at
+    stats = sim.stats
+    assert 0.0 <= stats["proximity_fraction"] <= 1.0
+    assert stats["robot_steps"] == n * kill_at + (n - 1) * (120 - kill_at)
+
+
+def _two_robots(fidelity, gap, offset=0.0, **params):
+    """Robot 0 at (1, 1.5) facing +x, robot 1 ``gap`` m further along x and ``offset`` m along y,
+    in a 4 x 3 m room."""
+    world = make_world(room(60, 80))
+    starts = [(1.0, 1.5, 0.0), (1.0 + gap, 1.5 + offset, 0.0)]
+    return Simulator(world, starts, _params(fidelity, **params)), world
+
+
+def _drive(sim, world, steps):
+    """Steps ``sim``, checking the invariant; returns the least distance between robots 0 and 1."""
+    least = math.inf
+    for _ in range(steps):
+        sim.step()
+        _assert_bodies_clear(sim, world.grid)
+        least = min(least, math.hypot(sim.robots[0].x - sim.robots[1].x,
+                                      sim.robots[0].y - sim.robots[1].y))
+    return least
+
+
+def test_a_robot_driving_off_centre_into_another_slides_round_it():
+    sim, world = _two_robots("stage", 1.0, offset=0.15)
+    sim.set_cmd_vel(0, (0.4, 0.0, 0.0))        # at robot 1 (it stands still), 0.15 m off centre
+    assert _drive(sim, world, 150) < 2 * RADIUS + 0.05     # it did touch robot 1 ...
+    assert (sim.robots[1].x, sim.robots[1].y) == pytest.approx((2.0, 1.65))
+    assert sim.robots[0].x > 2.0               # ... and slid round it as round a wall
+    assert sim.stats["robot_blocks"] == 1      # one block event (a run of blocked steps)
+
+
+def test_a_robot_driving_dead_centre_into_another_stops_at_contact():
+    sim, world = _two_robots("stage", 1.0)
+    sim.set_cmd_vel(0, (0.4, 0.0, 0.0))
+    assert _drive(sim, world, 100) == pytest.approx(2 * RADIUS, abs=0.02)
+    assert sim.robots[0].x < 2.0 - 2 * RADIUS + 0.02
+    assert sim.robots[0].blocked and sim.robots[0].robot_blocked
+    assert sim.stats["robot_blocks"] == 1
+
+
+def test_head_on_robots_block_each_other_and_count_blocks():
+    sim, world = _two_robots("stage", 1.0)
+    sim.set_cmd_vel(0, (0.4, 0.0, 0.0))
+    sim.set_cmd_vel(1, (-0.4, 0.0, 0.0))       # robot 1 drives -x
+    _drive(sim, world, 30)
+    assert sim.stats["robot_blocks"] >= 1
+    assert sim.robots[0].x < sim.robots[1].x   # they never passed through each other
+
+
+def test_ideal_robots_are_ghosts():
+    sim, _ = _two_robots("ideal", 1.0)
+    sim.set_cmd_vel(0, (0.4, 0.0, 0.0))
+    for _ in range(60):
+        sim.step()
+    assert sim.robots[0].x == pytest.approx(1.0 + 0.4 * 6.0)   # straight through robot 1
+    assert sim.robots[0].y == pytest.approx(1.5)
+    assert sim.stats["robot_blocks"] == 0
+
+
+def test_a_killed_robot_stays_an_obstacle():
+    sim, world = _two_robots("stage", 1.0)
+    sim.kill(1)
+    sim.set_cmd_vel(0, (0.4, 0.0, 0.0))
+    _drive(sim, world, 40)
+    assert (sim.robots[1].x, sim.robots[1].y) == pytest.approx((2.0, 1.5))
+    assert sim.stats["robot_blocks"] >= 1
+
+
+def test_overlapping_starts_are_rejected_in_stage_only():
+    with pytest.raises(ValueError, match=r"starts\[1\].*overlaps robot 0"):
+        _two_robots("stage", 0.3)
+    _two_robots("ideal", 0.3)                   # ghosts may start on top of each other
+
+
+@pytest.mark.parametrize("fidelity", ["stage", "ideal"])
+def test_proximity_fraction_counts_live_robot_steps_near_a_teammate(fidelity):
+    world = make_world(room(60, 120))
+    near = PROXIMITY_DISTANCE - 0.1
+    starts = [(1.0, 1.5, 0.0), (1.0 + near, 1.5, 0.0), (5.0, 1.5, 0.0)]
+    sim = Simulator(world, starts, _params(fidelity))
+    sim.step(1.0)                                # 10 steps, nobody moves
+    assert sim.stats["robot_steps"] == 30 and sim.stats["near_steps"] == 20
+    assert sim.stats["proximity_fraction"] == pytest.approx(2 / 3)
+    sim.kill(1)                                  # a dead robot is no teammate to be near
+    sim.step(1.0)
+    assert sim.stats["robot_steps"] == 50 and sim.stats["near_steps"] == 20
+
+
+def test_start_jitter_keeps_solid_robots_apart():
+    from coexplore.sim.engine import start_poses
+    world = make_world(room(60, 120))
+    base = [(1.0 + 0.4 * i, 1.5, 0.0) for i in range(6)]   # 0.04 m gaps between the discs
+    params = _params(start_jitter=0.3)
+    for seed in range(10):
+        poses = start_poses(world, 6, seed, params, base)
+        Simulator(world, poses, params)                      # raises if two discs overlap
+        assert poses != base
