@@ -65,8 +65,9 @@ def _strategy_arg(text: str):
     stripped = text.strip()
     if stripped.startswith("{"):
         import yaml
+        from coexplore import safe_yaml
         try:
-            spec = yaml.safe_load(stripped)
+            spec = safe_yaml.load(stripped)
         except yaml.YAMLError as exc:
             raise _UsageError(f"--strategy: inline spec is not valid YAML: "
                               f"{str(exc).splitlines()[0]}") from None

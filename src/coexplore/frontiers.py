@@ -74,10 +74,24 @@ def _as_cells(cells, name: str) -> np.ndarray:
     return arr
 
 
+#: The C++ core takes these as ``int`` / ``size_t``: larger Python ints were pybind11 TypeErrors.
+_INT_MAX = 2**31 - 1
+_SIZE_MAX = 2**63 - 1
+
+
 def _check_min_size(min_size) -> int:
-    if isinstance(min_size, (bool, np.bool_)) or not isinstance(min_size, (int, np.integer)) or min_size < 0:
+    if isinstance(min_size, (bool, np.bool_)) or not isinstance(min_size, (int, np.integer)) \
+            or not 0 <= min_size <= _SIZE_MAX:
         raise ValueError(f"min_size must be a non-negative number of cells, got {min_size!r}")
     return int(min_size)
+
+
+def _check_int(value, name: str, low: int, high: int = _INT_MAX) -> int:
+    """``value`` as an int in ``[low, high]`` (what the core's ``int`` argument can hold)."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)) \
+            or not low <= value <= high:
+        raise ValueError(f"{name} must be an integer in {low}..{high}, got {value!r}")
+    return int(value)
 
 
 def find_frontiers(grid: np.ndarray, min_size: Optional[int] = None, *,
@@ -89,7 +103,8 @@ def find_frontiers(grid: np.ndarray, min_size: Optional[int] = None, *,
     come in the row-major order of their first cell.
     """
     size = min_size_cells(DEFAULT_MIN_FRONTIER_SIZE_M, resolution) if min_size is None else _check_min_size(min_size)
-    return [_frontier(f) for f in _core.find_frontiers(_as_grid(grid), size, int(occupied_threshold))]
+    return [_frontier(f) for f in _core.find_frontiers(_as_grid(grid), size,
+                                                       _check_int(occupied_threshold, "occupied_threshold", 1, 101))]
 
 
 def wavefront_distances(grid: np.ndarray, sources, targets, *,
@@ -104,14 +119,16 @@ def wavefront_distances(grid: np.ndarray, sources, targets, *,
     (see ``include/coexplore/coarse_grid.h``).
     """
     return _core.wavefront_distances(_as_grid(grid), _as_cells(sources, "sources"),
-                                     _as_cells(targets, "targets"), int(occupied_threshold),
-                                     bool(unknown_is_traversable), int(downsample))
+                                     _as_cells(targets, "targets"),
+                                     _check_int(occupied_threshold, "occupied_threshold", 1, 101),
+                                     bool(unknown_is_traversable), _check_int(downsample, "downsample", 1))
 
 
 def distance_field(grid: np.ndarray, sources, *, occupied_threshold: int = DEFAULT_OCCUPIED_THRESHOLD,
                    unknown_is_traversable: bool = False) -> np.ndarray:
     """``(H, W) float32`` wavefront distance in cells from the nearest source; ``inf`` where unreachable."""
-    return _core.distance_field(_as_grid(grid), _as_cells(sources, "sources"), int(occupied_threshold),
+    return _core.distance_field(_as_grid(grid), _as_cells(sources, "sources"),
+                                _check_int(occupied_threshold, "occupied_threshold", 1, 101),
                                 bool(unknown_is_traversable))
 
 
@@ -125,6 +142,7 @@ def frontiers_with_distances(grid: np.ndarray, robot_cells, *, min_size: int,
     robot has a usable cell at all (then every frontier is kept with ``inf`` distances).
     """
     raw, dist = _core.frontiers_with_distances(_as_grid(grid), _as_cells(robot_cells, "robot_cells"),
-                                               _check_min_size(min_size), int(occupied_threshold),
-                                               int(downsample))
+                                               _check_min_size(min_size),
+                                               _check_int(occupied_threshold, "occupied_threshold", 1, 101),
+                                               _check_int(downsample, "downsample", 1))
     return [_frontier(f) for f in raw], dist

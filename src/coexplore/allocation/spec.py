@@ -19,6 +19,7 @@ from typing import Any, Mapping
 
 import yaml
 
+from coexplore import safe_yaml
 from coexplore.allocation.strategy import Strategy
 from coexplore.allocation.weighted import ASSIGNMENTS, DISTANCES, WEIGHT_NAMES, \
     WeightedCostStrategy
@@ -73,10 +74,10 @@ def strategy_from_spec(spec: Mapping[str, Any], origin: str = "strategy spec") -
                          f"valid: {', '.join(WEIGHT_NAMES)}")
     assignment = spec.get("assignment", "hungarian")
     distance = spec.get("distance", "wavefront")
-    if assignment not in ASSIGNMENTS:
+    if not isinstance(assignment, str) or assignment not in ASSIGNMENTS:
         raise ValueError(f"{origin}: unknown assignment {assignment!r}; "
                          f"valid: {', '.join(ASSIGNMENTS)}")
-    if distance not in DISTANCES:
+    if not isinstance(distance, str) or distance not in DISTANCES:
         raise ValueError(f"{origin}: unknown distance {distance!r}; valid: {', '.join(DISTANCES)}")
     try:
         strategy = WeightedCostStrategy(name, w_size=weights.get("size", 0.0),
@@ -106,8 +107,9 @@ def load_strategy_file(path: str) -> Strategy:
     if not os.path.isfile(path):
         raise ValueError(f"strategy file {path!r} does not exist")
     try:
-        with open(path, "r", encoding="utf-8") as handle:
-            spec = yaml.safe_load(handle)
+        spec = safe_yaml.load_file(path)
+    except OSError as exc:
+        raise ValueError(f"strategy file {path!r} cannot be read: {exc.strerror or exc}") from None
     except yaml.YAMLError as exc:
         raise ValueError(f"strategy file {path!r} is not valid YAML: {exc}") from None
     return strategy_from_spec(spec, origin=f"strategy file {path!r}")

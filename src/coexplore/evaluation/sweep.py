@@ -28,6 +28,8 @@ from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple
 
 import yaml
 
+from coexplore import safe_yaml
+
 __all__ = ["SweepError", "RunSpec", "Sweep", "load_sweep", "parse_sweep", "canonical_json"]
 
 TOP_LEVEL_KEYS = ("name", "description", "worlds", "strategies", "robots", "seeds", "params")
@@ -127,11 +129,13 @@ def load_sweep(path: Union[str, os.PathLike], known_params: Optional[Iterable[st
     path = Path(path)
     where = str(path)
     try:
-        text = path.read_text()
+        text = safe_yaml.read_text(path)
     except OSError as exc:
         raise SweepError(f"{where}: cannot read sweep file: {exc.strerror or exc}") from None
+    except safe_yaml.YAMLLimitError as exc:
+        raise SweepError(f"{where}: cannot read sweep file: {exc}") from None
     try:
-        data = yaml.safe_load(text)
+        data = safe_yaml.load(text)
     except yaml.YAMLError as exc:
         raise SweepError(f"{where}: not valid YAML: {exc}") from None
     return parse_sweep(data, where=where, base_dir=path.parent, default_name=path.stem,
@@ -295,7 +299,7 @@ def _strategies(value: Any, where: str, base: Path,
                 if resolved is None:
                     raise SweepError(f"{where}: '{key}': strategy file {text!r} not found")
                 try:
-                    spec = yaml.safe_load(resolved.read_text())
+                    spec = safe_yaml.load_file(resolved)
                 except (OSError, yaml.YAMLError) as exc:
                     raise SweepError(f"{where}: '{key}': cannot read {resolved}: {exc}") \
                         from None

@@ -162,7 +162,8 @@ def start_poses(world, n_robots: int, seed: int, params: SimParams,
             raise ValueError(f"starts: {len(starts)} poses given for {n_robots} robots")
         base = [tuple(float(v) for v in s) + ((0.0,) if len(s) == 2 else ()) for s in starts]
     else:
-        generated = world.starts_for(n_robots, np.random.default_rng(start_seed))
+        generated = world.starts_for(n_robots, np.random.default_rng(start_seed),
+                                     robot_radius=params.robot_radius)
         base = [tuple(map(float, s)) for s in generated]
     if params.start_jitter <= 0 and params.start_yaw_jitter <= 0:
         return base

@@ -14,6 +14,8 @@ from typing import Any, Dict, Iterable, Mapping, Tuple
 
 import yaml
 
+from coexplore import safe_yaml
+
 __all__ = ["SimParams", "SCAN_INTEGRATION_POLICIES", "MAP_MODES", "FIDELITY_PROFILES",
            "V1_BEHAVIOUR", "parse_param_overrides"]
 
@@ -42,6 +44,27 @@ V1_BEHAVIOUR: Dict[str, Any] = {"fidelity": "ideal"}
 #: time per simulated second, and the ray caster allocates per beam (1e9 beams: ~24 GB).
 MIN_TIME_STEP = 1e-3
 MAX_LIDAR_BEAMS = 100_000
+#: Upper bounds of the other numbers (issue 11, item 6): every value reaches the C++ core as an
+#: ``int`` or a ``double`` that is turned into cell counts, and a value the core cannot hold
+#: (``inflated_cost_factor=3000000000``) used to surface as a pybind11 TypeError, an absurd one
+#: (``lookahead=1e300``) as an OverflowError. The bounds are far beyond any sensible setting.
+MAX_LENGTH_M = 1e4           #: any length (m): radius, ranges, tolerances, jitter, frontier size
+MAX_SPEED = 1e3              #: m/s and rad/s
+MAX_DURATION_S = 1e9         #: any time (s): periods, timeouts, max_time
+MAX_NOISE = 1e3              #: range noise (m) / actuation noise (fraction)
+MAX_DOWNSAMPLE = 1024        #: coarse wavefront blocks are at most this many cells wide
+#: The planner's step cost is 99 * max(inflated_cost_factor, 10) * max(unknown_cost_factor, 1)
+#: and must stay below its bucket queue of 8192 (include/coexplore/path_planner.h).
+MAX_PLANNER_COST_PRODUCT = (8192 - 99 - 1) // 99
+#: Footprint and inflation discs (robot_radius + inflation_margin) in cells of the world: the
+#: inflation layer stamps a disc of that radius around every wall cell.
+MAX_FOOTPRINT_CELLS = 250
+_LENGTHS = ("robot_radius", "lidar_range_min", "lidar_range_max", "integration_distance",
+            "goal_tolerance", "inflation_margin", "lookahead", "min_frontier_size",
+            "goal_change_tolerance", "blacklist_radius", "start_jitter")
+_DURATIONS = ("time_step", "planning_period", "sample_period", "coverage_period", "max_time",
+              "scan_period", "replan_period", "stuck_timeout", "progress_timeout",
+              "blacklist_timeout", "integration_angle", "goal_yaw_tolerance", "start_yaw_jitter")
 
 
 @dataclass(frozen=True)
@@ -187,6 +210,7 @@ class SimParams:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int) or value < 1:
                 raise ValueError(f"parameter {name} must be an integer >= 1, got {value!r}")
+        self._check_upper_bounds()
         if self.lidar_beams > MAX_LIDAR_BEAMS:
             raise ValueError(f"parameter lidar_beams must be <= {MAX_LIDAR_BEAMS}, got "
                              f"{self.lidar_beams!r}")
@@ -210,6 +234,37 @@ class SimParams:
         for name in ("planning_period", "sample_period", "coverage_period", "scan_period",
                      "replan_period"):
             self.steps(getattr(self, name), name)
+
+    def _check_upper_bounds(self) -> None:
+        """The bounds above (the lower ones and the types are checked by :meth:`validate`)."""
+        limits = [(name, MAX_LENGTH_M, "m") for name in _LENGTHS]
+        limits += [(name, MAX_DURATION_S, "") for name in _DURATIONS]
+        limits += [("max_speed", MAX_SPEED, "m/s"), ("max_turn", MAX_SPEED, "rad/s"),
+                   ("range_noise", MAX_NOISE, "m"), ("actuation_noise", MAX_NOISE, ""),
+                   ("distance_downsample", MAX_DOWNSAMPLE, "cells"),
+                   ("inflated_cost_factor", MAX_PLANNER_COST_PRODUCT, ""),
+                   ("unknown_cost_factor", MAX_PLANNER_COST_PRODUCT, "")]
+        for name, limit, unit in limits:
+            value = getattr(self, name)
+            if abs(value) > limit:
+                raise ValueError(f"parameter {name} must be <= {limit:g}{' ' + unit if unit else ''}"
+                                 f", got {value!r}")
+        product = max(self.inflated_cost_factor, 10) * max(self.unknown_cost_factor, 1)
+        if product > MAX_PLANNER_COST_PRODUCT:
+            raise ValueError("parameters inflated_cost_factor and unknown_cost_factor are too large "
+                             f"for the planner: max(inflated_cost_factor, 10) x "
+                             f"max(unknown_cost_factor, 1) must be <= {MAX_PLANNER_COST_PRODUCT}, "
+                             f"got {product}")
+
+    def check_resolution(self, resolution: float) -> None:
+        """Raise ValueError when these parameters cannot run on a grid of ``resolution`` m/cell:
+        the robot's disc plus its inflation band must span at most ``MAX_FOOTPRINT_CELLS`` cells
+        (else the inflation layer and the footprint checks grow without bound)."""
+        cells = (self.robot_radius + self.inflation_margin) / resolution
+        if not cells <= MAX_FOOTPRINT_CELLS:
+            raise ValueError(f"parameters robot_radius + inflation_margin ({self.inflation_radius:g} m)"
+                             f" span {cells:.3g} cells of {resolution:g} m; at most "
+                             f"{MAX_FOOTPRINT_CELLS} (use a coarser world or a smaller robot)")
 
 
 def _coerce(cls, name: str, value: Any) -> Any:
@@ -240,7 +295,7 @@ def parse_param_overrides(items: Iterable[str]) -> Dict[str, Any]:
         if not sep or not key:
             raise ValueError(f"parameter override {item!r} must look like key=value")
         try:
-            value = yaml.safe_load(text) if text.strip() else ""
+            value = safe_yaml.load(text) if text.strip() else ""
         except yaml.YAMLError:
             value = text
         out[key] = value

@@ -100,6 +100,7 @@ class Simulator:
             raise ValueError("starts: at least one robot start pose is needed")
         self.frame = GridFrame(world.resolution, world.origin)
         res = self.frame.resolution
+        p.check_resolution(res)   # before any C++ object is sized by these numbers
         grid = np.ascontiguousarray(world.grid, dtype=np.int8)
         #: Robots are bodies (block each other, appear in each other's lidar).
         self.solid_robots = p.fidelity == "stage"

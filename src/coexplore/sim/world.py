@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 import os
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, List, Optional, Tuple, Union
@@ -23,6 +24,8 @@ import numpy as np
 import yaml
 from PIL import Image, UnidentifiedImageError
 from scipy import ndimage
+
+from coexplore import safe_yaml
 
 __all__ = ["World", "WorldError", "load_world", "shipped_worlds", "worlds_dir",
            "OCCUPIED_THRESHOLD", "START_SPACING", "START_CLEARANCE"]
@@ -34,6 +37,10 @@ START_CLEARANCE = 0.5            # metres from any solid cell to the generated g
 ROBOT_START_CLEARANCE = 0.3      # metres from any solid cell to each generated start
 MODES = ("trinary", "scale", "raw")
 MAX_ORIGIN_M = 1e9               # |origin x, y| bound (metres)
+#: Largest world image (pixels = cells), checked from the image header before any pixel is
+#: decoded: a 60 kB PNG can claim 100000 x 100000 white pixels (a decompression bomb), and the
+#: simulator keeps several grids of the world's size. 16 M cells is 200 x 200 m at 5 cm.
+MAX_WORLD_CELLS = 16_000_000
 
 Pose = Tuple[float, float, float]
 Cell = Tuple[int, int]
@@ -188,7 +195,8 @@ class World:
 
     # -- start poses ---------------------------------------------------------------------------
     def starts_for(self, n_robots: int,
-                   rng: Union[np.random.Generator, int, None] = None) -> List[Pose]:
+                   rng: Union[np.random.Generator, int, None] = None,
+                   robot_radius: Optional[float] = None) -> List[Pose]:
         """Start poses for ``n_robots``.
 
         With ``starts`` in the file: the first ``n_robots`` of them (an error when there are
@@ -197,6 +205,11 @@ class World:
         lattice points first, each free, ``ROBOT_START_CLEARANCE`` from solid cells and connected
         to the centre), all with one seeded yaw. ``rng`` is a numpy Generator or an int seed
         (default seed 0), so the same seed always gives the same poses.
+
+        Generated starts always fit: the map's edge counts as a wall, and with ``robot_radius``
+        each robot's disc keeps clear of every solid cell and of the edge (the clearances grow
+        beyond ``ROBOT_START_CLEARANCE`` / ``START_CLEARANCE`` and the spacing beyond
+        ``START_SPACING`` when a large radius or a coarse grid needs it).
         """
         if isinstance(n_robots, bool) or not isinstance(n_robots, (int, np.integer)) \
                 or n_robots < 1:
@@ -210,15 +223,33 @@ class World:
             return [tuple(map(float, s)) for s in self.starts[:n_robots]]
         if rng is None or isinstance(rng, (int, np.integer)):
             rng = np.random.default_rng(0 if rng is None else int(rng))
-        return self._generated_starts(n_robots, rng)
+        if robot_radius is not None and not (isinstance(robot_radius, (int, float))
+                                             and math.isfinite(robot_radius) and robot_radius > 0):
+            raise WorldError(f"{self.path}: robot_radius must be a positive number, "
+                             f"got {robot_radius!r}")
+        return self._generated_starts(n_robots, rng, robot_radius)
 
-    def _generated_starts(self, n_robots: int, rng: np.random.Generator) -> List[Pose]:
+    def _generated_starts(self, n_robots: int, rng: np.random.Generator,
+                          robot_radius: Optional[float]) -> List[Pose]:
         free = self.free_mask
-        clearance = ndimage.distance_transform_edt(free) * self.resolution
+        # The border counts as a wall: distances are taken on the grid padded with solid cells
+        # (else a map white to the edge puts robots half outside it).
+        padded = np.pad(free, 1, constant_values=False)
+        clearance = ndimage.distance_transform_edt(padded)[1:-1, 1:-1] * self.resolution
         labels, _ = ndimage.label(free, structure=np.ones((3, 3), dtype=bool))
-        candidates = np.argwhere(clearance >= START_CLEARANCE)
+        # Clearance is measured between cell centres, and a lattice point lies anywhere in its
+        # cell: a disc there stays off every solid cell's square when the clearance exceeds the
+        # radius by two half-diagonals of a cell (plus a rounding margin).
+        robot_clearance, centre_clearance, spacing = (ROBOT_START_CLEARANCE, START_CLEARANCE,
+                                                      START_SPACING)
+        if robot_radius is not None:
+            needed = robot_radius + self.resolution * (math.sqrt(2.0) + 0.01)
+            robot_clearance = max(robot_clearance, needed)
+            centre_clearance = max(centre_clearance, needed)
+            spacing = max(spacing, 2.0 * robot_radius + 2.0 * self.resolution)
+        candidates = np.argwhere(clearance >= centre_clearance)
         if len(candidates) == 0:
-            raise WorldError(f"{self.path}: no free point with {START_CLEARANCE} m clearance "
+            raise WorldError(f"{self.path}: no free point with {centre_clearance:g} m clearance "
                              "to place robots (add 'starts' to the world file)")
         # Lattice offsets (in spacings), nearest first, ties broken by angle for determinism.
         reach = int(math.ceil(math.sqrt(n_robots))) + 2
@@ -230,16 +261,16 @@ class World:
             label = labels[row, col]
             poses: List[Pose] = []
             for i, j in offsets:
-                x, y = cx + i * START_SPACING, cy + j * START_SPACING
+                x, y = cx + i * spacing, cy + j * spacing
                 r, c = self.cell_of(x, y)
                 if (self.in_bounds(r, c) and labels[r, c] == label
-                        and clearance[r, c] >= ROBOT_START_CLEARANCE):
+                        and clearance[r, c] >= robot_clearance):
                     poses.append((float(x), float(y)))
                     if len(poses) == n_robots:
                         yaw = float(rng.uniform(-math.pi, math.pi))
                         return [(x, y, yaw) for x, y in poses]
         raise WorldError(f"{self.path}: could not find room for {n_robots} robots "
-                         f"{START_SPACING} m apart (add 'starts' to the world file)")
+                         f"{spacing:g} m apart (add 'starts' to the world file)")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -301,7 +332,13 @@ def _read_image(path: Path, image_path: Path) -> np.ndarray:
     if not image_path.is_file():
         raise WorldError(f"{path}: field 'image': file {image_path} not found")
     try:
-        with Image.open(image_path) as img:
+        with warnings.catch_warnings(), Image.open(image_path) as img:
+            # PIL warns from 89 M pixels; our own, lower limit below reports it properly.
+            warnings.simplefilter("ignore", Image.DecompressionBombWarning)
+            width, height = img.size
+            if width * height > MAX_WORLD_CELLS:
+                raise WorldError(f"{path}: field 'image': {image_path.name} is {width}x{height} "
+                                 f"pixels, more than the limit of {MAX_WORLD_CELLS} cells")
             img.load()
             if img.mode in ("I;16", "I;16B", "I;16L", "I"):
                 # 16-bit greyscale (e.g. PGM with maxval 65535): scale to 8 bits.
@@ -314,7 +351,12 @@ def _read_image(path: Path, image_path: Path) -> np.ndarray:
                 img = img.convert("RGBA" if "A" in img.getbands() or "transparency" in img.info
                                   else "RGB")
             data = np.asarray(img, dtype=np.float64)
-    except (UnidentifiedImageError, OSError, SyntaxError, ValueError) as exc:
+    except WorldError:
+        raise
+    except Image.DecompressionBombError as exc:   # PIL's own limit, checked in Image.open
+        raise WorldError(f"{path}: field 'image': {image_path.name}: more than the limit of "
+                         f"{MAX_WORLD_CELLS} cells ({exc})") from None
+    except (UnidentifiedImageError, OSError, SyntaxError, ValueError, MemoryError) as exc:
         raise WorldError(f"{path}: field 'image': cannot read {image_path}: {exc}") from None
     if data.ndim == 2:
         data = data[:, :, None]
@@ -361,8 +403,10 @@ def load_world(name_or_path: Union[str, os.PathLike]) -> World:
     """
     path = _resolve(name_or_path)
     try:
-        meta = yaml.safe_load(path.read_text())
-    except (OSError, UnicodeDecodeError) as exc:
+        meta = safe_yaml.load_file(path)
+    except OSError as exc:
+        raise WorldError(f"{path}: cannot read world file: {exc.strerror or exc}") from None
+    except safe_yaml.YAMLLimitError as exc:
         raise WorldError(f"{path}: cannot read world file: {exc}") from None
     except yaml.YAMLError as exc:
         raise WorldError(f"{path}: not valid YAML: {exc}") from None

@@ -1,0 +1,342 @@
+"""Hostile inputs (issue 11): files built to hurt (decompression bombs, oversized images, deeply
+nested and recursive YAML, alias bombs, non-UTF-8), wrong types anywhere, parameter values the
+C++ core cannot hold, generated start poses on any world, and the results store under
+concurrency and change. Every bad input must give a one-line error (exit code 2 from the CLI) in
+bounded time and memory; docs/robustness.md lists the cases with the observed messages."""
+from __future__ import annotations
+
+import math
+import resource
+import struct
+import time
+import zlib
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from PIL import Image
+
+from coexplore import _core, safe_yaml
+from coexplore.cli import main as cli_main
+from coexplore.evaluation.sweep import SweepError, load_sweep
+from coexplore.frontiers import find_frontiers, frontiers_with_distances, wavefront_distances
+from coexplore.sim.engine import start_poses
+from coexplore.sim.params import SimParams
+from coexplore.sim.world import MAX_WORLD_CELLS, World, WorldError, load_world
+
+GOOD_WORLD = "resolution: 0.1\norigin: [0.0, 0.0, 0.0]\nnegate: 0\n"
+
+
+def _one_line_error(capsys) -> str:
+    err = capsys.readouterr().err.strip()
+    assert err and len(err.splitlines()) == 1, err
+    return err
+
+
+def _run_cli(capsys, *argv) -> str:
+    """Run ``coexplore ARGV`` in-process; asserts exit code 2 and a one-line error."""
+    assert cli_main(list(argv)) == 2
+    return _one_line_error(capsys)
+
+
+def _png_chunk(kind: bytes, data: bytes) -> bytes:
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+
+def _bomb_png(path: Path, width: int, height: int, body_rows: int) -> Path:
+    """A greyscale PNG claiming ``width`` x ``height`` white pixels; ``body_rows`` rows of real
+    (highly compressible) data follow, so the file is a few kB."""
+    compressor = zlib.compressobj(9)
+    row = b"\x00" + b"\xff" * width
+    body = b"".join(compressor.compress(row) for _ in range(body_rows)) + compressor.flush()
+    header = struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)
+    path.write_bytes(b"\x89PNG\r\n\x1a\n" + _png_chunk(b"IHDR", header)
+                     + _png_chunk(b"IDAT", body) + _png_chunk(b"IEND", b""))
+    return path
+
+
+def _world_file(tmp_path: Path, image: str, extra: str = "") -> Path:
+    path = tmp_path / "w.yaml"
+    path.write_text(f"image: {image}\n{GOOD_WORLD}{extra}")
+    return path
+
+
+# -- item 3: hostile files -----------------------------------------------------------------------
+
+@pytest.mark.parametrize("width,height,rows", [
+    (5000, 5000, 5000),           # a real bomb: 25 M white pixels in ~25 kB of PNG
+    (100_000, 100_000, 2),        # a header claiming 10**10 pixels (PIL's own bomb error level)
+    (MAX_WORLD_CELLS + 1, 1, 1),  # one pixel over the limit
+])
+def test_decompression_bombs_are_rejected_from_the_header(tmp_path, width, height, rows):
+    _bomb_png(tmp_path / "bomb.png", width, height, rows)
+    world = _world_file(tmp_path, "bomb.png")
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    start = time.perf_counter()
+    with pytest.raises(WorldError, match=r"field 'image': bomb.png.* more than the limit of "
+                                         r"16000000 cells"):
+        load_world(world)
+    assert time.perf_counter() - start < 2.0
+    assert resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before < 50_000   # kB
+
+
+def test_pgm_header_claiming_a_huge_image(tmp_path, capsys):
+    (tmp_path / "huge.pgm").write_bytes(b"P5\n9000 8000\n255\n" + b"\xff" * 64)
+    world = _world_file(tmp_path, "huge.pgm")
+    err = _run_cli(capsys, "run", "--world", str(world), "--out", str(tmp_path / "o"))
+    assert "huge.pgm is 9000x8000 pixels, more than the limit" in err
+
+
+def test_truncated_image_is_a_world_error(tmp_path):
+    noise = np.random.default_rng(0).integers(0, 256, (200, 200), dtype=np.uint8)
+    Image.fromarray(noise).save(tmp_path / "full.png")
+    data = (tmp_path / "full.png").read_bytes()
+    (tmp_path / "cut.png").write_bytes(data[:len(data) // 2])
+    with pytest.raises(WorldError, match="field 'image': cannot read"):
+        load_world(_world_file(tmp_path, "cut.png"))
+
+
+def test_image_at_the_limit_still_loads(tmp_path):
+    Image.new("L", (40, 30), 255).save(tmp_path / "ok.png")
+    world = load_world(_world_file(tmp_path, "ok.png"))
+    assert world.grid.shape == (30, 40) and world.free_mask.all()
+
+
+DEEP = "[" * 100_000 + "]" * 100_000
+BILLION_LAUGHS = "a: &a [x, x, x, x, x, x, x, x, x, x]\n" + "".join(
+    f"{chr(98 + i)}: &{chr(98 + i)} [{', '.join(['*' + chr(97 + i)] * 10)}]\n" for i in range(8))
+
+
+@pytest.mark.parametrize("text,message", [
+    (DEEP, "nested deeper than 64 levels"),
+    ("origin: " + "{a: " * 200 + "1" + "}" * 200, "nested deeper than 64 levels"),
+    (BILLION_LAUGHS, "nodes once its aliases are expanded"),
+    ("a: &a [1, *a]\n", "refers to a node that contains it"),
+    ("a: &a {b: *a}\n", "refers to a node that contains it"),
+    ("a: &x 1\nb: [" + ", ".join(["*x"] * 1001) + "]\n", "more than 1000 aliases"),
+    ("# " + "x" * (5 * 1024 * 1024) + "\n", "larger than 4 MB"),
+])
+def test_yaml_limits(text, message):
+    start = time.perf_counter()
+    with pytest.raises(safe_yaml.YAMLLimitError, match=message):
+        safe_yaml.load(text)
+    assert time.perf_counter() - start < 5.0
+
+
+def test_yaml_within_limits_is_plain_safe_load():
+    text = "a: &a [1, 2, {b: 3.5}]\nc: *a\nd: {e: [x, y]}\n<<: {f: 1}\n"
+    assert safe_yaml.load(text) == yaml.safe_load(text)
+    assert safe_yaml.load("") is None
+
+
+@pytest.mark.parametrize("content,message", [
+    (DEEP, "nested deeper than 64 levels"),
+    (BILLION_LAUGHS, "aliases are expanded"),
+    ("image: &a [*a]\n", "refers to a node that contains it"),
+    (b"image: \xff\xfe.pgm\n", r"not UTF-8 text \(byte 0xff at offset 7\)"),
+    ("image: x.pgm\n" + "#" * (5 * 1024 * 1024), "larger than 4 MB"),
+])
+def test_hostile_world_files(tmp_path, capsys, content, message):
+    path = tmp_path / "w.yaml"
+    path.write_bytes(content if isinstance(content, bytes) else content.encode())
+    with pytest.raises(WorldError, match=message):
+        load_world(path)
+    err = _run_cli(capsys, "run", "--world", str(path), "--out", str(tmp_path / "o"))
+    assert message.split(" (")[0].replace("\\", "") in err.replace("\\", "")
+
+
+SWEEP = "worlds: [maze]\nrobots: [1]\nseeds: 1\nstrategies: [coexplore]\n"
+
+
+@pytest.mark.parametrize("content,message", [
+    (SWEEP + "params: " + "[" * 1000 + "]" * 1000 + "\n", "nested deeper than 64 levels"),
+    (BILLION_LAUGHS.replace("a:", "params:", 1), "aliases are expanded"),
+    (SWEEP + "params: &p {max_time: *p}\n", "refers to a node that contains it"),
+    (SWEEP.encode() + b"description: caf\xe9\n", "not UTF-8 text"),
+    (SWEEP + "params: {[a]: 1}\n", r"while constructing a mapping found unhashable key \(line 5"),
+])
+def test_hostile_sweep_files(tmp_path, capsys, content, message):
+    path = tmp_path / "s.yaml"
+    path.write_bytes(content if isinstance(content, bytes) else content.encode())
+    with pytest.raises(SweepError, match=message):
+        load_sweep(path, check_worlds=False, check_strategies=False)
+    err = _run_cli(capsys, "bench", str(path), "--dry-run", "--db", str(tmp_path / "r.db"))
+    assert err.startswith("coexplore bench: error: ")
+
+
+@pytest.mark.parametrize("content,message", [
+    (b"name: x\nweights: {size: \xff}\n", "not UTF-8 text"),
+    (("name: x\nweights: " + "{a: " * 100 + "1" + "}" * 100 + "\n").encode(), "nested deeper"),
+    (b"name: &n [*n]\n", "refers to a node that contains it"),
+])
+def test_hostile_strategy_files(tmp_path, capsys, content, message):
+    path = tmp_path / "strategy.yaml"
+    path.write_bytes(content)
+    err = _run_cli(capsys, "run", "--world", "maze", "--strategy", str(path),
+                   "--out", str(tmp_path / "o"))
+    assert message in err
+    sweep = tmp_path / "s.yaml"
+    sweep.write_text(SWEEP.replace("[coexplore]", f"[{path}]"))
+    with pytest.raises(SweepError, match=message):
+        load_sweep(sweep)
+
+
+def test_hostile_inline_strategy_and_param(tmp_path, capsys):
+    err = _run_cli(capsys, "run", "--world", "maze", "--out", str(tmp_path / "o"),
+                   "--strategy", "{name: &a [*a]}")
+    assert "refers to a node that contains it" in err
+    err = _run_cli(capsys, "run", "--world", "maze", "--out", str(tmp_path / "o"),
+                   "--param", "max_time=&a [*a]")
+    assert "parameter max_time must be a positive number" in err
+
+
+# -- item 3: wrong types anywhere ----------------------------------------------------------------
+
+@pytest.mark.parametrize("extra,message", [
+    ("image: [a.pgm]\n", "field 'image' is missing"),
+    ("image: {a: 1}\n", "field 'image' is missing"),
+    ("resolution: [0.1]\n", "field 'resolution' must be a number"),
+    ("origin: {x: 1}\n", "field 'origin' must be"),
+    ("origin: [0, [1], 0]\n", "field 'origin' must be"),
+    ("negate: [0]\n", "field 'negate' must be 0 or 1"),
+    ("mode: [trinary]\n", "field 'mode' must be one of"),
+    ("mode: {a: 1}\n", "field 'mode' must be one of"),
+    ("free_thresh: [0.1]\n", "field 'free_thresh' must be a number"),
+    ("starts: {a: 1}\n", "field 'starts' must be a list"),
+    ("starts: [[1, [2], 0]]\n", r"field 'starts\[0\]' must be"),
+    ("starts: [a]\n", r"field 'starts\[0\]' must be"),
+])
+def test_world_fields_of_the_wrong_type(tmp_path, extra, message):
+    Image.new("L", (40, 30), 255).save(tmp_path / "ok.png")
+    lines = {line.split(":")[0]: line for line in
+             f"image: ok.png\n{GOOD_WORLD}".splitlines()}
+    lines[extra.split(":")[0]] = extra.strip()
+    path = tmp_path / "w.yaml"
+    path.write_text("\n".join(lines.values()) + "\n")
+    with pytest.raises(WorldError, match=message):
+        load_world(path)
+
+
+@pytest.mark.parametrize("replace,message", [
+    (("strategies: [coexplore]", "strategies: [{name: x, weights: {size: 1}, "
+                                 "assignment: [hungarian]}]"), "unknown assignment"),
+    (("strategies: [coexplore]", "strategies: [{name: x, weights: {size: 1}, "
+                                 "distance: {a: 1}}]"), "unknown distance"),
+    (("strategies: [coexplore]", "strategies: [[coexplore]]"), "must be a strategy name"),
+    (("strategies: [coexplore]", "strategies: [{base: [coexplore]}]"), "strategy"),
+    (("robots: [1]", "robots: {a: 1}"), "'robots' must be a list"),
+    (("seeds: 1", "seeds: [[1]]"), r"'seeds\[0\]' must be"),
+    (("worlds: [maze]", "worlds: [[maze]]"), r"'worlds\[0\]' must be"),
+    (("seeds: 1", "seeds: 1\nname: {a: 1}"), "'name' must be a non-empty string"),
+    (("seeds: 1", "seeds: 1\nparams: {max_time: [1]}"), "parameter max_time must be"),
+    (("seeds: 1", "seeds: 1\nparams: {fidelity: {a: 1}}"), "parameter fidelity must be one of"),
+])
+def test_sweep_fields_of_the_wrong_type(tmp_path, capsys, replace, message):
+    path = tmp_path / "s.yaml"
+    path.write_text(SWEEP.replace(*replace))
+    err = _run_cli(capsys, "bench", str(path), "--dry-run")
+    assert message.replace("\\", "") in err.replace("\\", "") or __import__("re").search(message, err)
+
+
+# -- item 6: values the C++ core cannot hold -----------------------------------------------------
+
+@pytest.mark.parametrize("override,message", [
+    ("inflated_cost_factor=3000000000", "inflated_cost_factor must be <= 81"),
+    ("unknown_cost_factor=4294967296", "unknown_cost_factor must be <= 81"),
+    ("inflated_cost_factor=50", "too large for the planner"),
+    ("distance_downsample=99999999999", "distance_downsample must be <= 1024"),
+    ("lidar_beams=2147483648", "lidar_beams must be <= 100000"),
+    ("min_frontier_size=1e300", "min_frontier_size must be <= 10000 m"),
+    ("robot_radius=1e300", "robot_radius must be <= 10000 m"),
+    ("robot_radius=100", "span 2e+03 cells"),
+    ("lookahead=1e300", "lookahead must be <= 10000 m"),
+    ("lidar_range_max=1e300", "lidar_range_max must be <= 10000 m"),
+    ("max_speed=1e300", "max_speed must be <= 1000 m/s"),
+    ("stuck_timeout=1e300", "stuck_timeout must be <= 1e+09"),
+    ("max_time=1e300", "max_time must be <= 1e+09"),
+    ("range_noise=1e300", "range_noise must be <= 1000"),
+])
+def test_parameters_beyond_the_core(tmp_path, capsys, override, message):
+    argv = ["run", "--world", "maze", "--robots", "1", "--out", str(tmp_path / "o"),
+            "--param", override]
+    if not override.startswith("max_time"):
+        argv += ["--max-time", "4"]
+    err = _run_cli(capsys, *argv)
+    assert message in err and "TypeError" not in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("call", [
+    lambda g: find_frontiers(g, 2**64),
+    lambda g: find_frontiers(g, 1, occupied_threshold=2**40),
+    lambda g: wavefront_distances(g, [[1, 1]], [[2, 2]], downsample=2**40),
+    lambda g: wavefront_distances(g, [[1, 1]], [[2, 2]], occupied_threshold=True),
+    lambda g: frontiers_with_distances(g, [[1, 1]], min_size=-1),
+    lambda g: frontiers_with_distances(g, [[1, 1]], min_size=1, downsample=0),
+    lambda g: frontiers_with_distances(g, [[1, 1]], min_size=1, downsample=1.5),
+    lambda g: wavefront_distances(g, [[2**40, 1]], [[2, 2]]),
+])
+def test_frontier_wrappers_check_before_the_core(call):
+    grid = np.zeros((6, 6), dtype=np.int8)
+    grid[0, :] = -1
+    with pytest.raises(ValueError):
+        call(grid)
+
+
+# -- item 5: generated start poses always fit --------------------------------------------------
+
+def _random_world(rng: np.random.Generator) -> World:
+    height, width = int(rng.integers(3, 60)), int(rng.integers(3, 60))
+    kind = rng.integers(4)
+    if kind == 0:       # white to the edge
+        grid = np.zeros((height, width), dtype=np.int8)
+    elif kind == 1:     # random walls and unknown
+        grid = rng.choice(np.array([0, 0, 0, 0, 100, -1], dtype=np.int8), size=(height, width))
+    else:               # rooms: random rectangles of wall, some touching the edge
+        grid = np.zeros((height, width), dtype=np.int8)
+        for _ in range(int(rng.integers(0, 6))):
+            r, c = int(rng.integers(height)), int(rng.integers(width))
+            grid[r:r + int(rng.integers(1, 4)), c:c + int(rng.integers(1, 20))] = 100
+    resolution = float(rng.choice([0.05, 0.07, 0.1, 0.25, 0.5]))
+    origin = (float(rng.uniform(-5, 5)), float(rng.uniform(-5, 5)), 0.0)
+    return World(name="random", path=Path("random.yaml"), grid=grid, resolution=resolution,
+                 origin=origin)
+
+
+def test_generated_starts_fit_on_every_seed_and_world():
+    """Property: for random worlds (incl. white to the edge), robot counts, radii and seeds,
+    generated starts either do not exist (a WorldError naming why) or every robot's disc is
+    inside the map, clear of solid cells and of every other robot."""
+    rng = np.random.default_rng(11)
+    placed = refused = 0
+    for case in range(300):
+        world = _random_world(rng)
+        n_robots = int(rng.integers(1, 6))
+        radius = float(rng.choice([0.05, 0.18, 0.3, 0.6]))
+        params = SimParams(robot_radius=radius)
+        seed = int(rng.integers(2**32))
+        try:
+            starts = start_poses(world, n_robots, seed, params)
+        except WorldError as exc:
+            assert "starts" in str(exc)
+            refused += 1
+            continue
+        placed += 1
+        checker = _core.FootprintChecker(np.ascontiguousarray(world.grid), world.resolution)
+        for x, y, yaw in starts:
+            gx, gy = x - world.origin[0], y - world.origin[1]
+            assert not checker.collides(gx, gy, radius), (case, world.grid.shape, x, y, radius)
+            assert math.isfinite(yaw)
+        for i in range(n_robots):
+            for j in range(i):
+                assert math.dist(starts[i][:2], starts[j][:2]) >= 2 * radius, case
+    assert placed > 100 and refused > 10     # both outcomes were exercised
+
+
+def test_white_to_the_edge_map_every_seed(tmp_path):
+    Image.new("L", (24, 24), 255).save(tmp_path / "white.png")      # 2.4 m square, no walls
+    world = load_world(_world_file(tmp_path, "white.png"))
+    checker = _core.FootprintChecker(np.ascontiguousarray(world.grid), world.resolution)
+    for seed in range(200):
+        for x, y, _ in start_poses(world, 1, seed, SimParams()):
+            assert not checker.collides(x, y, 0.18), seed
