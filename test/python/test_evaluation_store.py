@@ -1,5 +1,4 @@
 """The SQLite store and the normalisation of engine results."""
-import sqlite3
 
 import numpy as np
 import pytest
@@ -42,9 +41,10 @@ def test_record_and_read_back(tmp_path):
 
 def test_unique_key_and_atomic_transaction(tmp_path):
     with ResultStore(tmp_path / "r.sqlite") as store:
-        store.record(RUN, SUMMARY, SAMPLES)
-        with pytest.raises(sqlite3.IntegrityError):
-            store.record(RUN, SUMMARY, SAMPLES)
+        first = store.record(RUN, SUMMARY, SAMPLES)
+        # The same run stored again (another process finished it too) keeps the first row.
+        assert store.record(RUN, SUMMARY, SAMPLES) == first
+        assert store.count() == 1
         # A sample that cannot be written (no time) rolls back its run row too.
         other = RunSpec(**{**RUN.__dict__, "seed": 4})
         with pytest.raises(Exception):

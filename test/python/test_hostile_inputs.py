@@ -340,3 +340,261 @@ def test_white_to_the_edge_map_every_seed(tmp_path):
     for seed in range(200):
         for x, y, _ in start_poses(world, 1, seed, SimParams()):
             assert not checker.collides(x, y, 0.18), seed
+
+
+# -- item 4: the results store under concurrency and change -------------------------------------
+
+import hashlib  # noqa: E402
+import os  # noqa: E402
+import signal  # noqa: E402
+import sqlite3  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+
+from coexplore.evaluation.cli import bench_main, report_main  # noqa: E402
+from coexplore.evaluation.store import ResultStore, StoreError  # noqa: E402
+
+SYNTHETIC = "coexplore.evaluation.synthetic:synthetic_run"
+REPO = Path(__file__).resolve().parents[2]
+
+
+def _sweep(tmp_path: Path, name: str, seeds: int = 4, worlds: str = "[maze, office]",
+           sleep: float = 0.0, strategies: str = "[coexplore, nextfrontier]") -> Path:
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(f"name: {name}\nworlds: {worlds}\nstrategies: {strategies}\n"
+                    f"robots: [2, 3]\nseeds: {seeds}\nparams: {{sleep: {sleep}}}\n")
+    return path
+
+
+def _bench(*argv) -> subprocess.Popen:
+    return subprocess.Popen([sys.executable, "-m", "coexplore.cli", "bench", *map(str, argv),
+                             "--engine", SYNTHETIC, "--no-progress"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def _rows(db: Path):
+    with ResultStore(db, readonly=True) as store:
+        return store.runs(status=None)
+
+
+def _sha(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def test_concurrent_bench_processes_on_one_database(tmp_path):
+    """Three bench processes (two of the same sweep, one of an overlapping one, local worker
+    pools) at once: all succeed, every run stored once with its samples, nothing lost."""
+    db = tmp_path / "r.sqlite"
+    a = _sweep(tmp_path, "a", seeds=6, sleep=0.01)
+    b = _sweep(tmp_path, "b", seeds=8, sleep=0.01)      # seeds 0..5 overlap with a
+    procs = [_bench(a, "--db", db, "--workers", "2"), _bench(a, "--db", db, "--workers", "1"),
+             _bench(b, "--db", db, "--workers", "2")]
+    for proc in procs:
+        out, err = proc.communicate(timeout=240)
+        assert proc.returncode == 0, err
+    rows = _rows(db)
+    keys = [(r["world"], r["strategy"], r["n_robots"], r["seed"]) for r in rows]
+    assert len(keys) == len(set(keys)) == 2 * 2 * 2 * 8          # b's runs, a's included
+    assert all(r["status"] == "ok" for r in rows)
+    with ResultStore(db, readonly=True) as store:
+        assert len(store.runs(sweep="a")) == 2 * 2 * 2 * 6
+        assert len(store.runs(sweep="b")) == 2 * 2 * 2 * 8
+        samples = store.samples([r["id"] for r in rows])
+        assert all(samples.get(r["id"]) for r in rows)
+        assert store.conn.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+
+
+def test_run_key_is_the_content_of_its_inputs(tmp_path, capsys):
+    """Edited world (image bytes, YAML) or strategy file: rerun and replaced; unchanged: skipped."""
+    Image.new("L", (60, 60), 255).save(tmp_path / "room.png")
+    world = tmp_path / "room.yaml"
+    world.write_text("image: room.png\nresolution: 0.1\norigin: [0, 0, 0]\n")
+    strategy = tmp_path / "mine.yaml"
+    strategy.write_text("name: mine\nweights: {size: 1, rank: 1, dist: 1}\n")
+    sweep = _sweep(tmp_path, "s", seeds=2, worlds=f"[{world}]",
+                   strategies=f"[coexplore, {strategy}]")
+    db = tmp_path / "r.sqlite"
+
+    def bench() -> str:
+        assert bench_main([str(sweep), "--db", str(db), "--engine", SYNTHETIC, "--workers", "1",
+                           "--no-progress"]) == 0
+        return capsys.readouterr().err
+
+    assert "8 runs: 8 done, 0 failed, 0 already stored" in bench()
+    assert "8 runs: 0 done, 0 failed, 8 already stored" in bench()
+    image = Image.new("L", (60, 60), 255)
+    image.putpixel((5, 5), 0)
+    image.save(tmp_path / "room.png")                      # same path, new bytes
+    assert "8 runs: 8 done, 0 failed, 0 already stored" in bench()
+    world.write_text(world.read_text() + "negate: 0\n")     # the YAML changed
+    assert "8 runs: 8 done" in bench()
+    strategy.write_text("name: mine\nweights: {size: 2, rank: 1, dist: 1}\n")
+    assert "8 runs: 4 done, 0 failed, 4 already stored" in bench()   # only 'mine' reruns
+    assert "8 runs: 0 done, 0 failed, 8 already stored" in bench()
+    assert len(_rows(db)) == 12     # worlds replaced in place; the old 'mine' spec is another key
+    with ResultStore(db, readonly=True) as store:
+        current = store.runs(sweep="s")
+    assert len(current) == 8 and {r["strategy_spec"]["weights"]["size"] for r in current
+                                  if r["strategy"] == "mine"} == {2}
+
+
+def test_two_sweep_names_over_the_same_runs_both_report(tmp_path, capsys):
+    db = tmp_path / "r.sqlite"
+    for name in ("first", "second"):
+        assert bench_main([str(_sweep(tmp_path, name, seeds=2)), "--db", str(db), "--engine",
+                           SYNTHETIC, "--workers", "1", "--no-progress"]) == 0
+    assert "16 already stored" in capsys.readouterr().err
+    with ResultStore(db, readonly=True) as store:
+        assert store.sweeps() == ["first", "second"]
+        assert len(store.runs(sweep="first")) == len(store.runs(sweep="second")) == 16
+    for name in ("first", "second"):
+        assert report_main(["--db", str(db), "--out", str(tmp_path / name), "--sweep", name,
+                            "--no-plots"]) == 0
+        assert (tmp_path / name / "README.md").read_text().startswith(
+            f"# Evaluation report: {name}\n")
+
+
+def _foreign_db(path: Path) -> Path:
+    conn = sqlite3.connect(path)
+    conn.execute("CREATE TABLE users (id INTEGER PRIMARY KEY, name TEXT)")
+    conn.execute("INSERT INTO users (name) VALUES ('alice')")
+    conn.commit()
+    conn.close()
+    return path
+
+
+@pytest.mark.parametrize("command", ["bench", "dry-run", "report"])
+def test_foreign_database_is_never_modified(tmp_path, capsys, command):
+    db = _foreign_db(tmp_path / "theirs.sqlite")
+    before = _sha(db)
+    sweep = _sweep(tmp_path, "s", seeds=1)
+    if command == "report":
+        code = report_main(["--db", str(db), "--out", str(tmp_path / "rep")])
+    else:
+        code = bench_main([str(sweep), "--db", str(db), "--engine", SYNTHETIC, "--no-progress"]
+                          + (["--dry-run"] if command == "dry-run" else []))
+    assert code == 2
+    err = _one_line_error(capsys)
+    assert "not a coexplore results database (it holds the tables users)" in err
+    assert _sha(db) == before
+
+
+def test_newer_schema_is_refused(tmp_path):
+    db = tmp_path / "r.sqlite"
+    ResultStore(db).close()
+    conn = sqlite3.connect(db)
+    conn.execute("UPDATE meta SET value = '99' WHERE key = 'schema_version'")
+    conn.commit()
+    conn.close()
+    before = _sha(db)
+    with pytest.raises(StoreError, match="schema 99, newer than"):
+        ResultStore(db)
+    assert _sha(db) == before
+
+
+def test_schema_1_database_is_migrated_and_its_runs_rerun(tmp_path, capsys):
+    from coexplore.evaluation import store as store_module
+    db = tmp_path / "v1.sqlite"
+    conn = sqlite3.connect(db)
+    conn.executescript(store_module._SCHEMA)      # schema 1 is the base tables
+    conn.execute("INSERT INTO meta VALUES ('schema_version', '1')")
+    conn.commit()
+    conn.close()
+    sweep = _sweep(tmp_path, "s", seeds=1)
+    assert bench_main([str(sweep), "--db", str(db), "--engine", SYNTHETIC, "--workers", "1",
+                       "--no-progress"]) == 0
+    assert "8 done" in capsys.readouterr().err
+    with ResultStore(db, readonly=True) as store:
+        assert store._meta("schema_version") == "2" and len(store.runs(sweep="s")) == 8
+
+
+@pytest.mark.skipif(os.geteuid() != 0 or not Path("/usr/bin/setpriv").exists(),
+                    reason="needs root to drop to another user (root ignores file modes)")
+def test_read_only_database():
+    import shutil
+    import tempfile
+    tmp_path = Path(tempfile.mkdtemp(prefix="coexplore-ro-", dir="/tmp"))  # readable by nobody
+    try:
+        _read_only_database(tmp_path)
+    finally:
+        shutil.rmtree(tmp_path)
+
+
+def _read_only_database(tmp_path: Path):
+    db = tmp_path / "r.sqlite"
+    assert bench_main([str(_sweep(tmp_path, "s", seeds=1)), "--db", str(db), "--engine",
+                       SYNTHETIC, "--workers", "1", "--no-progress"]) == 0
+    before = _sha(db)
+    os.chmod(tmp_path, 0o755)
+    os.chmod(db, 0o444)
+    more = _sweep(tmp_path, "more", seeds=2)
+    os.chmod(more, 0o444)
+    env = dict(os.environ, HOME="/tmp")
+    proc = subprocess.run(["/usr/bin/setpriv", "--reuid=65534", "--regid=65534",
+                           "--clear-groups", sys.executable, "-m", "coexplore.cli", "bench",
+                           str(more), "--db", str(db), "--engine", SYNTHETIC, "--no-progress"],
+                          capture_output=True, text=True, env=env, timeout=120)
+    assert proc.returncode == 2, proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1
+    assert "readonly database" in proc.stderr
+    assert _sha(db) == before
+
+
+def test_full_disk_is_a_one_line_error_and_keeps_what_was_stored(tmp_path, capsys, monkeypatch):
+    from coexplore.evaluation import store as store_module
+    original = store_module.ResultStore.__init__
+
+    def small_disk(self, *args, **kwargs):
+        original(self, *args, **kwargs)
+        if not self.readonly:
+            pages = self.conn.execute("PRAGMA page_count").fetchone()[0]
+            self.conn.execute(f"PRAGMA max_page_count = {pages + 3}")
+    monkeypatch.setattr(store_module.ResultStore, "__init__", small_disk)
+    db = tmp_path / "r.sqlite"
+    code = bench_main([str(_sweep(tmp_path, "s", seeds=30)), "--db", str(db), "--engine",
+                       SYNTHETIC, "--workers", "1", "--no-progress"])
+    assert code == 2
+    err = _one_line_error(capsys)
+    assert "cannot write the results: database or disk is full" in err
+    monkeypatch.undo()
+    with ResultStore(db, readonly=True) as store:
+        stored = store.count()
+        assert 0 < stored < 240
+        assert store.conn.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+        assert all(store.samples([r["id"] for r in store.runs()]).values())
+
+
+def _children(pid: int):
+    out = subprocess.run(["ps", "-o", "pid=", "--ppid", str(pid)], capture_output=True,
+                         text=True).stdout
+    return [int(p) for p in out.split()]
+
+
+def _alive(pid: int) -> bool:
+    try:
+        with open(f"/proc/{pid}/stat") as handle:
+            return handle.read().split(")")[-1].split()[0] != "Z"
+    except FileNotFoundError:
+        return False
+
+
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM])
+def test_killing_the_parent_kills_its_workers(tmp_path, sig):
+    proc = _bench(_sweep(tmp_path, "s", seeds=4, sleep=30), "--db", tmp_path / "r.sqlite",
+                  "--workers", "2")
+    deadline = time.time() + 60
+    workers = []
+    while time.time() < deadline and len(workers) < 2:
+        workers = [p for p in _children(proc.pid) if _alive(p)]
+        time.sleep(0.2)
+    assert len(workers) >= 2
+    time.sleep(1.0)
+    proc.send_signal(sig)
+    proc.wait(timeout=30)
+    deadline = time.time() + 10
+    while time.time() < deadline and any(_alive(p) for p in workers):
+        time.sleep(0.1)
+    orphans = [p for p in workers if _alive(p)]
+    for pid in orphans:      # do not leave them running when the test fails
+        os.kill(pid, signal.SIGKILL)
+    assert not orphans

@@ -80,7 +80,7 @@ def bench_main(argv: Optional[Sequence[str]] = None) -> int:
     """``coexplore bench SWEEP.yaml [--db F] [--workers N] [--scheduler ADDR] ...``."""
     from coexplore.evaluation.runner import (engine_param_names, resolve_callable,
                                              run_sweep)
-    from coexplore.evaluation.store import ResultStore
+    from coexplore.evaluation.store import ResultStore, StoreError
     from coexplore.evaluation.sweep import SweepError, load_sweep
 
     prog = "coexplore bench"
@@ -120,9 +120,15 @@ def bench_main(argv: Optional[Sequence[str]] = None) -> int:
 
     if args.dry_run:
         stored = set()
-        if Path(args.db).is_file():     # a dry run never creates the database
-            with ResultStore(args.db) as store:
-                stored = store.keys()
+        if Path(args.db).is_file():     # a dry run never creates or changes the database
+            try:
+                with ResultStore(args.db, readonly=True) as store:
+                    stored = store.keys()
+            except StoreError as exc:
+                if "no results" not in str(exc):
+                    return _error(prog, f"--db {exc}")
+            except sqlite3.Error as exc:
+                return _error(prog, f"--db {args.db}: not a usable results database: {exc}")
         runs = sweep.runs()
         pending = sum(r.key() not in stored for r in runs)
         print(f"sweep {sweep.name!r}: {len(sweep.worlds)} worlds x {len(sweep.strategies)} "
@@ -138,12 +144,19 @@ def bench_main(argv: Optional[Sequence[str]] = None) -> int:
     try:
         with ResultStore(args.db) as store:
             store.keys()
+    except StoreError as exc:
+        return _error(prog, f"--db {exc}")
     except (sqlite3.Error, OSError) as exc:
         return _error(prog, f"--db {args.db}: not a usable results database: {exc}")
     try:
         outcome = run_sweep(sweep, args.db, workers=args.workers, scheduler=args.scheduler,
                             run_fn=run_fn, progress=not args.no_progress,
                             retry_failed=args.retry_failed, limit=args.limit)
+    except StoreError as exc:
+        return _error(prog, f"--db {exc}")
+    except sqlite3.Error as exc:   # e.g. the disk filled up: what was stored stays stored
+        return _error(prog, f"--db {args.db}: cannot write the results: {exc} (the runs "
+                            "stored before are kept; rerun to continue)")
     except OSError as exc:
         return _error(prog, f"cannot reach the scheduler or database: {exc}")
     print(f"{prog}: {outcome.line()}", file=sys.stderr)

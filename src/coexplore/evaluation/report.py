@@ -79,7 +79,7 @@ class _Data:
     """The runs of a database, grouped, with the metric evaluated."""
 
     def __init__(self, db: Path, metric: Metric, sweep: Optional[str]):
-        with ResultStore(db) as store:
+        with ResultStore(db, readonly=True) as store:   # a report never writes the database
             self.ok = store.runs(status=STATUS_OK, sweep=sweep)
             self.failed = store.runs(status=STATUS_FAILED, sweep=sweep)
             self.samples = store.samples([r["id"] for r in self.ok])

@@ -12,8 +12,10 @@ picklable (a module-level function) to reach worker processes.
 from __future__ import annotations
 
 import functools
+import hashlib
 import importlib
 import os
+import signal
 import socket
 import sys
 import time
@@ -30,10 +32,14 @@ from coexplore.evaluation.store import STATUS_FAILED, ResultStore
 from coexplore.evaluation.sweep import RunSpec, Sweep, load_sweep, parse_sweep
 
 __all__ = ["run_sweep", "engine_run", "engine_param_names", "resolve_callable", "SweepOutcome",
-           "default_workers"]
+           "default_workers", "inputs_digest", "ENGINE_VERSION"]
 
 RunFn = Callable[[RunSpec], Any]
 MAX_ERROR_CHARS = 8000
+#: Part of every run's inputs digest. Behaviour changes come with a parameter (see
+#: ``coexplore.sim.params.V1_BEHAVIOUR``), which the digest holds with every default; bump this
+#: when a change alters results without one, so stored runs are rerun.
+ENGINE_VERSION = "2"
 
 
 @dataclass
@@ -124,7 +130,78 @@ def default_workers() -> int:
         return max(1, os.cpu_count() or 1)
 
 
+# -- what a run depends on ----------------------------------------------------------------------
+
+def _file_digest(path: Path) -> str:
+    digest = hashlib.sha256()
+    with open(path, "rb") as handle:
+        for block in iter(lambda: handle.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def _world_digest(world_ref: str) -> str:
+    """The bytes of the world file and its image (not the path: an edited world is rerun)."""
+    from coexplore.sim.world import load_world
+    world = load_world(world_ref)
+    parts = [_file_digest(Path(world.path))]
+    if getattr(world, "image_path", None):
+        parts.append(_file_digest(Path(world.image_path)))
+    return ":".join(parts)
+
+
+def inputs_digest(run: RunSpec, run_fn: Optional[RunFn] = None,
+                  world_digests: Optional[Dict[str, str]] = None) -> str:
+    """A digest of the content of everything ``run`` depends on: the world file and image bytes,
+    the strategy resolved to its full spec (a named strategy whose definition changed is another
+    input), every parameter with its default (for the in-process engine), the engine (its version,
+    or the ``--engine`` callable's name) and the run's robots and seed. ``world_digests`` caches
+    the world part per world reference (within one sweep)."""
+    from coexplore.evaluation.sweep import canonical_json
+    default_engine = run_fn is None or run_fn is engine_run
+    cache = {} if world_digests is None else world_digests
+    if run.world_ref not in cache:
+        try:
+            cache[run.world_ref] = _world_digest(run.world_ref)
+        except (OSError, ValueError):   # an engine of its own may take other world references
+            cache[run.world_ref] = f"ref:{run.world_ref}"
+    world = cache[run.world_ref]
+    try:
+        from coexplore.allocation import get_strategy
+        strategy: Any = get_strategy(run.strategy_spec).to_spec()
+    except (ImportError, ValueError):
+        strategy = run.strategy_spec
+    params: Any = run.params
+    if default_engine:
+        from coexplore.sim.params import SimParams
+        try:
+            params = SimParams.from_overrides(run.params).as_dict()
+        except ValueError:
+            params = run.params
+    engine = ENGINE_VERSION if default_engine else \
+        f"{getattr(run_fn, '__module__', '?')}:{getattr(run_fn, '__qualname__', repr(run_fn))}"
+    text = canonical_json({"world": world, "strategy": strategy, "params": params,
+                           "engine": engine, "n_robots": run.n_robots, "seed": run.seed})
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
 # -- one run, in a worker -----------------------------------------------------------------------
+
+_PR_SET_PDEATHSIG = 1
+
+
+def _worker_init(parent: int) -> None:
+    """In each local worker: die with the parent. A sweep killed with SIGKILL or SIGTERM (no
+    Python cleanup) used to leave its workers running episodes for nobody."""
+    try:
+        import ctypes
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    except (OSError, AttributeError):  # pragma: no cover - not Linux: the check below only
+        pass
+    if os.getppid() != parent:    # the parent died before prctl took effect
+        os._exit(1)
+
 
 def _execute(run_fn: RunFn, run: RunSpec) -> Dict[str, Any]:
     """Run and normalise; never raises for a failing run (the failure is returned)."""
@@ -168,11 +245,21 @@ def run_sweep(sweep: Union[Sweep, str, os.PathLike, Mapping[str, Any]],
         sweep = load_sweep(sweep)
     run_fn = run_fn or engine_run
     runs = sweep.runs()
+    _load_world.cache_clear()    # a world edited since an earlier sweep in this process
+    world_digests: Dict[str, str] = {}
+    digests = {run.key(): inputs_digest(run, run_fn, world_digests) for run in runs}
     with ResultStore(db) as store:
-        existing = store.existing()
-        pending = [r for r in runs
-                   if r.key() not in existing
-                   or (retry_failed and existing[r.key()] == STATUS_FAILED)]
+        existing = store.stored()
+
+        def is_pending(run: RunSpec) -> bool:
+            if run.key() not in existing:
+                return True
+            status, inputs = existing[run.key()]
+            return inputs != digests[run.key()] or (retry_failed and status == STATUS_FAILED)
+        pending = [r for r in runs if is_pending(r)]
+        # The sweep's runs are those of its file as it is now: runs stored already (maybe by a
+        # sweep of another name) join it, stale ones leave it until they are rerun.
+        store.set_sweep(sweep.name, digests)
         skipped = len(runs) - len(pending)
         if limit is not None:
             pending = pending[:max(0, int(limit))]
@@ -180,9 +267,12 @@ def run_sweep(sweep: Union[Sweep, str, os.PathLike, Mapping[str, Any]],
         bar = _progress(len(pending), progress, sweep.name)
 
         def write(run: RunSpec, outcome: Mapping[str, Any]) -> None:
+            # Replace what this process saw stored (a retried failure, changed inputs); a row
+            # another process wrote meanwhile is handled by record().
             store.record(run, summary=outcome.get("summary"), samples=outcome.get("samples", ()),
                          error=outcome.get("error"), run_wall_time=outcome.get("run_wall_time"),
-                         host=outcome.get("host"), replace=run.key() in existing)
+                         host=outcome.get("host"), replace=run.key() in existing,
+                         inputs=digests[run.key()])
             counts["failed" if outcome.get("error") else "done"] += 1
             bar.set_postfix(done=counts["done"], failed=counts["failed"], refresh=False)
             bar.update(1)
@@ -219,7 +309,8 @@ def _run_local(pending: Iterable[RunSpec], run_fn: RunFn, workers: int,
         source = suspects if isolated else queue
         window = 1 if isolated else workers
         broken: List[RunSpec] = []
-        with ProcessPoolExecutor(max_workers=window) as pool:
+        with ProcessPoolExecutor(max_workers=window, initializer=_worker_init,
+                                 initargs=(os.getpid(),)) as pool:
             in_flight: Dict[Any, RunSpec] = {}
             pool_ok = True
             while pool_ok and (source or in_flight):

@@ -9,6 +9,15 @@ have no column). ``samples`` holds the 5 s series of each run.
 Each run is written in its own transaction (the run row and all its samples, or nothing), and only
 the sweep's parent process writes, so killing a sweep at any moment leaves no partial or duplicate
 rows; rerunning skips the keys already present.
+
+Issue 11 (schema 2): each run also records ``inputs``, a digest of the content of everything it
+depends on (world file and image bytes, the resolved strategy spec, all parameters, the engine
+version; see ``coexplore.evaluation.runner.inputs_digest``): a stored run whose inputs changed is
+rerun and replaced, an unchanged one is skipped. ``run_sweeps`` records every sweep a run belongs to,
+so two sweeps over the same runs both report them. Several processes may write one database at once:
+every write is one ``BEGIN IMMEDIATE`` transaction that re-reads the key inside it, so a run finished
+by two processes is stored once. A database that is not ours (tables but no coexplore ``meta``) or
+of a newer schema is refused before anything is written to it.
 """
 from __future__ import annotations
 
@@ -21,9 +30,9 @@ from typing import Any, Dict, Iterable, List, Mapping, Optional, Set, Tuple, Uni
 from coexplore.evaluation.records import SUMMARY_FIELDS
 from coexplore.evaluation.sweep import RunSpec, _json_default, canonical_json
 
-__all__ = ["ResultStore", "SCHEMA_VERSION"]
+__all__ = ["ResultStore", "StoreError", "SCHEMA_VERSION"]
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
 STATUS_OK, STATUS_FAILED = "ok", "failed"
 
 _SQL_TYPES = {"real": "REAL", "int": "INTEGER", "json": "TEXT"}
@@ -63,6 +72,55 @@ CREATE TABLE IF NOT EXISTS samples (
 CREATE INDEX IF NOT EXISTS runs_group ON runs (world, strategy, n_robots);
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT);
 """
+#: Schema 2 (issue 11): the inputs digest and the sweeps each run belongs to.
+_SCHEMA_2 = """
+CREATE TABLE IF NOT EXISTS run_sweeps (
+    run_id INTEGER NOT NULL REFERENCES runs(id) ON DELETE CASCADE,
+    sweep TEXT NOT NULL,
+    PRIMARY KEY (run_id, sweep)
+);
+INSERT OR IGNORE INTO run_sweeps (run_id, sweep) SELECT id, sweep FROM runs;
+"""
+
+
+class StoreError(ValueError):
+    """The database cannot be used as a results store (not ours, newer, unreadable); the message
+    says why. Nothing has been written to it."""
+
+
+def _check_ours(path: Path) -> bool:
+    """Whether ``path`` holds a coexplore results database (``False``: a new, empty one). Opens it
+    read-only; raises :class:`StoreError` for a foreign or newer database."""
+    if not path.exists() or (path.is_file() and path.stat().st_size == 0):
+        return False
+    if not path.is_file():
+        raise StoreError(f"{path}: not a usable results database: not a file")
+    try:
+        conn = sqlite3.connect(f"file:{path}?mode=ro", uri=True, timeout=60.0)
+    except sqlite3.Error as exc:
+        raise StoreError(f"{path}: not a usable results database: {exc}") from None
+    try:
+        tables = {r[0] for r in conn.execute(
+            "SELECT name FROM sqlite_master WHERE type = 'table'")}
+        if not tables:
+            return False
+        version = None
+        if "meta" in tables:
+            row = conn.execute("SELECT value FROM meta WHERE key = 'schema_version'").fetchone()
+            version = row[0] if row else None
+    except sqlite3.Error as exc:
+        raise StoreError(f"{path}: not a usable results database: {exc}") from None
+    finally:
+        conn.close()
+    if version is None or "runs" not in tables:
+        listed = ", ".join(sorted(tables)[:5])
+        raise StoreError(f"{path}: not a coexplore results database (it holds the tables "
+                         f"{listed}); refusing to write to it")
+    if not str(version).isdigit() or int(version) > SCHEMA_VERSION:
+        raise StoreError(f"{path}: results database of schema {version}, newer than this "
+                         f"coexplore's {SCHEMA_VERSION}; refusing to write to it")
+    return True
+
 
 Key = Tuple[str, str, int, int, str]
 
@@ -74,17 +132,63 @@ def _dumps(value: Any) -> Optional[str]:
 class ResultStore:
     """Results database at ``path`` (created on first use). Usable as a context manager."""
 
-    def __init__(self, path: Union[str, os.PathLike], timeout: float = 60.0):
+    def __init__(self, path: Union[str, os.PathLike], timeout: float = 60.0,
+                 readonly: bool = False):
+        """``readonly``: open an existing store for reading only (reports): nothing is created,
+        migrated or written. Raises :class:`StoreError` for a database that is not ours."""
         self.path = Path(path)
+        self.readonly = readonly
+        ours = _check_ours(self.path)
+        if readonly:
+            if not ours:
+                raise StoreError(f"{self.path}: no results in this database")
+            self.conn = sqlite3.connect(f"file:{self.path}?mode=ro", uri=True, timeout=timeout)
+            self.conn.row_factory = sqlite3.Row
+            self._version = int(self._meta("schema_version") or 1)
+            return
         if self.path.parent and not self.path.parent.exists():
             self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.conn = sqlite3.connect(str(self.path), timeout=timeout)
+        # isolation_level=None: transactions are explicit (BEGIN IMMEDIATE takes the write lock
+        # before anything is read, so concurrent writers serialise instead of failing).
+        self.conn = sqlite3.connect(str(self.path), timeout=timeout, isolation_level=None)
         self.conn.row_factory = sqlite3.Row
         self.conn.execute("PRAGMA foreign_keys = ON")
-        with self.conn:
-            self.conn.executescript(_SCHEMA)
+        with self._write():
+            for statement in _SCHEMA.split(";"):
+                if statement.strip():
+                    self.conn.execute(statement)
             self.conn.execute("INSERT OR IGNORE INTO meta (key, value) VALUES (?, ?)",
                               ("schema_version", str(SCHEMA_VERSION)))
+            columns = {r[1] for r in self.conn.execute("PRAGMA table_info(runs)")}
+            if "inputs" not in columns:
+                self.conn.execute("ALTER TABLE runs ADD COLUMN inputs TEXT")
+            for statement in _SCHEMA_2.split(";"):
+                if statement.strip():
+                    self.conn.execute(statement)
+            self.conn.execute("UPDATE meta SET value = ? WHERE key = 'schema_version'",
+                              (str(SCHEMA_VERSION),))
+        self._version = SCHEMA_VERSION
+
+    def _meta(self, key: str) -> Optional[str]:
+        row = self.conn.execute("SELECT value FROM meta WHERE key = ?", (key,)).fetchone()
+        return row[0] if row else None
+
+    def _write(self):
+        """A write transaction (``with store._write(): ...``) holding the database's write lock
+        from its first statement on."""
+        store = self
+
+        class _Transaction:
+            def __enter__(self):
+                store.conn.execute("BEGIN IMMEDIATE")
+
+            def __exit__(self, kind, *rest):
+                if kind is None:
+                    store.conn.execute("COMMIT")
+                elif store.conn.in_transaction:   # SQLite may have rolled back itself (disk full)
+                    store.conn.execute("ROLLBACK")
+                return False
+        return _Transaction()
 
     # -- context manager -------------------------------------------------------------------------
     def close(self) -> None:
@@ -100,19 +204,47 @@ class ResultStore:
     # -- writing ---------------------------------------------------------------------------------
     def existing(self) -> Dict[Key, str]:
         """Key -> status of every run in the store."""
+        return {key: status for key, (status, _) in self.stored().items()}
+
+    def stored(self) -> Dict[Key, Tuple[str, Optional[str]]]:
+        """Key -> (status, inputs digest or None for runs stored before schema 2)."""
+        inputs = "inputs" if self._version >= 2 else "NULL"
         rows = self.conn.execute(
-            "SELECT world_ref, strategy_spec, n_robots, seed, overrides, status FROM runs")
-        return {(r[0], r[1], int(r[2]), int(r[3]), r[4]): r[5] for r in rows}
+            f"SELECT world_ref, strategy_spec, n_robots, seed, overrides, status, {inputs} "
+            "FROM runs")
+        return {(r[0], r[1], int(r[2]), int(r[3]), r[4]): (r[5], r[6]) for r in rows}
+
+    def set_sweep(self, sweep: str, current: Mapping[Key, Optional[str]]) -> int:
+        """Make ``sweep``'s runs the stored runs of ``current`` (key -> inputs digest) whose
+        inputs match: a run another sweep stored joins it, a run no longer in the sweep's file
+        or stored with other inputs (rerun later) leaves it. Returns the number of members."""
+        with self._write():
+            members = set()
+            for row in self.conn.execute(
+                    "SELECT id, world_ref, strategy_spec, n_robots, seed, overrides, inputs "
+                    "FROM runs"):
+                key = (row[1], row[2], int(row[3]), int(row[4]), row[5])
+                if key in current and current[key] == row[6]:
+                    members.add(int(row[0]))
+            old = {int(r[0]) for r in self.conn.execute(
+                "SELECT run_id FROM run_sweeps WHERE sweep = ?", (sweep,))}
+            self.conn.executemany("DELETE FROM run_sweeps WHERE run_id = ? AND sweep = ?",
+                                  [(i, sweep) for i in sorted(old - members)])
+            self.conn.executemany("INSERT INTO run_sweeps (run_id, sweep) VALUES (?, ?)",
+                                  [(i, sweep) for i in sorted(members - old)])
+        return len(members)
 
     def record(self, run: RunSpec, summary: Optional[Mapping[str, Any]] = None,
                samples: Iterable[Mapping[str, Any]] = (), error: Optional[str] = None,
                run_wall_time: Optional[float] = None, host: Optional[str] = None,
-               replace: bool = False) -> int:
+               replace: bool = False, inputs: Optional[str] = None) -> int:
         """Write one run (and its samples) in one transaction; returns the run's row id.
 
-        ``error`` marks the run failed. With ``replace``, an existing row with the same key (e.g.
-        an earlier failure being retried) is deleted in the same transaction; otherwise a
-        duplicate key raises ``sqlite3.IntegrityError``.
+        ``error`` marks the run failed; ``inputs`` is its inputs digest. With ``replace``, an
+        existing row with the same key (an earlier failure being retried, or a run whose inputs
+        changed) is deleted in the same transaction. Without it, a row with the same key is kept
+        when another process stored it meanwhile with the same inputs and it is a success or this
+        run failed too (the run is then only added to this sweep); otherwise it is replaced.
         """
         summary = dict(summary or {})
         status = STATUS_FAILED if error is not None else STATUS_OK
@@ -134,15 +266,30 @@ class ResultStore:
                 value = float(value)
             columns.append(name)
             values.append(value)
+        columns.append("inputs")
+        values.append(inputs)
         placeholders = ", ".join("?" for _ in columns)
-        with self.conn:   # one transaction: the run row and all its samples, or nothing
-            if replace:
-                self.conn.execute(
-                    "DELETE FROM runs WHERE world_ref = ? AND strategy_spec = ? AND "
-                    "n_robots = ? AND seed = ? AND overrides = ?", run.key())
+        with self._write():   # one transaction: the run row and all its samples, or nothing
+            # Re-read the key under the write lock: another process may have stored it since
+            # this one decided to run it.
+            other = self.conn.execute(
+                "SELECT id, status, inputs FROM runs WHERE world_ref = ? AND strategy_spec = ? "
+                "AND n_robots = ? AND seed = ? AND overrides = ?", run.key()).fetchone()
+            if other is not None and not replace and other[2] == inputs \
+                    and (other[1] == STATUS_OK or status == STATUS_FAILED):
+                self.conn.execute("INSERT OR IGNORE INTO run_sweeps (run_id, sweep) VALUES (?, ?)",
+                                  (other[0], run.sweep))
+                return int(other[0])
+            sweeps = {run.sweep}
+            if other is not None:   # replaced: the new row keeps the old one's sweeps
+                sweeps.update(r[0] for r in self.conn.execute(
+                    "SELECT sweep FROM run_sweeps WHERE run_id = ?", (other[0],)))
+                self.conn.execute("DELETE FROM runs WHERE id = ?", (other[0],))
             cursor = self.conn.execute(
                 f"INSERT INTO runs ({', '.join(columns)}) VALUES ({placeholders})", values)
             run_id = int(cursor.lastrowid)
+            self.conn.executemany("INSERT INTO run_sweeps (run_id, sweep) VALUES (?, ?)",
+                                  [(run_id, name) for name in sorted(sweeps)])
             self.conn.executemany(
                 "INSERT INTO samples (run_id, idx, t, coverage, n_frontiers, distance_total, "
                 "distance_per_robot, extra) VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
@@ -162,13 +309,18 @@ class ResultStore:
             conditions.append("status = ?")
             args.append(status)
         if sweep is not None:
-            conditions.append("sweep = ?")
+            if self._version >= 2:
+                conditions.append("id IN (SELECT run_id FROM run_sweeps WHERE sweep = ?)")
+            else:
+                conditions.append("sweep = ?")
             args.append(sweep)
         if conditions:
             query += " WHERE " + " AND ".join(conditions)
         rows = []
         for row in self.conn.execute(query + " ORDER BY id", args):
             record = dict(row)
+            if sweep is not None:
+                record["sweep"] = sweep   # the run may have been stored by another sweep first
             for key in ("params", "summary", "distance_per_robot"):
                 if record.get(key) is not None:
                     record[key] = json.loads(record[key])
@@ -205,7 +357,8 @@ class ResultStore:
 
     def sweeps(self) -> List[str]:
         """Names of the sweeps stored."""
-        return [r[0] for r in self.conn.execute("SELECT DISTINCT sweep FROM runs ORDER BY sweep")]
+        table = "run_sweeps" if self._version >= 2 else "runs"
+        return [r[0] for r in self.conn.execute(f"SELECT DISTINCT sweep FROM {table} ORDER BY sweep")]
 
     def keys(self) -> Set[Key]:
         """Keys of every stored run."""
