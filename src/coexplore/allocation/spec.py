@@ -1,4 +1,4 @@
-"""Strategies defined without code: dict specs and YAML files (DESIGN §6).
+"""Strategies from names, dict specs and YAML files (DESIGN §6): :func:`get_strategy`.
 
 Two forms::
 
@@ -15,11 +15,12 @@ A YAML file holds one such mapping.
 from __future__ import annotations
 
 import os
-from typing import Any, Mapping
+from typing import Any, Mapping, Union
 
 import yaml
 
 from coexplore import safe_yaml
+from coexplore.allocation import registry
 from coexplore.allocation.strategy import Strategy
 from coexplore.allocation.weighted import ASSIGNMENTS, DISTANCES, WEIGHT_NAMES, \
     WeightedCostStrategy
@@ -27,11 +28,40 @@ from coexplore.allocation.weighted import ASSIGNMENTS, DISTANCES, WEIGHT_NAMES, 
 WEIGHTED_KEYS = ("name", "weights", "assignment", "distance", "description")
 BASE_KEYS = ("name", "base", "params", "description")
 
+StrategyLike = Union[str, "os.PathLike[str]", Mapping[str, Any], Strategy]
+
+
+def get_strategy(name_or_spec: StrategyLike, **params: Any) -> Strategy:
+    """A strategy from a built-in name (case-insensitive; ``params`` go to its constructor), a
+    dict spec, the path of a YAML spec file, or an existing :class:`Strategy` (returned as is).
+
+    Unknown names raise ``ValueError`` listing the valid ones.
+    """
+    if isinstance(name_or_spec, Strategy):
+        if params:
+            raise ValueError("parameters can only be given with a strategy name")
+        return name_or_spec
+    if isinstance(name_or_spec, Mapping):
+        if params:
+            raise ValueError("parameters of a dict spec go in its 'params' mapping")
+        return strategy_from_spec(name_or_spec)
+    if isinstance(name_or_spec, os.PathLike):
+        name_or_spec = os.fspath(name_or_spec)
+    if not isinstance(name_or_spec, str):
+        raise ValueError(f"a strategy is given by name, dict spec or YAML file path, got "
+                         f"{type(name_or_spec).__name__}")
+    if registry.is_registered(name_or_spec):
+        return registry.construct(name_or_spec, params)
+    if looks_like_path(name_or_spec):
+        if params:
+            raise ValueError("parameters of a strategy file go in its 'params' mapping")
+        return load_strategy_file(name_or_spec)
+    raise ValueError(f"unknown strategy {name_or_spec!r}; valid: "
+                     f"{', '.join(registry.strategy_names())} (or a dict spec / YAML file)")
+
 
 def strategy_from_spec(spec: Mapping[str, Any], origin: str = "strategy spec") -> Strategy:
     """Build a strategy from a dict spec; ``origin`` names the source in error messages."""
-    from coexplore.allocation import registry  # the registry imports this module
-
     if not isinstance(spec, Mapping):
         raise ValueError(f"{origin}: a strategy spec must be a mapping, got {type(spec).__name__}")
     name = spec.get("name")
@@ -46,7 +76,7 @@ def strategy_from_spec(spec: Mapping[str, Any], origin: str = "strategy spec") -
         params = spec.get("params") or {}
         if not isinstance(params, Mapping):
             raise ValueError(f"{origin}: 'params' must be a mapping, got {params!r}")
-        strategy = registry.get_strategy(base, **dict(params))
+        strategy = get_strategy(base, **dict(params))
         if name is None:
             name = base if not params else \
                 f"{base}({', '.join(f'{k}={v}' for k, v in sorted(params.items()))})"
@@ -57,7 +87,7 @@ def strategy_from_spec(spec: Mapping[str, Any], origin: str = "strategy spec") -
 
     if "weights" not in spec:
         if name is not None and name.lower() in registry.strategy_names() and len(spec) == 1:
-            return registry.get_strategy(name)
+            return get_strategy(name)
         raise ValueError(f"{origin}: a spec needs 'weights' (a weighted-rank strategy) or 'base' "
                          f"(a built-in with parameters); built-ins: "
                          f"{', '.join(registry.strategy_names())}")
@@ -90,7 +120,7 @@ def strategy_from_spec(spec: Mapping[str, Any], origin: str = "strategy spec") -
     if name.lower() in registry.strategy_names():
         # A built-in's own spec (as recorded by to_spec) round-trips; anything else would make
         # results under a built-in name mean something different.
-        builtin = registry.get_strategy(name)
+        builtin = get_strategy(name)
         if _settings(builtin.to_spec()) != _settings(strategy.to_spec()):
             raise ValueError(f"{origin}: name {name!r} is a built-in strategy with other "
                              "settings; choose another name")

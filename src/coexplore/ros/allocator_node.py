@@ -1,18 +1,18 @@
 """allocator_node: assigns frontiers to robots and sends the goals to their move_base actions.
 
-Thin: reads parameters, converts ``coexplore/frontiers`` to arrays, calls a
-:mod:`coexplore.allocation` strategy, and turns the result into actionlib goals, an
-``coexplore/assignment`` message and markers. The ROS API is documented in
-``docs/allocator_node.md``.
+Thin: reads parameters, converts ``coexplore/frontiers`` to arrays, hands them to a
+:class:`coexplore.allocation.TeamPlanner` (which makes every decision: blacklist, progress,
+done rule, goals) as its port (tf poses, actionlib goals and outcomes, log lines), and turns
+its decisions into an ``coexplore/assignment`` message, markers and
+``coexplore/exploration_done``. The ROS API is documented in the README.
 """
 from __future__ import annotations
 
 import collections
-import math
 import os
 import threading
 from dataclasses import dataclass
-from typing import Deque, Dict, Optional, Tuple
+from typing import Deque, Dict, List, Optional, Tuple
 
 import actionlib
 import numpy as np
@@ -24,13 +24,13 @@ from move_base_msgs.msg import MoveBaseAction
 from std_msgs.msg import Bool, Header
 from visualization_msgs.msg import MarkerArray
 
-from coexplore.allocation import NO_FRONTIER, Strategy, get_strategy
-from coexplore.allocation.blacklist import Blacklist
-from coexplore.allocation.progress import ProgressMonitor, progress_distance
+from coexplore.allocation import (NO_FRONTIER, Decision, FrontierSet, GoalEvent, GoalOutcome,
+                                  PlannerRules, RobotObservation, Strategy, TeamPlanner,
+                                  get_strategy)
 from coexplore.msg import Assignment, FrontierArray
 from coexplore.ros.conversions import (FrontierArrayData, assignment_markers, assignment_message,
                                        frontier_array_to_data, move_base_goal)
-from coexplore.ros.run_setup import read_bool, read_number
+from coexplore.ros.node import read_bool, read_number, run_node
 
 #: Goal states that blacklist the goal (the robot gets a new one at the next tick).
 FAILED_STATES = {GoalStatus.ABORTED: "ABORTED", GoalStatus.REJECTED: "REJECTED"}
@@ -129,7 +129,7 @@ def read_params() -> AllocatorParams:
 
 
 class RobotState:
-    """What the allocator knows about one robot, and its ``<robot>/move_base`` action client.
+    """One robot's ``<robot>/move_base`` action client.
 
     A plain ``actionlib.ActionClient`` (not the SimpleActionClient, which logs an error for every
     transition of a goal it replaced): only the latest goal handle is kept, so replaced goals go
@@ -145,17 +145,13 @@ class RobotState:
         threading.Thread(target=self._wait_for_server, daemon=True,
                          name=f"{name}_move_base_wait").start()
         self.goal_handle = None
-        self.goal_xy: Optional[np.ndarray] = None   # the goal being pursued (map frame, m)
-        self.goal_serial = 0                        # increments per goal sent or cancelled
-        self.active = False
 
     def _wait_for_server(self) -> None:
         if self.client.wait_for_server():
             self.server_ready.set()
 
-    def send(self, goal, on_done) -> int:
+    def send(self, goal, on_done) -> None:
         """Send ``goal``; ``on_done(status)`` is called once when it reaches a terminal state."""
-        self.goal_serial += 1
         reported = []
 
         def transition(handle):
@@ -164,40 +160,40 @@ class RobotState:
                 on_done(handle.get_goal_status())
 
         self.goal_handle = self.client.send_goal(goal, transition_cb=transition)
-        return self.goal_serial
 
     def cancel(self) -> None:
         if self.goal_handle is not None:
             self.goal_handle.cancel()
-
-    def forget_goal(self) -> None:
         self.goal_handle = None
-        self.goal_xy = None
-        self.goal_serial += 1
 
 
 class AllocatorNode:
     """Subscribes ``coexplore/frontiers``; plans every ``1/~rate`` s (or on every message with
     ``~lockstep``); sends goals via ``robot_i/move_base``; publishes ``coexplore/assignment``,
-    ``coexplore/assignment_markers`` and (latched) ``coexplore/exploration_done``."""
+    ``coexplore/assignment_markers`` and (latched) ``coexplore/exploration_done``.
+
+    Every decision is the :class:`~coexplore.allocation.TeamPlanner`'s; the node is its port
+    (tf poses, actionlib goals and their outcomes, log lines) and turns its decisions into
+    messages.
+    """
 
     def __init__(self, params: Optional[AllocatorParams] = None) -> None:
         self.params = params or read_params()
         self.strategy = self.params.strategy
-        self.rng = np.random.default_rng(self.params.seed)
-        self.blacklist = Blacklist(self.params.blacklist_radius, self.params.blacklist_timeout)
-        self.progress = ProgressMonitor(self.params.progress_timeout)
         self.lock = threading.RLock()
         self.robots: Dict[str, RobotState] = {}
-        # (robot, goal serial, goal, status) from actionlib threads; handled in planning ticks
-        self.goal_events: Deque[Tuple[str, int, np.ndarray, int]] = collections.deque()
+        # (robot, goal id, status) from actionlib threads; handed to the planner at its ticks
+        self._goal_queue: Deque[Tuple[str, int, int]] = collections.deque()
         self.latest: Optional[FrontierArrayData] = None
         self.latest_serial = 0
         self.planned_serial = 0
-        self.replan = False
-        self.last_active: Tuple[str, ...] = ()
-        self.seen_frontiers = False
-        self.done = False
+        self._data: Optional[FrontierArrayData] = None   # the message being planned on
+        self.planner = TeamPlanner(self.strategy, self, PlannerRules(
+            goal_change_tolerance=self.params.goal_change_tolerance,
+            progress_timeout=self.params.progress_timeout,
+            blacklist_radius=self.params.blacklist_radius,
+            blacklist_timeout=self.params.blacklist_timeout,
+            robot_timeout=self.params.robot_timeout), seed=self.params.seed)
 
         self.tf_buffer = tf2_ros.Buffer(cache_time=rospy.Duration(30.0))
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
@@ -250,22 +246,67 @@ class AllocatorNode:
         with self.lock:
             if self.latest is None:
                 return
-            self.handle_goal_events()
-            data = self.latest
-            poses = self.positions(data, self.robot_names(data), self.frame(data))
-            active = tuple(n for n, (_, _, fresh) in poses.items() if fresh)
-            if self.latest_serial == self.planned_serial and not self.replan and \
-                    active == self.last_active:
-                # nothing new to plan on; still watch progress (it may blacklist a goal)
-                self.check_progress(data, poses)
-                if not self.replan:
+            if self.latest_serial == self.planned_serial:
+                # nothing new to plan on: the planner still watches goals and progress
+                self._data = self.latest
+                if not self.planner.poll(self.robot_names(self.latest),
+                                         self.frontier_set(self.latest), rospy.get_time()):
                     return
             self.planned_serial = self.latest_serial
             self.publish(self.plan_safely(self.latest))
 
-    def on_goal_done(self, name: str, serial: int, goal_xy: np.ndarray, status: int) -> None:
+    def on_goal_done(self, name: str, goal_id: int, status: int) -> None:
         """actionlib done callback: only queue the event (no locks in actionlib's threads)."""
-        self.goal_events.append((name, serial, goal_xy, status))
+        self._goal_queue.append((name, goal_id, status))
+
+    # ---- the planner's port --------------------------------------------------------------
+
+    def observe(self, name: str) -> RobotObservation:
+        """The pose the plan uses (the FrontierArray's, the one D was computed from, else tf),
+        the live tf pose and its stamp; placed: listed in the FrontierArray with a finite pose
+        (when poses are given). ``~robot_timeout <= 0`` needs no tf at all."""
+        data = self._data
+        self.robot(name)
+        tf_xy, stamp = self.tf_pose(name, self.frame(data))
+        rows = {n: i for i, n in enumerate(data.robot_names)}
+        msg_xy = None
+        placed = name in rows
+        if placed and data.robot_xy is not None:
+            msg_xy = data.robot_xy[rows[name]]
+            placed = bool(np.isfinite(msg_xy).all())
+            msg_xy = msg_xy if placed else None
+        return RobotObservation(plan_xy=msg_xy if msg_xy is not None else tf_xy, live_xy=tf_xy,
+                                stamp=stamp, placed=placed)
+
+    def goal_events(self) -> List[GoalEvent]:
+        """The queued actionlib outcomes, as the planner's events."""
+        events = []
+        while self._goal_queue:
+            name, goal_id, status = self._goal_queue.popleft()
+            if status in FAILED_STATES:
+                outcome = GoalOutcome.FAILED
+            elif status == GoalStatus.SUCCEEDED:
+                outcome = GoalOutcome.SUCCEEDED
+            else:
+                outcome = GoalOutcome.CANCELLED
+            events.append(GoalEvent(name, goal_id, outcome, FAILED_STATES.get(status, "")))
+        return events
+
+    def send_goal(self, name: str, goal_id: int, x: float, y: float, yaw: float) -> bool:
+        state = self.robot(name)
+        if not state.server_ready.is_set():
+            rospy.logwarn_throttle(10.0, f"allocator_node: waiting for {name}/move_base")
+            return False
+        data = self._data
+        state.send(move_base_goal(self.frame(data), data.header.stamp, x, y, yaw),
+                   lambda status: self.on_goal_done(name, goal_id, status))
+        return True
+
+    def cancel_goal(self, name: str) -> None:
+        self.robot(name).cancel()
+
+    def report(self, level: str, message: str) -> None:
+        (rospy.logwarn if level == "warn" else rospy.loginfo)(f"allocator_node: {message}")
 
     # ---- robots --------------------------------------------------------------------------
 
@@ -288,6 +329,11 @@ class AllocatorNode:
 
     # ---- planning ------------------------------------------------------------------------
 
+    @staticmethod
+    def frontier_set(data: FrontierArrayData) -> FrontierSet:
+        return FrontierSet(data.goals, data.sizes, data.distances,
+                           {n: i for i, n in enumerate(data.robot_names)})
+
     def plan_safely(self, data: FrontierArrayData) -> Assignment:
         try:
             return self.plan(data)
@@ -297,173 +343,24 @@ class AllocatorNode:
             return assignment_message(data.header, self.strategy.name, names,
                                       np.full((len(names), 2), np.nan), [NO_FRONTIER] * len(names))
 
-    def handle_goal_events(self) -> None:
-        now = rospy.get_time()
-        while self.goal_events:
-            name, serial, goal_xy, status = self.goal_events.popleft()
-            state = self.robots.get(name)
-            if state is None or serial != state.goal_serial:
-                continue  # a goal we replaced or cancelled
-            if status in FAILED_STATES:
-                rospy.logwarn(f"allocator_node: {name}'s goal ({goal_xy[0]:.2f}, {goal_xy[1]:.2f}) "
-                              f"came back {FAILED_STATES[status]}; blacklisted")
-                self.blacklist.add(goal_xy, now)
-                state.forget_goal()
-                self.progress.clear(name)
-                self.replan = True
-            elif status != GoalStatus.SUCCEEDED:
-                # preempted or recalled by someone else, or lost: send a goal again next tick
-                state.forget_goal()
-                self.progress.clear(name)
-                self.replan = True
-
-    def positions(self, data: FrontierArrayData, names, frame: str):
-        """Per robot: (xy the plan uses, live tf xy, active?).
-
-        Active: listed in the FrontierArray, placed by frontier_node (finite pose, when poses are
-        given) and, unless ``~robot_timeout <= 0``, a ``frame -> robot/base_link`` transform newer
-        than ``~robot_timeout``. The plan uses the message's pose (the one D was computed from),
-        else tf.
-        """
-        rows = {n: i for i, n in enumerate(data.robot_names)}
-        now = rospy.get_time()
-        result = {}
-        for name in names:
-            tf_xy, stamp = self.tf_pose(name, frame)
-            fresh = self.params.robot_timeout <= 0 or \
-                (stamp is not None and now - stamp <= self.params.robot_timeout)
-            msg_xy = None
-            placed = name in rows
-            if placed and data.robot_xy is not None:
-                msg_xy = data.robot_xy[rows[name]]
-                placed = bool(np.isfinite(msg_xy).all())
-                msg_xy = msg_xy if placed else None
-            result[name] = (msg_xy if msg_xy is not None else tf_xy, tf_xy, fresh and placed)
-        return result
-
-    def check_progress(self, data: FrontierArrayData, poses=None) -> None:
-        """Blacklist goals that active robots stopped getting closer to."""
-        frame = self.frame(data)
-        poses = poses or self.positions(data, self.robot_names(data), frame)
-        now = rospy.get_time()
-        rows = {n: i for i, n in enumerate(data.robot_names)}
-        no_paths = np.full(data.n_frontiers, np.inf)
-        for name, (plan_xy, live_xy, fresh) in poses.items():
-            state = self.robot(name)
-            xy = live_xy if live_xy is not None else plan_xy
-            if not fresh or state.goal_xy is None or xy is None:
-                self.progress.clear(name)
-                continue
-            paths = data.distances[rows[name]] if name in rows else no_paths
-            distance = progress_distance(xy, state.goal_xy, data.goals, paths,
-                                         self.params.goal_change_tolerance)
-            if not self.progress.tracking(name):
-                self.progress.start(name, distance, now)
-            elif self.progress.update(name, distance, now):
-                rospy.logwarn(f"allocator_node: {name} made no progress towards "
-                              f"({state.goal_xy[0]:.2f}, {state.goal_xy[1]:.2f}) for "
-                              f"{self.params.progress_timeout:g} s; blacklisted")
-                self.blacklist.add(state.goal_xy, now)
-                state.cancel()
-                state.forget_goal()
-                self.progress.clear(name)
-                self.replan = True
-
     def plan(self, data: FrontierArrayData) -> Assignment:
         """One planning tick on ``data``: returns the Assignment (and sends goals)."""
-        self.replan = False
-        self.handle_goal_events()
-        frame = self.frame(data)
-        names = self.robot_names(data)
-        poses = self.positions(data, names, frame)
-        rows = {n: i for i, n in enumerate(data.robot_names)}
-        for name in names:
-            state = self.robot(name)
-            fresh = poses[name][2]
-            if fresh != state.active:
-                if fresh:
-                    rospy.loginfo(f"allocator_node: {name} (re)joined the assignment")
-                else:
-                    rospy.logwarn(f"allocator_node: {name} left out: no pose newer than "
-                                  f"{self.params.robot_timeout:g} s or not in coexplore/frontiers")
-                state.active = fresh
-        self.check_progress(data, poses)
-        active = [n for n in names if self.robots[n].active]
-        self.last_active = tuple(active)
-        now = rospy.get_time()
+        self._data = data
+        decision = self.planner.tick(self.robot_names(data), self.frontier_set(data),
+                                     rospy.get_time())
+        if decision.done_changed:
+            self.done_pub.publish(Bool(data=decision.done))
+        return self.finish(data, decision)
 
-        if data.n_frontiers:
-            self.seen_frontiers = True
-        open_columns = np.flatnonzero(~self.blacklist.mask(data.goals, now))
-        active_rows = [rows[n] for n in active]
-        D = data.distances[np.ix_(active_rows, open_columns)]
-
-        indices = np.full(len(names), NO_FRONTIER, dtype=np.int64)
-        # Done: every frontier blacklisted (or none at all) while a robot is active. Frontiers
-        # that are merely unreachable right now (e.g. frontier_node lost a robot's tf) are not
-        # the end of the exploration.
-        if active and open_columns.size == 0:
-            if self.seen_frontiers:
-                self.declare_done()
-            return self.finish(data, names, indices, poses)
-        if self.done and open_columns.size:
-            self.done = False
-            rospy.loginfo("allocator_node: assignable frontiers again; exploration resumed")
-            self.done_pub.publish(Bool(data=False))
-        if not active:
-            return self.finish(data, names, indices, poses)
-
-        robot_xy = np.array([poses[n][0] if poses[n][0] is not None else (np.nan, np.nan)
-                             for n in active], dtype=np.float64).reshape(-1, 2)
-        goals = self.strategy.assign(D, data.sizes[open_columns], self.rng,
-                                     robot_xy=robot_xy if np.isfinite(robot_xy).all() else None,
-                                     frontier_xy=data.goals[open_columns])
-        for name, goal in zip(active, goals):
-            state = self.robots[name]
-            if goal < 0:
-                continue  # reaches no frontier now: keep its goal (move_base aborts if hopeless)
-            column = int(open_columns[goal])
-            indices[names.index(name)] = column
-            self.send_if_moved(state, data, frame, data.goals[column], poses[name][0])
-        return self.finish(data, names, indices, poses)
-
-    def send_if_moved(self, state: RobotState, data: FrontierArrayData, frame: str,
-                      goal_xy: np.ndarray, robot_xy: Optional[np.ndarray]) -> None:
-        """Send ``goal_xy`` unless the robot already pursues a goal within the tolerance."""
-        if state.goal_xy is not None and \
-                float(np.hypot(*(goal_xy - state.goal_xy))) <= self.params.goal_change_tolerance:
-            return
-        if not state.server_ready.is_set():
-            rospy.logwarn_throttle(10.0, f"allocator_node: waiting for {state.name}/move_base")
-            return
-        yaw = 0.0 if robot_xy is None else math.atan2(goal_xy[1] - robot_xy[1],
-                                                      goal_xy[0] - robot_xy[0])
-        goal_copy, name = np.array(goal_xy, dtype=float), state.name
-        serial = state.goal_serial + 1
-        state.send(move_base_goal(frame, data.header.stamp, goal_xy[0], goal_xy[1], yaw),
-                   lambda status: self.on_goal_done(name, serial, goal_copy, status))
-        state.goal_xy = goal_copy
-        self.progress.clear(name)  # the next tick starts watching from the current distance
-
-    def declare_done(self) -> None:
-        if self.done:
-            return
-        self.done = True
-        for state in self.robots.values():
-            if state.goal_xy is not None:
-                state.cancel()
-            state.forget_goal()
-            self.progress.clear(state.name)
-        rospy.loginfo("allocator_node: no assignable frontier left; exploration done")
-        self.done_pub.publish(Bool(data=True))
-
-    def finish(self, data: FrontierArrayData, names, indices, poses) -> Assignment:
+    def finish(self, data: FrontierArrayData, decision: Decision) -> Assignment:
+        names, indices = decision.robots, decision.frontier_indices
         goals_xy = np.full((len(names), 2), np.nan)
         ok = indices >= 0
         goals_xy[ok] = data.goals[indices[ok]]
         starts, ends, robot_ids = [], [], []
         for k, name in enumerate(names):
-            xy = poses[name][1] if poses[name][1] is not None else poses[name][0]
+            obs = decision.observations[name]
+            xy = obs.live_xy if obs.live_xy is not None else obs.plan_xy
             if ok[k] and xy is not None:
                 starts.append(xy)
                 ends.append(goals_xy[k])
@@ -479,11 +376,4 @@ class AllocatorNode:
 
 def main() -> int:
     """Entry point of ``rosrun coexplore allocator_node``."""
-    rospy.init_node("allocator_node")
-    try:
-        AllocatorNode()
-    except ValueError as exc:
-        rospy.logfatal(f"allocator_node: {exc}")
-        return 1
-    rospy.spin()
-    return 0
+    return run_node("allocator_node", AllocatorNode)

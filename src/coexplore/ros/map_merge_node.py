@@ -31,7 +31,7 @@ import rospy
 
 from coexplore.ros.conversions import (GridGeometry, grid_geometry, grid_of, numpy_grid_class,
                                        occupancy_grid)
-from coexplore.ros.run_setup import read_number
+from coexplore.ros.node import read_number, run_node
 
 __all__ = ["MapMerger", "MapMergeNode", "main"]
 
@@ -217,11 +217,4 @@ class MapMergeNode:
 
 def main() -> int:
     """Entry point of ``rosrun coexplore map_merge_node``."""
-    rospy.init_node("map_merge_node")
-    try:
-        MapMergeNode()
-    except ValueError as exc:
-        rospy.logfatal(f"map_merge_node: {exc}")
-        return 1
-    rospy.spin()
-    return 0
+    return run_node("map_merge_node", MapMergeNode)

@@ -47,7 +47,8 @@ from coexplore.ros.allocator_node import strategy_from_params
 from coexplore.ros.conversions import (assignment_goals, grid_geometry, grid_of,
                                        numpy_grid_class, yaw_of)
 from coexplore.ros.map_merge_node import MapMerger
-from coexplore.ros.run_setup import episode_from_params, read_bool, read_number
+from coexplore.ros.node import read_bool, read_number, run_node
+from coexplore.ros.run_setup import episode_from_params
 from coexplore.sim.engine import COVERAGE_LEVELS, EpisodeResult, coverage_of, explorable_area
 
 __all__ = ["RecorderNode", "History", "main"]
@@ -459,12 +460,11 @@ def prepare_results_dir(path: Path) -> Path:
 
 def main() -> int:
     """Entry point of ``rosrun coexplore recorder_node``."""
-    rospy.init_node("recorder_node")
-    try:
-        node = RecorderNode()
-    except ValueError as exc:
-        rospy.logfatal(f"recorder_node: {exc}")
-        return 1
+    return run_node("recorder_node", RecorderNode, _record)
+
+
+def _record(node: "RecorderNode") -> int:
+    """Run until the run is recorded (exit 0) or ROS shuts down first (1 unless asked to)."""
     node.spin()
     if node.finished:
         rospy.signal_shutdown("recorder_node: run recorded")

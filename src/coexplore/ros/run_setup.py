@@ -15,12 +15,12 @@ Parameters (in the namespace given, ``~`` for the node's own):
 """
 from __future__ import annotations
 
-import math
 from typing import Any, Dict, Optional
 
 import rospy
 
-from coexplore.sim.params import SimParams
+from coexplore.ros.node import read_bool, read_int, read_number
+from coexplore.sim import SimParams
 
 __all__ = ["engine_overrides", "episode_from_params", "read_int", "read_number", "read_bool"]
 
@@ -41,49 +41,11 @@ def engine_overrides(namespace: str = "~") -> Dict[str, Any]:
     return out
 
 
-def read_int(name: str, default: int, minimum: Optional[int] = None) -> int:
-    """An integer parameter; ``ValueError`` naming it when it is not one (or below minimum)."""
-    value = rospy.get_param(name, default)
-    if isinstance(value, float) and value.is_integer():
-        value = int(value)
-    if isinstance(value, bool) or not isinstance(value, int) or \
-            (minimum is not None and value < minimum):
-        bound = "" if minimum is None else f" >= {minimum}"
-        raise ValueError(f"{name} must be an integer{bound}, got {value!r}")
-    return value
-
-
-def read_number(name: str, default: float, minimum: Optional[float] = None,
-                positive: bool = False) -> float:
-    """A finite number parameter; ``ValueError`` naming it when invalid."""
-    value = rospy.get_param(name, default)
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or \
-            not math.isfinite(value):
-        raise ValueError(f"{name} must be a finite number, got {value!r}")
-    if positive and value <= 0:
-        raise ValueError(f"{name} must be > 0, got {value!r}")
-    if minimum is not None and value < minimum:
-        raise ValueError(f"{name} must be >= {minimum}, got {value!r}")
-    return float(value)
-
-
-def read_bool(name: str, default: bool) -> bool:
-    """A boolean parameter (also accepts the strings true/false and 0/1); ``ValueError`` otherwise."""
-    value = rospy.get_param(name, default)
-    # bool("false") is True: the strings true/false are read as words; roslaunch's if= accepts
-    # 0 and 1, so they are fine too.
-    if isinstance(value, str) and value.strip().lower() in ("true", "false"):
-        return value.strip().lower() == "true"
-    if not isinstance(value, bool) and not (isinstance(value, int) and value in (0, 1)):
-        raise ValueError(f"{name} must be true or false, got {value!r}")
-    return bool(value)
-
-
 def episode_from_params(namespace: str = "~", strategy: Any = "coexplore",
                         extra_overrides: Optional[Dict[str, Any]] = None):
     """The :class:`~coexplore.sim.Episode` described by the parameters in ``namespace`` (see the
     module docstring); ``extra_overrides`` win over them. ``ValueError`` names a bad value."""
-    from coexplore.sim.engine import Episode
+    from coexplore.sim import Episode
     world = rospy.get_param(_name(namespace, "world"), "office")
     if not isinstance(world, str) or not world.strip():
         raise ValueError(f"{_name(namespace, 'world')} must be a world name or file, got {world!r}")

@@ -41,9 +41,9 @@ from coexplore.msg import Assignment
 from coexplore.ros.conversions import (assignment_goals, laser_scan, numpy_grid_class,
                                        numpy_scan_class, occupancy_grid, odometry, path_message,
                                        pose_stamped, transform_stamped, yaw_of)
-from coexplore.ros.run_setup import episode_from_params, read_bool, read_number
-from coexplore.sim.navigation import GoalStatus
-from coexplore.sim.simulator import Simulator
+from coexplore.ros.node import read_bool, read_number, run_node
+from coexplore.ros.run_setup import episode_from_params
+from coexplore.sim import GoalStatus, Simulator
 
 __all__ = ["SimNode", "main"]
 
@@ -504,14 +504,4 @@ class SimNode:
 
 def main() -> int:
     """Entry point of ``rosrun coexplore sim_node``."""
-    rospy.init_node("sim_node")
-    try:
-        node = SimNode()
-    except ValueError as exc:
-        rospy.logfatal(f"sim_node: {exc}")
-        return 1
-    try:
-        node.run()
-    except rospy.ROSInterruptException:
-        pass
-    return 0
+    return run_node("sim_node", SimNode, lambda node: node.run())

@@ -1,0 +1,376 @@
+"""The team planner: every decision of a planning tick, for the engine and the ROS node alike.
+
+:class:`TeamPlanner` owns the rules that turn "frontiers with distances" and "what the robots
+are doing" into goals; a driver (``coexplore.sim.allocator.TeamAllocator`` in the in-process
+engine, ``coexplore.ros.allocator_node.AllocatorNode`` on ROS) only moves data in and out
+through a :class:`TeamPort`. One :meth:`TeamPlanner.tick`:
+
+1. **goal outcomes** since the last tick (:meth:`TeamPort.goal_events`): a FAILED goal (move_base
+   ABORTED or REJECTED) is blacklisted and forgotten; a CANCELLED one (preempted, recalled,
+   lost) is forgotten; a SUCCEEDED one stays the robot's current goal. Events of goals that were
+   since replaced or cancelled are ignored (each goal has an id).
+2. **who takes part**: a robot is live when the frontier data placed it and its pose is no
+   older than ``robot_timeout`` (<= 0: age not checked); robots leaving or (re)joining are
+   reported. A robot that is not live keeps its goal (it may come back) but gets no new one.
+3. **progress**: a live robot with a goal that got no ``min_improvement`` (0.05 m) closer to it
+   for ``progress_timeout`` seconds (:class:`ProgressMonitor` on :func:`progress_distance`: the
+   path distance of the goal's frontier, else the straight line) has the goal blacklisted and
+   cancelled.
+4. **open frontiers**: those whose goal lies farther than ``blacklist_radius`` from every live
+   blacklist entry (entries expire after ``blacklist_timeout``, <= 0: never).
+5. **done / resume**: no open frontier while a robot is live means exploration is done (once
+   frontiers were seen at all, when ``require_frontiers_seen``): every goal is cancelled and
+   forgotten. Open frontiers after that resume the exploration.
+6. **assignment**: the strategy assigns the live robots to the open frontiers (distances in
+   metres, one ``numpy.random.default_rng(seed)`` for the planner's life);
+7. **goals**: a robot gets its frontier's goal only when it lies farther than
+   ``goal_change_tolerance`` from the goal it already has, facing the frontier from the robot
+   (yaw from the pose the distances were computed from; 0 when unknown). A robot assigned no
+   frontier keeps its goal.
+
+Timer-driven drivers call :meth:`TeamPlanner.poll` between ticks: it handles goal outcomes
+and watches progress, and says when a tick is due although no new frontier data came.
+"""
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass, field
+from typing import Dict, Hashable, Iterable, List, Mapping, Optional, Sequence, Tuple
+
+import numpy as np
+
+from coexplore.allocation.assignment import NO_FRONTIER
+from coexplore.allocation.blacklist import Blacklist
+from coexplore.allocation.progress import ProgressMonitor, progress_distance
+from coexplore.allocation.strategy import Strategy
+
+try:  # Protocol is in typing from Python 3.8 on
+    from typing import Protocol
+except ImportError:  # pragma: no cover
+    Protocol = object  # type: ignore[assignment,misc]
+
+__all__ = ["TeamPlanner", "TeamPort", "PlannerRules", "RobotObservation", "GoalEvent",
+           "GoalOutcome", "FrontierSet", "Decision"]
+
+Robot = Hashable
+
+
+class GoalOutcome(str, enum.Enum):
+    """How a goal ended, as the planner cares: the driver maps its own states onto these."""
+
+    SUCCEEDED = "SUCCEEDED"   #: reached: the goal stays the robot's current goal
+    FAILED = "FAILED"         #: aborted or rejected: blacklisted
+    CANCELLED = "CANCELLED"   #: preempted, recalled or lost: forgotten
+
+
+@dataclass(frozen=True)
+class GoalEvent:
+    """A goal reached a terminal state. ``goal_id`` is the id :meth:`TeamPort.send_goal` got;
+    ``status`` the driver's own name of the state (ABORTED, REJECTED, ...) for messages."""
+
+    robot: Robot
+    goal_id: int
+    outcome: GoalOutcome
+    status: str = ""
+
+
+@dataclass(frozen=True)
+class RobotObservation:
+    """What the driver knows of one robot at a tick.
+
+    ``plan_xy``: the position the frontier distances were computed from (the strategy's
+    ``robot_xy`` and the goal's yaw use it); ``live_xy``: the current position (progress is
+    watched on it; ``None``: use ``plan_xy``); ``stamp``: when the pose was last heard of
+    (``None``: never); ``placed``: whether the frontier data has this robot (a row of finite
+    distances computed from a known pose).
+    """
+
+    plan_xy: Optional[np.ndarray]
+    live_xy: Optional[np.ndarray]
+    stamp: Optional[float]
+    placed: bool
+
+
+class TeamPort(Protocol):
+    """What a driver implements for the planner: poses and freshness, goal events, goals."""
+
+    def observe(self, robot: Robot) -> RobotObservation:
+        """The robot's pose(s) and their freshness now."""
+
+    def goal_events(self) -> Iterable[GoalEvent]:
+        """The terminal goal states since the last call (each reported once)."""
+
+    def send_goal(self, robot: Robot, goal_id: int, x: float, y: float, yaw: float) -> bool:
+        """Send a navigation goal; ``False`` when it could not be sent (then nothing changes)."""
+
+    def cancel_goal(self, robot: Robot) -> None:
+        """Cancel the robot's current goal (its outcome is not wanted any more)."""
+
+    def report(self, level: str, message: str) -> None:
+        """A planner decision worth a log line; ``level`` is ``info`` or ``warn``."""
+
+
+@dataclass(frozen=True)
+class PlannerRules:
+    """The planner's parameters (defaults: config/allocator.yaml and SimParams)."""
+
+    goal_change_tolerance: float = 0.5  #: m: a goal is re-sent only if it moved farther
+    progress_timeout: float = 30.0      #: s without 0.05 m closer: blacklisted (<= 0: off)
+    blacklist_radius: float = 0.5       #: m: frontiers this near a blacklisted goal are skipped
+    blacklist_timeout: float = 60.0     #: s until a blacklist entry expires (<= 0: never)
+    robot_timeout: float = 5.0          #: s: older poses leave the robot out (<= 0: off)
+    #: Declare done on "no open frontier" only after some tick had frontiers (a ROS allocator
+    #: may get frontier data before any map exists); the engine's first tick already sees the
+    #: start scans, so it ends on no frontier at all.
+    require_frontiers_seen: bool = True
+
+    @classmethod
+    def from_mapping(cls, values: Mapping[str, object], **more: object) -> "PlannerRules":
+        """The rules among ``values`` (e.g. ``SimParams.as_dict()``); other keys are ignored."""
+        names = {f for f in cls.__dataclass_fields__}
+        picked = {k: v for k, v in values.items() if k in names}
+        picked.update(more)
+        return cls(**picked)  # type: ignore[arg-type]
+
+
+@dataclass
+class FrontierSet:
+    """One tick's frontier data: ``goals`` (M, 2) m, ``sizes`` (M,) cells, ``distances`` (K, M)
+    m (``inf`` unreachable) with ``rows[robot]`` the row of a robot (robots without a row reach
+    nothing)."""
+
+    goals: np.ndarray
+    sizes: np.ndarray
+    distances: np.ndarray
+    rows: Mapping[Robot, int]
+
+    @property
+    def n_frontiers(self) -> int:
+        return int(self.goals.shape[0])
+
+    def row(self, robot: Robot) -> np.ndarray:
+        """The robot's distances to every frontier (all ``inf`` without a row)."""
+        k = self.rows.get(robot)
+        return self.distances[k] if k is not None else np.full(self.n_frontiers, np.inf)
+
+
+@dataclass
+class Decision:
+    """A tick's result: ``frontier_indices[k]`` the frontier of ``robots[k]`` (-1: none),
+    ``observations`` per robot, whether exploration is ``done`` after it and whether that
+    changed in this tick (``done_changed``)."""
+
+    robots: Tuple[Robot, ...]
+    frontier_indices: np.ndarray
+    observations: Dict[Robot, RobotObservation]
+    done: bool
+    done_changed: bool = False
+
+
+@dataclass
+class _Goal:
+    xy: np.ndarray
+    goal_id: int
+    pending: bool = True   #: no terminal event yet
+
+
+@dataclass
+class _RobotState:
+    live: bool = False
+    goal: Optional[_Goal] = None
+    next_id: int = 0
+
+
+class TeamPlanner:
+    """The allocation state across the ticks of one exploration (see the module docstring)."""
+
+    def __init__(self, strategy: Strategy, port: TeamPort, rules: Optional[PlannerRules] = None,
+                 seed: int = 0) -> None:
+        self.strategy = strategy
+        self.port = port
+        self.rules = rules or PlannerRules()
+        self.rng = np.random.default_rng(seed)
+        self.blacklist = Blacklist(self.rules.blacklist_radius, self.rules.blacklist_timeout)
+        self.progress = ProgressMonitor(self.rules.progress_timeout)
+        self.seen_frontiers = False
+        self.done = False
+        self.goals_sent = 0
+        self.blacklisted = 0
+        self._robots: Dict[Robot, _RobotState] = {}
+        self._replan = False
+        self._last_live: Tuple[Robot, ...] = ()
+
+    # -- queries -----------------------------------------------------------------------------------
+    def goal_of(self, robot: Robot) -> Optional[np.ndarray]:
+        """The goal the robot pursues (or reached last), ``None`` if it has none."""
+        state = self._robots.get(robot)
+        return None if state is None or state.goal is None else state.goal.xy.copy()
+
+    def pending_goal_id(self, robot: Robot) -> Optional[int]:
+        """The id of the robot's goal whose outcome is still awaited, else ``None``."""
+        state = self._robots.get(robot)
+        if state is None or state.goal is None or not state.goal.pending:
+            return None
+        return state.goal.goal_id
+
+    def is_live(self, robot: Robot) -> bool:
+        """Whether the robot took part in the last tick's assignment."""
+        state = self._robots.get(robot)
+        return bool(state and state.live)
+
+    # -- the tick ----------------------------------------------------------------------------------
+    def tick(self, robots: Sequence[Robot], frontiers: FrontierSet, now: float) -> Decision:
+        """One planning tick on ``frontiers`` for ``robots`` at time ``now`` (s)."""
+        robots = tuple(robots)
+        self._replan = False
+        self.handle_goal_events(now)
+        observations = self._observe(robots)
+        for robot in robots:
+            self._set_live(robot, self._is_fresh(observations[robot], now))
+        self._watch_progress(observations, frontiers, now)
+        live = [r for r in robots if self._robots[r].live]
+        self._last_live = tuple(live)
+
+        if frontiers.n_frontiers:
+            self.seen_frontiers = True
+        open_columns = np.flatnonzero(~self.blacklist.mask(frontiers.goals, now))
+        indices = np.full(len(robots), NO_FRONTIER, dtype=np.int64)
+        was_done = self.done
+        if live and open_columns.size == 0:
+            if self.seen_frontiers or not self.rules.require_frontiers_seen:
+                self._declare_done()
+            return Decision(robots, indices, observations, self.done, self.done != was_done)
+        if self.done and open_columns.size:
+            self.done = False
+            self.port.report("info", "assignable frontiers again; exploration resumed")
+        if not live:
+            return Decision(robots, indices, observations, self.done, self.done != was_done)
+
+        D = np.array([frontiers.row(r)[open_columns] for r in live],
+                     dtype=np.float64).reshape(len(live), open_columns.size)
+        robot_xy = np.array([observations[r].plan_xy if observations[r].plan_xy is not None
+                             else (np.nan, np.nan) for r in live],
+                            dtype=np.float64).reshape(-1, 2)
+        goals = self.strategy.assign(D, frontiers.sizes[open_columns], self.rng,
+                                     robot_xy=robot_xy if np.isfinite(robot_xy).all() else None,
+                                     frontier_xy=frontiers.goals[open_columns])
+        for robot, goal in zip(live, goals):
+            if goal < 0:
+                continue  # reaches no frontier now: keeps its goal (navigation aborts if hopeless)
+            column = int(open_columns[goal])
+            indices[robots.index(robot)] = column
+            self._send_if_moved(robot, frontiers.goals[column], observations[robot].plan_xy)
+        return Decision(robots, indices, observations, self.done, self.done != was_done)
+
+    def poll(self, robots: Sequence[Robot], frontiers: FrontierSet, now: float) -> bool:
+        """Between ticks, with no new frontier data: handle goal outcomes and, while nothing
+        changed, watch progress. ``True`` when a tick is due now (a goal failed, was cancelled
+        or stalled, or the set of live robots changed)."""
+        robots = tuple(robots)
+        self.handle_goal_events(now)
+        observations = self._observe(robots)
+        live = tuple(r for r in robots if self._is_fresh(observations[r], now))
+        if self._replan or live != self._last_live:
+            return True
+        self._watch_progress(observations, frontiers, now)
+        return self._replan
+
+    # -- the rules ---------------------------------------------------------------------------------
+    def handle_goal_events(self, now: float) -> None:
+        """Step 1: apply the goal outcomes the port reports."""
+        for event in self.port.goal_events():
+            state = self._robots.get(event.robot)
+            goal = state.goal if state is not None else None
+            if goal is None or goal.goal_id != event.goal_id or not goal.pending:
+                continue  # a goal we replaced or cancelled, or a repeated report
+            if event.outcome == GoalOutcome.SUCCEEDED:
+                goal.pending = False   # stays the robot's current goal
+                continue
+            if event.outcome == GoalOutcome.FAILED:
+                self.port.report("warn", f"{event.robot}'s goal ({goal.xy[0]:.2f}, "
+                                 f"{goal.xy[1]:.2f}) came back {event.status or 'FAILED'}; "
+                                 "blacklisted")
+                self._blacklist(goal.xy, now)
+            # preempted or recalled by someone else, or lost: a goal again next tick
+            self._forget(event.robot)
+            self._replan = True
+
+    def _observe(self, robots: Tuple[Robot, ...]) -> Dict[Robot, RobotObservation]:
+        for robot in robots:
+            self._robots.setdefault(robot, _RobotState())
+        return {robot: self.port.observe(robot) for robot in robots}
+
+    def _is_fresh(self, obs: RobotObservation, now: float) -> bool:
+        timeout = self.rules.robot_timeout
+        fresh = timeout <= 0 or (obs.stamp is not None and now - obs.stamp <= timeout)
+        return bool(fresh and obs.placed)
+
+    def _set_live(self, robot: Robot, live: bool) -> None:
+        state = self._robots[robot]
+        if live == state.live:
+            return
+        if live:
+            self.port.report("info", f"{robot} (re)joined the assignment")
+        else:
+            self.port.report("warn", f"{robot} left out: no pose newer than "
+                             f"{self.rules.robot_timeout:g} s or not in the frontier data")
+        state.live = live
+
+    def _watch_progress(self, observations: Dict[Robot, RobotObservation],
+                        frontiers: FrontierSet, now: float) -> None:
+        """Step 3: blacklist and cancel goals that live robots stopped getting closer to."""
+        for robot, obs in observations.items():
+            state = self._robots[robot]
+            xy = obs.live_xy if obs.live_xy is not None else obs.plan_xy
+            if not self._is_fresh(obs, now) or state.goal is None or xy is None:
+                self.progress.clear(robot)
+                continue
+            distance = progress_distance(xy, state.goal.xy, frontiers.goals, frontiers.row(robot),
+                                         self.rules.goal_change_tolerance)
+            if not self.progress.tracking(robot):
+                self.progress.start(robot, distance, now)
+            elif self.progress.update(robot, distance, now):
+                goal = state.goal.xy
+                self.port.report("warn", f"{robot} made no progress towards ({goal[0]:.2f}, "
+                                 f"{goal[1]:.2f}) for {self.rules.progress_timeout:g} s; "
+                                 "blacklisted")
+                self._blacklist(goal, now)
+                self.port.cancel_goal(robot)
+                self._forget(robot)
+                self._replan = True
+
+    def _send_if_moved(self, robot: Robot, goal_xy: np.ndarray,
+                       robot_xy: Optional[np.ndarray]) -> None:
+        """Step 7: send ``goal_xy`` unless the robot pursues a goal within the tolerance."""
+        state = self._robots[robot]
+        if state.goal is not None and \
+                float(np.hypot(*(goal_xy - state.goal.xy))) <= self.rules.goal_change_tolerance:
+            return
+        yaw = 0.0 if robot_xy is None else math.atan2(goal_xy[1] - robot_xy[1],
+                                                      goal_xy[0] - robot_xy[0])
+        goal_id = state.next_id + 1
+        if not self.port.send_goal(robot, goal_id, float(goal_xy[0]), float(goal_xy[1]), yaw):
+            return
+        state.next_id = goal_id
+        state.goal = _Goal(np.array(goal_xy, dtype=float), goal_id)
+        self.goals_sent += 1
+        self.progress.clear(robot)  # the next tick starts watching from the current distance
+
+    def _declare_done(self) -> None:
+        if self.done:
+            return
+        self.done = True
+        for robot, state in self._robots.items():
+            if state.goal is not None:
+                self.port.cancel_goal(robot)
+            self._forget(robot)
+        self.port.report("info", "no assignable frontier left; exploration done")
+
+    def _blacklist(self, xy: np.ndarray, now: float) -> None:
+        self.blacklist.add(xy, now)
+        self.blacklisted += 1
+
+    def _forget(self, robot: Robot) -> None:
+        self._robots[robot].goal = None
+        self.progress.clear(robot)

@@ -1,0 +1,71 @@
+"""What every coexplore rospy node shares: its entry point and typed private parameters.
+
+:func:`run_node` is the ``main()`` of each node (``scripts/<node>`` calls it through the node
+module's ``main``): init, build the node (a ``ValueError`` -- a bad parameter -- is logged as
+fatal and exits 1), then run it until shutdown.
+"""
+from __future__ import annotations
+
+import math
+from typing import Callable, Optional, TypeVar
+
+import rospy
+
+__all__ = ["run_node", "read_int", "read_number", "read_bool"]
+
+NodeT = TypeVar("NodeT")
+
+
+def run_node(name: str, build: Callable[[], NodeT],
+             run: Optional[Callable[[NodeT], Optional[int]]] = None) -> int:
+    """Init the ROS node ``name``, ``build()`` it and ``run(node)`` (default: ``rospy.spin()``);
+    returns the process exit code (``run``'s result, 0 for ``None``)."""
+    rospy.init_node(name)
+    try:
+        node = build()
+    except ValueError as exc:
+        rospy.logfatal(f"{name}: {exc}")
+        return 1
+    try:
+        code = rospy.spin() if run is None else run(node)
+    except rospy.ROSInterruptException:
+        return 0
+    return int(code or 0)
+
+
+def read_int(name: str, default: int, minimum: Optional[int] = None) -> int:
+    """An integer parameter; ``ValueError`` naming it when it is not one (or below minimum)."""
+    value = rospy.get_param(name, default)
+    if isinstance(value, float) and value.is_integer():
+        value = int(value)
+    if isinstance(value, bool) or not isinstance(value, int) or \
+            (minimum is not None and value < minimum):
+        bound = "" if minimum is None else f" >= {minimum}"
+        raise ValueError(f"{name} must be an integer{bound}, got {value!r}")
+    return value
+
+
+def read_number(name: str, default: float, minimum: Optional[float] = None,
+                positive: bool = False) -> float:
+    """A finite number parameter; ``ValueError`` naming it when invalid."""
+    value = rospy.get_param(name, default)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or \
+            not math.isfinite(value):
+        raise ValueError(f"{name} must be a finite number, got {value!r}")
+    if positive and value <= 0:
+        raise ValueError(f"{name} must be > 0, got {value!r}")
+    if minimum is not None and value < minimum:
+        raise ValueError(f"{name} must be >= {minimum}, got {value!r}")
+    return float(value)
+
+
+def read_bool(name: str, default: bool) -> bool:
+    """A boolean parameter (also accepts the strings true/false and 0/1); ``ValueError`` otherwise."""
+    value = rospy.get_param(name, default)
+    # bool("false") is True: the strings true/false are read as words; roslaunch's if= accepts
+    # 0 and 1, so they are fine too.
+    if isinstance(value, str) and value.strip().lower() in ("true", "false"):
+        return value.strip().lower() == "true"
+    if not isinstance(value, bool) and not (isinstance(value, int) and value in (0, 1)):
+        raise ValueError(f"{name} must be true or false, got {value!r}")
+    return bool(value)
