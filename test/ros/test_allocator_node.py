@@ -52,6 +52,9 @@ class AllocatorNodeTest(unittest.TestCase):
         self.assertFalse(h.got_goal("robot_0", 0.0, 3.0) or h.got_goal("robot_1", 3.0, 0.0))
         self.assertTrue(h.wait_for(lambda: any(list(a.frontier_indices) == [0, 1]
                                                for _, a in h.assignments), 5))
+        # the markers travel on their own topic: under load they may land after the Assignment
+        self.assertTrue(h.wait_for(lambda: h.markers and h.markers[-1].markers and
+                                   len(h.markers[-1].markers[0].points) == 4, 5))
         with h.lock:
             assignment = [a for _, a in h.assignments if list(a.frontier_indices) == [0, 1]][-1]
             stamps = set(h.published_stamps)
