@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.10)
+cmake_minimum_required(VERSION 3.13)
 project(coexplore)
 
 if(NOT CMAKE_BUILD_TYPE)
@@ -17,15 +17,18 @@ if(COEXPLORE_SANITIZE)
 endif()
 
 set(COEXPLORE_MSG_DEPS std_msgs geometry_msgs)
+# What the C++ code includes (frontier_node) and what the messages need; the Python-only
+# dependencies (rospy, actionlib, ...) are exec_depends in package.xml.
 find_package(catkin REQUIRED COMPONENTS
+  geometry_msgs
+  message_generation
+  nav_msgs
   roscpp
   std_msgs
-  geometry_msgs
-  nav_msgs
-  visualization_msgs
   tf2
+  tf2_geometry_msgs
   tf2_ros
-  message_generation
+  visualization_msgs
 )
 find_package(pybind11 CONFIG REQUIRED)
 
@@ -34,10 +37,11 @@ catkin_python_setup()
 add_message_files(FILES Frontier.msg FrontierArray.msg Assignment.msg)
 generate_messages(DEPENDENCIES ${COEXPLORE_MSG_DEPS})
 
+# coexplore_core and its headers are ROS-free: downstream packages need only the messages' deps.
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES coexplore_core
-  CATKIN_DEPENDS roscpp std_msgs geometry_msgs nav_msgs visualization_msgs tf2 tf2_ros message_runtime
+  CATKIN_DEPENDS geometry_msgs message_runtime std_msgs
 )
 
 # ROS-free core: every source in src/core/
@@ -55,6 +59,8 @@ add_dependencies(frontier_node ${PROJECT_NAME}_generate_messages_cpp ${catkin_EX
 
 # pybind11 module coexplore._core, placed next to the Python package in devel and install space
 file(GLOB COEXPLORE_BINDING_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/bindings*.cpp)
+# catkin_lint does not know pybind11_add_module, so it reports _core as an undefined target.
+#catkin_lint: ignore_once undefined_target
 pybind11_add_module(_core ${COEXPLORE_BINDING_SOURCES})
 target_link_libraries(_core PRIVATE coexplore_core)
 set_target_properties(_core PROPERTIES
@@ -65,11 +71,52 @@ install(TARGETS coexplore_core frontier_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+#catkin_lint: ignore_once undefined_target
 install(TARGETS _core LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(DIRECTORY include/coexplore/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY launch config worlds rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)
-file(GLOB COEXPLORE_SCRIPTS ${PROJECT_SOURCE_DIR}/scripts/*)
-catkin_install_python(PROGRAMS ${COEXPLORE_SCRIPTS} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# In the `make build` workspace the top-level entries are symlinks into the checkout, and
+# install() copies a symlink as a link: install from the checkout itself, so that the install
+# space holds files and works without the checkout (test/install/test_install_space.py).
+set(COEXPLORE_CHECKOUT ${PROJECT_SOURCE_DIR})
+if(IS_SYMLINK ${PROJECT_SOURCE_DIR}/package.xml)
+  #catkin_lint: skip
+  get_filename_component(COEXPLORE_CHECKOUT ${PROJECT_SOURCE_DIR}/package.xml REALPATH)
+  get_filename_component(COEXPLORE_CHECKOUT ${COEXPLORE_CHECKOUT} DIRECTORY)
+endif()
+install(DIRECTORY ${COEXPLORE_CHECKOUT}/config ${COEXPLORE_CHECKOUT}/launch ${COEXPLORE_CHECKOUT}/rviz
+  ${COEXPLORE_CHECKOUT}/worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} USE_SOURCE_PERMISSIONS)
+# catkin_package() installed package.xml the same way: replace the link with the file. The
+# DESTDIR staging directory is only known at install time, from the environment (catkin_lint
+# flags every $ENV use; this one is CMake's own install convention).
+#catkin_lint: ignore_once env_var
+install(CODE "file(REMOVE \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/package.xml\")")
+install(FILES ${COEXPLORE_CHECKOUT}/package.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# Node entry points (rosrun coexplore <name>) and the coexplore command, also on PATH (bin/).
+# The sources say `#!/usr/bin/env python3`, which works from a checkout but runs whichever
+# python3 comes first on PATH; catkin_install_python only rewrites `env python` shebangs, so the
+# copies installed get `#!${PYTHON_EXECUTABLE}` (ROS's Python) here first. The devel-space
+# relays catkin_install_python writes already start with `#!${PYTHON_EXECUTABLE}`.
+# catkin_lint cannot follow the copies, so it reports scripts/* as executable but not installed;
+# bench/*.py are developer tools run from the checkout (bench/README.md).
+#catkin_lint: ignore uninstalled_script
+set(COEXPLORE_NODE_SCRIPTS allocator_node map_merge_node recorder_node sim_node coexplore)
+set(COEXPLORE_SCRIPT_DIR ${CMAKE_CURRENT_BINARY_DIR}/coexplore_scripts)
+foreach(script ${COEXPLORE_NODE_SCRIPTS})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/${script})
+  file(READ ${PROJECT_SOURCE_DIR}/scripts/${script} script_text)
+  string(REGEX REPLACE "^#![^\n]*" "#!${PYTHON_EXECUTABLE}" script_text "${script_text}")
+  file(WRITE ${COEXPLORE_SCRIPT_DIR}/${script} "${script_text}")
+endforeach()
+catkin_install_python(PROGRAMS
+  ${COEXPLORE_SCRIPT_DIR}/allocator_node
+  ${COEXPLORE_SCRIPT_DIR}/map_merge_node
+  ${COEXPLORE_SCRIPT_DIR}/recorder_node
+  ${COEXPLORE_SCRIPT_DIR}/sim_node
+  ${COEXPLORE_SCRIPT_DIR}/coexplore
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS ${COEXPLORE_SCRIPT_DIR}/coexplore
+  DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 
 # Tests
 if(CATKIN_ENABLE_TESTING)

@@ -10,13 +10,16 @@ REPO := $(CURDIR)
 WS ?= $(REPO)/build/ws
 JOBS ?= 2
 SETUP := source $(WS)/devel/setup.bash
-CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=$(PY) -DCATKIN_ENABLE_TESTING=ON
+# make install: the install space (bin/coexplore, lib/, share/coexplore/, setup.bash) goes here
+PREFIX ?= $(REPO)/build/install
+CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=$(PY) -DCATKIN_ENABLE_TESTING=ON \
+  -DCMAKE_INSTALL_PREFIX=$(PREFIX)
 export ROS_HOME ?= $(WS)/ros_home
 
 # Python tests that exercise the C++ core through the bindings (run under the sanitizers too)
 SAN_PYTESTS ?= test/python/test_frontiers.py test/python/test_property_frontiers.py
 
-.PHONY: deps build test test-python test-catkin demo clean sanitize screenshot test-slow
+.PHONY: deps build install lint rosdep-check test test-python test-catkin test-install demo clean sanitize screenshot test-slow
 
 deps:
 	@if [ "$$(id -u)" -ne 0 ]; then echo "make deps: run as root (apt-get install)"; exit 1; fi
@@ -39,6 +42,25 @@ endef
 build:
 	$(call link_workspace,$(WS))
 	cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) 2>&1 | tail -n 40
+
+# A released-package install: `make install PREFIX=/opt/coexplore`, then
+# `source /opt/coexplore/setup.bash` (DESTDIR=... stages it elsewhere, as packagers do).
+install: build
+	cd $(WS) && catkin_make install $(CATKIN_ARGS) -j$(JOBS) 2>&1 | tail -n 3
+	@echo "== make install: $(DESTDIR)$(PREFIX) (source $(PREFIX)/setup.bash)"
+
+# package.xml against rosdep (tools/rosdep_check.sh: online sources, else Debian's + rosdistro's
+# rules kept in tools/rosdep/) and catkin_lint (its false positives: comments in CMakeLists.txt).
+ROSDEP_HOME := $(WS)/rosdep_home
+rosdep-check:
+	bash $(REPO)/tools/rosdep_check.sh $(ROSDEP_HOME)
+lint: rosdep-check
+	cd $(REPO) && ROS_HOME=$(ROSDEP_HOME) catkin_lint -W1 --strict --rosdistro noetic .
+
+# Installs (DESTDIR staging) and runs everything from the install space with the checkout and
+# the workspace hidden (test/install/test_install_space.py).
+test-install:
+	cd $(REPO) && COEXPLORE_WS=$(WS) $(PY) -m pytest -q -p no:cacheprovider test/install
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build of the C++ core, its gtests and the Python
 # bindings in a workspace of its own; runs the gtests and the binding tests under the sanitizers.
@@ -70,15 +92,14 @@ test-slow: build
 	$(SETUP) && cd $(REPO) && $(PY) test/slow/sim_exploration.py --workers $(JOBS) $(SLOW_ARGS)
 
 test: deps build
-	@status=0; \
-	$(MAKE) --no-print-directory test-catkin || status=1; \
-	$(MAKE) --no-print-directory test-python || status=$$((status + 2)); \
-	case $$status in \
-	  0) echo "== make test: ALL TESTS PASSED (catkin gtest/rostest + python) ==";; \
-	  1) echo "== make test: FAILED: catkin tests (gtest/rostest/launch checks) ==";; \
-	  2) echo "== make test: FAILED: python tests ==";; \
-	  *) echo "== make test: FAILED: catkin tests and python tests ==";; \
-	esac; \
+	@status=0; failed=""; \
+	$(MAKE) --no-print-directory lint || { status=1; failed="$$failed lint(rosdep/catkin_lint)"; }; \
+	$(MAKE) --no-print-directory test-catkin || { status=1; failed="$$failed catkin(gtest/rostest/launch checks)"; }; \
+	$(MAKE) --no-print-directory test-python || { status=1; failed="$$failed python"; }; \
+	$(MAKE) --no-print-directory test-install || { status=1; failed="$$failed install-space"; }; \
+	if [ $$status -eq 0 ]; then \
+	  echo "== make test: ALL TESTS PASSED (lint, catkin gtest/rostest, python, install space) =="; \
+	else echo "== make test: FAILED:$$failed =="; fi; \
 	exit $$status
 
 # One headless exploration over ROS: sim.launch (office, 3 robots, coexplore, lockstep, as fast

@@ -1,4 +1,4 @@
-# The paper's evaluation protocol (coExplore, Scheler & Dietrich; issue 6, DESIGN §8):
+# The paper's evaluation protocol (coExplore, Scheler & Dietrich; issue 6; docs/evaluation.md):
 # 3 worlds x 8 strategies x 2-5 robots x 15 seeds = 1440 runs.
 #   coexplore bench bench/paper.yaml --db results/paper.sqlite
 #   coexplore report --db results/paper.sqlite --out docs/results

@@ -4,7 +4,7 @@ occupied_threshold: 65     # OccupancyGrid values >= this are occupied
 publish_cells: false       # include every frontier cell in coexplore/frontiers
 publish_markers: true      # publish coexplore/frontier_markers (only when someone subscribes)
 distance_downsample: 1     # >1 computes distances on a k-times coarser grid (very large maps)
-robot_base_frame: base_link   # robots are looked up as <robot>/<robot_base_frame>
+robot_base_frame: base_link   # robots are looked up as <robot>/<robot_base_frame> (<robot_base_frame> for robot ''), or a pattern with {robot}
+# robot_base_frames: [tb3_0/base_footprint, tb3_1/base_footprint]   # full frame per robot (wins)
 transform_timeout: 0.2     # s to wait for a robot's transform
-# robots: [robot_0, robot_1]   # or robot_count
-robot_count: 1
+robots: 1                  # a count N (robot_0 ... robot_{N-1}) or a list of namespaces; [''] = one robot without namespace

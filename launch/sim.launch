@@ -52,7 +52,7 @@
   <node pkg="coexplore" type="frontier_node" name="frontier_node" output="screen"
         respawn="$(arg respawn_frontier)" respawn_delay="$(arg respawn_delay)">
     <rosparam command="load" file="$(find coexplore)/config/frontier.yaml"/>
-    <param name="robot_count" value="$(arg robots)"/>
+    <param name="robots" value="$(arg robots)"/>
   </node>
 
   <node pkg="coexplore" type="allocator_node" name="allocator_node" output="screen"

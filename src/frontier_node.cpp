@@ -60,35 +60,107 @@ T readParam(const ros::NodeHandle& pnh, const std::string& name, const T& fallba
   return value;
 }
 
+/** @brief ~robots: a count N (robot_0 ... robot_{N-1}) or a list of namespaces; [''] is one robot
+ * without a namespace (explore_lite's setup). The old name ~robot_count is still read. */
 std::vector<std::string> readRobots(ros::NodeHandle& pnh)
 {
   std::vector<std::string> robots;
   XmlRpc::XmlRpcValue raw;
+  int count = 1;
   if (pnh.getParam("robots", raw))
   {
-    if (raw.getType() != XmlRpc::XmlRpcValue::TypeArray || !pnh.getParam("robots", robots))
+    if (raw.getType() == XmlRpc::XmlRpcValue::TypeInt)
     {
-      ROS_WARN("~robots must be a list of robot names, got %s; using ~robot_count", describe(raw).c_str());
-      robots.clear();
+      count = static_cast<int>(raw);
+      if (count < 1)
+      {
+        ROS_WARN("~robots must be >= 1, got %d; using 1", count);
+        count = 1;
+      }
     }
-    // Empty or repeated names would make FrontierArrays that allocator_node rejects.
-    std::set<std::string> seen;
-    std::vector<std::string> unique;
-    for (const std::string& r : robots)
-      if (!r.empty() && seen.insert(r).second)
-        unique.push_back(r);
-    if (unique.size() != robots.size())
-      ROS_WARN("~robots: dropped %zu empty or repeated name(s)", robots.size() - unique.size());
-    if (!unique.empty())
-      return unique;
+    else if (raw.getType() == XmlRpc::XmlRpcValue::TypeArray && pnh.getParam("robots", robots))
+    {
+      if (robots.size() == 1 && robots[0].empty())
+        return robots;  // one robot without a namespace
+      // Empty or repeated names would make FrontierArrays that allocator_node rejects.
+      std::set<std::string> seen;
+      std::vector<std::string> unique;
+      for (std::string r : robots)
+      {
+        while (!r.empty() && r.front() == '/')
+          r.erase(0, 1);
+        if (!r.empty() && seen.insert(r).second)
+          unique.push_back(r);
+      }
+      if (unique.size() != robots.size())
+        ROS_WARN("~robots: dropped %zu empty or repeated name(s)", robots.size() - unique.size());
+      if (!unique.empty())
+        return unique;
+      ROS_WARN("~robots has no usable name; using 1 robot");
+    }
+    else
+      ROS_WARN("~robots must be a robot count or a list of robot names, got %s; using 1 robot",
+               describe(raw).c_str());
   }
-  const int count = readParam(pnh, "robot_count", 1, "an integer >= 1");
-  if (count < 1)
-    ROS_WARN("~robot_count must be >= 1, got %d; using 1", count);
+  else if (pnh.hasParam("robot_count"))
+  {
+    ROS_WARN("~robot_count is deprecated: set ~robots (a count or a list of names)");
+    count = readParam(pnh, "robot_count", 1, "an integer >= 1");
+    if (count < 1)
+    {
+      ROS_WARN("~robot_count must be >= 1, got %d; using 1", count);
+      count = 1;
+    }
+  }
   robots.clear();
-  for (int i = 0; i < std::max(count, 1); ++i)
+  for (int i = 0; i < count; ++i)
     robots.push_back("robot_" + std::to_string(i));
   return robots;
+}
+
+/** @brief Each robot's base frame: ~robot_base_frames (full names, one per robot) if given, else
+ * ~robot_base_frame as a pattern ("{robot}" replaced by the namespace) or, without "{robot}",
+ * "<ns>/<robot_base_frame>" ("<robot_base_frame>" for a robot without namespace). */
+std::vector<std::string> readRobotFrames(ros::NodeHandle& pnh, const std::vector<std::string>& robots)
+{
+  std::vector<std::string> frames;
+  XmlRpc::XmlRpcValue raw;
+  if (pnh.getParam("robot_base_frames", raw))
+  {
+    if (raw.getType() == XmlRpc::XmlRpcValue::TypeArray && pnh.getParam("robot_base_frames", frames) &&
+        frames.size() == robots.size() &&
+        std::none_of(frames.begin(), frames.end(), [](const std::string& f) { return f.empty(); }))
+    {
+      for (std::string& f : frames)
+        while (!f.empty() && f.front() == '/')
+          f.erase(0, 1);  // tf2 frame ids have no leading slash
+      return frames;
+    }
+    ROS_WARN("~robot_base_frames must be a list of %zu non-empty frame names (one per robot), got %s; "
+             "using ~robot_base_frame",
+             robots.size(), describe(raw).c_str());
+    frames.clear();
+  }
+  std::string base = readParam<std::string>(pnh, "robot_base_frame", "base_link", "a frame name");
+  if (base.empty())
+  {
+    ROS_WARN("~robot_base_frame must not be empty; using base_link");
+    base = "base_link";
+  }
+  const std::string key = "{robot}";
+  for (const std::string& robot : robots)
+  {
+    std::string frame = base;
+    if (frame.find(key) != std::string::npos)
+      for (std::size_t at = frame.find(key); at != std::string::npos; at = frame.find(key, at + robot.size()))
+        frame.replace(at, key.size(), robot);
+    else if (!robot.empty())
+      frame = robot + "/" + base;
+    while (!frame.empty() && frame.front() == '/')
+      frame.erase(0, 1);
+    frames.push_back(frame);
+  }
+  return frames;
 }
 
 FrontierCycleOptions readOptions(ros::NodeHandle& pnh)
@@ -115,12 +187,7 @@ FrontierCycleOptions readOptions(ros::NodeHandle& pnh)
 FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh), tf_listener_(tf_buffer_), robots_(readRobots(pnh)), options_(readOptions(pnh)), cycle_(options_)
 {
-  robot_base_frame_ = readParam<std::string>(pnh, "robot_base_frame", "base_link", "a frame name");
-  if (robot_base_frame_.empty())
-  {
-    ROS_WARN("~robot_base_frame must not be empty; using base_link");
-    robot_base_frame_ = "base_link";
-  }
+  robot_frames_ = readRobotFrames(pnh, robots_);
   min_frontier_size_m_ = readParam(pnh, "min_frontier_size", 0.5, "a length in metres");
   if (!(min_frontier_size_m_ >= 0.0) || !std::isfinite(min_frontier_size_m_))
   {
@@ -139,16 +206,17 @@ FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("coexplore/frontier_markers", 1);
   map_sub_ = nh_.subscribe("map", 1, &FrontierNode::mapCallback, this);
   std::string names;
-  for (const auto& r : robots_)
-    names += (names.empty() ? "" : ", ") + r;
+  for (std::size_t i = 0; i < robots_.size(); ++i)
+    names += (i ? ", " : "") + (robots_[i].empty() ? std::string("''") : robots_[i]) + " (" + robot_frames_[i] + ")";
   ROS_INFO("frontier_node: robots [%s], min_frontier_size %g m, distance_downsample %d", names.c_str(),
            min_frontier_size_m_, options_.distance_downsample);
 }
 
-bool FrontierNode::lookupRobot(const std::string& robot, const std::string& map_frame, const ros::Time& stamp,
+bool FrontierNode::lookupRobot(std::size_t index, const std::string& map_frame, const ros::Time& stamp,
                                geometry_msgs::Pose& pose)
 {
-  const std::string frame = robot + "/" + robot_base_frame_;
+  const std::string& robot = robots_[index];
+  const std::string& frame = robot_frames_[index];
   try
   {
     // Prefer the pose at the map's stamp, polled on the wall clock: under a paused (lockstep)
@@ -209,7 +277,7 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
     geometry_msgs::Pose pose;
     pose.position.x = pose.position.y = pose.position.z = nan;
     pose.orientation.w = 1.0;
-    if (lookupRobot(robots_[i], map->header.frame_id, map->header.stamp, pose))
+    if (lookupRobot(i, map->header.frame_id, map->header.stamp, pose))
     {
       const Cell c = pointToCell(map->info, pose.position.x, pose.position.y);
       if (!grid.contains(c))

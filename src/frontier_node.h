@@ -30,10 +30,11 @@ public:
 private:
   void mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map);
   /**
-   * Looks up the robot's base frame in the map frame at @p stamp (waiting up to ~transform_timeout
-   * of wall time), else its latest pose; false (and a throttled error) when there is none.
+   * Looks up robot @p index's base frame in the map frame at @p stamp (waiting up to
+   * ~transform_timeout of wall time), else its latest pose; false (and a throttled error) when
+   * there is none.
    */
-  bool lookupRobot(const std::string& robot, const std::string& map_frame, const ros::Time& stamp,
+  bool lookupRobot(std::size_t index, const std::string& map_frame, const ros::Time& stamp,
                    geometry_msgs::Pose& pose);
 
   ros::NodeHandle nh_;
@@ -44,7 +45,7 @@ private:
   tf2_ros::TransformListener tf_listener_;
 
   std::vector<std::string> robots_;
-  std::string robot_base_frame_;
+  std::vector<std::string> robot_frames_;  ///< tf frame of each robot, same order as robots_
   double min_frontier_size_m_;
   double transform_timeout_;
   bool publish_cells_;

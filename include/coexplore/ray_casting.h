@@ -7,7 +7,7 @@
  * y in [origin_y + row * res, ...), as in nav_msgs/OccupancyGrid with a zero origin yaw. A beam
  * stops at the boundary of the first *solid* cell it enters; solid means occupied
  * (>= occupied_threshold) or unknown, because unknown cells of a world image count as walls
- * (DESIGN §8). Cells outside the grid are empty space by default (a beam that leaves the grid
+ * (coexplore.sim.world). Cells outside the grid are empty space by default (a beam that leaves the grid
  * without a hit has no return, range_max); with edge_is_wall the map edge is a wall for rays as it
  * is for motion (Stage's `boundary 1`). A scan may also see disc bodies (the other robots, see
  * bodies.h), intersected exactly.
@@ -50,7 +50,7 @@ struct GridGeometry
 };
 
 /**
- * @brief Planar lidar model (DESIGN §9 defaults: 240 degrees, 683 beams, 0.03-10.6 m).
+ * @brief Planar lidar model (the simulator's defaults, coexplore.sim.params: 240 degrees, 683 beams, 0.03-10.6 m).
  *
  * Beam k points at angle_min + k * angleIncrement() relative to the sensor's heading, with
  * angle_min = -fov / 2 and the last beam at +fov / 2 (as sensor_msgs/LaserScan).

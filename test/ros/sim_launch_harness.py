@@ -17,7 +17,7 @@ from pathlib import Path
 import rospy
 from rosgraph_msgs.msg import Clock
 
-#: Keys of DESIGN §8 every summary must have.
+#: Keys every summary must have (docs/evaluation.md: The run summary).
 SUMMARY_KEYS = ("world", "strategy", "n_robots", "seed", "t_90", "t_95", "t_99", "t_complete",
                 "completed", "final_coverage", "distance_total", "distance_per_robot", "sim_time",
                 "wall_time", "cycle_ms_p50", "cycle_ms_p95", "params")

@@ -18,7 +18,7 @@ from coexplore.allocation.ranks import robot_ranks
 from coexplore.allocation.strategy import Strategy
 from coexplore.allocation.validation import check_positive, check_weight
 
-#: Default lidar range of DESIGN §9 (metres): Burgard's visibility discount radius.
+#: Default lidar range of the simulator (coexplore.sim.params) (metres): Burgard's visibility discount radius.
 DEFAULT_SENSOR_RANGE_M = 10.6
 
 

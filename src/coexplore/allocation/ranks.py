@@ -7,6 +7,7 @@ for a frontier is the number of robots closer to it.
 from __future__ import annotations
 
 import numpy as np
+from scipy.stats import rankdata
 
 
 def min_rank(values: np.ndarray, axis: int = 0) -> np.ndarray:
@@ -14,26 +15,11 @@ def min_rank(values: np.ndarray, axis: int = 0) -> np.ndarray:
 
     ``rank = number of entries along the axis that are strictly smaller``; equal values
     (including ``+inf`` with ``+inf``) share the lower rank. Returns ``int64`` of the same shape.
+    NaN is not a valid input (the cost functions reject it first, ``validation.py``).
     """
     values = np.asarray(values, dtype=np.float64)
-    # Rank along the last axis of a contiguous copy: sorting contiguous rows is several times
-    # faster than sorting strided columns.
-    rows = np.ascontiguousarray(np.moveaxis(values, axis, -1))
-    shape = rows.shape
-    rows = rows.reshape(-1, shape[-1]) if rows.size else rows.reshape(0, shape[-1])
-    n_rows, n = rows.shape
-    ranks = np.empty((n_rows, n), dtype=np.int64)
-    if n and n_rows:
-        order = np.argsort(rows, axis=1, kind="stable")
-        ordered = np.take_along_axis(rows, order, axis=1)
-        # A run of equal values starts where the sorted value changes; every member of the run
-        # gets the position of its first element.
-        starts_run = np.ones((n_rows, n), dtype=bool)
-        starts_run[:, 1:] = ordered[:, 1:] != ordered[:, :-1]
-        run_start = np.where(starts_run, np.arange(n, dtype=np.int64), 0)
-        np.maximum.accumulate(run_start, axis=1, out=run_start)
-        ranks[np.arange(n_rows)[:, None], order] = run_start
-    return np.moveaxis(ranks.reshape(shape), -1, axis)
+    # scipy's "min" method is exactly competition ranking, 1-based
+    return rankdata(values, method="min", axis=axis).astype(np.int64) - 1
 
 
 def robot_ranks(distances: np.ndarray) -> np.ndarray:

@@ -1,4 +1,4 @@
-"""Strategies from names, dict specs and YAML files (DESIGN §6): :func:`get_strategy`.
+"""Strategies from names, dict specs and YAML files (docs/strategies.md): :func:`get_strategy`.
 
 Two forms::
 

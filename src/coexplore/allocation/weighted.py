@@ -1,6 +1,6 @@
 """Weighted-rank strategies: coExplore, co122, co122_repo, greedy and user-defined specs.
 
-Cost (DESIGN §6, paper Alg. 1 lines 3-18)::
+Cost (docs/strategies.md, paper Alg. 1 lines 3-18)::
 
     X = w_size * Rs/max(Rs) + w_rank * Ra/max(Ra) + w_dist * D/max_finite(D)
 

@@ -1,6 +1,6 @@
 """Turning an episode's result into plain records for the results store.
 
-The engine's contract (DESIGN §5/§8): ``result.summary()`` is a dict with the §8 keys and
+The engine's contract (docs/evaluation.md: The run summary): ``result.summary()`` is a dict with those keys and
 ``result.series`` holds the 5 s samples (t, coverage, each robot's cumulative distance, number of
 frontiers). The series may come as a list of dicts, a dict of columns, or a numpy structured
 array; column names are matched leniently (``t``/``time``, ``n_frontiers``/``frontiers``, a list
@@ -18,7 +18,7 @@ from coexplore.evaluation.sweep import _json_default
 __all__ = ["SUMMARY_FIELDS", "SAMPLE_FIELDS", "normalise_summary", "normalise_series",
            "split_result"]
 
-#: DESIGN §8 summary keys stored as columns of the ``runs`` table (type: "real", "int", "json").
+#: Summary keys (docs/evaluation.md: The run summary) stored as columns of the ``runs`` table (type: "real", "int", "json").
 SUMMARY_FIELDS: Tuple[Tuple[str, str], ...] = (
     ("t_90", "real"), ("t_95", "real"), ("t_99", "real"), ("t_complete", "real"),
     ("completed", "int"), ("final_coverage", "real"), ("distance_total", "real"),

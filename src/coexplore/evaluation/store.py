@@ -2,7 +2,7 @@
 
 ``runs`` holds one row per finished run (``status`` ``ok`` or ``failed`` with its ``error``): the
 run's key columns (world, strategy, robots, seed and the sweep's parameter overrides, unique
-together), every DESIGN §8 summary field as a column, all parameters of the run as JSON
+together), every summary field (see The run summary) as a column, all parameters of the run as JSON
 (``params``), and the whole summary as JSON (``summary``, so metrics added later can read keys that
 have no column). ``samples`` holds the 5 s series of each run.
 

@@ -1,10 +1,10 @@
-"""Sweep files: parsing and validation (DESIGN §8, issue 6).
+"""Sweep files: parsing and validation (docs/evaluation.md: Sweep files).
 
 A sweep file is YAML::
 
     name: paper                     # optional label stored with every run (default: file stem)
     worlds: [maze, office, open]    # shipped world names or paths to world files
-    strategies:                     # names, YAML strategy files, or inline specs (DESIGN §6)
+    strategies:                     # names, YAML strategy files, or inline specs (docs/strategies.md)
       - coexplore
       - nextfrontier
       - {name: mine, weights: {size: 1, rank: 0.5, dist: 2}}

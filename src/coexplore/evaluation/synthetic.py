@@ -1,7 +1,7 @@
 """A synthetic stand-in for the exploration engine, for tests and for trying the tool quickly.
 
 ``synthetic_run(run)`` returns, in microseconds, a deterministic ``(summary, series)`` pair shaped
-exactly like the engine's (DESIGN §8): exploration time depends on the world, the strategy label,
+exactly like the engine's (docs/evaluation.md: The run summary): exploration time depends on the world, the strategy label,
 the number of robots and the seed; coverage rises to 1 at ``t_complete``; robots travel at up to
 0.45 m/s. It is *not* a simulation and its numbers mean nothing. Parameters it understands (all
 optional, passed through the sweep's ``params``):

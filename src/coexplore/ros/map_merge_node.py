@@ -1,4 +1,4 @@
-"""map_merge_node: ``/map`` as the cell-wise maximum of the robots' ``robot_i/map`` (DESIGN §7).
+"""map_merge_node: ``/map`` as the cell-wise maximum of the robots' ``robot_i/map`` (README: ROS API).
 
 With known initial poses every robot map shares one grid (size, resolution, origin), so the merge
 is ``numpy.maximum`` over the robots' maps: occupied (100) > free (0) > unknown (-1). The first

@@ -1,4 +1,4 @@
-"""sim_node: the stage-like simulator of :mod:`coexplore.sim` on ROS (DESIGN §7).
+"""sim_node: the stage-like simulator of :mod:`coexplore.sim` on ROS (README: ROS API).
 
 Thin: one :class:`coexplore.sim.simulator.Simulator` (built exactly as ``coexplore run`` builds
 it, see :mod:`coexplore.ros.run_setup`) is stepped by the node's main thread in fixed steps of

@@ -1,7 +1,7 @@
 """The in-process engine: one exploration episode, deterministic and far faster than real time.
 
 ``Episode(world, strategy, n_robots, seed, **params).run()`` composes the same core functions
-the ROS graph uses (DESIGN §2):
+the ROS graph uses (README: Architecture):
 
 - every ``time_step`` (0.1 s) the :class:`~coexplore.sim.simulator.Simulator` moves the robots,
   casts their scans and integrates them into the maps;
@@ -77,7 +77,7 @@ def with_message_resolution(world):
 
 
 def explorable_area(world, starts) -> Tuple[np.ndarray, int]:
-    """The explorable cells of a run (DESIGN §8): ground-truth free cells 8-connected to the
+    """The explorable cells of a run (docs/evaluation.md: The run summary): ground-truth free cells 8-connected to the
     cells of the start poses ``starts`` ((x, y, ...) in the map frame), as a boolean mask, and
     their number (at least 1)."""
     mask = world.explorable_mask([world.cell_of(s[0], s[1]) for s in starts])
@@ -85,7 +85,7 @@ def explorable_area(world, starts) -> Tuple[np.ndarray, int]:
 
 
 def coverage_of(grid: np.ndarray, explorable: np.ndarray, n_explorable: int) -> float:
-    """Coverage of a team map ``grid`` (DESIGN §8): its known cells among the explorable ones
+    """Coverage of a team map ``grid`` (docs/evaluation.md: The run summary): its known cells among the explorable ones
     (:func:`explorable_area`), as a fraction; what the engine records, for other drivers."""
     return known_count(grid, explorable) / n_explorable
 
@@ -100,7 +100,7 @@ def resolve_strategy(strategy):
 
 @dataclass
 class EpisodeResult:
-    """What an episode produced: :meth:`summary` (DESIGN §8) and :attr:`series` (5 s samples:
+    """What an episode produced: :meth:`summary` (docs/evaluation.md: The run summary) and :attr:`series` (5 s samples:
     dicts with ``t``, ``coverage``, ``n_frontiers``, ``distance_total``, ``distance_per_robot``)."""
 
     summary_data: Dict[str, Any]

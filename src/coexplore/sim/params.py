@@ -1,4 +1,4 @@
-"""Simulation and episode parameters: defaults (DESIGN §9), validation and overrides.
+"""Simulation and episode parameters: defaults (the paper's robot and sensor), validation and overrides.
 
 Every parameter of a run lives in :class:`SimParams`; a run's summary records all of them
 (``SimParams.as_dict()``), so a result can always be reproduced. Overrides come as keyword
@@ -29,7 +29,7 @@ SCAN_INTEGRATION_POLICIES = ("travel", "every_scan")
 #: updates are monotone (see ``include/coexplore/scan_integration.h``) both give the identical
 #: team map; ``shared`` only saves memory and time.
 MAP_MODES = ("per_robot", "shared")
-#: Physical fidelity (DESIGN §9). ``stage``: robots are solid discs that block each other and appear
+#: Physical fidelity. ``stage``: robots are solid discs that block each other and appear
 #: in each other's lidar, maps are probabilistic (log-odds, so a teammate seen as an obstacle is
 #: cleared later) and navigation avoids teammates, as in Stage and Gazebo. ``ideal``: the first
 #: version's behaviour, bit for bit (robots pass through each other, are invisible to each other's

@@ -1,4 +1,4 @@
-"""Worlds: ground-truth occupancy grids loaded from map_server map files (DESIGN §10).
+"""Worlds: ground-truth occupancy grids loaded from map_server map files (README: World files).
 
 A world file is a map_server map YAML (``image`` PGM/PNG/..., ``resolution``, ``origin``,
 ``negate``, ``occupied_thresh``, ``free_thresh``, optional ``mode``) plus an optional
@@ -9,7 +9,7 @@ Grid conventions follow ``nav_msgs/OccupancyGrid`` and map_server exactly: the i
 the grid's last row (row 0 is at the origin's y), values are ``-1`` unknown, ``0`` free and
 ``100`` occupied. Pixels that map_server would turn into intermediate values (``mode: scale`` or
 ``raw``) are classified with the project-wide rule: occupied when ``>= 65``, free otherwise. For
-the simulator and for coverage, unknown cells of the world count as solid (DESIGN §8).
+the simulator and for coverage, unknown cells of the world count as solid (docs/evaluation.md: The run summary, coverage).
 """
 from __future__ import annotations
 
@@ -31,7 +31,7 @@ __all__ = ["World", "WorldError", "load_world", "shipped_worlds", "worlds_dir",
            "OCCUPIED_THRESHOLD", "START_SPACING", "START_CLEARANCE"]
 
 UNKNOWN, FREE, OCCUPIED = -1, 0, 100
-OCCUPIED_THRESHOLD = 65          # grid value from which a cell is occupied (DESIGN §5)
+OCCUPIED_THRESHOLD = 65          # grid value from which a cell is occupied (README: The frontier core)
 START_SPACING = 1.0              # metres between generated start poses
 START_CLEARANCE = 0.5            # metres from any solid cell to the generated group's centre
 ROBOT_START_CLEARANCE = 0.3      # metres from any solid cell to each generated start
