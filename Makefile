@@ -23,8 +23,8 @@ SAN_PYTESTS ?= test/python/test_frontiers.py test/python/test_property_frontiers
 
 deps:
 	@if [ "$$(id -u)" -ne 0 ]; then echo "make deps: run as root (apt-get install)"; exit 1; fi
-	apt-get update
-	DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$(grep -v '^\s*#' deps.txt | xargs)
+	apt-get -o DPkg::Lock::Timeout=600 update
+	DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=600 install -y --no-install-recommends $$(grep -v '^\s*#' deps.txt | xargs)
 
 # The workspace's src/coexplore links every top-level entry of the repository but build/: a link
 # to the whole repository would contain the workspace itself, and roslib's resource search
