@@ -21,6 +21,7 @@ set(COEXPLORE_MSG_DEPS std_msgs geometry_msgs)
 # dependencies (rospy, actionlib, ...) are exec_depends in package.xml.
 find_package(catkin REQUIRED COMPONENTS
   geometry_msgs
+  map_msgs
   message_generation
   nav_msgs
   roscpp
@@ -100,7 +101,7 @@ install(FILES ${COEXPLORE_CHECKOUT}/package.xml DESTINATION ${CATKIN_PACKAGE_SHA
 # catkin_lint cannot follow the copies, so it reports scripts/* as executable but not installed;
 # bench/*.py are developer tools run from the checkout (bench/README.md).
 #catkin_lint: ignore uninstalled_script
-set(COEXPLORE_NODE_SCRIPTS allocator_node map_merge_node recorder_node sim_node coexplore)
+set(COEXPLORE_NODE_SCRIPTS allocator_node map_merge_node recorder_node rviz_node sim_node coexplore)
 set(COEXPLORE_SCRIPT_DIR ${CMAKE_CURRENT_BINARY_DIR}/coexplore_scripts)
 foreach(script ${COEXPLORE_NODE_SCRIPTS})
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/${script})
@@ -112,6 +113,7 @@ catkin_install_python(PROGRAMS
   ${COEXPLORE_SCRIPT_DIR}/allocator_node
   ${COEXPLORE_SCRIPT_DIR}/map_merge_node
   ${COEXPLORE_SCRIPT_DIR}/recorder_node
+  ${COEXPLORE_SCRIPT_DIR}/rviz_node
   ${COEXPLORE_SCRIPT_DIR}/sim_node
   ${COEXPLORE_SCRIPT_DIR}/coexplore
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -24,6 +24,7 @@
   <build_depend>python3-dev</build_depend>
   <build_depend>roscpp</build_depend>
   <build_depend>nav_msgs</build_depend>
+  <build_depend>map_msgs</build_depend>
   <build_depend>visualization_msgs</build_depend>
   <build_depend>tf2</build_depend>
   <build_depend>tf2_ros</build_depend>
@@ -37,6 +38,7 @@
   <!-- run time: frontier_node's libraries and the rospy nodes' imports -->
   <exec_depend>roscpp</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>map_msgs</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>tf2</exec_depend>
   <exec_depend>tf2_ros</exec_depend>

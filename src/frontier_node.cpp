@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include <boost/make_shared.hpp>
 #include <coexplore/FrontierArray.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -205,11 +206,58 @@ FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   frontiers_pub_ = nh_.advertise<coexplore::FrontierArray>("coexplore/frontiers", 1);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("coexplore/frontier_markers", 1);
   map_sub_ = nh_.subscribe("map", 1, &FrontierNode::mapCallback, this);
+  // explore_lite's convention: partial updates of the map on <map topic>_updates (a move_base
+  // costmap publishes its full grid once and then only the changed window), applied to the
+  // last full map.
+  update_sub_ = nh_.subscribe(map_sub_.getTopic() + "_updates", 10, &FrontierNode::updateCallback, this);
   std::string names;
   for (std::size_t i = 0; i < robots_.size(); ++i)
     names += (i ? ", " : "") + (robots_[i].empty() ? std::string("''") : robots_[i]) + " (" + robot_frames_[i] + ")";
   ROS_INFO("frontier_node: robots [%s], min_frontier_size %g m, distance_downsample %d", names.c_str(),
            min_frontier_size_m_, options_.distance_downsample);
+}
+
+namespace
+{
+/** @brief Why @p update cannot be applied to @p map (empty when it can). */
+std::string occupancyGridUpdateProblem(const map_msgs::OccupancyGridUpdate& update,
+                                       const nav_msgs::OccupancyGrid* map)
+{
+  std::ostringstream s;
+  const std::size_t expected = static_cast<std::size_t>(update.width) * static_cast<std::size_t>(update.height);
+  if (map == nullptr)
+    s << "no full map received yet to apply it to";
+  else if (update.data.size() != expected)
+    s << "data has " << update.data.size() << " cells but width x height = " << update.width << " x "
+      << update.height << " = " << expected;
+  else if (update.x < 0 || update.y < 0 ||
+           static_cast<uint64_t>(update.x) + update.width > map->info.width ||
+           static_cast<uint64_t>(update.y) + update.height > map->info.height)
+    s << "window x " << update.x << ", y " << update.y << ", " << update.width << " x " << update.height
+      << " does not lie within the map's " << map->info.width << " x " << map->info.height << " cells";
+  else if (!update.header.frame_id.empty() && !map->header.frame_id.empty() &&
+           update.header.frame_id != map->header.frame_id)
+    s << "frame '" << update.header.frame_id << "' differs from the map's '" << map->header.frame_id << "'";
+  return s.str();
+}
+}  // namespace
+
+void FrontierNode::updateCallback(const map_msgs::OccupancyGridUpdate::ConstPtr& update)
+{
+  const std::string problem = occupancyGridUpdateProblem(*update, last_map_.get());
+  if (!problem.empty())
+  {
+    ROS_ERROR_THROTTLE(5.0, "frontier_node: dropping map update on topic %s: %s", update_sub_.getTopic().c_str(),
+                       problem.c_str());
+    return;
+  }
+  nav_msgs::OccupancyGrid& map = *last_map_;
+  const std::size_t width = map.info.width;
+  for (std::size_t row = 0; row < update->height; ++row)
+    std::copy_n(update->data.begin() + row * update->width, update->width,
+                map.data.begin() + (update->y + row) * width + update->x);
+  map.header.stamp = update->header.stamp;
+  mapCallback(last_map_);
 }
 
 bool FrontierNode::lookupRobot(std::size_t index, const std::string& map_frame, const ros::Time& stamp,
@@ -259,6 +307,8 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
     }
     return;
   }
+  if (map != last_map_)
+    last_map_ = boost::make_shared<nav_msgs::OccupancyGrid>(*map);  // what updates apply to
   const GridView grid = gridView(*map);
   const double res = map->info.resolution;
   // Capped at the number of cells: a tiny resolution (or a huge ~min_frontier_size) would

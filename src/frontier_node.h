@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <map_msgs/OccupancyGridUpdate.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
@@ -29,6 +30,8 @@ public:
 
 private:
   void mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map);
+  /** @brief Applies a map_msgs/OccupancyGridUpdate to the last full map and processes that. */
+  void updateCallback(const map_msgs::OccupancyGridUpdate::ConstPtr& update);
   /**
    * Looks up robot @p index's base frame in the map frame at @p stamp (waiting up to
    * ~transform_timeout of wall time), else its latest pose; false (and a throttled error) when
@@ -39,6 +42,8 @@ private:
 
   ros::NodeHandle nh_;
   ros::Subscriber map_sub_;
+  ros::Subscriber update_sub_;
+  nav_msgs::OccupancyGrid::Ptr last_map_;  ///< last valid full map, with the updates since applied
   ros::Publisher frontiers_pub_;
   ros::Publisher markers_pub_;
   tf2_ros::Buffer tf_buffer_;
