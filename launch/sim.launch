@@ -23,7 +23,8 @@
        doc="where the recorder writes summary.json, series.csv, goals.csv, map.png (empty: $ROS_HOME/coexplore_results/...)"/>
   <arg name="record" default="false" doc="true: rosbag record the main topics"/>
   <arg name="required" default="true" doc="true: the launch ends when the recorder has written the results"/>
-  <arg name="rviz_config" default="$(find coexplore)/rviz/coexplore.rviz" doc="rviz display config"/>
+  <arg name="rviz_config" default=""
+       doc="rviz display config; empty: rviz_node generates one for the run's robots and world"/>
   <arg name="respawn_frontier" default="true"
        doc="true: roslaunch restarts frontier_node when it dies (fault tolerance)"/>
   <arg name="respawn_allocator" default="true"
@@ -78,5 +79,13 @@
         launch-prefix="bash -c 'mkdir -p &quot;$1&quot; &amp;&amp; shift &amp;&amp; exec &quot;$@&quot;' mkdir_then $(arg bag_dir)"
         args="-o $(arg bag_prefix) -e '/clock|/tf|/tf_static|/map|/coexplore/.*|/robot_[0-9]+/odom|/robot_[0-9]+/base_scan|/robot_[0-9]+/base_pose_ground_truth|/robot_[0-9]+/map|/robot_[0-9]+/move_base/.*'"/>
 
-  <node unless="$(arg headless)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
+  <!-- rviz on a config for this run's robots (a group and a 2D Nav Goal per robot, relative
+       topics, the view fitted to the world, a colour legend); the 2D Nav Goals are relayed to
+       sim_node's move_base actions, which have no move_base_simple/goal topic of their own -->
+  <node unless="$(arg headless)" pkg="coexplore" type="rviz_node" name="rviz_node" output="screen">
+    <param name="robots" value="$(arg robots)"/>
+    <param name="world" value="$(arg world)"/>
+    <param name="config" value="$(arg rviz_config)"/>
+    <param name="relay_goals" value="true"/>
+  </node>
 </launch>
