@@ -7,6 +7,7 @@
 #include "bindings_common.h"
 #include "coexplore/bodies.h"
 #include "coexplore/collision.h"
+#include "coexplore/map_merge.h"
 #include "coexplore/path_planner.h"
 #include "coexplore/ray_casting.h"
 #include "coexplore/scan_integration.h"
@@ -63,13 +64,33 @@ struct PyRayCaster
 
 constexpr double kDefaultFov = 240.0 * M_PI / 180.0;
 
-/** ScanIntegrator with a reusable list of changed cells. */
+/** ScanIntegrator with reusable lists of changed cells. */
 struct PyScanIntegrator
 {
   ScanIntegrator integrator;
   std::vector<uint32_t> changed;
   std::vector<uint32_t> newly_occupied;
+  std::vector<CellChange> changes;         ///< log-odds: the robot (or shared) map's changes
+  std::vector<CellChange> merged_changes;  ///< log-odds: the team map's changes
 };
+
+LogOddsGridView logOddsFromArray(py::array& a, const MutableGridView& map)
+{
+  if (a.ndim() != 2 || !a.dtype().is(py::dtype::of<int16_t>()) || !(a.flags() & py::array::c_style) || !a.writeable())
+    throw py::value_error("log_odds must be a writeable C-contiguous int16 array of shape (H, W)");
+  if (a.shape(0) != map.height || a.shape(1) != map.width)
+    throw py::value_error("log_odds must have the shape of map");
+  return LogOddsGridView{ static_cast<int16_t*>(a.mutable_data()), map.height, map.width };
+}
+
+int fixedLogOdds(double value, const char* name)
+{
+  const double scaled = std::round(value * kLogOddsScale);
+  if (!std::isfinite(value) || std::abs(scaled) > 32767.0)
+    throw py::value_error(std::string("log-odds model: ") + name + " must be a finite log-odds within +-32.767, got " +
+                          std::to_string(value));
+  return static_cast<int>(scaled);
+}
 
 void checkShape(const InflationLayer& layer, int height, int width)
 {
@@ -134,10 +155,132 @@ void checkBody(const DiscBodies& bodies, int index)
                           std::to_string(static_cast<long>(bodies.size()) - 1));
 }
 
+/** Where the changes of a log-odds integration go besides the map itself. */
+struct LogOddsTargets
+{
+  MapMerge* merge = nullptr;
+  MutableGridView merged;
+  InflationLayer* inflation = nullptr;
+  uint8_t* known = nullptr;
+};
+
+LogOddsTargets logOddsTargets(const MutableGridView& map, py::object merge, py::object merged, py::object inflation,
+                              py::object known)
+{
+  LogOddsTargets t;
+  if (merge.is_none() != merged.is_none())
+    throw py::value_error("merge (a MapMerge) and merged (the team map it keeps) go together");
+  if (!merge.is_none())
+  {
+    t.merge = &merge.cast<MapMerge&>();
+    py::array arr = merged.cast<py::array>();
+    t.merged = mutableGridFromArray(arr, "merged");
+    if (t.merged.height != map.height || t.merged.width != map.width || t.merge->height() != map.height ||
+        t.merge->width() != map.width)
+      throw py::value_error("merge and merged must have the shape of map");
+    if (t.merged.data == map.data)
+      throw py::value_error("merged must not be map itself (without a merge, map is the team map)");
+  }
+  if (!inflation.is_none())
+  {
+    t.inflation = &inflation.cast<InflationLayer&>();
+    checkShape(*t.inflation, map.height, map.width);
+  }
+  if (!known.is_none())
+  {
+    py::array arr = known.cast<py::array>();
+    if (arr.ndim() != 2 || arr.itemsize() != 1 || !(arr.flags() & py::array::c_style) || !arr.writeable() ||
+        arr.shape(0) != map.height || arr.shape(1) != map.width)
+      throw py::value_error("known must be a writeable C-contiguous bool or uint8 array of the map's shape");
+    t.known = static_cast<uint8_t*>(arr.mutable_data());
+  }
+  return t;
+}
+
+/** Carries a robot map's changes into the team map, its inflation layer and its ever-known mask. */
+void applyLogOddsChanges(PyScanIntegrator& self, const LogOddsTargets& t)
+{
+  const std::vector<CellChange>* team = &self.changes;
+  if (t.merge)
+  {
+    self.merged_changes.clear();
+    t.merge->apply(self.changes, t.merged, &self.merged_changes);
+    team = &self.merged_changes;
+  }
+  if (t.inflation)
+    t.inflation->apply(*team);
+  if (t.known)
+    markKnown(*team, t.known);
+}
+
 }  // namespace
 
 void bindSimulation(py::module_& m)
 {
+  m.attr("LOG_ODDS_SCALE") = kLogOddsScale;
+
+  py::class_<LogOddsModel>(m, "LogOddsModel",
+                           "Log-odds sensor model of the probabilistic mapping (values in log-odds, stored as int16 in "
+                           "units of 1/LOG_ODDS_SCALE).")
+      .def(py::init([](double hit, double miss, double min, double max, double free_threshold,
+                       double occupied_threshold) {
+             LogOddsModel model{ fixedLogOdds(hit, "hit"),
+                                 fixedLogOdds(miss, "miss"),
+                                 fixedLogOdds(min, "min"),
+                                 fixedLogOdds(max, "max"),
+                                 fixedLogOdds(free_threshold, "free_threshold"),
+                                 fixedLogOdds(occupied_threshold, "occupied_threshold") };
+             try
+             {
+               model.validate();
+             }
+             catch (const std::invalid_argument& e)
+             {
+               throw py::value_error(e.what());
+             }
+             return model;
+           }),
+           py::arg("hit") = 0.85, py::arg("miss") = -0.4, py::arg("min") = -2.0, py::arg("max") = 3.5,
+           py::arg("free_threshold") = -0.1, py::arg("occupied_threshold") = 0.1)
+      .def_readonly("hit", &LogOddsModel::hit, "fixed point (units of 1/LOG_ODDS_SCALE)")
+      .def_readonly("miss", &LogOddsModel::miss)
+      .def_readonly("min", &LogOddsModel::min)
+      .def_readonly("max", &LogOddsModel::max)
+      .def_readonly("free_threshold", &LogOddsModel::free_threshold)
+      .def_readonly("occupied_threshold", &LogOddsModel::occupied_threshold);
+
+  py::class_<MapMerge>(m, "MapMerge",
+                       "Per-cell counts of occupied and known robot maps: the team map (cell-wise max) kept up to date "
+                       "as robot maps clear.")
+      .def(py::init([](int height, int width) {
+             if (height < 0 || width < 0)
+               throw py::value_error("height and width must be >= 0");
+             return new MapMerge(height, width);
+           }),
+           py::arg("height"), py::arg("width"))
+      .def(
+          "rebuild",
+          [](MapMerge& self, const py::list& maps, py::array& merged) {
+            MutableGridView out = mutableGridFromArray(merged, "merged");
+            std::vector<GridView> views;
+            std::vector<py::array> keep;
+            for (py::handle h : maps)
+            {
+              keep.push_back(h.cast<py::array>());
+              views.push_back(gridFromArray(keep.back(), "maps[i]"));
+            }
+            try
+            {
+              self.rebuild(views, out);
+            }
+            catch (const std::invalid_argument& e)
+            {
+              throw py::value_error(e.what());
+            }
+          },
+          py::arg("maps"), py::arg("merged"),
+          "Recomputes the counts and merged (in place) from a list of robot maps (int8, -1/0/100).");
+
   m.attr("COST_FREE") = kCostFree;
   m.attr("COST_INFLATED") = kCostInflated;
   m.attr("COST_INSCRIBED") = kCostInscribed;
@@ -193,15 +336,43 @@ void bindSimulation(py::module_& m)
 
   py::class_<InflationLayer>(m, "InflationLayer",
                              "Per-cell inflation level (0 none, 1 inflated, 2 inscribed) around occupied cells.")
-      .def(py::init([](int height, int width, double inscribed_radius, double inflation_radius) {
+      .def(py::init([](int height, int width, double inscribed_radius, double inflation_radius, bool clearable) {
              if (height < 0 || width < 0)
                throw py::value_error("height and width must be >= 0");
              if (!(inscribed_radius >= 0.0) || !(inflation_radius >= inscribed_radius) || !std::isfinite(inflation_radius))
                throw py::value_error("inflation radii (cells) must satisfy 0 <= inscribed_radius <= inflation_radius, got " +
                                      std::to_string(inscribed_radius) + ", " + std::to_string(inflation_radius));
-             return new InflationLayer(height, width, inscribed_radius, inflation_radius);
+             try
+             {
+               return new InflationLayer(height, width, inscribed_radius, inflation_radius, clearable);
+             }
+             catch (const std::invalid_argument& e)
+             {
+               throw py::value_error(e.what());
+             }
            }),
-           py::arg("height"), py::arg("width"), py::arg("inscribed_radius"), py::arg("inflation_radius"))
+           py::arg("height"), py::arg("width"), py::arg("inscribed_radius"), py::arg("inflation_radius"),
+           py::arg("clearable") = false,
+           "clearable: keep per-cell stamp counts so that cells that stop being occupied can be unstamped.")
+      .def_property_readonly("clearable", &InflationLayer::clearable)
+      .def(
+          "unstamp",
+          [](InflationLayer& self, int row, int col) {
+            if (row < 0 || col < 0 || row >= self.height() || col >= self.width())
+              throw py::value_error("cell outside the layer");
+            if (!self.clearable())
+              throw py::value_error("unstamp needs a layer built with clearable=True");
+            try
+            {
+              self.unstamp(static_cast<std::size_t>(row) * static_cast<std::size_t>(self.width()) +
+                           static_cast<std::size_t>(col));
+            }
+            catch (const std::logic_error& e)
+            {
+              throw py::value_error(e.what());
+            }
+          },
+          py::arg("row"), py::arg("col"), "Takes back the stamp of a cell that is no longer occupied.")
       .def(
           "rebuild",
           [](InflationLayer& self, const py::array& map, int occupied_threshold) {
@@ -245,11 +416,14 @@ void bindSimulation(py::module_& m)
       .def_property_readonly("inflation_radius", &InflationLayer::inflationRadius);
 
   py::class_<PyScanIntegrator>(m, "ScanIntegrator",
-                               "Mapping with known poses: free along each beam, occupied at the hit (monotone updates).")
+                               "Mapping with known poses: free along each beam, occupied at the hit (monotone updates: integrate; "
+                               "log-odds updates: integrate_log_odds).")
       .def(py::init([](double resolution, double origin_x, double origin_y, int beam_count, double fov,
                        double range_min, double range_max) {
              return new PyScanIntegrator{ ScanIntegrator(geometryOf(resolution, origin_x, origin_y),
                                                          lidarOf(beam_count, fov, range_min, range_max)),
+                                          {},
+                                          {},
                                           {},
                                           {} };
            }),
@@ -303,7 +477,65 @@ void bindSimulation(py::module_& m)
           },
           py::arg("map"), py::arg("x"), py::arg("y"), py::arg("radius"), py::arg("merged") = py::none(),
           "Marks unknown cells with centres within radius (m) of (x, y) free (also in merged when given); returns "
-          "the number changed in map.");
+          "the number changed in map.")
+      .def(
+          "integrate_log_odds",
+          [](PyScanIntegrator& self, py::array& log_odds, py::array& map, double x, double y, double yaw,
+             const py::array& ranges, const LogOddsModel& model, py::object merge, py::object merged,
+             py::object inflation, py::object known) {
+            MutableGridView view = mutableGridFromArray(map, "map");
+            LogOddsGridView lo = logOddsFromArray(log_odds, view);
+            if (ranges.ndim() != 1)
+              throw py::value_error("ranges must be a 1-D array of beam_count readings in metres");
+            const int beams = self.integrator.config().beam_count;
+            if (static_cast<int>(ranges.shape(0)) != beams)
+              throw py::value_error("ranges has " + std::to_string(ranges.shape(0)) + " readings, the lidar has " +
+                                    std::to_string(beams) + " beams");
+            const LogOddsTargets targets = logOddsTargets(view, merge, merged, inflation, known);
+            self.changes.clear();
+            std::size_t n;
+            if (ranges.dtype().is(py::dtype::of<float>()))
+            {
+              py::array_t<float, py::array::c_style | py::array::forcecast> r(ranges);
+              py::gil_scoped_release release;
+              n = self.integrator.integrateLogOdds(lo, view, model, x, y, yaw, r.data(),
+                                                   static_cast<std::size_t>(beams), &self.changes);
+              applyLogOddsChanges(self, targets);
+            }
+            else
+            {
+              py::array_t<double, py::array::c_style | py::array::forcecast> r(ranges);
+              py::gil_scoped_release release;
+              n = self.integrator.integrateLogOdds(lo, view, model, x, y, yaw, r.data(),
+                                                   static_cast<std::size_t>(beams), &self.changes);
+              applyLogOddsChanges(self, targets);
+            }
+            return n;
+          },
+          py::arg("log_odds"), py::arg("map"), py::arg("x"), py::arg("y"), py::arg("yaw"), py::arg("ranges"),
+          py::arg("model"), py::arg("merge") = py::none(), py::arg("merged") = py::none(),
+          py::arg("inflation") = py::none(), py::arg("known") = py::none(),
+          "Integrates one scan with the log-odds rule into log_odds (int16) and map (int8, kept equal to the "
+          "model's classes), in place; returns the number of map values changed. The map's changes go into "
+          "merged through the MapMerge merge when given (else map is the team map); the team map's changes "
+          "stamp / unstamp the InflationLayer inflation and set known (ever-known mask) when given.")
+      .def(
+          "clear_disc_log_odds",
+          [](PyScanIntegrator& self, py::array& log_odds, py::array& map, double x, double y, double radius,
+             const LogOddsModel& model, py::object merge, py::object merged, py::object inflation, py::object known) {
+            MutableGridView view = mutableGridFromArray(map, "map");
+            LogOddsGridView lo = logOddsFromArray(log_odds, view);
+            const LogOddsTargets targets = logOddsTargets(view, merge, merged, inflation, known);
+            self.changes.clear();
+            const std::size_t n = self.integrator.clearDiscLogOdds(lo, view, model, x, y, radius, &self.changes);
+            applyLogOddsChanges(self, targets);
+            return n;
+          },
+          py::arg("log_odds"), py::arg("map"), py::arg("x"), py::arg("y"), py::arg("radius"), py::arg("model"),
+          py::arg("merge") = py::none(), py::arg("merged") = py::none(), py::arg("inflation") = py::none(),
+          py::arg("known") = py::none(),
+          "Sets the log-odds of cells with centres within radius (m) of (x, y) to the model's min (free: the robot "
+          "stands there); changes go on as in integrate_log_odds. Returns the number of map values changed.");
 
   py::class_<FootprintChecker>(m, "FootprintChecker",
                                "Exact disc-versus-grid collision test (occupied, unknown and off-grid cells are solid).")

@@ -30,6 +30,18 @@ struct Cell
 inline bool operator==(const Cell& a, const Cell& b) { return a.row == b.row && a.col == b.col; }
 
 /**
+ * @brief One cell of a map that changed value: flat index, value before and after. Lists of
+ * these carry a robot map's changes into the team map's merge and the merge's changes into the
+ * inflation layer (see map_merge.h), so neither is recomputed over the whole grid.
+ */
+struct CellChange
+{
+  uint32_t index = 0;
+  int8_t before = -1;
+  int8_t after = -1;
+};
+
+/**
  * @brief Non-owning view of a row-major occupancy grid.
  */
 struct GridView

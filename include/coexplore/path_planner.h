@@ -9,8 +9,10 @@
  * are passable. Step costs match the wavefront's integer costs (70 straight, 99 diagonal;
  * diagonals may not cut impassable corners), multiplied inside inflated cells.
  *
- * Maps only ever gain occupied cells (see scan_integration.h), so the inflation layer is
- * updated by stamping the cells that became occupied, never rebuilt.
+ * The inflation layer is updated incrementally, never rebuilt per scan: with monotone maps
+ * (fidelity `ideal`, see scan_integration.h) by stamping the cells that became occupied; with
+ * maps that clear (log-odds, fidelity `stage`) a *clearable* layer also counts, per cell, the
+ * occupied cells whose stamp covers it, so a cell that stops being occupied is unstamped.
  */
 #ifndef COEXPLORE_PATH_PLANNER_H
 #define COEXPLORE_PATH_PLANNER_H
@@ -47,13 +49,29 @@ constexpr uint8_t kLevelInscribed = 2;
 class InflationLayer
 {
 public:
-  /** @throws std::invalid_argument unless 0 <= inscribed_radius <= inflation_radius < inf */
-  InflationLayer(int height, int width, double inscribed_radius, double inflation_radius);
+  /**
+   * @param clearable keep per-cell stamp counts so that unstamp() and apply() can take stamps
+   *        back (4 more bytes per cell); every occupied cell must then be stamped exactly once
+   * @throws std::invalid_argument unless 0 <= inscribed_radius <= inflation_radius < inf
+   */
+  InflationLayer(int height, int width, double inscribed_radius, double inflation_radius, bool clearable = false);
 
   /** @brief Stamps the inflation disc of the occupied cell with flat index @p index. */
   void stamp(std::size_t index);
+  /**
+   * @brief Takes back the stamp of a cell that is no longer occupied (clearable layers only):
+   * levels fall to what the remaining stamps give.
+   * @throws std::logic_error on a layer that is not clearable
+   */
+  void unstamp(std::size_t index);
+  /**
+   * @brief Applies a map's cell changes: stamps the cells that became occupied (value >=
+   * @p occupied_threshold) and, on a clearable layer, unstamps those that stopped being occupied.
+   */
+  void apply(const std::vector<CellChange>& changes, int occupied_threshold = kDefaultOccupiedThreshold);
   /** @brief Clears the layer and stamps every occupied cell of @p map (same shape). */
   void rebuild(const GridView& map, int occupied_threshold = kDefaultOccupiedThreshold);
+  bool clearable() const { return clearable_; }
 
   uint8_t level(std::size_t index) const { return levels_[index]; }
   const uint8_t* data() const { return levels_.data(); }
@@ -74,8 +92,10 @@ private:
   };
   int height_, width_;
   double inscribed_radius_, inflation_radius_;
+  bool clearable_;
   std::vector<Offset> stencil_;
   std::vector<uint8_t> levels_;
+  std::vector<uint16_t> inscribed_count_, inflated_count_;  ///< clearable: stamps covering each cell, per level
 };
 
 /** @brief Step cost multiplier through inscribed cells near an impassable start. */

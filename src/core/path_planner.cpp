@@ -22,8 +22,12 @@ constexpr int kDr[8] = { -1, 1, 0, 0, -1, -1, 1, 1 };
 constexpr int kDc[8] = { 0, 0, -1, 1, -1, 1, -1, 1 };
 }  // namespace
 
-InflationLayer::InflationLayer(int height, int width, double inscribed_radius, double inflation_radius)
-  : height_(height), width_(width), inscribed_radius_(inscribed_radius), inflation_radius_(inflation_radius)
+InflationLayer::InflationLayer(int height, int width, double inscribed_radius, double inflation_radius, bool clearable)
+  : height_(height)
+  , width_(width)
+  , inscribed_radius_(inscribed_radius)
+  , inflation_radius_(inflation_radius)
+  , clearable_(clearable)
 {
   if (height < 0 || width < 0)
     throw std::invalid_argument("inflation layer shape must be non-negative");
@@ -43,12 +47,38 @@ InflationLayer::InflationLayer(int height, int width, double inscribed_radius, d
       else if (d < inflation_radius)
         stencil_.push_back(Offset{ dr, dc, kLevelInflated });
     }
+  if (clearable)
+  {
+    // A cell is covered by at most one stamp per stencil offset: the counts cannot overflow.
+    if (stencil_.size() > 65535)
+      throw std::invalid_argument("a clearable inflation layer supports inflation radii up to ~144 cells, got " +
+                                  std::to_string(inflation_radius));
+    inscribed_count_.assign(levels_.size(), 0);
+    inflated_count_.assign(levels_.size(), 0);
+  }
 }
 
 void InflationLayer::stamp(std::size_t index)
 {
   const int r = static_cast<int>(index / static_cast<std::size_t>(width_));
   const int c = static_cast<int>(index % static_cast<std::size_t>(width_));
+  if (clearable_)
+  {
+    for (const Offset& o : stencil_)
+    {
+      const int rr = r + o.dr, cc = c + o.dc;
+      if (rr < 0 || cc < 0 || rr >= height_ || cc >= width_)
+        continue;
+      const std::size_t i = static_cast<std::size_t>(rr) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(cc);
+      if (o.level == kLevelInscribed)
+        ++inscribed_count_[i];
+      else
+        ++inflated_count_[i];
+      if (levels_[i] < o.level)
+        levels_[i] = o.level;
+    }
+    return;
+  }
   for (const Offset& o : stencil_)
   {
     const int rr = r + o.dr, cc = c + o.dc;
@@ -60,11 +90,54 @@ void InflationLayer::stamp(std::size_t index)
   }
 }
 
+void InflationLayer::unstamp(std::size_t index)
+{
+  if (!clearable_)
+    throw std::logic_error("InflationLayer::unstamp on a layer built without clearable");
+  const int r = static_cast<int>(index / static_cast<std::size_t>(width_));
+  const int c = static_cast<int>(index % static_cast<std::size_t>(width_));
+  for (const Offset& o : stencil_)
+  {
+    const int rr = r + o.dr, cc = c + o.dc;
+    if (rr < 0 || cc < 0 || rr >= height_ || cc >= width_)
+      continue;
+    const std::size_t i = static_cast<std::size_t>(rr) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(cc);
+    uint16_t& count = o.level == kLevelInscribed ? inscribed_count_[i] : inflated_count_[i];
+    if (count == 0)
+      throw std::logic_error("InflationLayer::unstamp of a cell that was not stamped");
+    --count;
+    levels_[i] = inscribed_count_[i] > 0 ? kLevelInscribed : (inflated_count_[i] > 0 ? kLevelInflated : kLevelNone);
+  }
+}
+
+void InflationLayer::apply(const std::vector<CellChange>& changes, int occupied_threshold)
+{
+  for (const CellChange& ch : changes)
+  {
+    const bool was = ch.before >= occupied_threshold, is = ch.after >= occupied_threshold;
+    if (is && !was)
+      stamp(ch.index);
+    else if (was && !is && clearable_)
+      unstamp(ch.index);
+  }
+}
+
 void InflationLayer::rebuild(const GridView& map, int occupied_threshold)
 {
   if (map.height != height_ || map.width != width_)
     throw std::invalid_argument("map shape differs from the inflation layer's");
   std::fill(levels_.begin(), levels_.end(), kLevelNone);
+  if (clearable_)
+  {
+    // Counts must cover every occupied cell (any of them may be cleared later), not only the
+    // boundary cells the levels alone need.
+    std::fill(inscribed_count_.begin(), inscribed_count_.end(), 0);
+    std::fill(inflated_count_.begin(), inflated_count_.end(), 0);
+    for (std::size_t i = 0; i < levels_.size(); ++i)
+      if (map.data[i] >= occupied_threshold)
+        stamp(i);
+    return;
+  }
   for (int r = 0; r < height_; ++r)
     for (int c = 0; c < width_; ++c)
     {

@@ -25,9 +25,14 @@ __all__ = ["SimParams", "SCAN_INTEGRATION_POLICIES", "MAP_MODES", "FIDELITY_PROF
 SCAN_INTEGRATION_POLICIES = ("travel", "every_scan")
 #: ``per_robot``: each robot keeps its own map (as ``robot_i/map`` in ROS) and every change is
 #: merged into the team map at once (cell-wise max). ``shared``: robots integrate straight into
-#: the team map and keep no map of their own (for very large worlds and teams). Because map
-#: updates are monotone (see ``include/coexplore/scan_integration.h``) both give the identical
-#: team map; ``shared`` only saves memory and time.
+#: the team map and keep no map of their own (for very large worlds and teams). Under fidelity
+#: ``ideal`` map updates are monotone (see ``include/coexplore/scan_integration.h``), so both give
+#: the identical team map and ``shared`` only saves memory and time. Under ``stage`` (log-odds)
+#: ``shared`` is one log-odds grid that every robot's scans update (a centralised mapper fusing
+#: all scans), while ``per_robot`` merges thresholded robot maps (occupied over free): the
+#: shared map clears a cell as soon as the team's combined evidence says free, the per-robot
+#: merge only once every robot that saw it occupied has seen it free (see
+#: ``src/coexplore/sim/mapping.py``).
 MAP_MODES = ("per_robot", "shared")
 #: Physical fidelity. ``stage``: robots are solid discs that block each other and appear
 #: in each other's lidar, maps are probabilistic (log-odds, so a teammate seen as an obstacle is
@@ -102,6 +107,19 @@ class SimParams:
     #: A robot that reached its goal integrates its next scan whatever the policy, so what it
     #: sees on arrival is mapped (slam_toolbox would wait for the next 0.5 m / 0.5 rad).
     integrate_at_goal: bool = True
+    # Probabilistic mapping (fidelity ``stage``; ``ideal`` maps are monotone and ignore these):
+    # per-cell log-odds of occupancy, updated once per integrated scan, clamped, thresholded into
+    # -1/0/100. Defaults: octomap's sensor model (p_hit 0.7, p_miss 0.4, clamping 0.12..0.97).
+    # Stored in fixed point (multiples of 0.001, within +-32.767).
+    map_log_odds_hit: float = 0.85    #: added to the cell a beam ends in (> 0)
+    map_log_odds_miss: float = -0.4   #: added to each cell beams only cross (< 0)
+    map_log_odds_min: float = -2.0    #: lower clamp (<= map_free_threshold): how free a cell can get
+    map_log_odds_max: float = 3.5     #: upper clamp (>= map_occupied_threshold): how sticky an obstacle is
+    #: A cell is free (0) at or below this log-odds (< 0; one miss on an unseen cell must reach it
+    #: for a single scan to map free space, as the monotone mapping does) ...
+    map_free_threshold: float = -0.1
+    #: ... occupied (100) at or above this one (> 0), unknown (-1) in between.
+    map_occupied_threshold: float = 0.1
     # -- navigation (move_base stand-in) ---------------------------------------------------------
     goal_tolerance: float = 0.3
     goal_yaw_tolerance: float = 0.5    #: at the goal the robot turns to face it within this (rad)
@@ -198,6 +216,7 @@ class SimParams:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
                 raise ValueError(f"parameter {name} must be a finite number (<= 0: off), got {value!r}")
+        self._validate_log_odds()
         if self.time_step < MIN_TIME_STEP:
             raise ValueError(f"parameter time_step must be >= {MIN_TIME_STEP} s, got "
                              f"{self.time_step!r}")
@@ -265,6 +284,37 @@ class SimParams:
             raise ValueError(f"parameters robot_radius + inflation_margin ({self.inflation_radius:g} m)"
                              f" span {cells:.3g} cells of {resolution:g} m; at most "
                              f"{MAX_FOOTPRINT_CELLS} (use a coarser world or a smaller robot)")
+
+    def _validate_log_odds(self) -> None:
+        names = ("map_log_odds_hit", "map_log_odds_miss", "map_log_odds_min", "map_log_odds_max",
+                 "map_free_threshold", "map_occupied_threshold")
+        for name in names:
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) \
+                    or not math.isfinite(value) or abs(value) > 32.767:
+                raise ValueError(f"parameter {name} must be a finite log-odds within +-32.767, "
+                                 f"got {value!r}")
+        rules = ((self.map_log_odds_hit > 0, "map_log_odds_hit must be > 0"),
+                 (self.map_log_odds_miss < 0, "map_log_odds_miss must be < 0"),
+                 (self.map_free_threshold < 0, "map_free_threshold must be < 0 (unseen cells, at "
+                  "log-odds 0, are unknown)"),
+                 (self.map_occupied_threshold > 0, "map_occupied_threshold must be > 0 (unseen "
+                  "cells, at log-odds 0, are unknown)"),
+                 (self.map_log_odds_min <= self.map_free_threshold,
+                  "map_log_odds_min must be <= map_free_threshold (else no cell is ever free)"),
+                 (self.map_log_odds_max >= self.map_occupied_threshold,
+                  "map_log_odds_max must be >= map_occupied_threshold (else no cell is ever "
+                  "occupied)"))
+        for ok, message in rules:
+            if not ok:
+                raise ValueError(f"parameter {message}, got " + ", ".join(
+                    f"{n}={getattr(self, n)!r}" for n in names))
+
+    @property
+    def log_odds_model(self) -> Tuple[float, float, float, float, float, float]:
+        """``(hit, miss, min, max, free_threshold, occupied_threshold)`` for ``_core.LogOddsModel``."""
+        return (self.map_log_odds_hit, self.map_log_odds_miss, self.map_log_odds_min,
+                self.map_log_odds_max, self.map_free_threshold, self.map_occupied_threshold)
 
 
 def _coerce(cls, name: str, value: Any) -> Any:
