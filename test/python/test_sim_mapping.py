@@ -51,12 +51,19 @@ def _run(map_mode, **params):
     return world, sim
 
 
-def test_team_map_is_the_cellwise_max_of_robot_maps_and_matches_shared_mode():
-    world, per_robot = _run("per_robot")
+@pytest.mark.parametrize("fidelity", ["ideal", "stage"])
+def test_team_map_is_the_cellwise_max_of_robot_maps(fidelity):
+    world, per_robot = _run("per_robot", fidelity=fidelity)
     maps = [per_robot.robot_map(i) for i in range(2)]
     np.testing.assert_array_equal(per_robot.merged_map, np.maximum(maps[0], maps[1]))
     assert not np.array_equal(maps[0], maps[1])
-    _, shared = _run("shared")
+
+
+def test_monotone_team_map_matches_shared_mode():
+    # Under ideal fidelity only: with log-odds maps shared mode fuses the evidence instead
+    # (test_sim_mapping_log_odds.py)
+    world, per_robot = _run("per_robot", fidelity="ideal")
+    _, shared = _run("shared", fidelity="ideal")
     np.testing.assert_array_equal(shared.merged_map, per_robot.merged_map)
     with pytest.raises(ValueError, match="per-robot"):
         shared.robot_map(0)
@@ -96,9 +103,10 @@ def test_inflation_layer_follows_the_team_map():
     np.testing.assert_array_equal(layer.levels, sim.team_map.inflation.levels)
 
 
-def test_episode_per_robot_and_shared_map_modes_agree():
-    a = Episode("office", "coexplore", 2, 0, max_time=40.0).run().summary()
-    b = Episode("office", "coexplore", 2, 0, max_time=40.0, map_mode="shared").run().summary()
+def test_episode_per_robot_and_shared_map_modes_agree_with_monotone_maps():
+    a = Episode("office", "coexplore", 2, 0, max_time=40.0, fidelity="ideal").run().summary()
+    b = Episode("office", "coexplore", 2, 0, max_time=40.0, map_mode="shared",
+                fidelity="ideal").run().summary()
     for key in ("t_90", "final_coverage", "distance_per_robot", "sim_time", "goals_sent"):
         assert a[key] == b[key], key
 
