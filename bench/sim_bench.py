@@ -6,6 +6,11 @@
    worlds, and of one scan integration.                                 target <= 0.25 ms/scan
 2. Engine real-time factor on office with 5 robots, planning included (sim time / wall time of
    whole ``Episode.run()`` calls to completion, several seeds).          target >= 100x
+2b. Mapping, fidelity stage vs ideal: one scan integrated through ``TeamMap.integrate`` (robot
+   map, team-map merge and inflation layer updated) with 5 robots on office, log-odds
+   (``stage``: MapMerge counts, clearable inflation, ever-known mask) against monotone
+   (``ideal``), the same scans in the same process; and whole engine runs (office, 5 robots)
+   under both profiles.                               target (issue 10): stage <= 1.5x ideal
 3. Scale: a generated 4000 x 4000-cell office (coexplore.sim.procedural.office_grid, 200 x 200 m)
    with 50 robots scattered over it, ``map_mode=shared`` (one team map instead of 50 copies) and
    ``distance_downsample=4`` (wavefront distances on a 4x coarser grid), run for ``--big-time``
@@ -70,6 +75,46 @@ def bench_ray_casting(scans: int) -> None:
         print(f"{name:7s} cast {cast_ms:.3f} ms/scan (median of {blocks} blocks, min "
               f"{min(cast_times):.3f}; target <= 0.25: {'ok' if cast_ms <= 0.25 else 'MISSED'}), "
               f"integrate {integrate_ms:.3f} ms/scan, {hits:.0%} of beams hit")
+
+
+def bench_mapping(scans: int, seeds: int) -> None:
+    from coexplore.sim import SimParams
+    from coexplore.sim.mapping import TeamMap
+    print("== mapping: TeamMap.integrate, office, 5 robots, stage (log-odds) vs ideal (monotone) ==")
+    world = load_world("office")
+    caster = _core.RayCaster(world.grid, world.resolution)
+    checker = _core.FootprintChecker(world.grid, world.resolution)
+    rng = np.random.default_rng(1)
+    free = np.argwhere(world.free_mask)
+    poses = []
+    while len(poses) < 400:
+        r, c = free[rng.integers(len(free))]
+        x, y = (c + 0.5) * world.resolution, (r + 0.5) * world.resolution
+        if not checker.collides(x, y, 0.18):
+            poses.append((x, y, rng.uniform(-math.pi, math.pi)))
+    ranges = [caster.scan(*p) for p in poses]
+    per_scan = {}
+    for fidelity in ("ideal", "stage"):
+        times = []
+        for b in range(5):   # median over fresh maps: early scans change many cells, later few
+            tm = TeamMap(world.grid.shape, world.resolution, 5, SimParams(fidelity=fidelity))
+            t0 = time.perf_counter()
+            for k in range(scans):
+                tm.integrate(k % 5, *poses[(b * 37 + k) % len(poses)], ranges[(b * 37 + k) % len(poses)])
+            times.append((time.perf_counter() - t0) / scans * 1e3)
+        per_scan[fidelity] = float(np.median(times))
+    print(f"per scan: ideal {per_scan['ideal']:.3f} ms, stage {per_scan['stage']:.3f} ms "
+          f"(ratio {per_scan['stage'] / per_scan['ideal']:.2f}; median of 5 sequences of {scans} scans)")
+    walls = {"ideal": [], "stage": []}
+    for seed in range(seeds):
+        for fidelity in ("ideal", "stage", "stage", "ideal"):   # interleaved: load drifts
+            s = Episode("office", "coexplore", 5, seed, start_jitter=0.3,
+                        fidelity=fidelity).run().summary()
+            walls[fidelity].append(s["wall_time"] / s["sim_time"])
+    ratio = float(np.median(walls["stage"]) / np.median(walls["ideal"]))
+    print(f"engine office 5 robots, seeds 0-{seeds - 1}: ideal {1 / np.median(walls['ideal']):.0f}x, "
+          f"stage {1 / np.median(walls['stage']):.0f}x real time; stage/ideal wall per sim s "
+          f"{ratio:.2f} (target <= 1.5: {'ok' if ratio <= 1.5 else 'MISSED'})")
 
 
 def bench_engine(seeds: int, repeats: int) -> None:
@@ -151,6 +196,7 @@ def main() -> None:
         big_child(args.big_child)
         return
     bench_ray_casting(500 if args.quick else 3000)
+    bench_mapping(100 if args.quick else 400, 1 if args.quick else 3)
     bench_engine(1 if args.quick else 3, 1 if args.quick else 3)
     if not args.skip_big:
         bench_big(args.big_time or (60.0 if args.quick else 300.0))

@@ -107,3 +107,42 @@ def test_robot_names_param():
     for bad in (0, True, ["a", "a"], [], 1.5):
         with pytest.raises(ValueError, match="robots"):
             robot_names_param(bad)
+
+
+def test_maps_that_clear_merge_to_the_cellwise_max_of_the_current_maps():
+    # Robot maps that go back from occupied to free and from known to unknown (log-odds SLAM):
+    # the incremental merge equals the from-scratch cell-wise max of each robot's newest map at
+    # or before every published stamp, over random sequences with robots reporting out of order.
+    rng = np.random.default_rng(11)
+    geometry = GridGeometry(9, 7, 0.05, (0.0, 0.0, 0.0))
+    for trial in range(5):
+        m = MapMerger(NAMES, robot_timeout=100.0, wait_timeout=100.0)
+        history = {n: {} for n in NAMES}
+        state = {n: np.full((7, 9), -1, np.int8) for n in NAMES}
+        cleared, previous = 0, None
+        for t in range(25):
+            for n in rng.permutation(NAMES):
+                g = state[n].copy()
+                cells = rng.integers(0, g.size, size=6)
+                g.reshape(-1)[cells] = rng.choice(np.array([-1, 0, 100], np.int8), size=6)
+                state[n] = g
+                history[n][t * S] = g
+                for stamp, merged in m.feed(n, g, t * S, geometry, 0.0):
+                    newest = [h[max(s for s in h if s <= stamp)] for h in history.values()
+                              if any(s <= stamp for s in h)]
+                    expected = np.maximum.reduce(newest)
+                    np.testing.assert_array_equal(merged, expected)
+                    if previous is not None:
+                        cleared += int((expected < previous).sum())
+                    previous = expected
+        assert cleared > 0
+
+
+def test_incremental_merge_equals_the_reference_merge():
+    m = MapMerger(NAMES[:2], robot_timeout=3.0, wait_timeout=1.0)
+    m.feed("robot_0", grid(100, (0, 0)), 0, GEOMETRY, 0.0)
+    m.feed("robot_1", grid(0, (0, 0)), 0, GEOMETRY, 0.0)
+    m.feed("robot_0", grid(0, (0, 0)), S, GEOMETRY, 0.0)    # robot_0 cleared (0, 0)
+    due = m.feed("robot_1", grid(-1), S, GEOMETRY, 0.0)      # robot_1 forgot it
+    np.testing.assert_array_equal(due[0][1], m.merged(S))
+    assert due[0][1][0, 0] == 0

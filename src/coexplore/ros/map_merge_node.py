@@ -15,6 +15,13 @@ robot's last map stays in the merge; it is awaited again as soon as it sends a m
 never sent a map is awaited until it makes a merge wait ``~wait_timeout``. ``~publish_period``
 (sim s, 0 = off) skips merges stamped sooner than that after the last published one.
 
+Robot maps may clear (sim_node under fidelity ``stage``, or any probabilistic SLAM: a cell goes
+back from occupied to free or unknown), so a merge is not accumulated but kept equal to the
+cell-wise max of the robots' current maps, incrementally: when a robot's contribution changes,
+only the cells where its new map differs from its previous one are recomputed, as the max over
+every robot's current map at those cells. (Reading an incoming map is O(cells) anyway; the merge
+costs O(changed cells x robots), not O(cells x robots) per merge.)
+
 So with the simulator, which publishes all robot maps with one stamp, ``/map`` is exactly the
 cell-wise max of the robot maps of each stamp (in lockstep, with ``~publish_period`` = the
 planning period: one per planning tick, stamped with the tick), and a late or killed robot costs
@@ -73,6 +80,9 @@ class MapMerger:
         self.newly_silent: List[str] = []      # for the node's log
         self.last_published: Optional[int] = None
         self.last_processed: Optional[int] = None
+        #: The incremental merge: each robot's map in it (stamp, grid) and the merged grid.
+        self.current: Dict[str, Tuple[int, np.ndarray]] = {}
+        self.merged_grid: Optional[np.ndarray] = None
 
     def check_geometry(self, geometry: GridGeometry) -> List[str]:
         """What differs from the merge's geometry (the first accepted map's)."""
@@ -125,13 +135,52 @@ class MapMerger:
                     stamp < self.last_published + self.publish_period_ns:
                 continue
             self.last_published = stamp
-            out.append((stamp, self.merged(stamp)))
+            out.append((stamp, self.merge_at(stamp)))
         self.prune()
         return out
 
+    def merge_at(self, stamp: int) -> np.ndarray:
+        """The merge of ``stamp`` (a fresh array equal to :meth:`merged`), updated incrementally
+        from the last one. Merges go in stamp order, so each robot's newest map at or before the
+        stamp only moves forward (or appears); a map that differs from the robot's previous one
+        recomputes just the cells where they differ."""
+        dirty = []
+        for name, maps in self.maps.items():
+            usable = [s for s in maps if s <= stamp]
+            if not usable:
+                continue
+            s = max(usable)
+            grid = maps[s]
+            previous = self.current.get(name)
+            if previous is not None and previous[1] is grid:
+                continue
+            self.current[name] = (s, grid)
+            if self.merged_grid is None:
+                continue
+            flat = grid.reshape(-1)
+            if previous is None:
+                dirty.append(np.flatnonzero(flat >= 0))
+            else:
+                dirty.append(np.flatnonzero(previous[1].reshape(-1) != flat))
+        if not self.current:
+            raise ValueError("no robot map to merge")
+        if self.merged_grid is None:
+            grids = [g for _, g in self.current.values()]
+            self.merged_grid = np.array(grids[0], dtype=np.int8) if len(grids) == 1 \
+                else np.maximum.reduce(grids).astype(np.int8)
+        elif dirty:
+            cells = np.unique(np.concatenate(dirty))
+            if cells.size:
+                values = np.full(cells.size, -1, dtype=np.int8)
+                for _, g in self.current.values():
+                    np.maximum(values, g.reshape(-1)[cells], out=values)
+                self.merged_grid.reshape(-1)[cells] = values
+        return self.merged_grid.copy()
+
     def merged(self, stamp: Optional[int] = None) -> np.ndarray:
         """Cell-wise max of each robot's newest map stamped at or before ``stamp`` (default:
-        its newest map)."""
+        its newest map), computed from scratch: the reference :meth:`merge_at` is checked
+        against."""
         grids = []
         for maps in self.maps.values():
             usable = [s for s in maps if stamp is None or s <= stamp]

@@ -8,7 +8,9 @@ and therefore the explorable cells. While the run goes it keeps time-stamped his
 - coverage (the engine's coverage function: known cells of the team map among the explorable
   cells) of every set of ``robot_i/map`` with one stamp, merged by cell-wise max as
   map_merge_node does (the robot maps come every second, while ``/map`` is one per planning tick
-  in lockstep), which gives t_90 / t_95 / t_99 at the engine's 1 s resolution;
+  in lockstep), which gives t_90 / t_95 / t_99 at the engine's 1 s resolution. Under fidelity
+  ``stage`` maps clear, and coverage counts the cells any of these merges has known (as the
+  engine's ever-known mask; the engine updates it at every scan, the recorder once per stamp);
 - the frontier count of every ``coexplore/frontiers``;
 - each robot's travelled distance and trajectory from ``robot_i/base_pose_ground_truth``;
 - the goals sent on ``robot_i/move_base/goal`` and the planning cycle time (wall time from the
@@ -176,6 +178,9 @@ class RecorderNode:
         self.goals: List[Tuple[int, str, float, float, float]] = []
         self.assignments: List[Tuple[int, bool, float]] = []   # stamp, no goals at all, wall
         self.last_grid: Optional[np.ndarray] = None
+        #: fidelity stage: the cells the team map has ever known (coverage; maps clear)
+        self.ever_known: Optional[np.ndarray] = \
+            np.zeros(self.explorable.shape, dtype=bool) if self.params.fidelity == "stage" else None
         self.merger = MapMerger(self.names, read_number("~robot_timeout", 3.0, positive=True),
                                 read_number("~wait_timeout", 1.0, positive=True))
         self.done_wall: Optional[float] = None
@@ -245,7 +250,11 @@ class RecorderNode:
 
     def record_coverage(self, stamp: int, grid: np.ndarray, wall: float) -> None:
         """Coverage of the team map once a stamp's robot maps are in (lock held)."""
-        value = coverage_of(grid, self.explorable, self.n_explorable)
+        if self.ever_known is not None:
+            np.logical_or(self.ever_known, grid >= 0, out=self.ever_known)
+            value = int(np.count_nonzero(self.ever_known & self.explorable)) / self.n_explorable
+        else:
+            value = coverage_of(grid, self.explorable, self.n_explorable)
         if self.wall_start is None:
             self.wall_start = wall
         self.map_wall[stamp] = wall
