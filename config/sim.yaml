@@ -26,4 +26,11 @@ lidar_range_max: 10.6      # m
 range_noise: 0.0           # m: std of the range noise
 actuation_noise: 0.0       # fraction: std of the multiplicative speed error
 scan_integration: travel   # travel (0.5 m / 0.5 rad, like slam_toolbox) or every_scan
+# Probabilistic mapping under fidelity stage (docs/mapping.md; log-odds, octomap's sensor model):
+map_log_odds_hit: 0.85     # added to the cell a beam ends in
+map_log_odds_miss: -0.4    # added to each cell beams only cross
+map_log_odds_min: -2.0     # clamp below (how free a cell can get)
+map_log_odds_max: 3.5      # clamp above (how sticky an obstacle is: 9 clearing scans)
+map_free_threshold: -0.1   # free (0) at or below
+map_occupied_threshold: 0.1  # occupied (100) at or above; unknown (-1) in between
 goal_tolerance: 0.3        # m: move_base goal tolerance
