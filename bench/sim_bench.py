@@ -39,21 +39,26 @@ BIG_SIZE = 4000
 BIG_ROBOTS = 50
 
 
+def random_free_poses(world, n: int, rng: np.random.Generator) -> list:
+    """``n`` random poses (x, y, yaw) where a 0.18 m robot fits in ``world``."""
+    checker = _core.FootprintChecker(world.grid, world.resolution)
+    free = np.argwhere(world.free_mask)
+    poses = []
+    while len(poses) < n:
+        r, c = free[rng.integers(len(free))]
+        x, y = (c + 0.5) * world.resolution, (r + 0.5) * world.resolution
+        if not checker.collides(x, y, 0.18):
+            poses.append((x, y, rng.uniform(-math.pi, math.pi)))
+    return poses
+
+
 def bench_ray_casting(scans: int) -> None:
     print("== ray casting (683 beams, 240 deg, 10.6 m) ==")
     for name in ("office", "maze", "open"):
         world = load_world(name)
         caster = _core.RayCaster(world.grid, world.resolution)
         integrator = _core.ScanIntegrator(world.resolution)
-        checker = _core.FootprintChecker(world.grid, world.resolution)
-        rng = np.random.default_rng(0)
-        free = np.argwhere(world.free_mask)
-        poses = []
-        while len(poses) < 200:
-            r, c = free[rng.integers(len(free))]
-            x, y = (c + 0.5) * world.resolution, (r + 0.5) * world.resolution
-            if not checker.collides(x, y, 0.18):
-                poses.append((x, y, rng.uniform(-math.pi, math.pi)))
+        poses = random_free_poses(world, 200, np.random.default_rng(0))
         for pose in poses[:20]:
             caster.scan(*pose)          # warm up
         # Median over blocks: the VM is shared, a median shrugs off other jobs' bursts.
@@ -83,15 +88,7 @@ def bench_mapping(scans: int, seeds: int) -> None:
     print("== mapping: TeamMap.integrate, office, 5 robots, stage (log-odds) vs ideal (monotone) ==")
     world = load_world("office")
     caster = _core.RayCaster(world.grid, world.resolution)
-    checker = _core.FootprintChecker(world.grid, world.resolution)
-    rng = np.random.default_rng(1)
-    free = np.argwhere(world.free_mask)
-    poses = []
-    while len(poses) < 400:
-        r, c = free[rng.integers(len(free))]
-        x, y = (c + 0.5) * world.resolution, (r + 0.5) * world.resolution
-        if not checker.collides(x, y, 0.18):
-            poses.append((x, y, rng.uniform(-math.pi, math.pi)))
+    poses = random_free_poses(world, 400, np.random.default_rng(1))
     ranges = [caster.scan(*p) for p in poses]
     per_scan = {}
     for fidelity in ("ideal", "stage"):

@@ -100,6 +100,18 @@ void checkShape(const InflationLayer& layer, int height, int width)
                           std::to_string(layer.width()) + ")");
 }
 
+/** Checks a scan's ranges against the integrator's lidar; returns the beam count. */
+int checkRanges(const PyScanIntegrator& self, const py::array& ranges)
+{
+  if (ranges.ndim() != 1)
+    throw py::value_error("ranges must be a 1-D array of beam_count readings in metres");
+  const int beams = self.integrator.config().beam_count;
+  if (static_cast<int>(ranges.shape(0)) != beams)
+    throw py::value_error("ranges has " + std::to_string(ranges.shape(0)) + " readings, the lidar has " +
+                          std::to_string(beams) + " beams");
+  return beams;
+}
+
 /** Optional merged map and inflation layer an integration also updates. */
 struct MergeTargets
 {
@@ -434,12 +446,7 @@ void bindSimulation(py::module_& m)
           [](PyScanIntegrator& self, py::array& map, double x, double y, double yaw, const py::array& ranges,
              py::object merged, py::object inflation) {
             MutableGridView view = mutableGridFromArray(map, "map");
-            if (ranges.ndim() != 1)
-              throw py::value_error("ranges must be a 1-D array of beam_count readings in metres");
-            const int beams = self.integrator.config().beam_count;
-            if (static_cast<int>(ranges.shape(0)) != beams)
-              throw py::value_error("ranges has " + std::to_string(ranges.shape(0)) + " readings, the lidar has " +
-                                    std::to_string(beams) + " beams");
+            const int beams = checkRanges(self, ranges);
             MergeTargets targets = mergeTargets(view, merged, inflation);
             self.changed.clear();
             std::size_t n;
@@ -485,12 +492,7 @@ void bindSimulation(py::module_& m)
              py::object inflation, py::object known) {
             MutableGridView view = mutableGridFromArray(map, "map");
             LogOddsGridView lo = logOddsFromArray(log_odds, view);
-            if (ranges.ndim() != 1)
-              throw py::value_error("ranges must be a 1-D array of beam_count readings in metres");
-            const int beams = self.integrator.config().beam_count;
-            if (static_cast<int>(ranges.shape(0)) != beams)
-              throw py::value_error("ranges has " + std::to_string(ranges.shape(0)) + " readings, the lidar has " +
-                                    std::to_string(beams) + " beams");
+            const int beams = checkRanges(self, ranges);
             const LogOddsTargets targets = logOddsTargets(view, merge, merged, inflation, known);
             self.changes.clear();
             std::size_t n;

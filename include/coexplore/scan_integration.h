@@ -163,6 +163,9 @@ private:
   std::size_t integrateLogOddsImpl(LogOddsGridView log_odds, MutableGridView map, const LogOddsModel& model, double x,
                                    double y, double yaw, const T* ranges, std::size_t range_count,
                                    std::vector<CellChange>* changes, double tolerance);
+  /** Calls visit(row, col) for every cell of @p map whose centre lies within @p radius m of (x, y). */
+  template <typename Visit>
+  void forEachDiscCell(const MutableGridView& map, double x, double y, double radius, Visit&& visit) const;
   /** Calls free(row, col) for every cell a beam crosses and hit(row, col) for the cell it ends in. */
   template <typename T, typename Free, typename Hit>
   void traceScan(int height, int width, double x, double y, double yaw, const T* ranges, std::size_t range_count,

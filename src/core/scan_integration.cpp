@@ -27,6 +27,25 @@ std::size_t ScanIntegrator::integrate(MutableGridView map, double x, double y, d
   return integrateImpl(map, x, y, yaw, ranges, range_count, changed_cells, kFloatHitTolerance);
 }
 
+template <typename Visit>
+void ScanIntegrator::forEachDiscCell(const MutableGridView& map, double x, double y, double radius, Visit&& visit) const
+{
+  const double cx = geometry_.toCellX(x), cy = geometry_.toCellY(y);
+  const double rc = radius / geometry_.resolution;
+  const int r0 = static_cast<int>(std::floor(cy - rc)), r1 = static_cast<int>(std::floor(cy + rc));
+  const int c0 = static_cast<int>(std::floor(cx - rc)), c1 = static_cast<int>(std::floor(cx + rc));
+  for (int r = r0; r <= r1; ++r)
+    for (int c = c0; c <= c1; ++c)
+    {
+      if (!map.contains(r, c))
+        continue;
+      const double ddx = c + 0.5 - cx, ddy = r + 0.5 - cy;
+      if (ddx * ddx + ddy * ddy > rc * rc)
+        continue;
+      visit(r, c);
+    }
+}
+
 template <typename T, typename Free, typename Hit>
 void ScanIntegrator::traceScan(int height, int width, double x, double y, double yaw, const T* ranges,
                                std::size_t range_count, double tolerance, Free&& free, Hit&& hit) const
@@ -180,31 +199,20 @@ std::size_t ScanIntegrator::clearDiscLogOdds(LogOddsGridView log_odds, MutableGr
                                              double x, double y, double radius, std::vector<CellChange>* changes) const
 {
   checkSameShape(log_odds, map);
-  const double cx = geometry_.toCellX(x), cy = geometry_.toCellY(y);
-  const double rc = radius / geometry_.resolution;
-  const int r0 = static_cast<int>(std::floor(cy - rc)), r1 = static_cast<int>(std::floor(cy + rc));
-  const int c0 = static_cast<int>(std::floor(cx - rc)), c1 = static_cast<int>(std::floor(cx + rc));
   const int8_t value = model.classify(model.min);
   std::size_t changed = 0;
-  for (int r = r0; r <= r1; ++r)
-    for (int c = c0; c <= c1; ++c)
+  forEachDiscCell(map, x, y, radius, [&](int r, int c) {
+    const std::size_t i = static_cast<std::size_t>(r) * static_cast<std::size_t>(map.width) + static_cast<std::size_t>(c);
+    log_odds.data[i] = static_cast<int16_t>(model.min);
+    int8_t& v = map.data[i];
+    if (v != value)
     {
-      if (!map.contains(r, c))
-        continue;
-      const double ddx = c + 0.5 - cx, ddy = r + 0.5 - cy;
-      if (ddx * ddx + ddy * ddy > rc * rc)
-        continue;
-      const std::size_t i = static_cast<std::size_t>(r) * static_cast<std::size_t>(map.width) + static_cast<std::size_t>(c);
-      log_odds.data[i] = static_cast<int16_t>(model.min);
-      int8_t& v = map.data[i];
-      if (v != value)
-      {
-        if (changes)
-          changes->push_back(CellChange{ static_cast<uint32_t>(i), v, value });
-        v = value;
-        ++changed;
-      }
+      if (changes)
+        changes->push_back(CellChange{ static_cast<uint32_t>(i), v, value });
+      v = value;
+      ++changed;
     }
+  });
   return changed;
 }
 
@@ -230,29 +238,18 @@ void LogOddsModel::validate() const
 std::size_t ScanIntegrator::markDiscFree(MutableGridView map, double x, double y, double radius,
                                          std::vector<uint32_t>* changed_cells) const
 {
-  const double cx = geometry_.toCellX(x), cy = geometry_.toCellY(y);
-  const double rc = radius / geometry_.resolution;
-  const int r0 = static_cast<int>(std::floor(cy - rc)), r1 = static_cast<int>(std::floor(cy + rc));
-  const int c0 = static_cast<int>(std::floor(cx - rc)), c1 = static_cast<int>(std::floor(cx + rc));
   std::size_t changed = 0;
-  for (int r = r0; r <= r1; ++r)
-    for (int c = c0; c <= c1; ++c)
+  forEachDiscCell(map, x, y, radius, [&](int r, int c) {
+    int8_t& v = map.at(r, c);
+    if (v < 0)
     {
-      if (!map.contains(r, c))
-        continue;
-      const double ddx = c + 0.5 - cx, ddy = r + 0.5 - cy;
-      if (ddx * ddx + ddy * ddy > rc * rc)
-        continue;
-      int8_t& v = map.at(r, c);
-      if (v < 0)
-      {
-        v = kMapFree;
-        ++changed;
-        if (changed_cells)
-          changed_cells->push_back(static_cast<uint32_t>(static_cast<std::size_t>(r) * static_cast<std::size_t>(map.width) +
-                                                         static_cast<std::size_t>(c)));
-      }
+      v = kMapFree;
+      ++changed;
+      if (changed_cells)
+        changed_cells->push_back(static_cast<uint32_t>(static_cast<std::size_t>(r) * static_cast<std::size_t>(map.width) +
+                                                       static_cast<std::size_t>(c)));
     }
+  });
   return changed;
 }
 

@@ -87,6 +87,13 @@ class TeamMap:
                 self.merge = _core.MapMerge(height, width)
             else:
                 self.shared_log_odds = np.zeros(self.shape, dtype=np.int16)
+            # per robot: (log-odds, map, (merge, merged, inflation, known)) for the C++ calls;
+            # without a merge the map is the team map itself
+            self._log_odds_targets = [
+                (self.robot_log_odds[i], self.robot_maps[i],
+                 (self.merge, self.merged, self.inflation, self.ever_known)) if self.per_robot
+                else (self.shared_log_odds, self.merged, (None, None, self.inflation, self.ever_known))
+                for i in range(n_robots)]
         #: Incremented whenever a robot map changes (per robot) / the team map changes.
         self.robot_versions = [0] * n_robots
         self.version = 0
@@ -121,16 +128,10 @@ class TeamMap:
 
     def _integrate_log_odds(self, index: int, gx: float, gy: float, gyaw: float,
                             ranges: np.ndarray, radius: float) -> int:
+        lo, own, targets = self._log_odds_targets[index]
         integ, model = self.integrator, self.model
-        if self.per_robot:
-            lo, own = self.robot_log_odds[index], self.robot_maps[index]
-            team = dict(merge=self.merge, merged=self.merged, inflation=self.inflation,
-                        known=self.ever_known)
-        else:
-            lo, own = self.shared_log_odds, self.merged
-            team = dict(inflation=self.inflation, known=self.ever_known)
-        changed = integ.integrate_log_odds(lo, own, gx, gy, gyaw, ranges, model, **team)
-        changed += integ.clear_disc_log_odds(lo, own, gx, gy, radius, model, **team)
+        changed = integ.integrate_log_odds(lo, own, gx, gy, gyaw, ranges, model, *targets)
+        changed += integ.clear_disc_log_odds(lo, own, gx, gy, radius, model, *targets)
         return changed
 
     def log_odds_of(self, index: int) -> np.ndarray:
