@@ -122,7 +122,7 @@ class _TeammatesInLidar:
         self.sim, self.grid, self.real = sim, grid, sim.caster
         self.extra = None     #: a synthetic obstacle (bool mask) the lidar sees while set
 
-    def scan(self, x, y, yaw):
+    def scan(self, x, y, yaw, *bodies):
         g = self.grid.copy()
         if self.extra is not None:
             g[self.extra] = 100
@@ -143,12 +143,17 @@ def _disc_cells(x, y, radius, shape):
     return np.hypot((cols + 0.5) * RES - x, (rows + 0.5) * RES - y) <= radius
 
 
-def test_a_teammate_that_stood_in_view_and_left_is_erased():
+@pytest.mark.parametrize("lidar", ["injected", "simulator"])
+def test_a_teammate_that_stood_in_view_and_left_is_erased(lidar):
     grid = room(60, 100)                                   # 3 x 5 m
     world = make_world(grid, starts=[(0.5, 1.5, 0.0), (2.5, 1.5, 0.0)])
     sim = Simulator(world, world.starts, SimParams(fidelity="stage",
                                                    scan_integration="every_scan"))
-    sim.caster = _TeammatesInLidar(sim, grid)
+    if lidar == "injected":     # scans cast against a grid with the teammates painted in
+        sim.caster = _TeammatesInLidar(sim, grid)
+    else:                       # the simulator's own lidar, which intersects the robots' discs
+        sim.robots_visible = True
+        sim.step()              # (the first scans, in the constructor, were cast without them)
     spot = _disc_cells(2.5, 1.5, 0.25, grid.shape)
     for _ in range(20):                                    # robot 1 stands in robot 0's view
         sim.step()
