@@ -173,12 +173,15 @@ def test_explorable_mask_on_hand_made_map():
     world = hand_world(grid)
     mask = world.explorable_mask([(1, 1)])
     expected = np.zeros((6, 7), dtype=bool)
-    for cell in [(1, 1), (1, 2), (2, 1), (2, 2), (3, 3), (1, 4), (1, 5), (2, 4)]:
+    # 4-connected, as a ray: the diagonal-only cell (3, 3) and the room beyond it are not reached.
+    for cell in [(1, 1), (1, 2), (2, 1), (2, 2)]:
         expected[cell] = True
     np.testing.assert_array_equal(mask, expected)
     # A second, isolated start adds its own component; unknown cells never count.
     both = world.explorable_mask([(1, 1), (4, 5)])
-    assert both[4, 5] and not both[4, 1] and not both[2, 5]
+    assert both[4, 5] and not both[4, 1] and not both[2, 5] and not both[3, 3]
+    right = world.explorable_mask([(1, 4)])
+    assert right[1, 4] and right[1, 5] and right[2, 4] and not right[3, 3]
     with pytest.raises(WorldError, match="not free"):
         world.explorable_mask([(0, 0)])
     with pytest.raises(WorldError, match="outside"):

@@ -77,8 +77,9 @@ def with_message_resolution(world):
 
 
 def explorable_area(world, starts) -> Tuple[np.ndarray, int]:
-    """The explorable cells of a run (docs/evaluation.md: The run summary): ground-truth free cells 8-connected to the
-    cells of the start poses ``starts`` ((x, y, ...) in the map frame), as a boolean mask, and
+    """The explorable cells of a run (docs/evaluation.md: The run summary): ground-truth free
+    cells 4-connected (the connectivity of a ray, see ``World.explorable_mask``) to the cells of
+    the start poses ``starts`` ((x, y, ...) in the map frame), as a boolean mask, and
     their number (at least 1)."""
     mask = world.explorable_mask([world.cell_of(s[0], s[1]) for s in starts])
     return mask, max(1, int(np.count_nonzero(mask)))

@@ -5,7 +5,8 @@ takes a velocity (an external ``cmd_vel`` override if set, else its :class:`Navi
 without ever overlapping a solid ground-truth cell (the exact disc test of the C++ core), and at
 the lidar rate (``scan_period``) casts a scan that the mapping integrates according to
 ``scan_integration``. A blocked step slides: it is projected onto directions up to 75 degrees off
-the commanded one, the first free one wins.
+the commanded one, the first free one wins. The map's edge is a wall for motion and for rays (a
+beam reaching it returns a hit there, as Stage's ``boundary 1``).
 
 Robots as bodies (``fidelity``): under ``stage`` every robot is a solid disc (``_core.DiscBodies``,
 a spatial hash). Robots move one after the other in index order within a step, and a step (or a
@@ -107,7 +108,7 @@ class Simulator:
         self.robots_visible = False
         self.caster = _core.RayCaster(grid, res, 0.0, 0.0, p.lidar_beams, p.lidar_fov,
                                       p.lidar_range_min, p.lidar_range_max,
-                                      edge_is_wall=self.solid_robots)
+                                      edge_is_wall=True)
         self.footprint = _core.FootprintChecker(grid, res, 0.0, 0.0)
         # Kept under both profiles (proximity statistics); collisions and scans use it in stage.
         self.bodies = _core.DiscBodies(grid.shape[0], grid.shape[1], res,

@@ -170,7 +170,11 @@ class World:
 
     # -- explorable space ----------------------------------------------------------------------
     def explorable_mask(self, start_cells: Optional[Iterable[Cell]] = None) -> np.ndarray:
-        """Free cells 8-connected (through free cells) to any of ``start_cells``.
+        """Free cells 4-connected (through free cells) to any of ``start_cells``: the
+        connectivity a lidar ray has (it steps from a cell to a side neighbour), so cells inside a
+        furniture outline drawn with 1-pixel diagonal lines, which 8-connectivity reaches through
+        the diagonal gaps between its pixels, are not explorable. (4-connectivity equals
+        8-connectivity without corner cutting: a diagonal step between two free side neighbours.)
 
         ``start_cells`` defaults to the cells of the file's ``starts``. Raises :class:`WorldError`
         for a start cell outside the grid or not free.
@@ -181,7 +185,7 @@ class World:
                                  "pass start_cells to explorable_mask()")
             start_cells = [self.cell_of(x, y) for x, y, _ in self.starts]
         free = self.free_mask
-        labels, _ = ndimage.label(free, structure=np.ones((3, 3), dtype=bool))
+        labels, _ = ndimage.label(free)   # the default structure: 4-connected
         wanted = set()
         for row, col in start_cells:
             row, col = int(row), int(col)
