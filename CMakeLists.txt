@@ -35,7 +35,7 @@ find_package(pybind11 CONFIG REQUIRED)
 
 catkin_python_setup()
 
-add_message_files(FILES Frontier.msg FrontierArray.msg Assignment.msg)
+add_message_files(FILES Frontier.msg FrontierArray.msg Assignment.msg SimStats.msg)
 generate_messages(DEPENDENCIES ${COEXPLORE_MSG_DEPS})
 
 # coexplore_core and its headers are ROS-free: downstream packages need only the messages' deps.

@@ -12,7 +12,12 @@ worlds: [maze, office, open]
 strategies: [nearest, minpos, nextfrontier, coexplore, co122, burgard, greedy, co122_repo]
 robots: [2, 3, 4, 5]
 seeds: 15
+# Profile: stage (robots are bodies). v1's results in docs/results (engine 5e553cb) were recorded
+# before the fidelity parameter existed, i.e. under fidelity ideal (robots pass through each
+# other); `coexplore report` labels such runs ideal. To reproduce them set fidelity: ideal (with
+# the other values of coexplore.sim.params.V1_BEHAVIOUR) and use a database of its own.
 params:
+  fidelity: stage         # stage | ideal (DESIGN §9)
   max_time: 1200          # s of sim time; the paper's slowest mean is ~370 s
   start_jitter: 0.3       # m: each start moves uniformly within this radius (seeded)
   start_yaw_jitter: 0.5   # rad

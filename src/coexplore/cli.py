@@ -3,7 +3,7 @@
 ::
 
     coexplore run --world W --strategy S --robots N --seed K [--max-time T] [--out DIR]
-                  [--param key=value ...]
+                  [--fidelity stage|ideal] [--param key=value ...]
     coexplore strategies
     coexplore bench SWEEP.yaml ...      (coexplore.evaluation.cli.bench_main)
     coexplore report ...                (coexplore.evaluation.cli.report_main)
@@ -52,6 +52,9 @@ def _run_parser() -> argparse.ArgumentParser:
     p.add_argument("--max-time", type=float, default=None,
                    help="sim seconds before giving up (default: the max_time parameter, 1800)")
     p.add_argument("--out", default=None, help="directory for series.csv, summary.json, map.png")
+    p.add_argument("--fidelity", default=None, choices=("stage", "ideal"),
+                   help="simulator profile (the fidelity parameter; default stage): stage = robots "
+                        "are bodies, ideal = v1's ghosts")
     p.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
                    help="engine parameter override (repeatable); 'coexplore run --list-params' "
                         "shows them")
@@ -97,6 +100,8 @@ def run_main(argv: Optional[Sequence[str]] = None) -> int:
         if not (math.isfinite(args.max_time) and args.max_time > 0):
             raise _UsageError(f"--max-time must be a positive number of seconds, got {args.max_time}")
         overrides["max_time"] = args.max_time
+    if args.fidelity is not None:
+        overrides["fidelity"] = args.fidelity
     out = Path(args.out) if args.out else None
     if out is not None and out.exists() and not out.is_dir():
         raise _UsageError(f"--out {out} exists and is not a directory")

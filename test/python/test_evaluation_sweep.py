@@ -176,6 +176,7 @@ def test_paper_protocol_sweep_file():
     assert len(sweep.runs()) == 3 * 8 * 4 * 15
     # Seeds must matter: start jitter and sensor noise are on.
     assert sweep.params["start_jitter"] > 0 and sweep.params["range_noise"] > 0
+    assert sweep.params["fidelity"] == "stage"      # the profile is stated, not defaulted
 
 
 def test_dry_run_prints_the_plan_and_creates_nothing(tmp_path, capsys):

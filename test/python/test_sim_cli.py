@@ -29,6 +29,8 @@ def test_run_prints_the_summary_and_writes_series_and_picture(tmp_path):
     assert summary["params"]["max_time"] == 30.0
     assert summary["params"]["range_noise"] == 0.01
     assert summary["params"]["scan_integration"] == "every_scan"
+    assert summary["params"]["fidelity"] == "stage"          # the default profile
+    assert 0.0 <= summary["proximity_fraction"] <= 1.0 and summary["robot_blocks"] >= 0
     assert "coexplore:" in proc.stderr            # logs go to stderr
     rows = list(csv.DictReader((out / "series.csv").open()))
     assert float(rows[-1]["t"]) == summary["sim_time"]
@@ -43,6 +45,25 @@ def test_inline_strategy_spec():
     assert proc.returncode == 0, proc.stderr
     assert json.loads(proc.stdout)["strategy"] == "mine"
     assert proc.stderr == ""
+
+
+def test_fidelity_is_settable_in_run_and_in_sweeps(tmp_path):
+    proc = coexplore("run", "--world", "open", "--robots", "2", "--max-time", "10", "--quiet",
+                     "--fidelity", "ideal")
+    assert proc.returncode == 0, proc.stderr
+    summary = json.loads(proc.stdout)
+    assert summary["params"]["fidelity"] == "ideal" and summary["robot_blocks"] == 0
+    sweep = tmp_path / "sweep.yaml"
+    sweep.write_text("name: f\nworlds: [open]\nstrategies: [nearest]\nrobots: [2]\nseeds: 1\n"
+                     "params: {max_time: 10, fidelity: ideal}\n")
+    db = tmp_path / "r.sqlite"
+    proc = coexplore("bench", str(sweep), "--db", str(db), "--no-progress", "--workers", "1")
+    assert proc.returncode == 0, proc.stderr
+    from coexplore.evaluation.store import ResultStore
+    with ResultStore(db) as store:
+        (run,) = store.runs()
+    assert run["params"]["fidelity"] == "ideal" and run["overrides"]["fidelity"] == "ideal"
+    assert run["robot_blocks"] == 0 and run["proximity_fraction"] is not None
 
 
 def test_strategies_lists_the_registry():
@@ -64,6 +85,7 @@ def test_strategies_lists_the_registry():
     (["run", "--world", "office", "--param", "noequals"], "key=value"),
     (["run", "--world", "office", "--param", "max_speed=fast"], "max_speed"),
     (["run", "--world", "office", "--max-time", "-5"], "--max-time"),
+    (["run", "--world", "office", "--fidelity", "ghost"], "--fidelity"),
     (["run"], "--world"),
     (["frobnicate"], "unknown command"),
 ])

@@ -133,4 +133,8 @@ register_metric("distance_imbalance", _distance_imbalance,
 register_metric("final_coverage", _summary_field("final_coverage"), label="final coverage",
                 lower_is_better=False)
 register_metric("sim_time", _summary_field("sim_time"), label="simulated time", unit="s")
+register_metric("proximity_fraction", _summary_field("proximity_fraction"),
+                label="fraction of robot-time within 1 m of a teammate")
+register_metric("robot_blocks", _summary_field("robot_blocks"),
+                label="robot-robot block events")
 register_metric("wall_time", _summary_field("wall_time"), label="wall-clock time", unit="s")

@@ -24,6 +24,8 @@ SUMMARY_FIELDS: Tuple[Tuple[str, str], ...] = (
     ("completed", "int"), ("final_coverage", "real"), ("distance_total", "real"),
     ("distance_per_robot", "json"), ("sim_time", "real"), ("wall_time", "real"),
     ("cycle_ms_p50", "real"), ("cycle_ms_p95", "real"),
+    # robot-robot interaction (issue 10): NULL in runs recorded before the keys existed
+    ("proximity_fraction", "real"), ("robot_blocks", "int"),
 )
 SAMPLE_FIELDS = ("t", "coverage", "n_frontiers", "distance_total", "distance_per_robot")
 

@@ -9,6 +9,8 @@ Writes into ``out_dir``:
 - ``summary.md`` / ``summary.csv``: mean ± std per world × strategy × robots;
 - ``comparison.md`` / ``comparison.csv``: % better than the baseline (nextfrontier) per world ×
   robots, per world and overall, with Mann–Whitney U p-values (see :mod:`.stats`);
+- ``interaction.md`` / ``interaction.csv``: per strategy (per world and over all worlds) the mean
+  ± std of ``proximity_fraction`` and ``robot_blocks`` (robot-robot interaction, issue 10);
 - ``runs.csv``: every run (failed ones with their error);
 - ``README.md``: an index linking all of the above, with the headline table inline.
 """
@@ -140,13 +142,16 @@ def write_report(db: Union[str, os.PathLike], out_dir: Union[str, os.PathLike],
                                       data.worlds, data.strategies) \
         if baseline in data.strategies else []
     written += _write_comparison(out, data, comparisons, baseline)
+    interaction = _interaction_rows(data)
+    written += _write_interaction(out, interaction)
     written += _write_runs(out, data)
     figures: List[Path] = []
     if plots:
         figures += _plot_time_vs_robots(out, data)
         figures += _plot_coverage(out, data)
         figures += _plot_distance(out, data)
-    readme = _write_index(out, db, data, baseline, comparisons, written + figures, plots)
+    readme = _write_index(out, db, data, baseline, comparisons, written + figures, plots,
+                          interaction)
     return [readme] + written + figures
 
 
@@ -281,17 +286,84 @@ def _write_comparison(out: Path, data: _Data, comparisons: Sequence[Comparison],
     return [md_path, csv_path]
 
 
+#: Robot-robot interaction metrics reported per strategy (interaction.md).
+INTERACTION_METRICS = ("proximity_fraction", "robot_blocks")
+ALL_WORLDS = "all worlds"
+
+
+def fidelity_of(run: Mapping[str, Any]) -> str:
+    """A run's ``fidelity`` parameter; runs recorded before it existed are v1's, ``ideal``."""
+    return str((run.get("params") or {}).get("fidelity", "ideal"))
+
+
+def _interaction_rows(data: _Data) -> List[Dict[str, Any]]:
+    """Per world (and all worlds) x strategy: runs, fidelities and mean ± std of each
+    interaction metric (runs without the key, recorded before it existed, are left out)."""
+    rows = []
+    for world in list(data.worlds) + [ALL_WORLDS]:
+        for strategy in data.strategies:
+            runs = [r for (w, s, _), group in data.groups.items() for r in group
+                    if s == strategy and world in (w, ALL_WORLDS)]
+            if not runs:
+                continue
+            row: Dict[str, Any] = {"world": world, "strategy": strategy, "runs": len(runs),
+                                   "fidelity": "/".join(sorted({fidelity_of(r) for r in runs}))}
+            for name in INTERACTION_METRICS:
+                metric = get_metric(name)
+                d = describe([metric(r, data.samples.get(r["id"], [])) for r in runs])
+                row[f"{name}_mean"], row[f"{name}_std"], row[f"{name}_n"] = d.mean, d.std, d.n
+            rows.append(row)
+    return rows
+
+
+def interaction_table(rows: Sequence[Mapping[str, Any]], world: str) -> List[str]:
+    """Markdown table of the interaction rows of ``world`` (one line per strategy)."""
+    lines = ["| strategy | runs | fidelity | near a teammate (≤ 1 m) | robot-robot blocks |",
+             "|---|---:|---|---:|---:|"]
+    for row in rows:
+        if row["world"] != world:
+            continue
+        cells = []
+        for name, digits, scale in (("proximity_fraction", 1, 100.0), ("robot_blocks", 1, 1.0)):
+            mean, std = row[f"{name}_mean"], row[f"{name}_std"]
+            unit = " %" if scale == 100.0 else ""
+            cells.append("—" if mean is None else
+                         f"{_fmt(mean * scale, digits)} ± {_fmt((std or 0.0) * scale, digits)}{unit}")
+        lines.append(f"| {row['strategy']} | {row['runs']} | {row['fidelity']} | "
+                     + " | ".join(cells) + " |")
+    return lines
+
+
+def _write_interaction(out: Path, rows: List[Dict[str, Any]]) -> List[Path]:
+    header = ["world", "strategy", "runs", "fidelity"] + [
+        f"{name}_{stat}" for name in INTERACTION_METRICS for stat in ("mean", "std", "n")]
+    csv_path = _write_csv(out / "interaction.csv", header, rows)
+    lines = ["# Robot-robot interaction per strategy", "",
+             "Mean ± std over the runs: `proximity_fraction`, the fraction of robot-time within "
+             "1 m of a teammate (live robot-steps with another live robot's centre within 1 m), "
+             "and `robot_blocks`, robot-robot block events per run (a run of consecutive steps "
+             "in which a robot's commanded step would overlap another robot's disc; always 0 "
+             "under fidelity `ideal`, where robots pass through each other). Runs recorded "
+             "before these keys existed have neither (—).", ""]
+    for world in dict.fromkeys(r["world"] for r in rows):
+        lines += [f"## {world}", ""] + interaction_table(rows, world) + [""]
+    md_path = out / "interaction.md"
+    md_path.write_text("\n".join(lines))
+    return [md_path, csv_path]
+
+
 def _write_runs(out: Path, data: _Data) -> List[Path]:
     header = ["id", "sweep", "world", "strategy", "n_robots", "seed", "status", "metric",
               "t_90", "t_95", "t_99", "t_complete", "completed", "final_coverage",
               "distance_total", "sim_time", "wall_time", "cycle_ms_p50", "cycle_ms_p95",
-              "overrides", "error"]
+              "proximity_fraction", "robot_blocks", "fidelity", "overrides", "error"]
     rows = []
     for run in sorted(data.ok + data.failed, key=lambda r: r["id"]):
         row = dict(run)
         row["metric"] = data.metric(run, data.samples.get(run["id"], [])) \
             if run["status"] == STATUS_OK else None
         row["overrides"] = ";".join(f"{k}={v}" for k, v in sorted(run["overrides"].items()))
+        row["fidelity"] = fidelity_of(run) if run.get("params") is not None else ""
         row["error"] = (run.get("error") or "").splitlines()[0] if run.get("error") else ""
         rows.append(row)
     return [_write_csv(out / "runs.csv", header, rows)]
@@ -432,9 +504,16 @@ def _plot_distance(out: Path, data: _Data) -> List[Path]:
 
 # -- index --------------------------------------------------------------------------------------
 
+def _fidelities(runs: Sequence[Mapping[str, Any]]) -> Dict[str, int]:
+    counts: Dict[str, int] = {}
+    for run in runs:
+        counts[fidelity_of(run)] = counts.get(fidelity_of(run), 0) + 1
+    return counts
+
+
 def _write_index(out: Path, db: Path, data: _Data, baseline: str,
                  comparisons: Sequence[Comparison], files: Sequence[Path],
-                 plots: bool = True) -> Path:
+                 plots: bool = True, interaction: Sequence[Mapping[str, Any]] = ()) -> Path:
     missing = sum(v is None for values in data.values.values() for v in values)
     names = {p.name for p in files}
     lines = [
@@ -444,7 +523,11 @@ def _write_index(out: Path, db: Path, data: _Data, baseline: str,
         f"{', '.join(map(str, data.robots))}).",
         f"- Metric: `{data.metric.name}` ({data.metric.axis_label}); {missing} successful runs "
         "do not have it (not reached before `max_time`) and are left out of means.",
-        f"- Baseline for the % differences: `{baseline}`.", ""]
+        f"- Baseline for the % differences: `{baseline}`.",
+        "- Simulator fidelity: " + ", ".join(
+            f"`{f}` ({n} runs)" for f, n in sorted(_fidelities(data.ok).items()))
+        + " (`ideal`: robots pass through each other, v1; runs recorded before the parameter "
+        "existed are `ideal`).", ""]
     if data.mixed:
         lines += ["> **Note:** some configurations mix runs with different parameter "
                   "overrides (e.g. " + ", ".join("/".join(map(str, g)) for g in data.mixed[:3])
@@ -467,6 +550,10 @@ def _write_index(out: Path, db: Path, data: _Data, baseline: str,
         for world in data.worlds:
             lines += [f"![coverage {world}](coverage_{_slug(world)}.png)", ""]
         lines += ["## Distance travelled", "", "![distance](distance.png)", ""]
+    if interaction:
+        lines += ["## Robot-robot interaction (all worlds)", ""]
+        lines += interaction_table(interaction, ALL_WORLDS)
+        lines += ["", "Per world: [interaction.md](interaction.md) ([csv](interaction.csv)).", ""]
     lines += ["## All runs", "", "[runs.csv](runs.csv): one row per run (failed runs with the "
               "first line of their error).", ""]
     unlisted = sorted(n for n in names if n not in "\n".join(lines))

@@ -162,6 +162,12 @@ class ResultStore:
             columns = {r[1] for r in self.conn.execute("PRAGMA table_info(runs)")}
             if "inputs" not in columns:
                 self.conn.execute("ALTER TABLE runs ADD COLUMN inputs TEXT")
+            # A database written before a summary field got its column gains the column (NULL
+            # in its old rows, whose whole summary JSON is still there): old databases stay
+            # readable and resumable.
+            for name, kind in SUMMARY_FIELDS:
+                if name not in columns:
+                    self.conn.execute(f"ALTER TABLE runs ADD COLUMN {name} {_SQL_TYPES[kind]}")
             for statement in _SCHEMA_2.split(";"):
                 if statement.strip():
                     self.conn.execute(statement)

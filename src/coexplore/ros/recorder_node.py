@@ -16,6 +16,8 @@ and therefore the explorable cells. While the run goes it keeps time-stamped his
 - the goals sent on ``robot_i/move_base/goal`` and the planning cycle time (wall time from the
   last robot map of a stamp to the ``coexplore/assignment`` with that stamp: merge, frontiers
   and allocation).
+- sim_node's robot-robot statistics on ``coexplore/sim_stats`` (the summary's
+  ``proximity_fraction`` and ``robot_blocks``, counted by the simulator as in ``coexplore run``).
 
 On ``coexplore/exploration_done`` (the run completes at the planning tick that declared it:
 ``t_complete``) or when sim time reaches ``~max_time`` it writes ``summary.json``,
@@ -44,7 +46,7 @@ from nav_msgs.msg import Odometry
 from std_msgs.msg import Bool, String
 
 from coexplore.frontiers import min_size_cells
-from coexplore.msg import Assignment, FrontierArray
+from coexplore.msg import Assignment, FrontierArray, SimStats
 from coexplore.ros.allocator_node import strategy_from_params
 from coexplore.ros.conversions import (assignment_goals, grid_geometry, grid_of,
                                        numpy_grid_class, yaw_of)
@@ -171,6 +173,7 @@ class RecorderNode:
         self.tracks = [RobotTrack(s) for s in ep.starts]
         self.coverage = History(0.0)
         self.frontiers = History(0)
+        self.sim_stats = History(None)     # (robot_steps, near_steps, robot_blocks)
         self.reached: Dict[float, Optional[float]] = {level: None for level in COVERAGE_LEVELS}
         self.map_wall: Dict[int, float] = {}
         self.cycle_ms: List[float] = []
@@ -198,6 +201,7 @@ class RecorderNode:
             rospy.Subscriber("coexplore/frontiers", FrontierArray, self.on_frontiers,
                              queue_size=100),
             rospy.Subscriber("coexplore/exploration_done", Bool, self.on_done, queue_size=10),
+            rospy.Subscriber("coexplore/sim_stats", SimStats, self.on_sim_stats, queue_size=100),
         ]
         grid_class = numpy_grid_class()
         self.subs += [rospy.Subscriber(f"{name}/map", grid_class,
@@ -230,6 +234,11 @@ class RecorderNode:
         with self.lock:
             self.tracks[index].on_pose(msg.header.stamp.to_nsec(), p.position.x, p.position.y,
                                        yaw_of(p.orientation))
+
+    def on_sim_stats(self, msg: SimStats) -> None:
+        with self.lock:
+            self.sim_stats.add(msg.header.stamp.to_nsec(),
+                               (int(msg.robot_steps), int(msg.near_steps), int(msg.robot_blocks)))
 
     def on_robot_map(self, name: str, msg) -> None:
         wall = time.monotonic()
@@ -333,7 +342,8 @@ class RecorderNode:
         deadline = time.monotonic() + CATCH_UP
         while time.monotonic() < deadline and not rospy.is_shutdown():
             with self.lock:   # queued poses up to the end still count
-                if all(t.caught_up(end_ns, time.monotonic()) for t in self.tracks):
+                stats_in = bool(self.sim_stats.stamps) and self.sim_stats.stamps[-1] >= end_ns
+                if stats_in and all(t.caught_up(end_ns, time.monotonic()) for t in self.tracks):
                     break
             time.sleep(0.01)
         self.finish(stamp)
@@ -408,11 +418,22 @@ class RecorderNode:
                                                           self.world.resolution)),
             "n_ticks": sum(1 for s, _, _ in self.assignments if s <= end_ns),
             "goals_sent": sum(1 for g in self.goals if g[0] <= end_ns),
+            **self.interaction_at(end_ns),
             "driver": "ros",
             "lockstep": self.lockstep,
             "realtime_factor": self.realtime_factor,
         }
         return summary, series
+
+    def interaction_at(self, end_ns: int) -> Dict[str, Any]:
+        """``proximity_fraction`` and ``robot_blocks`` from sim_node's statistics of the step at
+        ``end_ns`` (None when sim_node published none)."""
+        stats = self.sim_stats.at(end_ns)
+        if stats is None:
+            return {"proximity_fraction": None, "robot_blocks": None}
+        robot_steps, near_steps, blocks = stats
+        return {"proximity_fraction": near_steps / robot_steps if robot_steps else 0.0,
+                "robot_blocks": blocks}
 
     def reached_by(self, level: float, end_ns: int) -> Optional[float]:
         t = self.reached[level]

@@ -37,7 +37,7 @@ from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Bool
 from std_srvs.srv import Trigger, TriggerResponse
 
-from coexplore.msg import Assignment
+from coexplore.msg import Assignment, SimStats
 from coexplore.ros.conversions import (assignment_goals, laser_scan, numpy_grid_class,
                                        numpy_scan_class, occupancy_grid, odometry, path_message,
                                        pose_stamped, transform_stamped, yaw_of)
@@ -146,6 +146,7 @@ class SimNode:
                                                self.on_assignment, queue_size=50)
         self.frontier_sub = rospy.Subscriber("coexplore/frontiers", rospy.AnyMsg,
                                              lambda _msg: None, queue_size=1)
+        self.stats_pub = rospy.Publisher("coexplore/sim_stats", SimStats, queue_size=50)
         self.exploration_done = False
         self.done_sub = rospy.Subscriber("coexplore/exploration_done", Bool, self.on_done,
                                          queue_size=1)
@@ -287,6 +288,12 @@ class SimNode:
                 robot.active_handle.publish_feedback(feedback)
         if transforms:
             self.tf_pub.sendTransform(transforms)
+        if self.stats_pub.get_num_connections():
+            stats = self.sim.stats
+            msg = SimStats(robot_steps=stats["robot_steps"], near_steps=stats["near_steps"],
+                           robot_blocks=stats["robot_blocks"])
+            msg.header.stamp = stamp
+            self.stats_pub.publish(msg)
 
     def publish_maps(self, stamp: rospy.Time) -> None:
         """Each live robot's map (and, when someone listens, its trajectory and plan)."""
