@@ -70,7 +70,8 @@ class LockstepIdentityTest(unittest.TestCase):
                             f"goal {k}: ROS {r} vs engine {e}")
             # the yaw travels as a quaternion
             self.assertAlmostEqual(math.remainder(r[4] - e[4], 2 * math.pi), 0.0, places=9)
-        for key in ("t_90", "t_95", "t_99", "goals_sent", "n_ticks", "explorable_cells"):
+        for key in ("t_90", "t_95", "t_99", "goals_sent", "n_ticks", "explorable_cells",
+                    "proximity_fraction", "robot_blocks"):
             self.assertEqual(ros[key], eng[key], key)
         self.assertAlmostEqual(ros["final_coverage"], eng["final_coverage"], places=12)
         for a, b in zip(ros["distance_per_robot"], eng["distance_per_robot"]):
