@@ -29,6 +29,7 @@ def _old_database(path):
     assert "proximity_fraction" not in schema
     conn = sqlite3.connect(str(path))
     conn.executescript(schema)
+    conn.execute("INSERT INTO meta (key, value) VALUES ('schema_version', '1')")
     conn.execute(
         "INSERT INTO runs (world, world_ref, strategy, strategy_spec, n_robots, seed, overrides, "
         "sweep, status, t_complete, completed, params, summary) VALUES "
