@@ -17,7 +17,7 @@ seeds: 15
 # other); `coexplore report` labels such runs ideal. To reproduce them set fidelity: ideal (with
 # the other values of coexplore.sim.params.V1_BEHAVIOUR) and use a database of its own.
 params:
-  fidelity: stage         # stage | ideal (DESIGN §9)
+  fidelity: stage         # stage | ideal (README: Physical fidelity)
   max_time: 1200          # s of sim time; the paper's slowest mean is ~370 s
   start_jitter: 0.3       # m: each start moves uniformly within this radius (seeded)
   start_yaw_jitter: 0.5   # rad

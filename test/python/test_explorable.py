@@ -1,4 +1,4 @@
-"""Explorable area and the map edge (issue 10, item 6; DESIGN §8) on test/data/outline_boxes: a
+"""Explorable area and the map edge (issue 10, item 6; docs/evaluation.md) on test/data/outline_boxes: a
 room whose furniture is drawn as 1-pixel outlines, as in Stage's bitmaps and many SLAM maps."""
 import math
 from pathlib import Path
