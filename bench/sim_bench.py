@@ -16,6 +16,12 @@
    ``distance_downsample=4`` (wavefront distances on a 4x coarser grid), run for ``--big-time``
    sim seconds in a child process whose peak RSS is read from getrusage.
                                                       target >= 1x real time, peak <= 1.5 GB
+   The scale run uses the default profile, fidelity=stage (robots are solid discs).
+4. Fidelity cost (issue 10): ``stage`` against ``ideal`` in one process, alternating, on office
+   with 5 robots: (a) the simulator alone (5 robots wandering under seeded cmd_vel for 60 s of
+   sim time: motion, collision, lidar, mapping), (b) whole episodes (planning included; as the
+   two profiles explore differently, compared per simulated second), and (c) one scan that also
+   sees 5 / 50 robots' discs against one that sees the grid only.       target stage <= 1.5x ideal
 
 Run: source <ws>/devel/setup.bash && /usr/bin/python3 bench/sim_bench.py [--quick] [--skip-big]
 """
@@ -135,6 +141,80 @@ def bench_engine(seeds: int, repeats: int) -> None:
           f"(target >= 100x: {'ok' if total >= 100 else 'MISSED'})")
 
 
+def _wander(fidelity: str, seed: int, sim_time: float) -> float:
+    """Wall seconds of ``sim_time`` of 5 robots on office under seeded random cmd_vel (changed
+    every second), no planner: the simulator's own cost."""
+    from coexplore.sim import SimParams
+    from coexplore.sim.simulator import Simulator
+    world = load_world("office")
+    sim = Simulator(world, world.starts[:5], SimParams(fidelity=fidelity), noise_seed=seed)
+    rng = np.random.default_rng(seed)
+    t0 = time.perf_counter()
+    for _ in range(int(round(sim_time))):
+        for i in range(5):
+            sim.set_cmd_vel(i, (float(rng.uniform(-0.2, 0.45)), float(rng.uniform(-0.2, 0.2)),
+                                float(rng.uniform(-0.5, 0.5))))
+        sim.step(1.0)
+    return time.perf_counter() - t0
+
+
+def bench_fidelity(seeds: int, repeats: int) -> None:
+    print("== fidelity: stage vs ideal, office, 5 robots (same process, alternating) ==")
+    walls = {"ideal": [], "stage": []}
+    for seed in range(seeds):
+        for _ in range(repeats):
+            for fidelity in ("ideal", "stage"):
+                walls[fidelity].append(_wander(fidelity, seed, 60.0))
+    sim_ratio = float(np.median(walls["stage"]) / np.median(walls["ideal"]))
+    print(f"(a) simulator alone, 60 s sim: ideal {np.median(walls['ideal']):.3f} s, stage "
+          f"{np.median(walls['stage']):.3f} s wall (medians of {len(walls['stage'])}) = "
+          f"{sim_ratio:.2f}x (target <= 1.5x: {'ok' if sim_ratio <= 1.5 else 'MISSED'})")
+    per_sim = {"ideal": [], "stage": []}
+    for seed in range(seeds):
+        for _ in range(repeats):
+            for fidelity in ("ideal", "stage"):
+                s = Episode("office", "coexplore", 5, seed, start_jitter=0.3,
+                            fidelity=fidelity).run().summary()
+                per_sim[fidelity].append(s["wall_time"] / s["sim_time"])
+                last = s
+            print(f"seed {seed}: stage {last['sim_time']:.0f} s sim, completed "
+                  f"{last['completed']}, coverage {last['final_coverage']:.3f}, proximity "
+                  f"{last['proximity_fraction']:.2f}, {last['robot_blocks']} robot blocks")
+    ep_ratio = float(np.median(per_sim["stage"]) / np.median(per_sim["ideal"]))
+    print(f"(b) episodes: ideal {1 / np.median(per_sim['ideal']):.0f}x, stage "
+          f"{1 / np.median(per_sim['stage']):.0f}x real time = stage costs {ep_ratio:.2f}x ideal "
+          f"per sim second (target <= 1.5x: {'ok' if ep_ratio <= 1.5 else 'MISSED'})")
+    world = load_world("office")
+    caster = _core.RayCaster(world.grid, world.resolution, edge_is_wall=True)
+    checker = _core.FootprintChecker(world.grid, world.resolution)
+    rng = np.random.default_rng(1)
+    free = np.argwhere(world.free_mask)
+    for n in (5, 50):
+        bodies = _core.DiscBodies(*world.grid.shape, world.resolution)
+        points = []
+        while len(points) < n:   # robots scattered over the free space, not overlapping
+            r, c = free[rng.integers(len(free))]
+            x, y = (c + 0.5) * world.resolution, (r + 0.5) * world.resolution
+            if not checker.collides(x, y, 0.18) and \
+                    all(math.hypot(x - px, y - py) >= 0.36 for px, py in points):
+                points.append((x, y))
+                bodies.add(x, y, 0.18)
+        poses = [(*points[k % n], float(rng.uniform(-math.pi, math.pi))) for k in range(200)]
+        times = {"grid": [], "bodies": []}
+        for _ in range(5):
+            t0 = time.perf_counter()
+            for pose in poses:
+                caster.scan(*pose)
+            times["grid"].append((time.perf_counter() - t0) / len(poses) * 1e3)
+            t0 = time.perf_counter()
+            for k, pose in enumerate(poses):
+                caster.scan(*pose, bodies, k % n)
+            times["bodies"].append((time.perf_counter() - t0) / len(poses) * 1e3)
+        g, b = float(np.median(times["grid"])), float(np.median(times["bodies"]))
+        print(f"(c) scan from a robot among {n}: grid only {g:.3f} ms, with the other robots' "
+              f"discs {b:.3f} ms ({b / g:.2f}x)")
+
+
 def big_child(sim_time: float) -> None:
     """Runs in a child process: the scale benchmark, printing one JSON line."""
     from coexplore.sim.procedural import office_grid
@@ -150,12 +230,14 @@ def big_child(sim_time: float) -> None:
     while len(starts) < BIG_ROBOTS:
         r, c = free[rng.integers(len(free))]
         x, y = (c + 0.5) * world.resolution, (r + 0.5) * world.resolution
-        if not checker.collides(x, y, 0.4):
+        apart = all(math.hypot(x - sx, y - sy) >= 1.0 for sx, sy, _ in starts)   # solid robots
+        if apart and not checker.collides(x, y, 0.4):
             starts.append((float(x), float(y), float(rng.uniform(-math.pi, math.pi))))
     episode = Episode(world, "coexplore", BIG_ROBOTS, 0, starts=starts, max_time=sim_time,
                       map_mode="shared", distance_downsample=4)
     setup = time.perf_counter() - t0
     s = episode.run().summary()
+    assert s["params"]["fidelity"] == "stage"
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     print(json.dumps({"setup_s": setup, "sim_time": s["sim_time"], "wall_time": s["wall_time"],
                       "coverage": s["final_coverage"], "completed": s["completed"],
@@ -185,6 +267,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--quick", action="store_true", help="fewer scans/seeds, short scale run")
     parser.add_argument("--skip-big", action="store_true", help="skip the 4000^2 scale run")
+    parser.add_argument("--only-fidelity", action="store_true",
+                        help="only the fidelity comparison (4.)")
     parser.add_argument("--big-time", type=float, default=None,
                         help="sim seconds of the scale run (default 300; 60 with --quick)")
     parser.add_argument("--big-child", type=float, default=None, help=argparse.SUPPRESS)
@@ -192,9 +276,13 @@ def main() -> None:
     if args.big_child is not None:
         big_child(args.big_child)
         return
+    if args.only_fidelity:
+        bench_fidelity(2 if args.quick else 3, 1 if args.quick else 2)
+        return
     bench_ray_casting(500 if args.quick else 3000)
     bench_mapping(100 if args.quick else 400, 1 if args.quick else 3)
     bench_engine(1 if args.quick else 3, 1 if args.quick else 3)
+    bench_fidelity(2 if args.quick else 3, 1 if args.quick else 2)
     if not args.skip_big:
         bench_big(args.big_time or (60.0 if args.quick else 300.0))
 
