@@ -4,11 +4,14 @@ strategy_spec: ""          # optional: a spec mapping ({name, weights, assignmen
 seed: 0                    # seeds the random fallback (robots beyond the frontiers); one generator for the node's lifetime
 rate: 0.5                  # Hz (ROS/sim time): planning ticks, as in the paper
 lockstep: false            # true: plan once per received coexplore/frontiers message instead of on the timer (simulator lockstep)
-robots: []                 # robot names, or a count N (robot_0 ... robot_{N-1}); empty: the names in coexplore/frontiers
+robots: []                 # robot names, or a count N (robot_0 ... robot_{N-1}); [''] = one robot without namespace; empty: the names in coexplore/frontiers
 goal_change_tolerance: 0.5 # m: a robot's goal is re-sent only when the new goal is farther than this from the current one
 progress_timeout: 30.0     # s without getting >= 0.05 m closer to the goal -> blacklist it (<= 0: off)
 blacklist_radius: 0.5      # m: frontiers whose goal lies within this of a blacklisted goal are not assigned
 blacklist_timeout: 60.0    # s until a blacklist entry expires (<= 0: never)
 robot_timeout: 5.0         # s: a robot whose map -> robot_i/base_link transform is older is left out (<= 0: off)
-robot_base_frame: base_link  # robots' frames are <robot>/<robot_base_frame>
+robot_base_frame: base_link  # robots' frames are <robot>/<robot_base_frame> (<robot_base_frame> for robot ''), or a pattern with {robot}
+# robot_base_frames: [tb3_0/base_footprint, tb3_1/base_footprint]   # full frame per robot of ~robots (wins)
+move_base_action: move_base  # goals go to <robot>/<move_base_action> (<move_base_action> for robot ''), or a pattern with {robot}
+autostart: true            # false: wait for coexplore/start_exploration
 global_frame: ""           # frame of goals and tf lookups; empty: the FrontierArray's header.frame_id

@@ -98,9 +98,28 @@ def test_robot_names_param():
     assert robot_names_from_param(3) == ("robot_0", "robot_1", "robot_2")
     assert robot_names_from_param(["a", "b"]) == ("a", "b")
     assert robot_names_from_param("a, b") == ("a", "b")
-    for bad in (True, -1, ["a", "a"], [1, 2]):
+    assert robot_names_from_param([""]) == ("",)   # one robot without namespace
+    for bad in (True, -1, ["a", "a"], [1, 2], ["", "b"]):
         with pytest.raises(ValueError, match="robots"):
             robot_names_from_param(bad)
+
+
+def test_robot_naming_rules():
+    """Frames and actions per robot: <ns>/<name>, <name> without namespace, {robot} patterns,
+    explicit frames (the same rules as frontier_node's)."""
+    from coexplore.ros.naming import robot_frames, robot_scoped
+
+    assert robot_scoped("tb3_0", "move_base") == "tb3_0/move_base"
+    assert robot_scoped("", "move_base") == "move_base"
+    assert robot_scoped("tb3_0", "/move_base") == "tb3_0/move_base"
+    assert robot_scoped("tb3_0", "{robot}_move_base") == "tb3_0_move_base"
+    assert robot_scoped("tb3_0", "/{robot}/nav/move_base") == "/tb3_0/nav/move_base"
+    assert robot_frames(["a", "b"], "base_link") == ("a/base_link", "b/base_link")
+    assert robot_frames([""], "base_link") == ("base_link",)
+    assert robot_frames(["a", "b"], "{robot}_footprint") == ("a_footprint", "b_footprint")
+    assert robot_frames(["a", "b"], "base_link", ["/a/base", "b_base"]) == ("a/base", "b_base")
+    with pytest.raises(ValueError, match="one non-empty frame per robot"):
+        robot_frames(["a", "b"], "base_link", ["a/base"])
 
 
 def test_strategy_params(tmp_path):

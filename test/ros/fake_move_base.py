@@ -17,7 +17,8 @@ class FakeMoveBase:
         self.robot = robot
         self.abort_points = abort_points
         self.abort_radius = abort_radius
-        self.server = actionlib.SimpleActionServer(f"{robot}/move_base", MoveBaseAction,
+        self.server = actionlib.SimpleActionServer(f"{robot}/move_base" if robot else "move_base",
+                                                   MoveBaseAction,
                                                    execute_cb=self.execute, auto_start=False)
         self.server.start()
 

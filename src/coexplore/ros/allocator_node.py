@@ -22,6 +22,7 @@ import yaml
 from actionlib_msgs.msg import GoalStatus
 from move_base_msgs.msg import MoveBaseAction
 from std_msgs.msg import Bool, Header
+from std_srvs.srv import Trigger, TriggerResponse
 from visualization_msgs.msg import MarkerArray
 
 from coexplore.allocation import (NO_FRONTIER, Decision, FrontierSet, GoalEvent, GoalOutcome,
@@ -30,6 +31,7 @@ from coexplore.allocation import (NO_FRONTIER, Decision, FrontierSet, GoalEvent,
 from coexplore.msg import Assignment, FrontierArray
 from coexplore.ros.conversions import (FrontierArrayData, assignment_markers, assignment_message,
                                        frontier_array_to_data, move_base_goal)
+from coexplore.ros.naming import robot_frames, robot_scoped
 from coexplore.ros.node import read_bool, read_number, run_node
 
 #: Goal states that blacklist the goal (the robot gets a new one at the next tick).
@@ -51,7 +53,10 @@ class AllocatorParams:
     blacklist_timeout: float = 60.0
     robot_timeout: float = 5.0
     robot_base_frame: str = "base_link"
+    robot_base_frames: Tuple[str, ...] = ()
+    move_base_action: str = "move_base"
     global_frame: str = ""
+    autostart: bool = True
 
 
 def strategy_from_params(name, spec) -> Strategy:
@@ -79,11 +84,16 @@ MAX_ROBOTS = 1000
 
 def robot_names_from_param(value) -> Tuple[str, ...]:
     """``~robots``: a list of names, a count N (robot_0 ... robot_{N-1}) or empty (take the
-    names from each FrontierArray)."""
+    names from each FrontierArray); ``['']`` is one robot without namespace."""
+    if isinstance(value, (list, tuple)) and list(value) == [""]:
+        return ("",)
     if value in (None, "", [], 0):
         return ()
     if isinstance(value, bool):
         raise ValueError(f"~robots must be a list of names or a robot count, got {value!r}")
+    if isinstance(value, (list, tuple)) and "" in value:
+        raise ValueError(f"~robots: the empty namespace '' is only valid alone (one robot), "
+                         f"got {list(value)}")
     if isinstance(value, int):
         if not 0 <= value <= MAX_ROBOTS:
             raise ValueError(f"~robots count must be in 0..{MAX_ROBOTS}, got {value}")
@@ -112,19 +122,33 @@ def read_params() -> AllocatorParams:
     seed = rospy.get_param("~seed", 0)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise ValueError(f"~seed must be an integer >= 0, got {seed!r}")
+    robots = robot_names_from_param(rospy.get_param("~robots", []))
+    base_frame = _frame("robot_base_frame", "base_link", allow_empty=False)
+    explicit = rospy.get_param("~robot_base_frames", [])
+    if explicit and not robots:
+        raise ValueError("~robot_base_frames needs ~robots (the names, in the same order)")
+    if explicit and not isinstance(explicit, list):
+        raise ValueError(f"~robot_base_frames must be a list of frame names, got {explicit!r}")
+    frames = robot_frames(robots, base_frame, explicit) if explicit else ()
+    action = rospy.get_param("~move_base_action", "move_base")
+    if not isinstance(action, str) or not action.strip("/"):
+        raise ValueError(f"~move_base_action must be an action name, got {action!r}")
     return AllocatorParams(
         strategy=strategy,
         seed=seed,
         rate=read_number("~rate", 0.5, positive=True),
         lockstep=read_bool("~lockstep", False),
-        robots=robot_names_from_param(rospy.get_param("~robots", [])),
+        robots=robots,
         goal_change_tolerance=read_number("~goal_change_tolerance", 0.5, minimum=0.0),
         progress_timeout=read_number("~progress_timeout", 30.0),
         blacklist_radius=read_number("~blacklist_radius", 0.5, minimum=0.0),
         blacklist_timeout=read_number("~blacklist_timeout", 60.0),
         robot_timeout=read_number("~robot_timeout", 5.0),
-        robot_base_frame=_frame("robot_base_frame", "base_link", allow_empty=False),
+        robot_base_frame=base_frame,
+        robot_base_frames=frames,
+        move_base_action=action,
         global_frame=_frame("global_frame", "", allow_empty=True),
+        autostart=read_bool("~autostart", True),
     )
 
 
@@ -136,14 +160,15 @@ class RobotState:
     quiet once their handle is dropped.
     """
 
-    def __init__(self, name: str) -> None:
+    def __init__(self, name: str, action: str = "move_base") -> None:
         self.name = name
-        self.client = actionlib.ActionClient(f"{name}/move_base", MoveBaseAction)
+        self.action = robot_scoped(name, action)
+        self.client = actionlib.ActionClient(self.action, MoveBaseAction)
         self.server_ready = threading.Event()
         # wait_for_server() loops on the ROS clock; in lockstep the clock may stand still while
         # the simulator waits for us, so wait in a thread instead of blocking a planning tick.
         threading.Thread(target=self._wait_for_server, daemon=True,
-                         name=f"{name}_move_base_wait").start()
+                         name=f"{name or 'robot'}_move_base_wait").start()
         self.goal_handle = None
 
     def _wait_for_server(self) -> None:
@@ -188,12 +213,11 @@ class AllocatorNode:
         self.latest_serial = 0
         self.planned_serial = 0
         self._data: Optional[FrontierArrayData] = None   # the message being planned on
-        self.planner = TeamPlanner(self.strategy, self, PlannerRules(
-            goal_change_tolerance=self.params.goal_change_tolerance,
-            progress_timeout=self.params.progress_timeout,
-            blacklist_radius=self.params.blacklist_radius,
-            blacklist_timeout=self.params.blacklist_timeout,
-            robot_timeout=self.params.robot_timeout), seed=self.params.seed)
+        self.planner = self.new_planner()
+        #: running | paused | stopped (coexplore/start_exploration, pause_exploration, stop_exploration)
+        self.state = "running" if self.params.autostart else "stopped"
+        self.done_published = False
+        self.generation = 0   # planners made so far - 1: a stopped planner's late goal events are dropped
 
         self.tf_buffer = tf2_ros.Buffer(cache_time=rospy.Duration(30.0))
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
@@ -204,6 +228,9 @@ class AllocatorNode:
                                         latch=True)
         for name in self.params.robots:
             self.robot(name)
+        self.services = [rospy.Service("coexplore/start_exploration", Trigger, self.on_start),
+                         rospy.Service("coexplore/pause_exploration", Trigger, self.on_pause),
+                         rospy.Service("coexplore/stop_exploration", Trigger, self.on_stop)]
         self.frontier_sub = rospy.Subscriber("coexplore/frontiers", FrontierArray,
                                              self.on_frontiers,
                                              queue_size=10 if self.params.lockstep else 1)
@@ -215,12 +242,66 @@ class AllocatorNode:
                       "lockstep (one assignment per FrontierArray)" if self.params.lockstep
                       else f"planning at {self.params.rate:g} Hz")
 
+    def new_planner(self) -> TeamPlanner:
+        return TeamPlanner(self.strategy, self, PlannerRules(
+            goal_change_tolerance=self.params.goal_change_tolerance,
+            progress_timeout=self.params.progress_timeout,
+            blacklist_radius=self.params.blacklist_radius,
+            blacklist_timeout=self.params.blacklist_timeout,
+            robot_timeout=self.params.robot_timeout), seed=self.params.seed)
+
+    # ---- start / pause / stop (std_srvs/Trigger, as nav2d's exploration services) ----------
+
+    def on_start(self, _req) -> TriggerResponse:
+        with self.lock:
+            if self.state == "running":
+                return TriggerResponse(success=False, message="exploration is already running")
+            was, self.state = self.state, "running"
+            self.planned_serial = -1   # plan on the latest FrontierArray at the next tick
+        rospy.loginfo("allocator_node: exploration %s", "resumed" if was == "paused" else "started")
+        return TriggerResponse(success=True, message=f"exploration started (was {was})")
+
+    def on_pause(self, _req) -> TriggerResponse:
+        """No more goals; the robots' goals are cancelled; blacklist and done state are kept."""
+        return self._halt("paused")
+
+    def on_stop(self, _req) -> TriggerResponse:
+        """As pause, and the planner starts afresh on the next start (no blacklist, no goals,
+        a fresh random generator); exploration_done goes back to false."""
+        return self._halt("stopped")
+
+    def _halt(self, state: str) -> TriggerResponse:
+        with self.lock:
+            if self.state == state:
+                return TriggerResponse(success=False, message=f"exploration is already {state}")
+            self.state = state
+            for name in list(self.robots):
+                # the dropped handle reports nothing more: tell the planner the goal is gone,
+                # so that it sends one again after start
+                goal_id = self.planner.pending_goal_id(name)
+                self.cancel_goal(name)
+                if goal_id is not None:
+                    self.on_goal_done(name, goal_id, GoalStatus.PREEMPTED, self.generation)
+            if state == "stopped":
+                self.planner = self.new_planner()
+                self.generation += 1
+                self._goal_queue.clear()
+                if self.done_published:
+                    self.done_pub.publish(Bool(data=False))
+                    self.done_published = False
+            if self._data is not None:   # clear the assignment lines
+                self.marker_pub.publish(assignment_markers(
+                    Header(stamp=self._data.header.stamp, frame_id=self.frame(self._data)),
+                    [], np.zeros((0, 2)), np.zeros((0, 2))))
+        rospy.loginfo("allocator_node: exploration %s; goals cancelled", state)
+        return TriggerResponse(success=True, message=f"exploration {state}, goals cancelled")
+
     # ---- inputs --------------------------------------------------------------------------
 
     def robot(self, name: str) -> RobotState:
         with self.lock:
             if name not in self.robots:
-                self.robots[name] = RobotState(name)
+                self.robots[name] = RobotState(name, self.params.move_base_action)
             return self.robots[name]
 
     def on_frontiers(self, msg: FrontierArray) -> None:
@@ -240,11 +321,15 @@ class AllocatorNode:
             self.latest_serial += 1
             if self.params.lockstep:
                 self.planned_serial = self.latest_serial
-                self.publish(self.plan_safely(data))
+                if self.state == "running":
+                    self.publish(self.plan_safely(data))
+                else:   # the simulator still waits for one assignment per FrontierArray
+                    self.publish(assignment_message(msg.header, self.strategy.name, [],
+                                                    np.zeros((0, 2)), []))
 
     def on_timer(self, _event) -> None:
         with self.lock:
-            if self.latest is None:
+            if self.latest is None or self.state != "running":
                 return
             if self.latest_serial == self.planned_serial:
                 # nothing new to plan on: the planner still watches goals and progress
@@ -255,9 +340,11 @@ class AllocatorNode:
             self.planned_serial = self.latest_serial
             self.publish(self.plan_safely(self.latest))
 
-    def on_goal_done(self, name: str, goal_id: int, status: int) -> None:
-        """actionlib done callback: only queue the event (no locks in actionlib's threads)."""
-        self._goal_queue.append((name, goal_id, status))
+    def on_goal_done(self, name: str, goal_id: int, status: int, generation: int = 0) -> None:
+        """actionlib done callback: only queue the event (no locks in actionlib's threads);
+        outcomes of goals a stopped planner sent are dropped (the new one reuses goal ids)."""
+        if generation == self.generation:
+            self._goal_queue.append((name, goal_id, status))
 
     # ---- the planner's port --------------------------------------------------------------
 
@@ -295,11 +382,12 @@ class AllocatorNode:
     def send_goal(self, name: str, goal_id: int, x: float, y: float, yaw: float) -> bool:
         state = self.robot(name)
         if not state.server_ready.is_set():
-            rospy.logwarn_throttle(10.0, f"allocator_node: waiting for {name}/move_base")
+            rospy.logwarn_throttle(10.0, f"allocator_node: waiting for {state.action}")
             return False
         data = self._data
+        generation = self.generation
         state.send(move_base_goal(self.frame(data), data.header.stamp, x, y, yaw),
-                   lambda status: self.on_goal_done(name, goal_id, status))
+                   lambda status: self.on_goal_done(name, goal_id, status, generation))
         return True
 
     def cancel_goal(self, name: str) -> None:
@@ -314,15 +402,20 @@ class AllocatorNode:
         return self.params.robots or tuple(data.robot_names)
 
     def tf_pose(self, name: str, frame: str) -> Tuple[Optional[np.ndarray], Optional[float]]:
-        """(x, y) and stamp (s) of the latest ``frame -> name/base_link`` transform."""
+        """(x, y) and stamp (s) of the latest ``frame -> <name's base frame>`` transform."""
         try:
-            t = self.tf_buffer.lookup_transform(frame, f"{name}/{self.params.robot_base_frame}",
-                                                rospy.Time(0))
+            t = self.tf_buffer.lookup_transform(frame, self.base_frame(name), rospy.Time(0))
         except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
                 tf2_ros.ExtrapolationException, tf2_ros.InvalidArgumentException):
             return None, None
         xy = np.array([t.transform.translation.x, t.transform.translation.y])
         return xy, t.header.stamp.to_sec()
+
+    def base_frame(self, name: str) -> str:
+        """``~robot_base_frames`` entry of ``name``, else the ``~robot_base_frame`` rule."""
+        if self.params.robot_base_frames and name in self.params.robots:
+            return self.params.robot_base_frames[self.params.robots.index(name)]
+        return robot_scoped(name, self.params.robot_base_frame).lstrip("/")
 
     def frame(self, data: FrontierArrayData) -> str:
         return self.params.global_frame or data.header.frame_id or "map"
@@ -350,6 +443,7 @@ class AllocatorNode:
                                      rospy.get_time())
         if decision.done_changed:
             self.done_pub.publish(Bool(data=decision.done))
+            self.done_published = decision.done
         return self.finish(data, decision)
 
     def finish(self, data: FrontierArrayData, decision: Decision) -> Assignment:
