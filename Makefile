@@ -17,7 +17,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=$(PY) -DCATKIN_ENA
 export ROS_HOME ?= $(WS)/ros_home
 
 # Python tests that exercise the C++ core through the bindings (run under the sanitizers too)
-SAN_PYTESTS ?= test/python/test_frontiers.py test/python/test_property_frontiers.py
+SAN_PYTESTS ?= test/python/test_frontiers.py test/python/test_property_frontiers.py test/python/test_sim_mapping_log_odds.py
 
 .PHONY: deps build install lint rosdep-check test test-python test-catkin test-install demo clean sanitize screenshot test-slow
 
