@@ -9,8 +9,7 @@
 2b. Mapping, fidelity stage vs ideal: one scan integrated through ``TeamMap.integrate`` (robot
    map, team-map merge and inflation layer updated) with 5 robots on office, log-odds
    (``stage``: MapMerge counts, clearable inflation, ever-known mask) against monotone
-   (``ideal``), the same scans in the same process; and whole engine runs (office, 5 robots)
-   under both profiles.                               target (issue 10): stage <= 1.5x ideal
+   (``ideal``), the same scans in the same process (whole runs under both profiles: 4.)
 3. Scale: a generated 4000 x 4000-cell office (coexplore.sim.procedural.office_grid, 200 x 200 m)
    with 50 robots scattered over it, ``map_mode=shared`` (one team map instead of 50 copies) and
    ``distance_downsample=4`` (wavefront distances on a 4x coarser grid), run for ``--big-time``
@@ -88,7 +87,7 @@ def bench_ray_casting(scans: int) -> None:
               f"integrate {integrate_ms:.3f} ms/scan, {hits:.0%} of beams hit")
 
 
-def bench_mapping(scans: int, seeds: int) -> None:
+def bench_mapping(scans: int) -> None:
     from coexplore.sim import SimParams
     from coexplore.sim.mapping import TeamMap
     print("== mapping: TeamMap.integrate, office, 5 robots, stage (log-odds) vs ideal (monotone) ==")
@@ -108,16 +107,6 @@ def bench_mapping(scans: int, seeds: int) -> None:
         per_scan[fidelity] = float(np.median(times))
     print(f"per scan: ideal {per_scan['ideal']:.3f} ms, stage {per_scan['stage']:.3f} ms "
           f"(ratio {per_scan['stage'] / per_scan['ideal']:.2f}; median of 5 sequences of {scans} scans)")
-    walls = {"ideal": [], "stage": []}
-    for seed in range(seeds):
-        for fidelity in ("ideal", "stage", "stage", "ideal"):   # interleaved: load drifts
-            s = Episode("office", "coexplore", 5, seed, start_jitter=0.3,
-                        fidelity=fidelity).run().summary()
-            walls[fidelity].append(s["wall_time"] / s["sim_time"])
-    ratio = float(np.median(walls["stage"]) / np.median(walls["ideal"]))
-    print(f"engine office 5 robots, seeds 0-{seeds - 1}: ideal {1 / np.median(walls['ideal']):.0f}x, "
-          f"stage {1 / np.median(walls['stage']):.0f}x real time; stage/ideal wall per sim s "
-          f"{ratio:.2f} (target <= 1.5: {'ok' if ratio <= 1.5 else 'MISSED'})")
 
 
 def bench_engine(seeds: int, repeats: int) -> None:
@@ -280,7 +269,7 @@ def main() -> None:
         bench_fidelity(2 if args.quick else 3, 1 if args.quick else 2)
         return
     bench_ray_casting(500 if args.quick else 3000)
-    bench_mapping(100 if args.quick else 400, 1 if args.quick else 3)
+    bench_mapping(100 if args.quick else 400)
     bench_engine(1 if args.quick else 3, 1 if args.quick else 3)
     bench_fidelity(2 if args.quick else 3, 1 if args.quick else 2)
     if not args.skip_big:
