@@ -1,6 +1,7 @@
 // Simulator hot loops for Python (coexplore._core): lidar ray casting, scan integration,
 // footprint collision, robot bodies, costmaps and A* planning. Thin: checks arguments, converts arrays.
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -634,16 +635,35 @@ void bindSimulation(py::module_& m)
       .def(
           "plan",
           [](PathPlanner& self, const py::array& map, const InflationLayer& inflation, int start_row, int start_col,
-             double goal_row, double goal_col, double tolerance) -> py::object {
+             double goal_row, double goal_col, double tolerance, py::object obstacles,
+             double max_cost) -> py::object {
             const GridView g = gridFromArray(map, "map");
             checkShape(inflation, g.height, g.width);
             if (!std::isfinite(goal_row) || !std::isfinite(goal_col) || !(tolerance >= 0.0))
               throw py::value_error("goal must be finite and tolerance >= 0");
+            if (!(max_cost >= 0.0))
+              throw py::value_error("max_cost must be >= 0 (inf: no bound)");
+            std::vector<DiscObstacle> discs;
+            if (!obstacles.is_none())
+            {
+              py::array_t<double, py::array::c_style | py::array::forcecast> a(obstacles);
+              if (a.ndim() != 2 || (a.shape(0) > 0 && a.shape(1) != 3))
+                throw py::value_error("obstacles must be an (K, 3) array of (row, col, radius) in cells");
+              for (py::ssize_t k = 0; k < a.shape(0); ++k)
+              {
+                const DiscObstacle d{ a.at(k, 0), a.at(k, 1), a.at(k, 2) };
+                if (!std::isfinite(d.row) || !std::isfinite(d.col) || !std::isfinite(d.radius) || d.radius < 0.0)
+                  throw py::value_error("obstacles[" + std::to_string(k) +
+                                        "] must be finite (row, col, radius) with radius >= 0");
+                discs.push_back(d);
+              }
+            }
             std::vector<Cell> path;
             bool found;
             {
               py::gil_scoped_release release;
-              found = self.plan(g, inflation, Cell{ start_row, start_col }, goal_row, goal_col, tolerance, path);
+              found = self.plan(g, inflation, Cell{ start_row, start_col }, goal_row, goal_col, tolerance, path, discs,
+                                max_cost);
             }
             if (!found)
               return py::none();
@@ -657,9 +677,12 @@ void bindSimulation(py::module_& m)
             return std::move(out);
           },
           py::arg("map"), py::arg("inflation"), py::arg("start_row"), py::arg("start_col"), py::arg("goal_row"),
-          py::arg("goal_col"), py::arg("tolerance"),
+          py::arg("goal_col"), py::arg("tolerance"), py::arg("obstacles") = py::none(),
+          py::arg("max_cost") = std::numeric_limits<double>::infinity(),
           "Path as (K, 2) int32 (row, col) cells from the start to a goal cell, or None when no goal cell is "
-          "reachable. Goal point and tolerance are in (continuous) cell units.")
+          "reachable. Goal point and tolerance are in (continuous) cell units. obstacles: optional (K, 3) "
+          "(row, col, radius) discs in cells that block this plan only (teammates); max_cost: None is returned "
+          "when every path costs more than this many straight steps (the search stops there too).")
       .def(
           "passable",
           [](const PathPlanner& self, const py::array& map, const InflationLayer& inflation, int row, int col) {
@@ -669,7 +692,9 @@ void bindSimulation(py::module_& m)
           },
           py::arg("map"), py::arg("inflation"), py::arg("row"), py::arg("col"),
           "True when a robot's centre may be planned through cell (row, col).")
-      .def_property_readonly("last_expanded", &PathPlanner::lastExpanded);
+      .def_property_readonly("last_expanded", &PathPlanner::lastExpanded)
+      .def_property_readonly("last_cost", &PathPlanner::lastCost,
+                             "Cost of the last plan's path in straight steps (inf after a failure).");
 }
 
 }  // namespace coexplore

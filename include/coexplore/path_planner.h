@@ -13,6 +13,11 @@
  * (fidelity `ideal`, see scan_integration.h) by stamping the cells that became occupied; with
  * maps that clear (log-odds, fidelity `stage`) a *clearable* layer also counts, per cell, the
  * occupied cells whose stamp covers it, so a cell that stops being occupied is unstamped.
+ *
+ * Teammates are not in the map: a plan may take a list of DiscObstacle (the robots a robot
+ * currently sees), a dynamic layer over the static one that blocks the cells within each disc for
+ * that plan only (stamped into a reusable overlay and cleared afterwards, so its cost is the discs'
+ * area, never the grid's), as move_base's local obstacle layer over the static map would.
  */
 #ifndef COEXPLORE_PATH_PLANNER_H
 #define COEXPLORE_PATH_PLANNER_H
@@ -98,6 +103,19 @@ private:
   std::vector<uint16_t> inscribed_count_, inflated_count_;  ///< clearable: stamps covering each cell, per level
 };
 
+/**
+ * @brief A disc that blocks planning for one plan (a teammate): every cell whose centre lies
+ * closer than @p radius to (row, col) is impassable, as an inscribed cell (so a start inside a
+ * disc may escape through it, see PlannerOptions::escape_radius). Continuous cell coordinates:
+ * cell (r, c) spans [r, r + 1) x [c, c + 1).
+ */
+struct DiscObstacle
+{
+  double row = 0.0;
+  double col = 0.0;
+  double radius = 0.0;  ///< cells
+};
+
 /** @brief Step cost multiplier through inscribed cells near an impassable start. */
 constexpr int kEscapeCostFactor = 10;
 
@@ -148,6 +166,17 @@ public:
   bool plan(const GridView& map, const InflationLayer& layer, const Cell& start, double goal_row, double goal_col,
             double tolerance, std::vector<Cell>& path);
 
+  /**
+   * @brief As plan() above, around dynamic @p obstacles and within a cost bound.
+   * @param obstacles discs that block cells for this plan only (may be empty)
+   * @param max_cost give up (return false) when every path to the goal costs more than this, in
+   *        straight steps (a straight step costs 1, a diagonal 99/70, times the cell factors); the
+   *        bound also bounds the search, so a failed bounded plan is cheap
+   */
+  bool plan(const GridView& map, const InflationLayer& layer, const Cell& start, double goal_row, double goal_col,
+            double tolerance, std::vector<Cell>& path, const std::vector<DiscObstacle>& obstacles,
+            double max_cost);
+
   /** @brief True when a robot's centre may be planned through cell @p index. */
   bool passable(const GridView& map, const InflationLayer& layer, std::size_t index) const
   {
@@ -159,10 +188,15 @@ public:
   /** @brief Cells expanded by the last plan (for benchmarks). */
   std::size_t lastExpanded() const { return expanded_; }
 
+  /** @brief Cost of the last plan's path in straight steps (see plan()); inf after a failure. */
+  double lastCost() const { return last_cost_; }
+
   const PlannerOptions& options() const { return options_; }
 
 private:
   void resetTouched();
+  /** Stamps @p obstacles into blocked_ (after clearing the previous stamps). */
+  void stampObstacles(int height, int width, const std::vector<DiscObstacle>& obstacles);
 
   PlannerOptions options_;
   std::vector<uint32_t> g_;        ///< cost so far, kUnreached when untouched
@@ -178,6 +212,9 @@ private:
   std::vector<std::vector<uint32_t>> buckets_;
   std::vector<uint32_t> f_;        ///< f value a cell was queued with (stale entries are skipped)
   std::size_t expanded_ = 0;
+  double last_cost_ = 0.0;
+  std::vector<uint8_t> blocked_;          ///< 1 where a DiscObstacle blocks the current plan
+  std::vector<uint32_t> blocked_cells_;   ///< cells set in blocked_ (cleared before the next plan)
 };
 
 }  // namespace coexplore

@@ -205,14 +205,65 @@ void PathPlanner::resetTouched()
 bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const Cell& start, double goal_row,
                        double goal_col, double tolerance, std::vector<Cell>& path)
 {
+  static const std::vector<DiscObstacle> kNone;
+  return plan(map, layer, start, goal_row, goal_col, tolerance, path, kNone,
+              std::numeric_limits<double>::infinity());
+}
+
+void PathPlanner::stampObstacles(int height, int width, const std::vector<DiscObstacle>& obstacles)
+{
+  for (uint32_t i : blocked_cells_)
+    blocked_[i] = 0;
+  blocked_cells_.clear();
+  if (obstacles.empty())
+    return;
+  if (blocked_.size() != static_cast<std::size_t>(height) * static_cast<std::size_t>(width))
+    blocked_.assign(static_cast<std::size_t>(height) * static_cast<std::size_t>(width), 0);
+  for (const DiscObstacle& o : obstacles)
+  {
+    if (!std::isfinite(o.row) || !std::isfinite(o.col) || !std::isfinite(o.radius))
+      throw std::invalid_argument("obstacle discs must be finite");
+    if (o.radius <= 0.0)
+      continue;
+    // Cells whose centre (r + 0.5, c + 0.5) lies closer than radius to the disc's centre.
+    const int r0 = std::max(0, static_cast<int>(std::ceil(o.row - o.radius - 0.5)));
+    const int r1 = std::min(height - 1, static_cast<int>(std::floor(o.row + o.radius - 0.5)));
+    const int c0 = std::max(0, static_cast<int>(std::ceil(o.col - o.radius - 0.5)));
+    const int c1 = std::min(width - 1, static_cast<int>(std::floor(o.col + o.radius - 0.5)));
+    const double r2 = o.radius * o.radius;
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c)
+      {
+        const double dr = r + 0.5 - o.row, dc = c + 0.5 - o.col;
+        if (dr * dr + dc * dc >= r2)
+          continue;
+        const uint32_t i = static_cast<uint32_t>(r * width + c);
+        if (!blocked_[i])
+        {
+          blocked_[i] = 1;
+          blocked_cells_.push_back(i);
+        }
+      }
+  }
+}
+
+bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const Cell& start, double goal_row,
+                       double goal_col, double tolerance, std::vector<Cell>& path,
+                       const std::vector<DiscObstacle>& obstacles, double max_cost)
+{
   path.clear();
   expanded_ = 0;
+  last_cost_ = std::numeric_limits<double>::infinity();
   const int h = map.height, w = map.width;
   const std::size_t n = map.size();
   if (layer.height() != h || layer.width() != w)
     throw std::invalid_argument("map shape differs from the inflation layer's");
-  if (!map.contains(start))
+  if (!map.contains(start) || !(max_cost >= 0.0))
     return false;
+  stampObstacles(h, w, obstacles);
+  const bool dynamic = !blocked_cells_.empty();
+  // f values above this exceed the bound (max_cost in straight steps of kStraight units).
+  const double bound = max_cost * kStraight;
   if (g_.size() != n)
   {
     g_.assign(n, kUnreached);
@@ -255,15 +306,18 @@ bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const C
   };
 
   open(start.row, start.col, 0, kSeed);
+  // A cell inside an obstacle disc is treated as an inscribed one.
+  auto blocked = [&](std::size_t j) { return dynamic && blocked_[j]; };
+  auto unblocked = [&](std::size_t j) { return passable(map, layer, j) && !blocked(j); };
   // From an impassable start, inscribed (not lethal) cells near the start may be crossed too.
-  const bool escaping = !passable(map, layer, map.index(start.row, start.col));
+  const bool escaping = !unblocked(map.index(start.row, start.col));
   const double escape2 = options_.escape_radius * options_.escape_radius;
   const int occ = options_.occupied_threshold;
   const bool unknown_ok = options_.unknown_cost_factor > 0;
   auto enterable = [&](int rr, int cc, std::size_t j) {
-    if (passable(map, layer, j))
+    if (unblocked(j))
       return true;
-    if (!escaping || layer.level(j) != kLevelInscribed)
+    if (!escaping || (layer.level(j) != kLevelInscribed && !blocked(j)))
       return false;
     const int8_t v = map.data[j];
     if (v >= occ || (v < 0 && !unknown_ok))
@@ -287,6 +341,8 @@ bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const C
     --pending;
     if (state_[i] == 2 || f_[i] != current)
       continue;  // settled already, or re-queued with a smaller f
+    if (current > bound)
+      return false;  // f never decreases: every remaining path costs more than max_cost
     state_[i] = 2;
     ++expanded_;
     const int r = static_cast<int>(i / static_cast<uint32_t>(w)), c = static_cast<int>(i % static_cast<uint32_t>(w));
@@ -306,6 +362,7 @@ bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const C
       if (!(path.back() == start))
         path.push_back(start);
       std::reverse(path.begin(), path.end());
+      last_cost_ = static_cast<double>(g_[i]) / kStraight;
       return true;
     }
     const uint32_t g = g_[i];
@@ -326,10 +383,10 @@ bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const C
       const std::size_t j = static_cast<std::size_t>(rr * w + cc);
       uint32_t step = k < 4 ? kStraight : kDiagonal;
       const uint8_t level = layer.level(j);
-      if (level == kLevelInflated)
-        step *= factor;
-      else if (level == kLevelInscribed)
+      if (level == kLevelInscribed || blocked(j))
         step *= kEscapeCostFactor;
+      else if (level == kLevelInflated)
+        step *= factor;
       if (map.data[j] < 0)
         step *= unknown_factor;
       open(rr, cc, g + step, static_cast<uint8_t>(k));

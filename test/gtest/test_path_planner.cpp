@@ -265,3 +265,105 @@ TEST(PathPlanner, UnknownCellsOnlyWhenAllowed)
   EXPECT_TRUE(lenient.plan(GridView(g.data(), h, w), layer, Cell{ 5, 2 }, 5.5, 27.5, 1.0, path));
   EXPECT_GT(lenient.lastExpanded(), 0u);
 }
+
+TEST(PathPlanner, DiscObstaclesBlockLikeMapCellsAndAreCleared)
+{
+  // Reference: a plan around discs equals a plan on a copy of the map whose disc cells are
+  // occupied, with the inflation layer of the original map (discs are not inflated), whenever the
+  // start is outside every disc (no escape). The next plan without discs sees the map again.
+  std::mt19937 rng(5);
+  int compared = 0, blocked_by_discs = 0;
+  for (int trial = 0; trial < 80; ++trial)
+  {
+    const int h = 30, w = 40;
+    const auto g = randomMap(rng, h, w, 15, 60);
+    InflationLayer layer(h, w, 1.2, 2.2);
+    layer.rebuild(GridView(g.data(), h, w));
+    PathPlanner planner(PlannerOptions{ 3, 2.0, 65, trial % 2 ? 2 : 0 });
+    const GridView view(g.data(), h, w);
+    std::vector<coexplore::DiscObstacle> discs;
+    const int k = 1 + static_cast<int>(rng() % 4);
+    for (int d = 0; d < k; ++d)
+      discs.push_back({ (rng() % (h * 10)) / 10.0, (rng() % (w * 10)) / 10.0, 1.0 + (rng() % 50) / 10.0 });
+    std::vector<int8_t> marked = g;
+    for (int r = 0; r < h; ++r)
+      for (int c = 0; c < w; ++c)
+        for (const auto& d : discs)
+          if (std::hypot(r + 0.5 - d.row, c + 0.5 - d.col) < d.radius)
+            marked[static_cast<std::size_t>(r * w + c)] = 100;
+    const Cell start{ static_cast<int>(rng() % h), static_cast<int>(rng() % w) };
+    const GridView marked_view(marked.data(), h, w);
+    if (!planner.passable(marked_view, layer, marked_view.index(start.row, start.col)))
+      continue;
+    const double gr = (rng() % (h * 100)) / 100.0, gc = (rng() % (w * 100)) / 100.0;
+    std::vector<Cell> around, reference, plain;
+    const bool ok = planner.plan(view, layer, start, gr, gc, 1.5, around, discs,
+                                 std::numeric_limits<double>::infinity());
+    const double cost = planner.lastCost();
+    const bool ref_ok = planner.plan(marked_view, layer, start, gr, gc, 1.5, reference);
+    ASSERT_EQ(ok, ref_ok) << "trial " << trial;
+    if (ok)
+    {
+      EXPECT_EQ(around, reference) << "trial " << trial;
+      EXPECT_NEAR(cost * 70.0, pathCost(around, marked, layer, w, planner, 3, trial % 2 ? 2 : 0), 1e-6);
+    }
+    const bool plain_ok = planner.plan(view, layer, start, gr, gc, 1.5, plain);
+    std::vector<Cell> plain_again;
+    PathPlanner fresh(PlannerOptions{ 3, 2.0, 65, trial % 2 ? 2 : 0 });
+    EXPECT_EQ(plain_ok, fresh.plan(view, layer, start, gr, gc, 1.5, plain_again));
+    EXPECT_EQ(plain, plain_again) << "discs left behind, trial " << trial;
+    blocked_by_discs += plain_ok && !ok;
+    ++compared;
+  }
+  EXPECT_GT(compared, 30);
+  EXPECT_GT(blocked_by_discs, 0);
+}
+
+TEST(PathPlanner, CostBoundGivesUpAndBoundsTheSearch)
+{
+  // A wall with a gap at the far end: the way round is long.
+  const int h = 40, w = 40;
+  std::vector<int8_t> g(static_cast<std::size_t>(h * w), 0);
+  for (int c = 0; c < 34; ++c)
+    g[static_cast<std::size_t>(20 * w + c)] = 100;
+  InflationLayer layer(h, w, 1.2, 2.2);
+  layer.rebuild(GridView(g.data(), h, w));
+  const GridView view(g.data(), h, w);
+  PathPlanner planner;
+  std::vector<Cell> path, bounded;
+  ASSERT_TRUE(planner.plan(view, layer, Cell{ 15, 5 }, 25.5, 5.5, 1.0, path));
+  const double cost = planner.lastCost();
+  const std::size_t expanded = planner.lastExpanded();
+  EXPECT_GT(cost, 50.0);
+  const std::vector<coexplore::DiscObstacle> none;
+  EXPECT_TRUE(planner.plan(view, layer, Cell{ 15, 5 }, 25.5, 5.5, 1.0, bounded, none, cost + 1e-9));
+  EXPECT_EQ(bounded, path);
+  EXPECT_FALSE(planner.plan(view, layer, Cell{ 15, 5 }, 25.5, 5.5, 1.0, bounded, none, cost - 1.0));
+  EXPECT_TRUE(bounded.empty());
+  EXPECT_TRUE(std::isinf(planner.lastCost()));
+  EXPECT_FALSE(planner.plan(view, layer, Cell{ 15, 5 }, 25.5, 5.5, 1.0, bounded, none, 12.0));
+  EXPECT_LT(planner.lastExpanded(), expanded / 2);
+}
+
+TEST(PathPlanner, EscapesFromInsideADisc)
+{
+  // A robot touching a teammate stands inside the teammate's disc: the path first leads away.
+  const int h = 20, w = 40;
+  std::vector<int8_t> g(static_cast<std::size_t>(h * w), 0);
+  InflationLayer layer(h, w, 1.2, 2.2);
+  layer.rebuild(GridView(g.data(), h, w));
+  const GridView view(g.data(), h, w);
+  PathPlanner planner(PlannerOptions{ 3, 6.0, 65, 0 });
+  const std::vector<coexplore::DiscObstacle> discs{ { 10.5, 20.5, 8.0 } };
+  std::vector<Cell> path;
+  ASSERT_TRUE(planner.plan(view, layer, Cell{ 10, 14 }, 10.5, 2.5, 1.0, path, discs,
+                           std::numeric_limits<double>::infinity()));
+  for (std::size_t k = 1; k < path.size(); ++k)
+    EXPECT_LT(path[k].col, path[k - 1].col + 1) << "towards the disc at " << k;
+  // A goal behind the disc is reached around it, never through its far side.
+  ASSERT_TRUE(planner.plan(view, layer, Cell{ 10, 14 }, 10.5, 37.5, 1.0, path, discs,
+                           std::numeric_limits<double>::infinity()));
+  for (const Cell& c : path)
+    if (std::hypot(c.row + 0.5 - 10.5, c.col + 0.5 - 20.5) < 8.0)
+      EXPECT_LE(std::hypot(c.row - 10, c.col - 14), 6.0) << "inside the disc away from the start";
+}
