@@ -14,8 +14,24 @@ no path exists or when the robot makes no 0.1 m of progress for ``stuck_timeout`
 SUCCEEDED once the robot is within ``goal_tolerance`` of it and has turned on the spot to the
 goal's yaw (within ``goal_yaw_tolerance``; without a yaw: to face the goal point). The allocator
 sends yaw = bearing from the robot to the frontier, so a frontier that lies behind the robot
-gets looked at, as with move_base. Robots do not see each other as
-obstacles (they are not in the map and do not block each other's motion).
+gets looked at, as with move_base.
+
+Teammates (``fidelity="stage"``; with ``ideal`` robots ignore each other, as in v1). The driver
+passes the teammates the robot currently perceives (:mod:`coexplore.sim.traffic`: within
+``obstacle_range`` with a line of sight) to :meth:`Navigator.command`. They are a dynamic
+obstacle layer over the static inflation, rebuilt from their current positions at every plan and
+never written into the map (move_base's local obstacle layer): a path point is *in conflict* with
+teammate j when it lies closer than ``r_self + r_j + teammate_margin`` to j's centre (and closer
+than the robot is now, so a robot that is already near j may move away). A plan first ignores
+teammates; when that path conflicts with one, the robot replans around them (a disc per teammate
+blocks the cells, :class:`coexplore._core.PathPlanner` ``obstacles``) and takes the detour if it
+costs at most ``teammate_detour`` times the direct path plus ``DETOUR_SLACK``. Otherwise it keeps
+the direct path, is *blocked by* that teammate (:attr:`Navigator.blocked_by`), drives on until the
+conflict is ``STOP_AHEAD`` ahead and waits there, retrying the detour every
+``BLOCKED_REPLAN_INTERVAL``; the stuck timer runs, so after ``stuck_timeout`` without progress the
+goal is ABORTED as before. Who gives way is decided by :mod:`coexplore.sim.traffic` (the
+deadlock rule): a lower-priority robot is asked to yield and moves, through
+:meth:`Navigator.start_yield`, to a free cell off the other's path or backs away from it.
 
 All coordinates here are in the grid frame (see :mod:`coexplore.sim.frame`).
 """
@@ -23,13 +39,16 @@ from __future__ import annotations
 
 import enum
 import math
-from typing import Optional, Tuple
+from typing import Optional, Sequence, Tuple
 
 import numpy as np
 
 from coexplore.sim.params import SimParams
 
-__all__ = ["GoalStatus", "Navigator"]
+__all__ = ["GoalStatus", "Navigator", "Teammate"]
+
+#: A perceived teammate: (index, x, y, radius), grid frame, metres.
+Teammate = Tuple[int, float, float, float]
 
 #: Progress (m) that resets the stuck timer.
 PROGRESS_DISTANCE = 0.1
@@ -41,6 +60,14 @@ BLOCKED_REPLAN_INTERVAL = 0.5
 FACING_MIN_DISTANCE = 0.05
 #: How far along the path (in path cells) the progress search looks ahead each step.
 PROGRESS_WINDOW = 25
+#: A robot blocked by a teammate stops when the first conflicting path point is this close (m,
+#: along the path): near enough to show it is waiting, far enough not to touch.
+STOP_AHEAD = 0.25
+#: A detour around teammates may cost this much (m) more than ``teammate_detour`` times the path
+#: through them (short paths need room to get round a robot at all).
+DETOUR_SLACK = 3.0
+#: A yielding robot holds once it is this close (m) to its yield point.
+YIELD_REACHED = 0.03
 
 
 class GoalStatus(str, enum.Enum):
@@ -74,6 +101,18 @@ class Navigator:
         self._progress_xy = (0.0, 0.0)
         self._progress_time = 0.0
         self._last_blocked_plan = -math.inf
+        #: Index of the teammate whose disc blocks the path ahead with no detour, else None.
+        self.blocked_by: Optional[int] = None
+        self.teammate_replans = 0     #: plans around teammates (stage)
+        self.yields = 0               #: yield manoeuvres started (stage)
+        # Yielding (a manoeuvre between goals, see start_yield); None when not yielding.
+        self.yield_to: Optional[int] = None
+        self._yield_point: Optional[Tuple[float, float]] = None
+        self._yield_points: list = []
+        self._yield_index = 0
+        self._yield_since = 0.0
+        self._yield_renewed = 0.0
+        self._yield_reached: Optional[float] = None
 
     # -- goal API (what a move_base action server needs) -----------------------------------------
     def send_goal(self, gx: float, gy: float, now: float, robot_xy: Tuple[float, float],
@@ -115,21 +154,46 @@ class Navigator:
 
     # -- control ---------------------------------------------------------------------------------
     def command(self, x: float, y: float, yaw: float, now: float, team_map,
-                planner) -> Tuple[float, float, Optional[float]]:
+                planner, teammates: Optional[Sequence[Teammate]] = None
+                ) -> Tuple[float, float, Optional[float]]:
         """Desired velocity ``(vx, vy, turn)`` in the grid frame for a robot at (x, y, yaw) at
-        time ``now``; ``turn`` None means "turn towards the direction of travel"."""
+        time ``now``; ``turn`` None means "turn towards the direction of travel". ``teammates``:
+        the robots this one perceives (``(index, x, y, radius)``, grid frame), None with
+        ``fidelity="ideal"``."""
+        if self.yield_to is not None:
+            return self._yield_command(x, y, now, team_map, planner, teammates)
         if self.status != GoalStatus.ACTIVE:
             return 0.0, 0.0, 0.0
         p = self.params
         gx, gy = self.goal
         if math.hypot(gx - x, gy - y) <= p.goal_tolerance:
+            self.blocked_by = None
             return self._arrive(x, y, yaw)
         if self._replan or now - self._plan_time >= p.replan_period - 1e-9:
-            if not self._plan(x, y, now, team_map, planner):
+            if not self._plan(x, y, now, team_map, planner, teammates):
                 return 0.0, 0.0, 0.0
         if now - self._progress_time > p.stuck_timeout:
-            self.abort(f"no progress for {p.stuck_timeout:g} s")
+            reason = f"no progress for {p.stuck_timeout:g} s"
+            if self.blocked_by is not None:
+                reason += f", blocked by robot_{self.blocked_by}"
+            self.abort(reason)
             return 0.0, 0.0, 0.0
+        if teammates:
+            conflict = self._conflict(x, y, teammates)
+            if conflict is not None and now - self._last_blocked_plan >= BLOCKED_REPLAN_INTERVAL:
+                self._last_blocked_plan = now
+                if not self._plan(x, y, now, team_map, planner, teammates):
+                    return 0.0, 0.0, 0.0
+                conflict = self._conflict(x, y, teammates)
+            if conflict is None:
+                self.blocked_by = None
+            else:
+                ahead, index = conflict
+                self.blocked_by = index
+                if ahead <= STOP_AHEAD:
+                    return 0.0, 0.0, 0.0       # wait for the teammate (or for it to yield)
+        elif self.blocked_by is not None:
+            self.blocked_by = None
         target = self._carrot(x, y)
         dx, dy = target[0] - x, target[1] - y
         dist = math.hypot(dx, dy)
@@ -140,7 +204,7 @@ class Navigator:
 
     def report_motion(self, x: float, y: float, commanded: float, moved: float, now: float) -> None:
         """After a step: the robot is at (x, y) after moving ``moved`` of ``commanded`` metres."""
-        if self.status != GoalStatus.ACTIVE:
+        if self.status != GoalStatus.ACTIVE or self.yield_to is not None:
             return
         if math.hypot(x - self._progress_xy[0], y - self._progress_xy[1]) >= PROGRESS_DISTANCE:
             self._progress_xy = (x, y)
@@ -149,6 +213,89 @@ class Navigator:
                 and now - self._last_blocked_plan >= BLOCKED_REPLAN_INTERVAL:
             self._replan = True
             self._last_blocked_plan = now
+
+    # -- yielding (stage; decided by coexplore.sim.traffic) ---------------------------------------
+    def start_yield(self, requester: int, path: np.ndarray, now: float) -> None:
+        """Give way to robot ``requester``: follow ``path`` ((K, 2) grid-frame points from the
+        robot to its yield point) and hold there while :meth:`renew_yield` is called. A goal stays
+        ACTIVE meanwhile and its stuck timer pauses (yielding is a recovery behaviour)."""
+        if self.yield_to is None:
+            self.yields += 1
+            self._yield_since = now
+        self.yield_to = int(requester)
+        self.blocked_by = None
+        self._yield_points = [tuple(q) for q in np.asarray(path, dtype=np.float64).tolist()]
+        self._yield_point = self._yield_points[-1]
+        self._yield_index = 0
+        self._yield_renewed = now
+        self._yield_reached = None
+
+    def renew_yield(self, now: float) -> None:
+        """The requester still needs the way kept clear."""
+        self._yield_renewed = now
+
+    def end_yield(self, now: float, robot_xy: Tuple[float, float]) -> None:
+        """Stop yielding: back to the goal (if any) with a fresh stuck timer and a new plan."""
+        if self.yield_to is None:
+            return
+        self.yield_to = None
+        self._yield_point = None
+        self._yield_points = []
+        self._progress_xy = robot_xy
+        self._progress_time = now
+        self._replan = True
+        self.blocked_by = None
+
+    @property
+    def yield_since(self) -> float:
+        """When the current yield manoeuvre started (s)."""
+        return self._yield_since
+
+    @property
+    def yield_renewed(self) -> float:
+        """When the current yield was last requested or renewed (s)."""
+        return self._yield_renewed
+
+    @property
+    def yield_reached(self) -> Optional[float]:
+        """When the robot reached its current yield point (s), None before."""
+        return self._yield_reached
+
+    @property
+    def yield_point(self) -> Optional[Tuple[float, float]]:
+        """Where the robot yields to (grid frame), None when not yielding."""
+        return self._yield_point
+
+    def _yield_command(self, x: float, y: float, now: float, team_map, planner,
+                       teammates) -> Tuple[float, float, Optional[float]]:
+        """Drive along the yield path, then hold."""
+        px, py = self._yield_point
+        if math.hypot(px - x, py - y) <= YIELD_REACHED:
+            if self._yield_reached is None:
+                self._yield_reached = now
+            return 0.0, 0.0, 0.0
+        pts = self._yield_points
+        k = len(pts)
+        best, best_d2 = self._yield_index, math.inf
+        for j in range(self._yield_index, min(k, self._yield_index + PROGRESS_WINDOW)):
+            qx, qy = pts[j]
+            d2 = (qx - x) * (qx - x) + (qy - y) * (qy - y)
+            if d2 < best_d2:
+                best, best_d2 = j, d2
+        self._yield_index = best
+        reach2 = self.params.lookahead ** 2
+        target = pts[-1]
+        for j in range(best, min(k, best + PROGRESS_WINDOW)):
+            qx, qy = pts[j]
+            if (qx - x) * (qx - x) + (qy - y) * (qy - y) >= reach2:
+                target = (qx, qy)
+                break
+        dx, dy = target[0] - x, target[1] - y
+        dist = math.hypot(dx, dy)
+        if dist < 1e-9:
+            return 0.0, 0.0, 0.0
+        speed = min(self.params.max_speed, dist / self.params.time_step)
+        return dx / dist * speed, dy / dist * speed, None
 
     # -- internals -------------------------------------------------------------------------------
     def _arrive(self, x: float, y: float, yaw: float) -> Tuple[float, float, float]:
@@ -172,7 +319,7 @@ class Navigator:
         self.succeeded += 1
         self.path = None
 
-    def _plan(self, x: float, y: float, now: float, team_map, planner) -> bool:
+    def _plan(self, x: float, y: float, now: float, team_map, planner, teammates=None) -> bool:
         res = self.resolution
         row, col = int(math.floor(y / res)), int(math.floor(x / res))
         gx, gy = self.goal
@@ -181,17 +328,83 @@ class Navigator:
         self._replan = False
         self.plans += 1
         cells = None
+        tolerance = self.params.goal_tolerance / res
         if 0 <= row < h and 0 <= col < w:
             cells = planner.plan(team_map.merged, team_map.inflation, row, col, gy / res, gx / res,
-                                 self.params.goal_tolerance / res)
+                                 tolerance)
         if cells is None:
             self.abort("no path to the goal")
             return False
+        self._set_path(cells, x, y)
+        if teammates and self._conflict(x, y, teammates, whole=True) is not None:
+            # The direct path runs into a teammate: take a detour around the ones in view if it
+            # is not much longer (else keep the direct path and wait, see command()).
+            bound = planner.last_cost * self.params.teammate_detour + DETOUR_SLACK / res
+            around = planner.plan(team_map.merged, team_map.inflation, row, col, gy / res,
+                                  gx / res, tolerance, obstacles=self._discs(teammates),
+                                  max_cost=bound)
+            self.teammate_replans += 1
+            self._last_blocked_plan = now
+            if around is not None:
+                self._set_path(around, x, y)
+        return True
+
+    def _set_path(self, cells: np.ndarray, x: float, y: float) -> None:
+        res = self.resolution
         self.path = (cells[:, ::-1].astype(np.float64) + 0.5) * res   # (row, col) -> (x, y) centres
         self.path[0] = (x, y)                                            # start from where we are
         self._points = [tuple(p) for p in self.path.tolist()]
         self._index = 0
-        return True
+
+    def _discs(self, teammates) -> np.ndarray:
+        """(K, 3) (row, col, radius) planner discs, in cells, of the teammates."""
+        res = self.resolution
+        own = self.params.robot_radius + self.params.teammate_margin
+        return np.array([(ty / res, tx / res, (own + tr) / res) for _, tx, ty, tr in teammates],
+                        dtype=np.float64).reshape(-1, 3)
+
+    def _conflict(self, x: float, y: float, teammates,
+                  whole: bool = False) -> Optional[Tuple[float, int]]:
+        """``(distance along the path, teammate index)`` of the first path point ahead (within
+        ``obstacle_range`` of path, or the whole path) that conflicts with a teammate; None."""
+        path = self.path
+        if path is None:
+            return None
+        start = self._index
+        stop = len(path) if whole else min(len(path), start + self._window_points())
+        pts = path[start:stop]
+        if len(pts) == 0:
+            return None
+        own = self.params.robot_radius + self.params.teammate_margin
+        first, hit = len(pts), None
+        for index, tx, ty, tr in teammates:
+            reach = own + tr
+            d2 = (pts[:, 0] - tx) ** 2 + (pts[:, 1] - ty) ** 2
+            # Only points deeper into the disc than the robot is now count: near a teammate
+            # the robot may still move away from it.
+            limit = min(reach * reach, (x - tx) ** 2 + (y - ty) ** 2 - 1e-12)
+            bad = np.flatnonzero(d2 < limit)
+            if len(bad) and bad[0] < first:
+                first, hit = int(bad[0]), index
+        if hit is None:
+            return None
+        seg = pts[:first + 1]
+        ahead = math.hypot(seg[0, 0] - x, seg[0, 1] - y)
+        if first > 0:
+            ahead += float(np.sum(np.hypot(np.diff(seg[:, 0]), np.diff(seg[:, 1]))))
+        return ahead, hit
+
+    def path_ahead(self, whole: bool = False) -> np.ndarray:
+        """(K, 2) grid-frame path points from the robot's progress point on: those within
+        ``obstacle_range`` (one point per cell) or, with ``whole``, all; empty without a path."""
+        if self.path is None:
+            return np.zeros((0, 2))
+        stop = len(self.path) if whole else self._index + self._window_points()
+        return self.path[self._index:stop]
+
+    def _window_points(self) -> int:
+        """Path points within ``obstacle_range`` of the progress point (at one cell per point)."""
+        return int(self.params.obstacle_range / self.resolution) + 2
 
     def _carrot(self, x: float, y: float) -> Tuple[float, float]:
         """The path point ``lookahead`` ahead of the robot's progress along the path."""

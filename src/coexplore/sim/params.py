@@ -130,6 +130,19 @@ class SimParams:
     unknown_cost_factor: int = 2
     lookahead: float = 0.3             #: path-following carrot distance (m)
     stuck_timeout: float = 5.0         #: ABORTED after this long without 0.1 m of progress (s)
+    # -- teammates in navigation (fidelity "stage"; see coexplore.sim.traffic) --------------------
+    #: Teammates whose disc is this close (m) and in line of sight are obstacles (costmap_2d's
+    #: obstacle_range).
+    obstacle_range: float = 2.5
+    #: Planning keeps robot centres r_i + r_j + this apart (m).
+    teammate_margin: float = 0.05
+    #: A detour around teammates is taken if it costs at most this times the direct path (plus
+    #: 3 m); otherwise the robot waits for the teammate, or asks it to yield.
+    teammate_detour: float = 2.0
+    #: A robot asked to yield looks for a free cell within this radius (m).
+    yield_radius: float = 2.0
+    #: A robot yields at most this long per request (s), then resumes its goal.
+    yield_timeout: float = 10.0
     # -- frontiers and allocation ----------------------------------------------------------------
     min_frontier_size: float = 0.5     #: frontiers shorter than this many metres of cells dropped
     distance_downsample: int = 1       #: wavefront on a grid coarsened by this factor (big maps)
@@ -199,7 +212,7 @@ class SimParams:
         positive = ("time_step", "planning_period", "sample_period", "coverage_period", "max_time",
                     "robot_radius", "max_speed", "max_turn", "lidar_range_max", "scan_period",
                     "goal_tolerance", "goal_yaw_tolerance", "replan_period", "lookahead",
-                    "stuck_timeout")
+                    "stuck_timeout", "obstacle_range", "yield_radius", "yield_timeout")
         for name in positive:
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
@@ -207,7 +220,7 @@ class SimParams:
         non_negative = ("actuation_noise", "range_noise", "lidar_range_min", "integration_distance",
                         "integration_angle", "inflation_margin", "min_frontier_size",
                         "start_jitter", "start_yaw_jitter", "goal_change_tolerance",
-                        "blacklist_radius")
+                        "blacklist_radius", "teammate_margin")
         for name in non_negative:
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
@@ -217,6 +230,10 @@ class SimParams:
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
                 raise ValueError(f"parameter {name} must be a finite number (<= 0: off), got {value!r}")
         self._validate_log_odds()
+        if not (isinstance(self.teammate_detour, (int, float)) and math.isfinite(self.teammate_detour)
+                and self.teammate_detour >= 1):
+            raise ValueError(f"parameter teammate_detour must be a number >= 1, got "
+                             f"{self.teammate_detour!r}")
         if self.time_step < MIN_TIME_STEP:
             raise ValueError(f"parameter time_step must be >= {MIN_TIME_STEP} s, got "
                              f"{self.time_step!r}")

@@ -41,6 +41,7 @@ from coexplore.sim.frame import GridFrame, wrap_angle
 from coexplore.sim.mapping import TeamMap
 from coexplore.sim.navigation import GoalStatus, Navigator
 from coexplore.sim.params import SimParams
+from coexplore.sim.traffic import Traffic
 
 __all__ = ["Robot", "Simulator", "Pose", "PROXIMITY_DISTANCE"]
 
@@ -122,6 +123,8 @@ class Simulator:
         self.planner = _core.PathPlanner(p.inflated_cost_factor, p.inflation_radius / res + 1.0,
                                          unknown_cost_factor=p.unknown_cost_factor)
         self.team_map = TeamMap(grid.shape, res, len(starts), p)
+        #: Teammates as obstacles and the yield protocol (stage only; ideal robots are ghosts).
+        self.traffic = Traffic(p, res, self.caster) if p.fidelity == "stage" else None
         self.noise_seed = int(noise_seed)
         self.always_scan = bool(always_scan)
         self.step_count = 0
@@ -170,6 +173,7 @@ class Simulator:
         p = self.params
         dt = p.time_step
         now = self.time
+        seen = self.traffic.perceive(self.robots) if self.traffic is not None else None
         for robot in self.robots:
             if not robot.alive:
                 continue
@@ -182,7 +186,8 @@ class Simulator:
             else:
                 was_active = nav.active
                 vx, vy, turn = nav.command(robot.x, robot.y, robot.yaw, now, self.team_map,
-                                           self.planner)
+                                           self.planner,
+                                           None if seen is None else seen[robot.index])
                 if was_active and nav.status == GoalStatus.SUCCEEDED \
                         and self.params.integrate_at_goal:
                     robot.integrate_next = True
@@ -192,6 +197,8 @@ class Simulator:
         self.robot_steps += live
         if live > 1:
             self.near_steps += self.bodies.count_near(PROXIMITY_DISTANCE)
+        if self.traffic is not None:
+            self.traffic.coordinate(self.robots, now + dt, self.team_map, self.planner, seen)
         self.step_count += 1
         if self.step_count % self._scan_steps == 0:
             for robot in self.robots:

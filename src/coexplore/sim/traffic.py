@@ -1,0 +1,297 @@
+"""Teammates as obstacles, and who gives way: perception and the deadlock rule (``fidelity="stage"``).
+
+**Perception.** Robot i perceives teammate j (alive or dead: a dead robot stays an obstacle) when
+j's disc comes within ``obstacle_range`` of i's centre (costmap_2d's ``obstacle_range``) and the
+ground-truth ray from i's centre towards j's reaches j's disc before a wall: what i's lidar would
+show it, all around (as if the scans of the last turn were remembered). Perceived teammates are
+handed to each :class:`~coexplore.sim.navigation.Navigator` at their current positions, every
+step: nothing is written into a map and nothing is remembered, so a teammate that moved away is
+cleared at once.
+
+**Deadlock rule.** Robots are ranked: one with an active goal outranks one without (idle, done,
+aborted), and among equals the lower index wins (``robot_0`` first). When robot i is *blocked* by
+teammate j (:attr:`Navigator.blocked_by`: j's disc lies on i's path ahead and no detour of at
+most ``teammate_detour`` times the length exists):
+
+- if j ranks below i, is alive and is not driven by an external ``cmd_vel``, j *yields* to i: it
+  leaves its goal aside and drives to a free cell within ``yield_radius`` chosen, in this order
+  of preference, (1) off i's path (every point of i's remaining path at least
+  ``r_i + r_j + teammate_margin`` away, so i can go on as planned), (2) beside i's path, at the
+  largest clearance from it within ``DODGE_RADIUS``, when i then has a path around j (checked with
+  i's own planner), the nearer of (1) and (2) winning, (3) otherwise as far from i as the window allows (backing off, as
+  move_base's recovery would; in a corridor narrower than two robots this is repeated until j
+  is out of the corridor). j holds there while i still needs the way (i still blocked by j, or i's
+  remaining path passing within ``HOLD_MARGIN`` of j's disc) and resumes its own goal
+  ``YIELD_RELEASE`` s after that, or after ``yield_timeout`` s at the latest (then j does not yield to
+  i again for another ``yield_timeout``). While yielding j's stuck timer pauses.
+- otherwise i waits (j will move on, or j is dead or remote-controlled and never will).
+
+A waiting robot's stuck timer runs: without 0.1 m of progress for ``stuck_timeout`` its goal is
+ABORTED ("..., blocked by robot_j"), as any stuck goal is. So nobody waits for ever: in any cycle
+of blocked robots the highest-ranked one is blocked by a lower-ranked one, which yields; a robot
+that cannot be made to yield holds the others up for ``stuck_timeout`` at most; and an aborted
+robot ranks below every robot with a goal, so it yields to them next.
+"""
+from __future__ import annotations
+
+import math
+from typing import Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from coexplore.frontiers import distance_field
+from coexplore.sim.navigation import DETOUR_SLACK, Teammate
+from coexplore.sim.params import SimParams
+
+__all__ = ["Traffic", "HOLD_MARGIN", "YIELD_RELEASE"]
+
+#: A yielding robot holds while the requester's remaining path passes this close (m) beyond
+#: touching distance plus ``teammate_margin``: the requester has not got past yet.
+HOLD_MARGIN = 0.3
+#: A yielding robot resumes its goal this long (s) after the last request or renewal.
+YIELD_RELEASE = 0.5
+#: A yielding robot whose requester is still blocked this long (s) after it reached its yield point
+#: (or three times as long after the point was chosen, if it does not get there) looks for a better
+#: one.
+RECOMPUTE_PERIOD = 1.0
+#: Extra clearance (m) a yield point keeps beyond the requester's conflict distance.
+PARK_EXTRA = 0.02
+#: A yielding robot steps aside (preference 2) within this distance (m) of where it is.
+DODGE_RADIUS = 0.75
+#: Clearance (m) beyond touching that a yielding robot keeps from its teammates on the way.
+YIELD_CONTACT_MARGIN = 0.01
+
+
+class Traffic:
+    """Perception of teammates and the yield protocol for one :class:`Simulator`."""
+
+    def __init__(self, params: SimParams, resolution: float, caster) -> None:
+        self.params = params
+        self.resolution = float(resolution)
+        self.caster = caster
+        self.requests = 0                                 #: yield requests granted
+        self._computed: Dict[int, float] = {}             # yielder -> when its point was chosen
+        self._cooldown: Dict[Tuple[int, int], float] = {}  # (yielder, requester) -> until
+
+    # -- perception ------------------------------------------------------------------------------
+    def perceive(self, robots: Sequence) -> List[List[Teammate]]:
+        """For every robot, the teammates it perceives now: ``(index, x, y, radius)``."""
+        n = len(robots)
+        seen: List[List[Teammate]] = [[] for _ in range(n)]
+        if n < 2:
+            return seen
+        xy = np.array([(r.x, r.y) for r in robots], dtype=np.float64)
+        radius = self.params.robot_radius
+        reach = self.params.obstacle_range + radius
+        d2 = np.sum((xy[:, None, :] - xy[None, :, :]) ** 2, axis=2)
+        near = np.argwhere(np.triu(d2 <= reach * reach, 1))
+        for i, j in near.tolist():
+            a, b = robots[i], robots[j]
+            if not (a.alive or b.alive):
+                continue
+            dist = math.sqrt(d2[i, j])
+            if dist > 1e-9:
+                free = self.caster.cast_beam(a.x, a.y, math.atan2(b.y - a.y, b.x - a.x), dist)
+                if free < dist - radius - 1e-6:
+                    continue                              # a wall between them
+            if a.alive:
+                seen[i].append((j, b.x, b.y, radius))
+            if b.alive:
+                seen[j].append((i, a.x, a.y, radius))
+        return seen
+
+    # -- the deadlock rule -----------------------------------------------------------------------
+    @staticmethod
+    def rank(robot) -> Tuple[int, int]:
+        """Smaller ranks first: an active goal before none, then the lower index."""
+        return (0 if robot.navigator.active else 1, robot.index)
+
+    def coordinate(self, robots: Sequence, now: float, team_map, planner,
+                   seen: List[List[Teammate]]) -> None:
+        """After the robots moved: grant, renew and end yields."""
+        # Requests from blocked robots to lower-ranked blockers; the highest-ranked wins.
+        wanted: Dict[int, object] = {}
+        for robot in robots:
+            nav = robot.navigator
+            j = nav.blocked_by
+            if not robot.alive or j is None or not nav.active or nav.yield_to is not None:
+                continue
+            other = robots[j]
+            if not self._can_yield(other) or self.rank(other) < self.rank(robot):
+                continue
+            if self._cooldown.get((j, robot.index), -math.inf) > now:
+                continue
+            if j not in wanted or self.rank(robot) < self.rank(wanted[j]):
+                wanted[j] = robot
+        for j, requester in wanted.items():
+            self._grant(robots, robots[j], requester, now, team_map, planner, seen)
+        # Renewals and ends.
+        for robot in robots:
+            nav = robot.navigator
+            if nav.yield_to is None:
+                continue
+            requester = robots[nav.yield_to]
+            if not self._can_yield(robot) or not requester.alive:
+                nav.end_yield(now, (robot.x, robot.y))
+                continue
+            if self._still_needed(requester, robot):
+                nav.renew_yield(now)
+            if now - nav.yield_since > self.params.yield_timeout:
+                self._cooldown[(robot.index, requester.index)] = now + self.params.yield_timeout
+                nav.end_yield(now, (robot.x, robot.y))
+            elif now - nav.yield_renewed > YIELD_RELEASE:
+                nav.end_yield(now, (robot.x, robot.y))
+
+    def _can_yield(self, robot) -> bool:
+        return robot.alive and robot.cmd_vel is None
+
+    def _grant(self, robots, yielder, requester, now: float, team_map, planner, seen) -> None:
+        nav = yielder.navigator
+        if nav.yield_to == requester.index:
+            nav.renew_yield(now)
+            # The requester is still blocked although the yielder has held its point for a while
+            # (or did not get there): look for a better one.
+            reached = nav.yield_reached
+            if reached is not None:
+                if now - reached < RECOMPUTE_PERIOD:
+                    return
+            elif now - self._computed.get(yielder.index, -math.inf) < 3 * RECOMPUTE_PERIOD:
+                return
+        path = self._yield_path(robots, yielder, requester, team_map, planner, seen)
+        self._computed[yielder.index] = now
+        if path is None:
+            return
+        if nav.yield_to != requester.index:
+            self.requests += 1
+        nav.start_yield(requester.index, path, now)
+
+    def _still_needed(self, requester, yielder) -> bool:
+        rnav = requester.navigator
+        if not rnav.active:
+            return False
+        if rnav.blocked_by == yielder.index:
+            return True
+        p = self.params
+        ahead = rnav.path_ahead()
+        if len(ahead) == 0:
+            return False
+        near = 2 * p.robot_radius + p.teammate_margin + HOLD_MARGIN
+        d2 = (ahead[:, 0] - yielder.x) ** 2 + (ahead[:, 1] - yielder.y) ** 2
+        return bool(np.any(d2 < near * near))
+
+    # -- the yield point -------------------------------------------------------------------------
+    def _yield_path(self, robots, yielder, requester, team_map, planner,
+                    seen) -> Optional[np.ndarray]:
+        """Grid-frame path from the yielder to its yield point, or None (no room to yield)."""
+        p = self.params
+        res = self.resolution
+        h, w = team_map.shape
+        radius = p.robot_radius
+        n = int(math.ceil(p.yield_radius / res))
+        rj, cj = int(math.floor(yielder.y / res)), int(math.floor(yielder.x / res))
+        if not (0 <= rj < h and 0 <= cj < w):
+            return None
+        r0, r1, c0, c1 = max(0, rj - n), min(h, rj + n + 1), max(0, cj - n), min(w, cj + n + 1)
+        sub = team_map.merged[r0:r1, c0:c1]
+        levels = team_map.inflation.levels[r0:r1, c0:c1]
+        passable = (sub >= 0) & (sub < 65) & (levels != 2)
+        ys = (np.arange(r0, r1, dtype=np.float64) + 0.5) * res
+        xs = (np.arange(c0, c1, dtype=np.float64) + 0.5) * res
+        cx, cy = np.meshgrid(xs, ys)
+        # The others, at their current positions: the requester always, the rest if perceived.
+        others = {requester.index: requester}
+        for k, _, _, _ in seen[yielder.index]:
+            others[k] = robots[k]
+        contact = 2 * radius + YIELD_CONTACT_MARGIN
+        conflict = 2 * radius + p.teammate_margin
+        park = passable.copy()
+        for k, other in others.items():
+            d2 = (cx - other.x) ** 2 + (cy - other.y) ** 2
+            passable &= d2 >= contact * contact
+            if k != requester.index:
+                park &= d2 >= conflict * conflict
+        park &= passable
+        grid = np.where(passable, 0, 100).astype(np.int8)
+        grid[rj - r0, cj - c0] = 0
+        dist = distance_field(grid, np.array([[rj - r0, cj - c0]]))
+        reach = np.isfinite(dist) & park
+        reach[rj - r0, cj - c0] = False                  # staying put is no yield
+        if not reach.any():
+            return None
+        rows, cols = np.nonzero(reach)
+        px, py, d = cx[rows, cols], cy[rows, cols], dist[rows, cols]
+        clearance = self._clearance(requester, px, py, cx, cy)
+        choice = None
+        off = clearance >= conflict + PARK_EXTRA                    # (1) off the path
+        if off.any():
+            k = np.flatnonzero(off)[np.argmin(d[off])]
+            choice = (k, d[k])
+        close = np.flatnonzero(d <= DODGE_RADIUS / res)             # (2) beside the path
+        if len(close) and (choice is None or choice[1] > d[close].min()):
+            best = clearance[close].max()
+            here = self._clearance(requester, np.array([yielder.x]), np.array([yielder.y]),
+                                   cx, cy)[0]
+            side = close[clearance[close] >= best - 0.5 * res]
+            k = side[np.argmin(d[side])]
+            if best > here + res and (choice is None or d[k] < choice[1]) and \
+                    self._requester_gets_round(requester, px[k], py[k], yielder, team_map,
+                                               planner, seen):
+                choice = (k, d[k])
+        if choice is None:                                         # (3) back off
+            away = np.hypot(px - requester.x, py - requester.y)
+            now_away = math.hypot(yielder.x - requester.x, yielder.y - requester.y)
+            if away.max() > now_away + 2 * res:
+                far = np.flatnonzero(away >= away.max() - 0.5 * res)
+                k = far[np.argmin(d[far])]
+                choice = (k, d[k])
+        if choice is None:
+            return None
+        k = choice[0]
+        tr, tc = rows[k] + r0, cols[k] + c0
+        discs = np.array([(o.y / res, o.x / res, contact / res) for o in others.values()])
+        cells = planner.plan(team_map.merged, team_map.inflation, rj, cj, tr + 0.5, tc + 0.5, 0.5,
+                             obstacles=discs)
+        if cells is None:
+            return None
+        path = (cells[:, ::-1].astype(np.float64) + 0.5) * res
+        path[0] = (yielder.x, yielder.y)
+        return path
+
+    def _clearance(self, requester, px: np.ndarray, py: np.ndarray, cx, cy) -> np.ndarray:
+        """Distance from each point to the requester's remaining path (near the window)."""
+        path = requester.navigator.path_ahead(whole=True)
+        pad = 2 * self.params.robot_radius + self.params.teammate_margin + HOLD_MARGIN
+        inside = ((path[:, 0] >= cx[0, 0] - pad) & (path[:, 0] <= cx[0, -1] + pad)
+                  & (path[:, 1] >= cy[0, 0] - pad) & (path[:, 1] <= cy[-1, 0] + pad))
+        pts = path[inside]
+        if len(pts) == 0:
+            return np.full(px.shape, np.inf)
+        d, _ = cKDTree(pts).query(np.column_stack([px, py]))
+        return np.asarray(d, dtype=np.float64)
+
+    def _requester_gets_round(self, requester, x: float, y: float, yielder, team_map, planner,
+                              seen) -> bool:
+        """Whether the requester has a path to its goal with the yielder at (x, y)."""
+        p = self.params
+        res = self.resolution
+        nav = requester.navigator
+        h, w = team_map.shape
+        row, col = int(math.floor(requester.y / res)), int(math.floor(requester.x / res))
+        if nav.goal is None or not (0 <= row < h and 0 <= col < w):
+            return False
+        gx, gy = nav.goal
+        tol = p.goal_tolerance / res
+        direct = planner.plan(team_map.merged, team_map.inflation, row, col, gy / res, gx / res, tol)
+        if direct is None:
+            return False
+        bound = planner.last_cost * p.teammate_detour + DETOUR_SLACK / res
+        reach = (2 * p.robot_radius + p.teammate_margin) / res
+        discs = [(y / res, x / res, reach)]
+        for k, tx, ty, _ in seen[requester.index]:
+            if k != yielder.index:
+                discs.append((ty / res, tx / res, reach))
+        around = planner.plan(team_map.merged, team_map.inflation, row, col, gy / res, gx / res,
+                              tol, obstacles=np.array(discs), max_cost=bound)
+        return around is not None
+
