@@ -24,8 +24,10 @@ never written into the map (move_base's local obstacle layer): a path point is *
 teammate j when it lies closer than ``r_self + r_j + teammate_margin`` to j's centre (and closer
 than the robot is now, so a robot that is already near j may move away). A plan first ignores
 teammates; when that path conflicts with one, the robot replans around them (a disc per teammate
-blocks the cells, :class:`coexplore._core.PathPlanner` ``obstacles``) and takes the detour if it
-costs at most ``teammate_detour`` times the direct path plus ``DETOUR_SLACK``. Otherwise it keeps
+blocks the cells, :class:`coexplore._core.PathPlanner` ``obstacles``) from where it is to a point
+``REJOIN`` beyond the last conflict (a local search, :meth:`Navigator.find_detour`), and takes the
+detour if it costs at most ``teammate_detour`` times that stretch of the direct path plus
+``DETOUR_SLACK``. Otherwise it keeps
 the direct path, is *blocked by* that teammate (:attr:`Navigator.blocked_by`), drives on until the
 conflict is ``STOP_AHEAD`` ahead and waits there, retrying the detour every
 ``BLOCKED_REPLAN_INTERVAL``; the stuck timer runs, so after ``stuck_timeout`` without progress the
@@ -66,6 +68,8 @@ STOP_AHEAD = 0.25
 #: A detour around teammates may cost this much (m) more than ``teammate_detour`` times the path
 #: through them (short paths need room to get round a robot at all).
 DETOUR_SLACK = 3.0
+#: A detour around teammates rejoins the path this far (m) beyond the last conflicting point.
+REJOIN = 0.5
 #: A yielding robot holds once it is this close (m) to its yield point.
 YIELD_REACHED = 0.03
 
@@ -101,6 +105,7 @@ class Navigator:
         self._progress_xy = (0.0, 0.0)
         self._progress_time = 0.0
         self._last_blocked_plan = -math.inf
+        self._direct_cost = 0.0                      # planner cost of the last direct plan
         #: Index of the teammate whose disc blocks the path ahead with no detour, else None.
         self.blocked_by: Optional[int] = None
         self.teammate_replans = 0     #: plans around teammates (stage)
@@ -336,18 +341,65 @@ class Navigator:
             self.abort("no path to the goal")
             return False
         self._set_path(cells, x, y)
+        self._direct_cost = planner.last_cost
         if teammates and self._conflict(x, y, teammates, whole=True) is not None:
             # The direct path runs into a teammate: take a detour around the ones in view if it
             # is not much longer (else keep the direct path and wait, see command()).
-            bound = planner.last_cost * self.params.teammate_detour + DETOUR_SLACK / res
-            around = planner.plan(team_map.merged, team_map.inflation, row, col, gy / res,
-                                  gx / res, tolerance, obstacles=self._discs(teammates),
-                                  max_cost=bound)
+            around = self.find_detour(x, y, team_map, planner, teammates)
             self.teammate_replans += 1
             self._last_blocked_plan = now
             if around is not None:
-                self._set_path(around, x, y)
+                self.path = around
+                self._points = [tuple(q) for q in around.tolist()]
+                self._index = 0
         return True
+
+    def find_detour(self, x: float, y: float, team_map, planner,
+                    teammates: Sequence[Teammate]) -> Optional[np.ndarray]:
+        """A path ((K, 2) grid-frame points from (x, y)) that leaves the current path where it
+        first conflicts with ``teammates``, goes round them and rejoins it ``REJOIN`` beyond the
+        last conflict (or ends at the goal), costing at most ``teammate_detour`` times that stretch
+        of the current path plus ``DETOUR_SLACK``; None when there is no such detour. A local
+        search (move_base's local planner around the global plan): the cost bound also bounds the
+        search, so a teammate that blocks a corridor costs little to find out about."""
+        path = self.path
+        if path is None or not teammates:
+            return None
+        p = self.params
+        res = self.resolution
+        own = p.robot_radius + p.teammate_margin
+        bad = np.zeros(len(path), dtype=bool)
+        for _, tx, ty, tr in teammates:
+            limit = min((own + tr) ** 2, (x - tx) ** 2 + (y - ty) ** 2 - 1e-12)
+            bad |= (path[:, 0] - tx) ** 2 + (path[:, 1] - ty) ** 2 < limit
+        hits = np.flatnonzero(bad)
+        if len(hits) == 0:
+            return None
+        h, w = team_map.shape
+        row, col = int(math.floor(y / res)), int(math.floor(x / res))
+        if not (0 <= row < h and 0 <= col < w):
+            return None
+        rejoin = int(hits[-1]) + int(math.ceil(REJOIN / res))
+        steps = np.hypot(np.diff(path[:, 0]), np.diff(path[:, 1]))
+        total = float(np.sum(steps))
+        if rejoin >= len(path) - 1:
+            gx, gy = self.goal
+            target, tolerance, tail = (gy / res, gx / res), p.goal_tolerance / res, path[:0]
+            stretch = total
+        else:
+            tx, ty = path[rejoin]
+            target, tolerance, tail = (ty / res, tx / res), 0.5, path[rejoin + 1:]
+            stretch = float(np.sum(steps[:rejoin]))
+        # The planner's cost of that stretch of the current path (its share of the whole).
+        direct = self._direct_cost * stretch / total if total > 0 else 0.0
+        bound = direct * p.teammate_detour + DETOUR_SLACK / res
+        cells = planner.plan(team_map.merged, team_map.inflation, row, col, target[0], target[1],
+                             tolerance, obstacles=self._discs(teammates), max_cost=bound)
+        if cells is None:
+            return None
+        around = (cells[:, ::-1].astype(np.float64) + 0.5) * res
+        around[0] = (x, y)
+        return np.concatenate([around, tail]) if len(tail) else around
 
     def _set_path(self, cells: np.ndarray, x: float, y: float) -> None:
         res = self.resolution
@@ -376,18 +428,17 @@ class Navigator:
         if len(pts) == 0:
             return None
         own = self.params.robot_radius + self.params.teammate_margin
-        first, hit = len(pts), None
-        for index, tx, ty, tr in teammates:
-            reach = own + tr
-            d2 = (pts[:, 0] - tx) ** 2 + (pts[:, 1] - ty) ** 2
-            # Only points deeper into the disc than the robot is now count: near a teammate
-            # the robot may still move away from it.
-            limit = min(reach * reach, (x - tx) ** 2 + (y - ty) ** 2 - 1e-12)
-            bad = np.flatnonzero(d2 < limit)
-            if len(bad) and bad[0] < first:
-                first, hit = int(bad[0]), index
-        if hit is None:
+        mates = np.array([(tx, ty, tr) for _, tx, ty, tr in teammates], dtype=np.float64)
+        # Only points deeper into a disc than the robot is now count: near a teammate the robot
+        # may still move away from it.
+        limit = np.minimum((own + mates[:, 2]) ** 2,
+                           (x - mates[:, 0]) ** 2 + (y - mates[:, 1]) ** 2 - 1e-12)
+        d2 = (pts[:, 0, None] - mates[None, :, 0]) ** 2 + (pts[:, 1, None] - mates[None, :, 1]) ** 2
+        bad = np.flatnonzero((d2 < limit).any(axis=1))
+        if len(bad) == 0:
             return None
+        first = int(bad[0])
+        hit = teammates[int(np.argmin(d2[first] - limit))][0]
         seg = pts[:first + 1]
         ahead = math.hypot(seg[0, 0] - x, seg[0, 1] - y)
         if first > 0:

@@ -41,7 +41,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from coexplore.frontiers import distance_field
-from coexplore.sim.navigation import DETOUR_SLACK, Teammate
+from coexplore.sim.navigation import Teammate
 from coexplore.sim.params import SimParams
 
 __all__ = ["Traffic", "HOLD_MARGIN", "YIELD_RELEASE"]
@@ -59,6 +59,9 @@ RECOMPUTE_PERIOD = 1.0
 PARK_EXTRA = 0.02
 #: A yielding robot steps aside (preference 2) within this distance (m) of where it is.
 DODGE_RADIUS = 0.75
+#: Teams larger than this find the pairs within reach with numpy (smaller ones: a plain loop is
+#: faster).
+NUMPY_PAIRS = 12
 #: Clearance (m) beyond touching that a yielding robot keeps from its teammates on the way.
 YIELD_CONTACT_MARGIN = 0.01
 
@@ -81,16 +84,29 @@ class Traffic:
         seen: List[List[Teammate]] = [[] for _ in range(n)]
         if n < 2:
             return seen
-        xy = np.array([(r.x, r.y) for r in robots], dtype=np.float64)
         radius = self.params.robot_radius
         reach = self.params.obstacle_range + radius
-        d2 = np.sum((xy[:, None, :] - xy[None, :, :]) ** 2, axis=2)
-        near = np.argwhere(np.triu(d2 <= reach * reach, 1))
-        for i, j in near.tolist():
+        reach2 = reach * reach
+        if n <= NUMPY_PAIRS:
+            pairs = []
+            for i in range(n):
+                a = robots[i]
+                for j in range(i + 1, n):
+                    b = robots[j]
+                    d2 = (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y)
+                    if d2 <= reach2:
+                        pairs.append((i, j, d2))
+        else:
+            xy = np.array([(r.x, r.y) for r in robots], dtype=np.float64)
+            upper = np.triu_indices(n, 1)
+            d2 = np.sum((xy[upper[0]] - xy[upper[1]]) ** 2, axis=1)
+            close = np.flatnonzero(d2 <= reach2)
+            pairs = zip(upper[0][close].tolist(), upper[1][close].tolist(), d2[close].tolist())
+        for i, j, d2 in pairs:
             a, b = robots[i], robots[j]
             if not (a.alive or b.alive):
                 continue
-            dist = math.sqrt(d2[i, j])
+            dist = math.sqrt(d2)
             if dist > 1e-9:
                 free = self.caster.cast_beam(a.x, a.y, math.atan2(b.y - a.y, b.x - a.x), dist)
                 if free < dist - radius - 1e-6:
@@ -272,26 +288,9 @@ class Traffic:
 
     def _requester_gets_round(self, requester, x: float, y: float, yielder, team_map, planner,
                               seen) -> bool:
-        """Whether the requester has a path to its goal with the yielder at (x, y)."""
-        p = self.params
-        res = self.resolution
-        nav = requester.navigator
-        h, w = team_map.shape
-        row, col = int(math.floor(requester.y / res)), int(math.floor(requester.x / res))
-        if nav.goal is None or not (0 <= row < h and 0 <= col < w):
-            return False
-        gx, gy = nav.goal
-        tol = p.goal_tolerance / res
-        direct = planner.plan(team_map.merged, team_map.inflation, row, col, gy / res, gx / res, tol)
-        if direct is None:
-            return False
-        bound = planner.last_cost * p.teammate_detour + DETOUR_SLACK / res
-        reach = (2 * p.robot_radius + p.teammate_margin) / res
-        discs = [(y / res, x / res, reach)]
-        for k, tx, ty, _ in seen[requester.index]:
-            if k != yielder.index:
-                discs.append((ty / res, tx / res, reach))
-        around = planner.plan(team_map.merged, team_map.inflation, row, col, gy / res, gx / res,
-                              tol, obstacles=np.array(discs), max_cost=bound)
-        return around is not None
-
+        """Whether the requester finds a detour with the yielder at (x, y)."""
+        radius = self.params.robot_radius
+        mates = [(yielder.index, x, y, radius)]
+        mates += [m for m in seen[requester.index] if m[0] != yielder.index]
+        return requester.navigator.find_detour(requester.x, requester.y, team_map, planner,
+                                               mates) is not None
