@@ -647,14 +647,16 @@ void bindSimulation(py::module_& m)
             if (!obstacles.is_none())
             {
               py::array_t<double, py::array::c_style | py::array::forcecast> a(obstacles);
-              if (a.ndim() != 2 || (a.shape(0) > 0 && a.shape(1) != 3))
-                throw py::value_error("obstacles must be an (K, 3) array of (row, col, radius) in cells");
+              if (a.ndim() != 2 || (a.shape(0) > 0 && a.shape(1) != 3 && a.shape(1) != 4))
+                throw py::value_error(
+                    "obstacles must be an (K, 3) or (K, 4) array of (row, col, radius[, mask_radius]) in cells");
               for (py::ssize_t k = 0; k < a.shape(0); ++k)
               {
-                const DiscObstacle d{ a.at(k, 0), a.at(k, 1), a.at(k, 2) };
-                if (!std::isfinite(d.row) || !std::isfinite(d.col) || !std::isfinite(d.radius) || d.radius < 0.0)
+                const DiscObstacle d{ a.at(k, 0), a.at(k, 1), a.at(k, 2), a.shape(1) == 4 ? a.at(k, 3) : 0.0 };
+                if (!std::isfinite(d.row) || !std::isfinite(d.col) || !std::isfinite(d.radius) ||
+                    !std::isfinite(d.mask_radius) || d.radius < 0.0 || d.mask_radius < 0.0)
                   throw py::value_error("obstacles[" + std::to_string(k) +
-                                        "] must be finite (row, col, radius) with radius >= 0");
+                                        "] must be finite (row, col, radius[, mask_radius]) with radii >= 0");
                 discs.push_back(d);
               }
             }
@@ -680,9 +682,11 @@ void bindSimulation(py::module_& m)
           py::arg("goal_col"), py::arg("tolerance"), py::arg("obstacles") = py::none(),
           py::arg("max_cost") = std::numeric_limits<double>::infinity(),
           "Path as (K, 2) int32 (row, col) cells from the start to a goal cell, or None when no goal cell is "
-          "reachable. Goal point and tolerance are in (continuous) cell units. obstacles: optional (K, 3) "
-          "(row, col, radius) discs in cells that block this plan only (teammates); max_cost: None is returned "
-          "when every path costs more than this many straight steps (the search stops there too).")
+          "reachable. Goal point and tolerance are in (continuous) cell units. obstacles: optional (K, 3) or "
+          "(K, 4) (row, col, radius[, mask_radius]) robot discs in cells for this plan only: cells whose centre "
+          "lies within radius are blocked, occupied cells whose square comes within mask_radius count as free "
+          "(see DiscObstacle); max_cost: None is returned when every path costs more than this many straight "
+          "steps (the search stops there too).")
       .def(
           "passable",
           [](const PathPlanner& self, const py::array& map, const InflationLayer& inflation, int row, int col) {

@@ -89,6 +89,26 @@ public:
   /** @brief The combined costmap of @p map with this layer (kCost* classes), into @p out. */
   void costmap(const GridView& map, int occupied_threshold, uint8_t* out) const;
 
+  /**
+   * @brief The level cell (@p row, @p col) would have if only the occupied cells j of @p map with
+   * keep(j) were stamped: a local recomputation over the stencil (for the planner's masks).
+   */
+  template <typename Keep>
+  uint8_t levelFrom(const GridView& map, int row, int col, int occupied_threshold, Keep keep) const
+  {
+    uint8_t best = kLevelNone;
+    for (const Offset& o : stencil_)
+    {
+      const int rr = row - o.dr, cc = col - o.dc;  // stamping (rr, cc) reaches (row, col)
+      if (o.level <= best || rr < 0 || cc < 0 || rr >= height_ || cc >= width_)
+        continue;
+      const std::size_t j = static_cast<std::size_t>(rr) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(cc);
+      if (map.data[j] >= occupied_threshold && keep(j))
+        best = o.level;
+    }
+    return best;
+  }
+
 private:
   struct Offset
   {
@@ -104,16 +124,24 @@ private:
 };
 
 /**
- * @brief A disc that blocks planning for one plan (a teammate): every cell whose centre lies
- * closer than @p radius to (row, col) is impassable, as an inscribed cell (so a start inside a
- * disc may escape through it, see PlannerOptions::escape_radius). Continuous cell coordinates:
- * cell (r, c) spans [r, r + 1) x [c, c + 1).
+ * @brief A robot's disc for one plan (a teammate, or the planning robot itself). Continuous cell
+ * coordinates: cell (r, c) spans [r, r + 1) x [c, c + 1).
+ *
+ * - *Block*: every cell whose centre lies closer than @p radius to (row, col) is impassable, as an
+ *   inscribed cell (so a start inside a disc may escape through it, see
+ *   PlannerOptions::escape_radius). 0: no block.
+ * - *Mask*: occupied map cells whose square comes closer than @p mask_radius to (row, col) count
+ *   as free, and the inflation levels they caused are recomputed without them. A robot's body
+ *   cannot overlap a wall, so occupied cells under a robot's disc are that robot as another robot's
+ *   lidar mapped it: the mask takes it out of the map for this plan, the block puts it back as the
+ *   dynamic obstacle it is (or, for the planning robot itself, not at all). 0: no mask.
  */
 struct DiscObstacle
 {
   double row = 0.0;
   double col = 0.0;
-  double radius = 0.0;  ///< cells
+  double radius = 0.0;       ///< block radius, cells
+  double mask_radius = 0.0;  ///< mask radius, cells
 };
 
 /** @brief Step cost multiplier through inscribed cells near an impassable start. */
@@ -195,8 +223,8 @@ public:
 
 private:
   void resetTouched();
-  /** Stamps @p obstacles into blocked_ (after clearing the previous stamps). */
-  void stampObstacles(int height, int width, const std::vector<DiscObstacle>& obstacles);
+  /** Stamps @p obstacles into blocked_ and level_ (after clearing the previous stamps). */
+  void stampObstacles(const GridView& map, const InflationLayer& layer, const std::vector<DiscObstacle>& obstacles);
 
   PlannerOptions options_;
   std::vector<uint32_t> g_;        ///< cost so far, kUnreached when untouched
@@ -213,7 +241,8 @@ private:
   std::vector<uint32_t> f_;        ///< f value a cell was queued with (stale entries are skipped)
   std::size_t expanded_ = 0;
   double last_cost_ = 0.0;
-  std::vector<uint8_t> blocked_;          ///< 1 where a DiscObstacle blocks the current plan
+  std::vector<uint8_t> blocked_;          ///< bit 0: blocked, bit 1: masked, bit 2: level overridden
+  std::vector<uint8_t> level_;            ///< overriding inflation level where bit 2 is set
   std::vector<uint32_t> blocked_cells_;   ///< cells set in blocked_ (cleared before the next plan)
 };
 

@@ -210,40 +210,85 @@ bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const C
               std::numeric_limits<double>::infinity());
 }
 
-void PathPlanner::stampObstacles(int height, int width, const std::vector<DiscObstacle>& obstacles)
+void PathPlanner::stampObstacles(const GridView& map, const InflationLayer& layer,
+                                 const std::vector<DiscObstacle>& obstacles)
 {
+  const int height = map.height, width = map.width;
   for (uint32_t i : blocked_cells_)
     blocked_[i] = 0;
   blocked_cells_.clear();
   if (obstacles.empty())
     return;
-  if (blocked_.size() != static_cast<std::size_t>(height) * static_cast<std::size_t>(width))
-    blocked_.assign(static_cast<std::size_t>(height) * static_cast<std::size_t>(width), 0);
-  for (const DiscObstacle& o : obstacles)
+  if (blocked_.size() != map.size())
   {
-    if (!std::isfinite(o.row) || !std::isfinite(o.col) || !std::isfinite(o.radius))
-      throw std::invalid_argument("obstacle discs must be finite");
-    if (o.radius <= 0.0)
-      continue;
-    // Cells whose centre (r + 0.5, c + 0.5) lies closer than radius to the disc's centre.
-    const int r0 = std::max(0, static_cast<int>(std::ceil(o.row - o.radius - 0.5)));
-    const int r1 = std::min(height - 1, static_cast<int>(std::floor(o.row + o.radius - 0.5)));
-    const int c0 = std::max(0, static_cast<int>(std::ceil(o.col - o.radius - 0.5)));
-    const int c1 = std::min(width - 1, static_cast<int>(std::floor(o.col + o.radius - 0.5)));
-    const double r2 = o.radius * o.radius;
+    blocked_.assign(map.size(), 0);
+    level_.assign(map.size(), kLevelNone);
+  }
+  auto mark = [&](int r, int c, uint8_t bit) {
+    const uint32_t i = static_cast<uint32_t>(r * width + c);
+    if (!blocked_[i])
+      blocked_cells_.push_back(i);
+    blocked_[i] |= bit;
+  };
+  // Cells within reach (cells) of a disc's centre by their centre's distance (block) or by their
+  // square's distance (mask).
+  auto forCells = [&](const DiscObstacle& o, double reach, bool by_square, auto visit) {
+    const double pad = by_square ? 1.0 : 0.5;
+    const int r0 = std::max(0, static_cast<int>(std::floor(o.row - reach - pad)));
+    const int r1 = std::min(height - 1, static_cast<int>(std::floor(o.row + reach + pad)));
+    const int c0 = std::max(0, static_cast<int>(std::floor(o.col - reach - pad)));
+    const int c1 = std::min(width - 1, static_cast<int>(std::floor(o.col + reach + pad)));
+    const double reach2 = reach * reach;
     for (int r = r0; r <= r1; ++r)
       for (int c = c0; c <= c1; ++c)
       {
-        const double dr = r + 0.5 - o.row, dc = c + 0.5 - o.col;
-        if (dr * dr + dc * dc >= r2)
-          continue;
-        const uint32_t i = static_cast<uint32_t>(r * width + c);
-        if (!blocked_[i])
+        double dr, dc;
+        if (by_square)
         {
-          blocked_[i] = 1;
-          blocked_cells_.push_back(i);
+          dr = std::max({ r - o.row, o.row - (r + 1.0), 0.0 });
+          dc = std::max({ c - o.col, o.col - (c + 1.0), 0.0 });
         }
+        else
+        {
+          dr = r + 0.5 - o.row;
+          dc = c + 0.5 - o.col;
+        }
+        if (dr * dr + dc * dc < reach2)
+          visit(r, c);
       }
+  };
+  bool masking = false;
+  for (const DiscObstacle& o : obstacles)
+  {
+    if (!std::isfinite(o.row) || !std::isfinite(o.col) || !std::isfinite(o.radius) || !std::isfinite(o.mask_radius))
+      throw std::invalid_argument("obstacle discs must be finite");
+    if (o.radius > 0.0)
+      forCells(o, o.radius, false, [&](int r, int c) { mark(r, c, 1); });
+    if (o.mask_radius > 0.0)  // only occupied cells need the mask (and then the levels near them)
+      forCells(o, o.mask_radius, true, [&](int r, int c) {
+        if (map.at(r, c) >= options_.occupied_threshold)
+        {
+          mark(r, c, 2);
+          masking = true;
+        }
+      });
+  }
+  if (!masking)
+    return;
+  // Every mask is in: recompute the levels near each from the cells that stay occupied.
+  const int occ = options_.occupied_threshold;
+  auto kept = [&](std::size_t j) { return !(blocked_[j] & 2); };
+  for (const DiscObstacle& o : obstacles)
+  {
+    if (o.mask_radius <= 0.0)
+      continue;  // (a mask without occupied cells recomputes levels to what they are: harmless)
+    forCells(o, o.mask_radius + layer.inflationRadius() + 1.0, false, [&](int r, int c) {
+      const std::size_t j = static_cast<std::size_t>(r) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c);
+      if (blocked_[j] & 4)
+        return;
+      level_[j] = layer.levelFrom(map, r, c, occ, kept);
+      mark(r, c, 4);
+    });
   }
 }
 
@@ -260,7 +305,7 @@ bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const C
     throw std::invalid_argument("map shape differs from the inflation layer's");
   if (!map.contains(start) || !(max_cost >= 0.0))
     return false;
-  stampObstacles(h, w, obstacles);
+  stampObstacles(map, layer, obstacles);
   const bool dynamic = !blocked_cells_.empty();
   // f values above this exceed the bound (max_cost in straight steps of kStraight units).
   const double bound = max_cost * kStraight;
@@ -306,20 +351,31 @@ bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const C
   };
 
   open(start.row, start.col, 0, kSeed);
-  // A cell inside an obstacle disc is treated as an inscribed one.
-  auto blocked = [&](std::size_t j) { return dynamic && blocked_[j]; };
-  auto unblocked = [&](std::size_t j) { return passable(map, layer, j) && !blocked(j); };
+  // With discs: a cell inside a block is treated as an inscribed one; a masked occupied cell as a
+  // free one, and levels near masks are the recomputed ones.
+  const int occ = options_.occupied_threshold;
+  const bool unknown_ok = options_.unknown_cost_factor > 0;
+  auto blocked = [&](std::size_t j) { return dynamic && (blocked_[j] & 1); };
+  auto value = [&](std::size_t j) -> int8_t {
+    const int8_t v = map.data[j];
+    return (dynamic && (blocked_[j] & 2) && v >= occ) ? int8_t(0) : v;
+  };
+  auto level = [&](std::size_t j) -> uint8_t { return (dynamic && (blocked_[j] & 4)) ? level_[j] : layer.level(j); };
+  auto unblocked = [&](std::size_t j) {
+    if (!dynamic)
+      return passable(map, layer, j);
+    const int8_t v = value(j);
+    return v < occ && (v >= 0 || unknown_ok) && level(j) != kLevelInscribed && !blocked(j);
+  };
   // From an impassable start, inscribed (not lethal) cells near the start may be crossed too.
   const bool escaping = !unblocked(map.index(start.row, start.col));
   const double escape2 = options_.escape_radius * options_.escape_radius;
-  const int occ = options_.occupied_threshold;
-  const bool unknown_ok = options_.unknown_cost_factor > 0;
   auto enterable = [&](int rr, int cc, std::size_t j) {
     if (unblocked(j))
       return true;
-    if (!escaping || (layer.level(j) != kLevelInscribed && !blocked(j)))
+    if (!escaping || (level(j) != kLevelInscribed && !blocked(j)))
       return false;
-    const int8_t v = map.data[j];
+    const int8_t v = value(j);
     if (v >= occ || (v < 0 && !unknown_ok))
       return false;
     const double dr = rr - start.row, dc = cc - start.col;
@@ -382,10 +438,10 @@ bool PathPlanner::plan(const GridView& map, const InflationLayer& layer, const C
       const int rr = r + kDr[k], cc = c + kDc[k];
       const std::size_t j = static_cast<std::size_t>(rr * w + cc);
       uint32_t step = k < 4 ? kStraight : kDiagonal;
-      const uint8_t level = layer.level(j);
-      if (level == kLevelInscribed || blocked(j))
+      const uint8_t lv = level(j);
+      if (lv == kLevelInscribed || blocked(j))
         step *= kEscapeCostFactor;
-      else if (level == kLevelInflated)
+      else if (lv == kLevelInflated)
         step *= factor;
       if (map.data[j] < 0)
         step *= unknown_factor;

@@ -367,3 +367,61 @@ TEST(PathPlanner, EscapesFromInsideADisc)
     if (std::hypot(c.row + 0.5 - 10.5, c.col + 0.5 - 20.5) < 8.0)
       EXPECT_LE(std::hypot(c.row - 10, c.col - 14), 6.0) << "inside the disc away from the start";
 }
+
+TEST(PathPlanner, MasksEqualAMapWithoutTheMaskedCells)
+{
+  // Reference: masking a disc equals planning on a copy of the map whose occupied cells under the
+  // mask are free, with the inflation layer rebuilt from that copy; blocks still apply on top.
+  std::mt19937 rng(9);
+  int compared = 0, opened = 0;
+  for (int trial = 0; trial < 120; ++trial)
+  {
+    const int h = 30, w = 40;
+    auto g = randomMap(rng, h, w, 8, 40);
+    // A "robot seen by a teammate": an arc of occupied cells on a disc's boundary.
+    const double mr = 5 + (rng() % 200) / 10.0, mc = 5 + (rng() % 300) / 10.0, rad = 3.6;
+    for (int k = 0; k < 12; ++k)
+    {
+      const double a = k * 0.3;
+      const int r = static_cast<int>(std::floor(mr + rad * std::sin(a))), c = static_cast<int>(std::floor(mc + rad * std::cos(a)));
+      if (r >= 0 && c >= 0 && r < h && c < w)
+        g[static_cast<std::size_t>(r * w + c)] = 100;
+    }
+    InflationLayer layer(h, w, 3.6, 5.6);
+    layer.rebuild(GridView(g.data(), h, w));
+    const double mask = rad + 1e-6;
+    std::vector<int8_t> cleared = g;
+    for (int r = 0; r < h; ++r)
+      for (int c = 0; c < w; ++c)
+      {
+        const double dr = std::max({ r - mr, mr - (r + 1.0), 0.0 }), dc = std::max({ c - mc, mc - (c + 1.0), 0.0 });
+        if (std::hypot(dr, dc) < mask && cleared[static_cast<std::size_t>(r * w + c)] >= 65)
+          cleared[static_cast<std::size_t>(r * w + c)] = 0;
+      }
+    InflationLayer cleared_layer(h, w, 3.6, 5.6);
+    cleared_layer.rebuild(GridView(cleared.data(), h, w));
+    const double block = (trial % 2) ? 0.0 : 7.6;
+    std::vector<coexplore::DiscObstacle> discs{ { mr, mc, block, mask } };
+    std::vector<int8_t> marked = cleared;  // the reference for the block: marked cells occupied
+    for (int r = 0; r < h; ++r)
+      for (int c = 0; c < w; ++c)
+        if (std::hypot(r + 0.5 - mr, c + 0.5 - mc) < block)
+          marked[static_cast<std::size_t>(r * w + c)] = 100;
+    PathPlanner planner(PlannerOptions{ 3, 2.0, 65, trial % 3 ? 0 : 2 });
+    const GridView view(g.data(), h, w), ref_view(marked.data(), h, w);
+    const Cell start{ static_cast<int>(rng() % h), static_cast<int>(rng() % w) };
+    if (!planner.passable(ref_view, cleared_layer, ref_view.index(start.row, start.col)))
+      continue;
+    const double gr = (rng() % (h * 100)) / 100.0, gc = (rng() % (w * 100)) / 100.0;
+    std::vector<Cell> masked_path, reference, plain;
+    const bool ok = planner.plan(view, layer, start, gr, gc, 1.5, masked_path, discs,
+                                 std::numeric_limits<double>::infinity());
+    const bool ref_ok = planner.plan(ref_view, cleared_layer, start, gr, gc, 1.5, reference);
+    ASSERT_EQ(ok, ref_ok) << "trial " << trial;
+    EXPECT_EQ(masked_path, reference) << "trial " << trial;
+    opened += ok && !planner.plan(view, layer, start, gr, gc, 1.5, plain);
+    ++compared;
+  }
+  EXPECT_GT(compared, 30);
+  EXPECT_GT(opened, 0);  // some goals were reachable only once the robot's marks were masked
+}

@@ -68,6 +68,9 @@ STOP_AHEAD = 0.25
 #: A detour around teammates may cost this much (m) more than ``teammate_detour`` times the path
 #: through them (short paths need room to get round a robot at all).
 DETOUR_SLACK = 3.0
+#: Masks (cells) reach this far beyond a robot's disc: a lidar hit on a disc lies in a cell that
+#: the disc touches, so the robot's marks are exactly the occupied cells its disc overlaps.
+MASK_SLACK = 1e-6
 #: A detour around teammates rejoins the path this far (m) beyond the last conflicting point.
 REJOIN = 0.5
 #: A yielding robot holds once it is this close (m) to its yield point.
@@ -106,6 +109,7 @@ class Navigator:
         self._progress_time = 0.0
         self._last_blocked_plan = -math.inf
         self._direct_cost = 0.0                      # planner cost of the last direct plan
+        self._bodies: Optional[Sequence[Teammate]] = None   # the team's discs (stage)
         #: Index of the teammate whose disc blocks the path ahead with no detour, else None.
         self.blocked_by: Optional[int] = None
         self.teammate_replans = 0     #: plans around teammates (stage)
@@ -159,12 +163,15 @@ class Navigator:
 
     # -- control ---------------------------------------------------------------------------------
     def command(self, x: float, y: float, yaw: float, now: float, team_map,
-                planner, teammates: Optional[Sequence[Teammate]] = None
+                planner, teammates: Optional[Sequence[Teammate]] = None,
+                bodies: Optional[Sequence[Teammate]] = None
                 ) -> Tuple[float, float, Optional[float]]:
         """Desired velocity ``(vx, vy, turn)`` in the grid frame for a robot at (x, y, yaw) at
         time ``now``; ``turn`` None means "turn towards the direction of travel". ``teammates``:
-        the robots this one perceives (``(index, x, y, radius)``, grid frame), None with
-        ``fidelity="ideal"``."""
+        the robots this one perceives (``(index, x, y, radius)``, grid frame); ``bodies``: every
+        robot of the team, this one included (their poses are shared, as over tf), whose discs
+        are masked out of the map when planning: both None with ``fidelity="ideal"``."""
+        self._bodies = bodies
         if self.yield_to is not None:
             return self._yield_command(x, y, now, team_map, planner, teammates)
         if self.status != GoalStatus.ACTIVE:
@@ -175,7 +182,8 @@ class Navigator:
             self.blocked_by = None
             return self._arrive(x, y, yaw)
         if self._replan or now - self._plan_time >= p.replan_period - 1e-9:
-            if not self._plan(x, y, now, team_map, planner, teammates):
+            self._plan(x, y, now, team_map, planner, teammates)
+            if self.status != GoalStatus.ACTIVE:
                 return 0.0, 0.0, 0.0
         if now - self._progress_time > p.stuck_timeout:
             reason = f"no progress for {p.stuck_timeout:g} s"
@@ -183,6 +191,8 @@ class Navigator:
                 reason += f", blocked by robot_{self.blocked_by}"
             self.abort(reason)
             return 0.0, 0.0, 0.0
+        if self.path is None:
+            return 0.0, 0.0, 0.0               # no path while teammates are near: wait
         if teammates:
             conflict = self._conflict(x, y, teammates)
             if conflict is not None and now - self._last_blocked_plan >= BLOCKED_REPLAN_INTERVAL:
@@ -335,9 +345,20 @@ class Navigator:
         cells = None
         tolerance = self.params.goal_tolerance / res
         if 0 <= row < h and 0 <= col < w:
-            cells = planner.plan(team_map.merged, team_map.inflation, row, col, gy / res, gx / res,
-                                 tolerance)
+            if teammates is None:                              # ideal: v1's call, bit for bit
+                cells = planner.plan(team_map.merged, team_map.inflation, row, col, gy / res,
+                                     gx / res, tolerance)
+            else:                                              # robots' marks taken out
+                cells = planner.plan(team_map.merged, team_map.inflation, row, col, gy / res,
+                                     gx / res, tolerance,
+                                     obstacles=self._discs(teammates, x, y, block=False))
         if cells is None:
+            if teammates:
+                # Teammates near: the way may be shut by one of them (or by where the maps last
+                # saw one): wait, with the stuck timer running, as move_base's recovery would.
+                self.path = None
+                self.blocked_by = min(teammates, key=lambda t: (t[1] - x) ** 2 + (t[2] - y) ** 2)[0]
+                return False
             self.abort("no path to the goal")
             return False
         self._set_path(cells, x, y)
@@ -394,7 +415,7 @@ class Navigator:
         direct = self._direct_cost * stretch / total if total > 0 else 0.0
         bound = direct * p.teammate_detour + DETOUR_SLACK / res
         cells = planner.plan(team_map.merged, team_map.inflation, row, col, target[0], target[1],
-                             tolerance, obstacles=self._discs(teammates), max_cost=bound)
+                             tolerance, obstacles=self._discs(teammates, x, y), max_cost=bound)
         if cells is None:
             return None
         around = (cells[:, ::-1].astype(np.float64) + 0.5) * res
@@ -408,12 +429,20 @@ class Navigator:
         self._points = [tuple(p) for p in self.path.tolist()]
         self._index = 0
 
-    def _discs(self, teammates) -> np.ndarray:
-        """(K, 3) (row, col, radius) planner discs, in cells, of the teammates."""
+    def _discs(self, teammates, x: float, y: float, block: bool = True) -> np.ndarray:
+        """(K, 4) planner discs (row, col, block radius, mask radius; cells): with ``block`` each
+        perceived teammate blocks a disc of ``r_self + r_j + teammate_margin``; every robot's
+        body (the last ``bodies``, else the teammates and this robot at (x, y)) is masked out of
+        the map, where other robots' lidar mapped it (see ``_core.PathPlanner.plan``)."""
         res = self.resolution
         own = self.params.robot_radius + self.params.teammate_margin
-        return np.array([(ty / res, tx / res, (own + tr) / res) for _, tx, ty, tr in teammates],
-                        dtype=np.float64).reshape(-1, 3)
+        rows = [(ty / res, tx / res, (own + tr) / res, 0.0) for _, tx, ty, tr in teammates] \
+            if block else []
+        bodies = self._bodies
+        if bodies is None:
+            bodies = list(teammates) + [(-1, x, y, self.params.robot_radius)]
+        rows += [(by / res, bx / res, 0.0, br / res + MASK_SLACK) for _, bx, by, br in bodies]
+        return np.array(rows, dtype=np.float64).reshape(-1, 4)
 
     def _conflict(self, x: float, y: float, teammates,
                   whole: bool = False) -> Optional[Tuple[float, int]]:

@@ -173,7 +173,10 @@ class Simulator:
         p = self.params
         dt = p.time_step
         now = self.time
-        seen = self.traffic.perceive(self.robots) if self.traffic is not None else None
+        seen = bodies = None
+        if self.traffic is not None:
+            seen = self.traffic.perceive(self.robots)
+            bodies = [(r.index, r.x, r.y, p.robot_radius) for r in self.robots]
         for robot in self.robots:
             if not robot.alive:
                 continue
@@ -187,7 +190,7 @@ class Simulator:
                 was_active = nav.active
                 vx, vy, turn = nav.command(robot.x, robot.y, robot.yaw, now, self.team_map,
                                            self.planner,
-                                           None if seen is None else seen[robot.index])
+                                           None if seen is None else seen[robot.index], bodies)
                 if was_active and nav.status == GoalStatus.SUCCEEDED \
                         and self.params.integrate_at_goal:
                     robot.integrate_next = True
@@ -272,6 +275,8 @@ class Simulator:
             return True
         if robot.integrate_next or (robot.blocked and p.integrate_when_blocked):
             return True
+        if robot.navigator.blocked_by is not None and p.integrate_when_blocked:
+            return True      # waiting for a teammate: watch it (and see where it stood clear)
         x0, y0, yaw0 = robot.integrated_pose
         return (math.hypot(robot.x - x0, robot.y - y0) >= p.integration_distance
                 or abs(wrap_angle(robot.yaw - yaw0)) >= p.integration_angle)

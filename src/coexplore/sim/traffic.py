@@ -40,6 +40,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import numpy as np
 from scipy.spatial import cKDTree
 
+from coexplore import _core
 from coexplore.frontiers import distance_field
 from coexplore.sim.navigation import Teammate
 from coexplore.sim.params import SimParams
@@ -209,16 +210,15 @@ class Traffic:
         if not (0 <= rj < h and 0 <= cj < w):
             return None
         r0, r1, c0, c1 = max(0, rj - n), min(h, rj + n + 1), max(0, cj - n), min(w, cj + n + 1)
-        sub = team_map.merged[r0:r1, c0:c1]
-        levels = team_map.inflation.levels[r0:r1, c0:c1]
-        passable = (sub >= 0) & (sub < 65) & (levels != 2)
-        ys = (np.arange(r0, r1, dtype=np.float64) + 0.5) * res
-        xs = (np.arange(c0, c1, dtype=np.float64) + 0.5) * res
-        cx, cy = np.meshgrid(xs, ys)
         # The others, at their current positions: the requester always, the rest if perceived.
         others = {requester.index: requester}
         for k, _, _, _ in seen[yielder.index]:
             others[k] = robots[k]
+        passable = self._window_costmap(team_map, (r0, r1, c0, c1),
+                                        [yielder] + list(others.values()))
+        ys = (np.arange(r0, r1, dtype=np.float64) + 0.5) * res
+        xs = (np.arange(c0, c1, dtype=np.float64) + 0.5) * res
+        cx, cy = np.meshgrid(xs, ys)
         contact = 2 * radius + YIELD_CONTACT_MARGIN
         conflict = 2 * radius + p.teammate_margin
         park = passable.copy()
@@ -237,14 +237,15 @@ class Traffic:
             return None
         rows, cols = np.nonzero(reach)
         px, py, d = cx[rows, cols], cy[rows, cols], dist[rows, cols]
+        has_path = requester.navigator.path is not None
         clearance = self._clearance(requester, px, py, cx, cy)
         choice = None
         off = clearance >= conflict + PARK_EXTRA                    # (1) off the path
-        if off.any():
+        if has_path and off.any():
             k = np.flatnonzero(off)[np.argmin(d[off])]
             choice = (k, d[k])
         close = np.flatnonzero(d <= DODGE_RADIUS / res)             # (2) beside the path
-        if len(close) and (choice is None or choice[1] > d[close].min()):
+        if has_path and len(close) and (choice is None or choice[1] > d[close].min()):
             best = clearance[close].max()
             here = self._clearance(requester, np.array([yielder.x]), np.array([yielder.y]),
                                    cx, cy)[0]
@@ -265,7 +266,9 @@ class Traffic:
             return None
         k = choice[0]
         tr, tc = rows[k] + r0, cols[k] + c0
-        discs = np.array([(o.y / res, o.x / res, contact / res) for o in others.values()])
+        mask = radius / res + 1e-6
+        discs = np.array([(o.y / res, o.x / res, contact / res, mask) for o in others.values()]
+                         + [(yielder.y / res, yielder.x / res, 0.0, mask)])
         cells = planner.plan(team_map.merged, team_map.inflation, rj, cj, tr + 0.5, tc + 0.5, 0.5,
                              obstacles=discs)
         if cells is None:
@@ -273,6 +276,32 @@ class Traffic:
         path = (cells[:, ::-1].astype(np.float64) + 0.5) * res
         path[0] = (yielder.x, yielder.y)
         return path
+
+    def _window_costmap(self, team_map, window, bodies) -> np.ndarray:
+        """Cells of ``window`` (r0, r1, c0, c1) a robot's centre may pass, with the occupied cells
+        under the ``bodies``' discs taken out of the map (other robots' lidar marks them; see
+        ``_core.PathPlanner.plan`` masks): a local inflation layer over the window padded by the
+        inflation radius, so walls just outside still count."""
+        p = self.params
+        res = self.resolution
+        h, w = team_map.shape
+        r0, r1, c0, c1 = window
+        pad = int(math.ceil(p.inflation_radius / res)) + 1
+        q0, q1, d0, d1 = max(0, r0 - pad), min(h, r1 + pad), max(0, c0 - pad), min(w, c1 + pad)
+        sub = team_map.merged[q0:q1, d0:d1].copy()
+        rr = np.arange(q0, q1, dtype=np.float64)[:, None]
+        cc = np.arange(d0, d1, dtype=np.float64)[None, :]
+        for body in bodies:
+            by, bx = body.y / res, body.x / res
+            ey = np.maximum(np.maximum(rr - by, by - (rr + 1.0)), 0.0)
+            ex = np.maximum(np.maximum(cc - bx, bx - (cc + 1.0)), 0.0)
+            under = (ey ** 2 + ex ** 2 < (p.robot_radius / res) ** 2) & (sub >= 65)
+            sub[under] = 0
+        layer = _core.InflationLayer(sub.shape[0], sub.shape[1], p.robot_radius / res,
+                                     p.inflation_radius / res)
+        layer.rebuild(sub)
+        cost = layer.costmap(sub)[r0 - q0:r1 - q0, c0 - d0:c1 - d0]
+        return (cost == _core.COST_FREE) | (cost == _core.COST_INFLATED)
 
     def _clearance(self, requester, px: np.ndarray, py: np.ndarray, cx, cy) -> np.ndarray:
         """Distance from each point to the requester's remaining path (near the window)."""
