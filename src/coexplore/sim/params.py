@@ -57,6 +57,7 @@ MAX_LENGTH_M = 1e4           #: any length (m): radius, ranges, tolerances, jitt
 MAX_SPEED = 1e3              #: m/s and rad/s
 MAX_DURATION_S = 1e9         #: any time (s): periods, timeouts, max_time
 MAX_NOISE = 1e3              #: range noise (m) / actuation noise (fraction)
+MAX_DETOUR = 1e3             #: teammate_detour (a factor)
 MAX_DOWNSAMPLE = 1024        #: coarse wavefront blocks are at most this many cells wide
 #: The planner's step cost is 99 * max(inflated_cost_factor, 10) * max(unknown_cost_factor, 1)
 #: and must stay below its bucket queue of 8192 (include/coexplore/path_planner.h).
@@ -66,10 +67,12 @@ MAX_PLANNER_COST_PRODUCT = (8192 - 99 - 1) // 99
 MAX_FOOTPRINT_CELLS = 250
 _LENGTHS = ("robot_radius", "lidar_range_min", "lidar_range_max", "integration_distance",
             "goal_tolerance", "inflation_margin", "lookahead", "min_frontier_size",
-            "goal_change_tolerance", "blacklist_radius", "start_jitter")
+            "goal_change_tolerance", "blacklist_radius", "start_jitter", "obstacle_range",
+            "teammate_margin", "yield_radius")
 _DURATIONS = ("time_step", "planning_period", "sample_period", "coverage_period", "max_time",
               "scan_period", "replan_period", "stuck_timeout", "progress_timeout",
-              "blacklist_timeout", "integration_angle", "goal_yaw_tolerance", "start_yaw_jitter")
+              "blacklist_timeout", "integration_angle", "goal_yaw_tolerance", "start_yaw_jitter",
+              "yield_timeout")
 
 
 @dataclass(frozen=True)
@@ -279,6 +282,7 @@ class SimParams:
                    ("range_noise", MAX_NOISE, "m"), ("actuation_noise", MAX_NOISE, ""),
                    ("distance_downsample", MAX_DOWNSAMPLE, "cells"),
                    ("inflated_cost_factor", MAX_PLANNER_COST_PRODUCT, ""),
+                   ("teammate_detour", MAX_DETOUR, ""),
                    ("unknown_cost_factor", MAX_PLANNER_COST_PRODUCT, "")]
         for name, limit, unit in limits:
             value = getattr(self, name)
