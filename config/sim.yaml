@@ -34,3 +34,9 @@ map_log_odds_max: 3.5      # clamp above (how sticky an obstacle is: 9 clearing 
 map_free_threshold: -0.1   # free (0) at or below
 map_occupied_threshold: 0.1  # occupied (100) at or above; unknown (-1) in between
 goal_tolerance: 0.3        # m: move_base goal tolerance
+stuck_timeout: 5.0         # s: a goal without 0.1 m of progress this long is ABORTED (also while waiting for a teammate)
+obstacle_range: 2.5        # m (stage): teammates this close, in line of sight, are obstacles for planning and following
+teammate_margin: 0.05      # m (stage): planning keeps robot centres r_i + r_j + this apart
+teammate_detour: 2.0       # (stage): a detour round teammates may cost this times the direct stretch (+3 m), else wait
+yield_radius: 2.0          # m (stage): a robot asked to give way looks for a free cell within this radius
+yield_timeout: 10.0        # s (stage): longest yield per request (docs/navigation.md, the deadlock rule)
