@@ -275,8 +275,9 @@ class Simulator:
             return True
         if robot.integrate_next or (robot.blocked and p.integrate_when_blocked):
             return True
-        if robot.navigator.blocked_by is not None and p.integrate_when_blocked:
-            return True      # waiting for a teammate: watch it (and see where it stood clear)
+        nav = robot.navigator
+        if nav.blocked_by is not None and nav.path is None and p.integrate_when_blocked:
+            return True      # no path while teammates are near: see whether the way clears
         x0, y0, yaw0 = robot.integrated_pose
         return (math.hypot(robot.x - x0, robot.y - y0) >= p.integration_distance
                 or abs(wrap_angle(robot.yaw - yaw0)) >= p.integration_angle)
