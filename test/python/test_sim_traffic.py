@@ -252,6 +252,29 @@ def test_perception_range_line_of_sight_and_the_dead():
     assert [sorted(s) for s in fast] == [sorted(s) for s in slow]
 
 
+def test_perception_remembers_until_the_spot_is_seen_empty():
+    """As a costmap's obstacle layer: a teammate out of view stays where it was last seen until
+    that spot is in view and empty (or the teammate is seen elsewhere)."""
+    g = room(80, 120)
+    g[:60, 60:62] = 100                        # a wall at x = 3 m from the floor up to y = 3 m
+    starts = [(3.6, 3.5, 0.0), (3.6, 1.0, 0.0)]
+    sim = Simulator(make_world(g, starts=starts), starts, _params())
+    a, b = sim.robots
+    traffic = sim.traffic
+
+    def obstacles():
+        return [(t[0], round(t[1], 6), round(t[2], 6)) for t in traffic.perceive(sim.robots)[0]]
+
+    assert obstacles() == [(1, 3.6, 1.0)] and traffic.visible[0] == {1}
+    a.x, a.y = 2.4, 3.5                        # robot 0 behind the wall's end: no line of sight
+    b.x, b.y = 3.6, 0.5
+    assert obstacles() == [(1, 3.6, 1.0)] and traffic.visible[0] == set()   # remembered
+    a.x, a.y = 3.6, 3.5                        # the old spot is in view (2.5 m) and empty
+    assert obstacles() == []                   # cleared (robot 1 itself is 3 m away: not seen)
+    b.x, b.y = 3.6, 1.5
+    assert obstacles() == [(1, 3.6, 1.5)]
+
+
 def test_ranking():
     world = make_world(room(60, 60))
     sim = Simulator(world, [(0.5, 0.5, 0.0), (1.5, 1.5, 0.0), (2.5, 2.5, 0.0)], _params())
@@ -260,14 +283,21 @@ def test_ranking():
     assert ranks == [2, 0, 1]                                   # an active goal first, then index
 
 
-def _narrow_world(rng: np.random.Generator):
-    """A 4 x 3 m room cut by walls into 0.6-1 m wide bays with random gaps (robots meet)."""
-    g = room(60, 80, wall=2)
-    for col in (20, 40, 60):
-        g[:, col:col + 2] = 100
-        for _ in range(2):
-            r = int(rng.integers(4, 46))
-            g[r:r + int(rng.integers(12, 18)), col:col + 2] = 0
+def _rooms_world(rng: np.random.Generator):
+    """A 3 x 2 grid of 1.3 m rooms joined by doorways 0.5-1 m wide at random places (robots meet
+    in the doorways)."""
+    side = 26
+    g = np.full((2 * side + 6, 3 * side + 8), 100, dtype=np.int8)
+    for i in range(2):
+        for j in range(3):
+            r0, c0 = 2 + i * (side + 2), 2 + j * (side + 2)
+            g[r0:r0 + side, c0:c0 + side] = 0
+            if j < 2:                                           # door to the east
+                at, width = int(rng.integers(0, side - 20)), int(rng.integers(10, 20))
+                g[r0 + at:r0 + at + width, c0 + side:c0 + side + 2] = 0
+            if i < 1:                                           # door to the north
+                at, width = int(rng.integers(0, side - 20)), int(rng.integers(10, 20))
+                g[r0 + side:r0 + side + 2, c0 + at:c0 + at + width] = 0
     return g
 
 
@@ -277,7 +307,7 @@ def test_random_meetings_never_overlap_and_always_end(seed):
     overlap, and every goal ends (SUCCEEDED or ABORTED) within a bounded time: no deadlock,
     no livelock."""
     rng = np.random.default_rng(seed)
-    grid = _narrow_world(rng)
+    grid = _rooms_world(rng)
     world = make_world(grid)
     from coexplore import _core
     checker = _core.FootprintChecker(world.grid, RES)

@@ -289,22 +289,8 @@ class Navigator:
             if self._yield_reached is None:
                 self._yield_reached = now
             return 0.0, 0.0, 0.0
-        pts = self._yield_points
-        k = len(pts)
-        best, best_d2 = self._yield_index, math.inf
-        for j in range(self._yield_index, min(k, self._yield_index + PROGRESS_WINDOW)):
-            qx, qy = pts[j]
-            d2 = (qx - x) * (qx - x) + (qy - y) * (qy - y)
-            if d2 < best_d2:
-                best, best_d2 = j, d2
-        self._yield_index = best
-        reach2 = self.params.lookahead ** 2
-        target = pts[-1]
-        for j in range(best, min(k, best + PROGRESS_WINDOW)):
-            qx, qy = pts[j]
-            if (qx - x) * (qx - x) + (qy - y) * (qy - y) >= reach2:
-                target = (qx, qy)
-                break
+        self._yield_index, target = carrot(self._yield_points, self._yield_index, x, y,
+                                           self.params.lookahead)
         dx, dy = target[0] - x, target[1] - y
         dist = math.hypot(dx, dy)
         if dist < 1e-9:
@@ -488,20 +474,27 @@ class Navigator:
 
     def _carrot(self, x: float, y: float) -> Tuple[float, float]:
         """The path point ``lookahead`` ahead of the robot's progress along the path."""
-        pts = self._points
-        k = len(pts)
-        lo = self._index
-        best, best_d2 = lo, math.inf
-        for j in range(lo, min(k, lo + PROGRESS_WINDOW)):     # progress: nearest path point ahead
-            px, py = pts[j]
-            d2 = (px - x) * (px - x) + (py - y) * (py - y)
-            if d2 < best_d2:
-                best, best_d2 = j, d2
-        self._index = best
-        reach2 = self.params.lookahead ** 2
-        end = min(k, best + PROGRESS_WINDOW)
-        for j in range(best, end):
-            px, py = pts[j]
-            if (px - x) * (px - x) + (py - y) * (py - y) >= reach2:
-                return px, py
-        return pts[end - 1]
+        self._index, target = carrot(self._points, self._index, x, y, self.params.lookahead)
+        return target
+
+
+def carrot(pts: list, lo: int, x: float, y: float,
+           lookahead: float) -> Tuple[int, Tuple[float, float]]:
+    """Path following on ``pts`` ((x, y) tuples) for a robot at (x, y) whose progress point was
+    ``lo``: ``(progress index, carrot)``; the progress point is the nearest path point within
+    ``PROGRESS_WINDOW`` ahead, the carrot the first point from there ``lookahead`` away (else the
+    last point of the window)."""
+    k = len(pts)
+    best, best_d2 = lo, math.inf
+    for j in range(lo, min(k, lo + PROGRESS_WINDOW)):     # progress: nearest path point ahead
+        px, py = pts[j]
+        d2 = (px - x) * (px - x) + (py - y) * (py - y)
+        if d2 < best_d2:
+            best, best_d2 = j, d2
+    reach2 = lookahead ** 2
+    end = min(k, best + PROGRESS_WINDOW)
+    for j in range(best, end):
+        px, py = pts[j]
+        if (px - x) * (px - x) + (py - y) * (py - y) >= reach2:
+            return best, (px, py)
+    return best, pts[end - 1]

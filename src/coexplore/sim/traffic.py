@@ -1,12 +1,15 @@
 """Teammates as obstacles, and who gives way: perception and the deadlock rule (``fidelity="stage"``).
 
-**Perception.** Robot i perceives teammate j (alive or dead: a dead robot stays an obstacle) when
-j's disc comes within ``obstacle_range`` of i's centre (costmap_2d's ``obstacle_range``) and the
+**Perception.** Robot i sees teammate j (alive or dead: a dead robot stays an obstacle) when j's
+disc comes within ``obstacle_range`` of i's centre (costmap_2d's ``obstacle_range``) and the
 ground-truth ray from i's centre towards j's reaches j's disc before a wall: what i's lidar would
-show it, all around (as if the scans of the last turn were remembered). Perceived teammates are
-handed to each :class:`~coexplore.sim.navigation.Navigator` at their current positions, every
-step: nothing is written into a map and nothing is remembered, so a teammate that moved away is
-cleared at once.
+show it, all around. As costmap_2d's obstacle layer keeps a mark until a beam clears it, i
+remembers where it last saw j while j is out of view, and forgets it once that spot is in view
+(within range, line of sight) and j is not there, or once it sees j elsewhere. Seen and remembered
+teammates are handed to each :class:`~coexplore.sim.navigation.Navigator` every step; nothing is
+written into a map. (Without the memory a robot that loses sight of a teammate in a doorway while
+detouring round it turns back to the doorway, sees it again, and oscillates.) Only a teammate i
+sees now can be asked to yield.
 
 **Deadlock rule.** Robots are ranked: one with an active goal outranks one without (idle, done,
 aborted), and among equals the lower index wins (``robot_0`` first). When robot i is *blocked* by
@@ -77,10 +80,48 @@ class Traffic:
         self.requests = 0                                 #: yield requests granted
         self._computed: Dict[int, float] = {}             # yielder -> when its point was chosen
         self._cooldown: Dict[Tuple[int, int], float] = {}  # (yielder, requester) -> until
+        self._memory: List[Dict[int, Tuple[float, float]]] = []   # robot -> {teammate: last seen}
+        #: For every robot, the teammates it sees now (the others it perceives are remembered).
+        self.visible: List[set] = []
 
     # -- perception ------------------------------------------------------------------------------
     def perceive(self, robots: Sequence) -> List[List[Teammate]]:
-        """For every robot, the teammates it perceives now: ``(index, x, y, radius)``."""
+        """For every robot, its teammate obstacles: ``(index, x, y, radius)``, those it sees now
+        where they are, then those it remembers where it saw them last."""
+        n = len(robots)
+        seen = self._visible_now(robots)
+        if len(self._memory) != n:
+            self._memory = [dict() for _ in range(n)]
+            self.visible = [set() for _ in range(n)]
+        radius = self.params.robot_radius
+        reach = self.params.obstacle_range + radius
+        for i, robot in enumerate(robots):
+            memory, now = self._memory[i], seen[i]
+            visible = {t[0] for t in now}
+            self.visible[i] = visible
+            for j, x, y, _ in now:
+                memory[j] = (x, y)
+            for j, (x, y) in list(memory.items()):
+                if j in visible:
+                    continue
+                if not robot.alive or self._in_view(robot, x, y, reach):
+                    del memory[j]                       # the spot is in view and empty: cleared
+                else:
+                    now.append((j, x, y, radius))
+        return seen
+
+    def _in_view(self, robot, x: float, y: float, reach: float) -> bool:
+        """Whether a disc at (x, y) would be within ``reach`` of ``robot`` and in line of sight."""
+        dist = math.hypot(x - robot.x, y - robot.y)
+        if dist > reach:
+            return False
+        if dist <= 1e-9:
+            return True
+        free = self.caster.cast_beam(robot.x, robot.y, math.atan2(y - robot.y, x - robot.x), dist)
+        return free >= dist - self.params.robot_radius - 1e-6
+
+    def _visible_now(self, robots: Sequence) -> List[List[Teammate]]:
+        """For every robot, the teammates it sees now (range and line of sight)."""
         n = len(robots)
         seen: List[List[Teammate]] = [[] for _ in range(n)]
         if n < 2:
@@ -107,11 +148,8 @@ class Traffic:
             a, b = robots[i], robots[j]
             if not (a.alive or b.alive):
                 continue
-            dist = math.sqrt(d2)
-            if dist > 1e-9:
-                free = self.caster.cast_beam(a.x, a.y, math.atan2(b.y - a.y, b.x - a.x), dist)
-                if free < dist - radius - 1e-6:
-                    continue                              # a wall between them
+            if not self._in_view(a, b.x, b.y, math.inf):
+                continue                                  # a wall between them
             if a.alive:
                 seen[i].append((j, b.x, b.y, radius))
             if b.alive:
@@ -135,6 +173,8 @@ class Traffic:
             if not robot.alive or j is None or not nav.active or nav.yield_to is not None:
                 continue
             other = robots[j]
+            if j not in self.visible[robot.index]:
+                continue                      # blocked where j was last seen: j is elsewhere
             if not self._can_yield(other) or self.rank(other) < self.rank(robot):
                 continue
             if self._cooldown.get((j, robot.index), -math.inf) > now:
