@@ -14,10 +14,11 @@
  * maps that clear (log-odds, fidelity `stage`) a *clearable* layer also counts, per cell, the
  * occupied cells whose stamp covers it, so a cell that stops being occupied is unstamped.
  *
- * Teammates are not in the map: a plan may take a list of DiscObstacle (the robots a robot
- * currently sees), a dynamic layer over the static one that blocks the cells within each disc for
- * that plan only (stamped into a reusable overlay and cleared afterwards, so its cost is the discs'
- * area, never the grid's), as move_base's local obstacle layer over the static map would.
+ * Teammates: a plan may take a list of DiscObstacle (the robots a robot perceives), a dynamic
+ * layer over the static one that blocks the cells within each disc and masks robots' marks out of
+ * the map for that plan only (stamped into a reusable overlay and cleared afterwards, so its cost
+ * is the discs' area, never the grid's), as move_base's local obstacle layer over the static map
+ * would.
  */
 #ifndef COEXPLORE_PATH_PLANNER_H
 #define COEXPLORE_PATH_PLANNER_H

@@ -109,6 +109,7 @@ class Navigator:
         self._progress_time = 0.0
         self._last_blocked_plan = -math.inf
         self._direct_cost = 0.0                      # planner cost of the last direct plan
+        self._no_path = False                        # the last plan failed (stage: retrying)
         self._bodies: Optional[Sequence[Teammate]] = None   # the team's discs (stage)
         #: Index of the teammate whose disc blocks the path ahead with no detour, else None.
         self.blocked_by: Optional[int] = None
@@ -137,6 +138,7 @@ class Navigator:
         self.status = GoalStatus.ACTIVE
         self.abort_reason = ""
         self.path = None
+        self._no_path = False
         self._replan = True
         self._index = 0
         self._progress_xy = robot_xy
@@ -160,6 +162,11 @@ class Navigator:
     def active(self) -> bool:
         """Whether a goal is being pursued."""
         return self.status == GoalStatus.ACTIVE
+
+    @property
+    def waiting_for_path(self) -> bool:
+        """An active goal without a path (``stage``: retried until ``stuck_timeout``)."""
+        return self._no_path and self.status == GoalStatus.ACTIVE and self.yield_to is None
 
     # -- control ---------------------------------------------------------------------------------
     def command(self, x: float, y: float, yaw: float, now: float, team_map,
@@ -186,13 +193,14 @@ class Navigator:
             if self.status != GoalStatus.ACTIVE:
                 return 0.0, 0.0, 0.0
         if now - self._progress_time > p.stuck_timeout:
-            reason = f"no progress for {p.stuck_timeout:g} s"
+            reason = f"no progress for {p.stuck_timeout:g} s" if self.path is not None \
+                else f"no path to the goal for {p.stuck_timeout:g} s"
             if self.blocked_by is not None:
                 reason += f", blocked by robot_{self.blocked_by}"
             self.abort(reason)
             return 0.0, 0.0, 0.0
         if self.path is None:
-            return 0.0, 0.0, 0.0               # no path while teammates are near: wait
+            return 0.0, 0.0, 0.0               # no path yet (stage): wait
         if teammates:
             conflict = self._conflict(x, y, teammates)
             if conflict is not None and now - self._last_blocked_plan >= BLOCKED_REPLAN_INTERVAL:
@@ -339,15 +347,19 @@ class Navigator:
                                      gx / res, tolerance,
                                      obstacles=self._discs(teammates, x, y, block=False))
         if cells is None:
-            if teammates:
-                # Teammates near: the way may be shut by one of them (or by where the maps last
-                # saw one): wait, with the stuck timer running, as move_base's recovery would.
+            if teammates is not None:
+                # stage: the way may be shut by a teammate or by where a map last saw one (cleared
+                # by later beams): wait and retry, scanning, for stuck_timeout before giving up,
+                # as move_base retries for its planner_patience.
                 self.path = None
-                self.blocked_by = min(teammates, key=lambda t: (t[1] - x) ** 2 + (t[2] - y) ** 2)[0]
+                self._no_path = True
+                self.blocked_by = min(teammates, key=lambda t: (t[1] - x) ** 2
+                                      + (t[2] - y) ** 2)[0] if teammates else None
                 return False
             self.abort("no path to the goal")
             return False
         self._set_path(cells, x, y)
+        self._no_path = False
         self._direct_cost = planner.last_cost
         if teammates and self._conflict(x, y, teammates, whole=True) is not None:
             # The direct path runs into a teammate: take a detour around the ones in view if it

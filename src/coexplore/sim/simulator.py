@@ -275,9 +275,8 @@ class Simulator:
             return True
         if robot.integrate_next or (robot.blocked and p.integrate_when_blocked):
             return True
-        nav = robot.navigator
-        if nav.blocked_by is not None and nav.path is None and p.integrate_when_blocked:
-            return True      # no path while teammates are near: see whether the way clears
+        if robot.navigator.waiting_for_path and p.integrate_when_blocked:
+            return True      # no path (stage): see whether the way clears
         x0, y0, yaw0 = robot.integrated_pose
         return (math.hypot(robot.x - x0, robot.y - y0) >= p.integration_distance
                 or abs(wrap_angle(robot.yaw - yaw0)) >= p.integration_angle)
