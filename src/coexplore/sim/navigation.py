@@ -450,8 +450,9 @@ class Navigator:
         if path is None:
             return None
         start = self._index
-        stop = len(path) if whole else min(len(path), start + self._window_points())
-        pts = path[start:stop]
+        if not whole:
+            return self._conflict_ahead(x, y, teammates)
+        pts = path[start:]
         if len(pts) == 0:
             return None
         own = self.params.robot_radius + self.params.teammate_margin
@@ -471,6 +472,37 @@ class Navigator:
         if first > 0:
             ahead += float(np.sum(np.hypot(np.diff(seg[:, 0]), np.diff(seg[:, 1]))))
         return ahead, hit
+
+    def _conflict_ahead(self, x: float, y: float, teammates) -> Optional[Tuple[float, int]]:
+        """:meth:`_conflict` within the window, every step: plain Python over the few points
+        (numpy's per-call overhead dominates at this size), teammates too far from the robot to
+        reach the window skipped."""
+        pts = self._points
+        start = self._index
+        stop = min(len(pts), start + self._window_points())
+        own = self.params.robot_radius + self.params.teammate_margin
+        # The window's points lie within this distance of the robot (a diagonal step per point).
+        span = math.hypot(pts[start][0] - x, pts[start][1] - y) if start < stop else 0.0
+        span += (stop - start) * self.resolution * math.sqrt(2.0)
+        near = []
+        for index, tx, ty, tr in teammates:
+            reach = own + tr
+            d2 = (x - tx) * (x - tx) + (y - ty) * (y - ty)
+            if d2 <= (span + reach) ** 2:
+                # Only points deeper into a disc than the robot is now count: near a teammate
+                # the robot may still move away from it.
+                near.append((index, tx, ty, min(reach * reach, d2 - 1e-12)))
+        if not near:
+            return None
+        ahead, px, py = 0.0, x, y
+        for j in range(start, stop):
+            qx, qy = pts[j]
+            ahead += math.hypot(qx - px, qy - py)
+            px, py = qx, qy
+            for index, tx, ty, limit in near:
+                if (qx - tx) * (qx - tx) + (qy - ty) * (qy - ty) < limit:
+                    return ahead, index
+        return None
 
     def path_ahead(self, whole: bool = False) -> np.ndarray:
         """(K, 2) grid-frame path points from the robot's progress point on: those within
