@@ -174,7 +174,11 @@ class Simulator:
         dt = p.time_step
         now = self.time
         seen = bodies = None
-        if self.traffic is not None:
+        # Teammates matter only to robots that navigate (a goal, or giving way): with none, as
+        # under cmd_vel everywhere, perception and the yield protocol are skipped.
+        if self.traffic is not None and any(
+                r.alive and r.cmd_vel is None
+                and (r.navigator.active or r.navigator.yield_to is not None) for r in self.robots):
             seen = self.traffic.perceive(self.robots)
             bodies = [(r.index, r.x, r.y, p.robot_radius) for r in self.robots]
         for robot in self.robots:
@@ -200,7 +204,7 @@ class Simulator:
         self.robot_steps += live
         if live > 1:
             self.near_steps += self.bodies.count_near(PROXIMITY_DISTANCE)
-        if self.traffic is not None:
+        if seen is not None:
             self.traffic.coordinate(self.robots, now + dt, self.team_map, self.planner, seen)
         self.step_count += 1
         if self.step_count % self._scan_steps == 0:
