@@ -305,6 +305,28 @@ def test_perception_remembers_until_the_spot_is_seen_empty():
     assert obstacles() == [(1, 3.6, 1.5)]
 
 
+def test_no_path_is_retried_for_stuck_timeout_under_stage_only():
+    """A goal behind a wall without a door: stage retries (a teammate mapped where it stood might
+    shut the way until the map clears) and aborts after stuck_timeout; ideal aborts at once (v1); a
+    goal outside the map aborts at once under both."""
+    g = room(80, 120)
+    g[:, 60:62] = 100
+    # stage: the stuck timer fires in the first step after stuck_timeout (5 s) has passed
+    for fidelity, goal, steps in (("stage", (5.0, 2.0), 52), ("ideal", (5.0, 2.0), 1),
+                                  ("stage", (-50.0, -50.0), 1)):
+        world = make_world(g, starts=[(1.0, 2.0, 0.0)])
+        sim = Simulator(world, world.starts, _params(fidelity))
+        sim.team_map.preload(world.grid)
+        sim.send_goal(0, *goal)
+        n = 0
+        while sim.goal_status(0) == GoalStatus.ACTIVE:
+            sim.step()
+            n += 1
+        assert sim.goal_status(0) == GoalStatus.ABORTED
+        assert n == steps, (fidelity, goal, n)
+        assert "no path" in sim.robots[0].navigator.abort_reason
+
+
 def test_ranking():
     world = make_world(room(60, 60))
     sim = Simulator(world, [(0.5, 0.5, 0.0), (1.5, 1.5, 0.0), (2.5, 2.5, 0.0)], _params())

@@ -347,7 +347,10 @@ class Navigator:
                                      gx / res, tolerance,
                                      obstacles=self._discs(teammates, x, y, block=False))
         if cells is None:
-            if teammates is not None:
+            ex = max(0.0, -gx, gx - w * res)
+            ey = max(0.0, -gy, gy - h * res)
+            outside = math.hypot(ex, ey) > self.params.goal_tolerance   # nothing to wait for
+            if teammates is not None and not outside:
                 # stage: the way may be shut by a teammate or by where a map last saw one (cleared
                 # by later beams): wait and retry, scanning, for stuck_timeout before giving up,
                 # as move_base retries for its planner_patience.
