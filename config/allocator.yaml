@@ -15,3 +15,8 @@ robot_base_frame: base_link  # robots' frames are <robot>/<robot_base_frame> (<r
 move_base_action: move_base  # goals go to <robot>/<move_base_action> (<move_base_action> for robot ''), or a pattern with {robot}
 autostart: true            # false: wait for coexplore/start_exploration
 global_frame: ""           # frame of goals and tf lookups; empty: the FrontierArray's header.frame_id
+switch_cost: 2.0           # m: a robot pursuing a goal pays this much more for every other frontier (hysteresis; 0: off, v1)
+progress_across_goals: true  # the progress watch survives reassignments: a robot switching goals without getting closer to any is caught (false: v1)
+drop_after: 3              # the k-th blacklisting of the same place drops it for good (0: never, v1)
+gain_timeout: 300.0        # s without >= 1 m² newly known in map_topic: exploration done as gave_up (<= 0: off, v1)
+map_topic: map             # the team map whose known area gain_timeout watches (empty: no fail-safe)

@@ -134,9 +134,9 @@ def test_param_names_for_the_evaluation_tool():
 
 def test_allocator_rules_match_allocator_node_defaults():
     config = yaml.safe_load((REPO / "config" / "allocator.yaml").read_text())
-    for key in ("goal_change_tolerance", "progress_timeout", "blacklist_radius",
-                "blacklist_timeout"):
-        assert DEFAULT_PARAMS[key] == config[key], key
+    from coexplore.allocation import SHARED_RULES, PlannerRules
+    for key in SHARED_RULES:
+        assert DEFAULT_PARAMS[key] == config[key] == getattr(PlannerRules(), key), key
     assert 1.0 / config["rate"] == DEFAULT_PARAMS["planning_period"]
 
 

@@ -22,8 +22,9 @@ from coexplore.allocation.ranks import robot_ranks, size_rank_matrix, size_ranks
 from coexplore.allocation.registry import register_strategy, strategy_names
 from coexplore.allocation.spec import get_strategy, load_strategy_file, strategy_from_spec
 from coexplore.allocation.strategy import Strategy
-from coexplore.allocation.team import (Decision, FrontierSet, GoalEvent, GoalOutcome,
-                                       PlannerRules, RobotObservation, TeamPlanner, TeamPort)
+from coexplore.allocation.team import (MIN_GAIN_M2, SHARED_RULES, Decision, FrontierSet,
+                                       GoalEvent, GoalOutcome, PlannerRules, RobotObservation,
+                                       TeamPlanner, TeamPort)
 from coexplore.allocation.weighted import WeightedCostStrategy
 
 __all__ = [
@@ -33,5 +34,5 @@ __all__ = [
     "hungarian_assignment", "greedy_assignment", "independent_assignment", "random_fallback",
     "get_strategy", "register_strategy", "strategy_names", "strategy_from_spec",
     "load_strategy_file", "TeamPlanner", "TeamPort", "PlannerRules", "RobotObservation",
-    "GoalEvent", "GoalOutcome", "FrontierSet", "Decision",
+    "GoalEvent", "GoalOutcome", "FrontierSet", "Decision", "SHARED_RULES", "MIN_GAIN_M2",
 ]

@@ -1,8 +1,9 @@
 """Detects robots that stopped getting closer to their goal (``~progress_timeout``)."""
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Dict, Hashable
+import math
+from dataclasses import dataclass, field
+from typing import Dict, Hashable, List, Optional, Tuple
 
 import numpy as np
 
@@ -10,12 +11,17 @@ from coexplore.allocation.validation import check_positive
 
 #: A robot counts as getting closer when its distance to the goal shrinks by more than this (m).
 DEFAULT_MIN_IMPROVEMENT_M = 0.05
+#: Earlier goals of a streak remembered for :meth:`ProgressMonitor.watch` (the oldest go first).
+MAX_REMEMBERED_GOALS = 32
 
 
 @dataclass
 class _Track:
     best_distance: float
     since: float
+    goal: Optional[Tuple[float, float]] = None
+    #: (x, y, best distance) of the streak's earlier goals
+    earlier: List[Tuple[float, float, float]] = field(default_factory=list)
 
 
 class ProgressMonitor:
@@ -23,12 +29,20 @@ class ProgressMonitor:
 
     :meth:`update` reports a stall once ``timeout`` seconds pass without the distance dropping
     more than ``min_improvement`` below its best. ``timeout <= 0`` disables the check.
+
+    :meth:`watch` also follows a robot across goal changes (a *streak*, until :meth:`clear`):
+    the clock keeps running when the goal changes, a goal the robot had before in the streak
+    (within ``match_radius``) is judged against its best distance then, and only a new goal gets
+    a fresh baseline. A robot sent back and forth between goals it never gets closer to than
+    before is therefore reported, whatever its goals.
     """
 
     def __init__(self, timeout: float,
-                 min_improvement: float = DEFAULT_MIN_IMPROVEMENT_M) -> None:
+                 min_improvement: float = DEFAULT_MIN_IMPROVEMENT_M,
+                 match_radius: float = 0.5) -> None:
         self.timeout = float(timeout)
         self.min_improvement = check_positive(min_improvement, "min_improvement", allow_zero=True)
+        self.match_radius = check_positive(match_radius, "match_radius", allow_zero=True)
         self._tracks: Dict[Hashable, _Track] = {}
 
     def start(self, robot: Hashable, distance: float, now: float) -> None:
@@ -54,6 +68,33 @@ class ProgressMonitor:
             track.since = float(now)
             return False
         return self.timeout > 0 and now - track.since > self.timeout
+
+    def restart_clock(self, robot: Hashable, now: float) -> None:
+        """The robot has no goal for now: its streak (if any) is kept, its clock restarts."""
+        track = self._tracks.get(robot)
+        if track is not None:
+            track.since = float(now)
+
+    def watch(self, robot: Hashable, goal_xy, distance: float, now: float) -> bool:
+        """Record the robot's ``distance`` to its goal ``goal_xy``; ``True`` when it has stalled
+        (see the class docstring). Starts a streak when the robot has none."""
+        goal = (float(goal_xy[0]), float(goal_xy[1]))
+        track = self._tracks.get(robot)
+        if track is None:
+            self._tracks[robot] = _Track(float(distance), float(now), goal)
+            return False
+        if track.goal is not None and \
+                math.hypot(goal[0] - track.goal[0], goal[1] - track.goal[1]) > self.match_radius:
+            track.earlier.append((track.goal[0], track.goal[1], track.best_distance))
+            del track.earlier[:-MAX_REMEMBERED_GOALS]
+            before = [best for x, y, best in track.earlier
+                      if math.hypot(goal[0] - x, goal[1] - y) <= self.match_radius]
+            track.goal = goal
+            if not before:
+                track.best_distance = float(distance)   # a new goal: judged from the next watch
+                return False
+            track.best_distance = min(before)
+        return self.update(robot, distance, now)
 
 
 def progress_distance(robot_xy: np.ndarray, goal_xy: np.ndarray, frontier_xy: np.ndarray,

@@ -15,14 +15,26 @@ through a :class:`TeamPort`. One :meth:`TeamPlanner.tick`:
 3. **progress**: a live robot with a goal that got no ``min_improvement`` (0.05 m) closer to it
    for ``progress_timeout`` seconds (:class:`ProgressMonitor` on :func:`progress_distance`: the
    path distance of the goal's frontier, else the straight line) has the goal blacklisted and
-   cancelled.
+   cancelled. With ``progress_across_goals`` the watch survives reassignments: its clock only
+   restarts when the robot gets closer to a goal than it ever was in the streak, reaches a goal,
+   stalls or leaves, so a robot sent back and forth between goals is caught too (v1: every new
+   goal restarted the watch).
 4. **open frontiers**: those whose goal lies farther than ``blacklist_radius`` from every live
-   blacklist entry (entries expire after ``blacklist_timeout``, <= 0: never).
+   blacklist entry (entries expire after ``blacklist_timeout``, <= 0: never). The
+   ``drop_after``-th blacklisting of the same place (within ``blacklist_radius`` of where it was
+   first blacklisted) drops it for good: its entry never expires (0: never dropped, v1).
 5. **done / resume**: no open frontier while a robot is live means exploration is done (once
    frontiers were seen at all, when ``require_frontiers_seen``): every goal is cancelled and
-   forgotten. Open frontiers after that resume the exploration.
+   forgotten. With ``drop_after`` > 0 blacklisted frontiers only end it once they are dropped for
+   good (until then the robots wait for the entries to expire and retry). Open frontiers after
+   that resume the exploration. Fail-safe: with ``gain_timeout`` > 0 and the known area of the
+   map given (:attr:`FrontierSet.known_area`), no gain of ``MIN_GAIN_M2`` over the largest known
+   area so far for ``gain_timeout`` seconds ends it too (``gave_up``), until the area grows
+   again. :attr:`Decision.outcome` and :attr:`Decision.reason` say how it ended.
 6. **assignment**: the strategy assigns the live robots to the open frontiers (distances in
-   metres, one ``numpy.random.default_rng(seed)`` for the planner's life);
+   metres, one ``numpy.random.default_rng(seed)`` for the planner's life). Hysteresis: a robot
+   pursuing a goal pays ``switch_cost`` metres more for every frontier but its goal's, so it
+   only switches to one that is clearly better (0: no hysteresis, v1).
 7. **goals**: a robot gets its frontier's goal only when it lies farther than
    ``goal_change_tolerance`` from the goal it already has, facing the frontier from the robot
    (yaw from the pose the distances were computed from; 0 when unknown). A robot assigned no
@@ -51,9 +63,12 @@ except ImportError:  # pragma: no cover
     Protocol = object  # type: ignore[assignment,misc]
 
 __all__ = ["TeamPlanner", "TeamPort", "PlannerRules", "RobotObservation", "GoalEvent",
-           "GoalOutcome", "FrontierSet", "Decision"]
+           "GoalOutcome", "FrontierSet", "Decision", "SHARED_RULES", "MIN_GAIN_M2"]
 
 Robot = Hashable
+#: Newly known area (m²) that counts as a coverage gain for ``gain_timeout`` (a 0.05 m map: 400
+#: cells), so sensor noise at the edge of the known area does not keep a stuck team going.
+MIN_GAIN_M2 = 1.0
 
 
 class GoalOutcome(str, enum.Enum):
@@ -120,6 +135,10 @@ class PlannerRules:
     blacklist_radius: float = 0.5       #: m: frontiers this near a blacklisted goal are skipped
     blacklist_timeout: float = 60.0     #: s until a blacklist entry expires (<= 0: never)
     robot_timeout: float = 5.0          #: s: older poses leave the robot out (<= 0: off)
+    switch_cost: float = 2.0            #: m added to every frontier but a robot's goal (0: off)
+    progress_across_goals: bool = True  #: the progress watch survives reassignments (v1: False)
+    drop_after: int = 3                 #: blacklistings of a place that drop it for good (0: never)
+    gain_timeout: float = 300.0         #: s without coverage gain: give up (<= 0: off)
     #: Declare done on "no open frontier" only after some tick had frontiers (a ROS allocator
     #: may get frontier data before any map exists); the engine's first tick already sees the
     #: start scans, so it ends on no frontier at all.
@@ -134,16 +153,25 @@ class PlannerRules:
         return cls(**picked)  # type: ignore[arg-type]
 
 
+#: The rules that are also engine parameters (SimParams) and allocator_node ``~params`` of the
+#: same name and default (config/allocator.yaml), recorded in every run summary.
+SHARED_RULES = ("goal_change_tolerance", "progress_timeout", "blacklist_radius",
+                "blacklist_timeout", "switch_cost", "progress_across_goals", "drop_after",
+                "gain_timeout")
+
+
 @dataclass
 class FrontierSet:
     """One tick's frontier data: ``goals`` (M, 2) m, ``sizes`` (M,) cells, ``distances`` (K, M)
     m (``inf`` unreachable) with ``rows[robot]`` the row of a robot (robots without a row reach
-    nothing)."""
+    nothing); ``known_area``: the known (free or occupied) area of the team map in m², for the
+    ``gain_timeout`` fail-safe (``None``: not known, the fail-safe does not run)."""
 
     goals: np.ndarray
     sizes: np.ndarray
     distances: np.ndarray
     rows: Mapping[Robot, int]
+    known_area: Optional[float] = None
 
     @property
     def n_frontiers(self) -> int:
@@ -159,13 +187,17 @@ class FrontierSet:
 class Decision:
     """A tick's result: ``frontier_indices[k]`` the frontier of ``robots[k]`` (-1: none),
     ``observations`` per robot, whether exploration is ``done`` after it and whether that
-    changed in this tick (``done_changed``)."""
+    changed in this tick (``done_changed``); when done, ``outcome`` (``completed``: no frontier
+    left; ``gave_up``: frontiers left but all blacklisted or dropped, or no coverage gain) and a
+    one-line ``reason``."""
 
     robots: Tuple[Robot, ...]
     frontier_indices: np.ndarray
     observations: Dict[Robot, RobotObservation]
     done: bool
     done_changed: bool = False
+    outcome: Optional[str] = None
+    reason: str = ""
 
 
 @dataclass
@@ -191,10 +223,17 @@ class TeamPlanner:
         self.port = port
         self.rules = rules or PlannerRules()
         self.rng = np.random.default_rng(seed)
-        self.blacklist = Blacklist(self.rules.blacklist_radius, self.rules.blacklist_timeout)
-        self.progress = ProgressMonitor(self.rules.progress_timeout)
+        self.blacklist = Blacklist(self.rules.blacklist_radius, self.rules.blacklist_timeout,
+                                   self.rules.drop_after)
+        self.progress = ProgressMonitor(self.rules.progress_timeout,
+                                        match_radius=self.rules.goal_change_tolerance)
         self.seen_frontiers = False
         self.done = False
+        self.outcome: Optional[str] = None   #: how exploration ended (while done)
+        self.reason = ""
+        self._best_area: Optional[float] = None   # gain_timeout: largest known area so far
+        self._gain_since = 0.0
+        self._no_gain = False
         self.goals_sent = 0
         self.blacklisted = 0
         self._robots: Dict[Robot, _RobotState] = {}
@@ -237,18 +276,26 @@ class TeamPlanner:
         open_columns = np.flatnonzero(~self.blacklist.mask(frontiers.goals, now))
         indices = np.full(len(robots), NO_FRONTIER, dtype=np.int64)
         was_done = self.done
+
+        def decision() -> Decision:
+            return Decision(robots, indices, observations, self.done, self.done != was_done,
+                            self.outcome, self.reason)
+
+        if self._watch_gain(frontiers.known_area, now):
+            return decision()
         if live and open_columns.size == 0:
             if self.seen_frontiers or not self.rules.require_frontiers_seen:
-                self._declare_done()
-            return Decision(robots, indices, observations, self.done, self.done != was_done)
+                self._done_without_open_frontiers(frontiers, now)
+            return decision()
         if self.done and open_columns.size:
-            self.done = False
+            self.done, self.outcome, self.reason = False, None, ""
             self.port.report("info", "assignable frontiers again; exploration resumed")
         if not live:
-            return Decision(robots, indices, observations, self.done, self.done != was_done)
+            return decision()
 
         D = np.array([frontiers.row(r)[open_columns] for r in live],
                      dtype=np.float64).reshape(len(live), open_columns.size)
+        self._add_switch_cost(D, live, frontiers.goals[open_columns])
         robot_xy = np.array([observations[r].plan_xy if observations[r].plan_xy is not None
                              else (np.nan, np.nan) for r in live],
                             dtype=np.float64).reshape(-1, 2)
@@ -261,7 +308,7 @@ class TeamPlanner:
             column = int(open_columns[goal])
             indices[robots.index(robot)] = column
             self._send_if_moved(robot, frontiers.goals[column], observations[robot].plan_xy)
-        return Decision(robots, indices, observations, self.done, self.done != was_done)
+        return decision()
 
     def poll(self, robots: Sequence[Robot], frontiers: FrontierSet, now: float) -> bool:
         """Between ticks, with no new frontier data: handle goal outcomes and, while nothing
@@ -286,14 +333,17 @@ class TeamPlanner:
                 continue  # a goal we replaced or cancelled, or a repeated report
             if event.outcome == GoalOutcome.SUCCEEDED:
                 goal.pending = False   # stays the robot's current goal
+                if self.rules.progress_across_goals:
+                    self.progress.clear(event.robot)   # progress made: the streak ends
                 continue
             if event.outcome == GoalOutcome.FAILED:
                 self.port.report("warn", f"{event.robot}'s goal ({goal.xy[0]:.2f}, "
                                  f"{goal.xy[1]:.2f}) came back {event.status or 'FAILED'}; "
                                  "blacklisted")
                 self._blacklist(goal.xy, now)
-            # preempted or recalled by someone else, or lost: a goal again next tick
-            self._forget(event.robot)
+            # preempted or recalled by someone else, or lost: a goal again next tick; across
+            # goals, the progress watch goes on (the robot got nowhere with this one)
+            self._forget(event.robot, keep_progress=self.rules.progress_across_goals)
             self._replan = True
 
     def _observe(self, robots: Tuple[Robot, ...]) -> Dict[Robot, RobotObservation]:
@@ -323,18 +373,21 @@ class TeamPlanner:
         for robot, obs in observations.items():
             state = self._robots[robot]
             xy = obs.live_xy if obs.live_xy is not None else obs.plan_xy
+            if state.goal is None and xy is not None and self._is_fresh(obs, now) and \
+                    self.rules.progress_across_goals:
+                self.progress.restart_clock(robot, now)   # idle time is no stall
+                continue
             if not self._is_fresh(obs, now) or state.goal is None or xy is None:
                 self.progress.clear(robot)
                 continue
             distance = progress_distance(xy, state.goal.xy, frontiers.goals, frontiers.row(robot),
                                          self.rules.goal_change_tolerance)
-            if not self.progress.tracking(robot):
-                self.progress.start(robot, distance, now)
-            elif self.progress.update(robot, distance, now):
+            if self.progress.watch(robot, state.goal.xy, distance, now):
                 goal = state.goal.xy
-                self.port.report("warn", f"{robot} made no progress towards ({goal[0]:.2f}, "
-                                 f"{goal[1]:.2f}) for {self.rules.progress_timeout:g} s; "
-                                 "blacklisted")
+                whose = "its goals, lastly" if self.rules.progress_across_goals else ""
+                self.port.report("warn", f"{robot} made no progress towards {whose}"
+                                 f"({goal[0]:.2f}, {goal[1]:.2f}) for "
+                                 f"{self.rules.progress_timeout:g} s; blacklisted")
                 self._blacklist(goal, now)
                 self.port.cancel_goal(robot)
                 self._forget(robot)
@@ -355,22 +408,71 @@ class TeamPlanner:
         state.next_id = goal_id
         state.goal = _Goal(np.array(goal_xy, dtype=float), goal_id)
         self.goals_sent += 1
-        self.progress.clear(robot)  # the next tick starts watching from the current distance
+        if not self.rules.progress_across_goals:
+            self.progress.clear(robot)  # the next tick starts watching from the current distance
 
-    def _declare_done(self) -> None:
+    def _add_switch_cost(self, D: np.ndarray, live: List[Robot], goals: np.ndarray) -> None:
+        """Step 6's hysteresis: ``switch_cost`` metres on every (reachable) open frontier but the
+        one of the goal a live robot is still pursuing (the nearest within the tolerance)."""
+        if self.rules.switch_cost <= 0 or goals.shape[0] == 0:
+            return
+        for k, robot in enumerate(live):
+            goal = self._robots[robot].goal
+            if goal is None or not goal.pending:
+                continue
+            offsets = np.hypot(goals[:, 0] - goal.xy[0], goals[:, 1] - goal.xy[1])
+            current = int(np.argmin(offsets))
+            if offsets[current] > self.rules.goal_change_tolerance:
+                continue   # its goal's frontier is gone: nothing to stay on
+            others = np.ones(goals.shape[0], dtype=bool)
+            others[current] = False
+            D[k, others] += self.rules.switch_cost   # inf stays inf
+
+    def _watch_gain(self, known_area: Optional[float], now: float) -> bool:
+        """Step 5's fail-safe; ``True`` while the team has given up for want of coverage gain."""
+        if known_area is None or self.rules.gain_timeout <= 0:
+            return False
+        if self._best_area is None or known_area > self._best_area + MIN_GAIN_M2:
+            self._best_area, self._gain_since = float(known_area), now
+            if self._no_gain:
+                self._no_gain = False
+                self.done, self.outcome, self.reason = False, None, ""
+                self.port.report("info", "the known area grows again; exploration resumed")
+            return False
+        if not self._no_gain and now - self._gain_since > self.rules.gain_timeout:
+            self._no_gain = True
+            self._declare_done("gave_up", f"no coverage gain for {self.rules.gain_timeout:g} s")
+        return self._no_gain
+
+    def _done_without_open_frontiers(self, frontiers: FrontierSet, now: float) -> None:
+        """Step 5: no open frontier while a robot is live."""
+        m = frontiers.n_frontiers
+        if m == 0:
+            self._declare_done("completed", "no frontier left")
+        elif self.rules.drop_after <= 0:
+            self._declare_done("gave_up", f"the {m} frontier(s) left are all blacklisted")
+        elif self.blacklist.mask(frontiers.goals, now, permanent_only=True).all():
+            self._declare_done("gave_up", f"the {m} frontier(s) left failed "
+                               f"{self.rules.drop_after} times and were dropped for good")
+        # else: some are only blacklisted for now; the robots wait for the entries to expire
+
+    def _declare_done(self, outcome: str, reason: str) -> None:
         if self.done:
             return
-        self.done = True
+        self.done, self.outcome, self.reason = True, outcome, reason
         for robot, state in self._robots.items():
             if state.goal is not None:
                 self.port.cancel_goal(robot)
             self._forget(robot)
-        self.port.report("info", "no assignable frontier left; exploration done")
+        self.port.report("info", f"exploration done ({outcome}: {reason})")
 
     def _blacklist(self, xy: np.ndarray, now: float) -> None:
-        self.blacklist.add(xy, now)
+        if self.blacklist.add(xy, now):
+            self.port.report("warn", f"({xy[0]:.2f}, {xy[1]:.2f}) failed "
+                             f"{self.rules.drop_after} times: dropped for good")
         self.blacklisted += 1
 
-    def _forget(self, robot: Robot) -> None:
+    def _forget(self, robot: Robot, keep_progress: bool = False) -> None:
         self._robots[robot].goal = None
-        self.progress.clear(robot)
+        if not keep_progress:
+            self.progress.clear(robot)

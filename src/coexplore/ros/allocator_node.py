@@ -9,6 +9,7 @@ its decisions into an ``coexplore/assignment`` message, markers and
 from __future__ import annotations
 
 import collections
+import math
 import os
 import threading
 from dataclasses import dataclass
@@ -21,18 +22,19 @@ import tf2_ros
 import yaml
 from actionlib_msgs.msg import GoalStatus
 from move_base_msgs.msg import MoveBaseAction
-from std_msgs.msg import Bool, Header
+from std_msgs.msg import Bool, Header, String
 from std_srvs.srv import Trigger, TriggerResponse
 from visualization_msgs.msg import MarkerArray
 
 from coexplore.allocation import (NO_FRONTIER, Decision, FrontierSet, GoalEvent, GoalOutcome,
-                                  PlannerRules, RobotObservation, Strategy, TeamPlanner,
-                                  get_strategy)
+                                  PlannerRules, RobotObservation, SHARED_RULES, Strategy,
+                                  TeamPlanner, get_strategy)
 from coexplore.msg import Assignment, FrontierArray
 from coexplore.ros.conversions import (FrontierArrayData, assignment_markers, assignment_message,
-                                       frontier_array_to_data, move_base_goal)
+                                       frontier_array_to_data, grid_of, move_base_goal,
+                                       numpy_grid_class)
 from coexplore.ros.naming import robot_frames, robot_scoped
-from coexplore.ros.node import read_bool, read_number, run_node
+from coexplore.ros.node import read_bool, read_int, read_number, run_node
 
 #: Goal states that blacklist the goal (the robot gets a new one at the next tick).
 FAILED_STATES = {GoalStatus.ABORTED: "ABORTED", GoalStatus.REJECTED: "REJECTED"}
@@ -52,11 +54,21 @@ class AllocatorParams:
     blacklist_radius: float = 0.5
     blacklist_timeout: float = 60.0
     robot_timeout: float = 5.0
+    switch_cost: float = 2.0
+    progress_across_goals: bool = True
+    drop_after: int = 3
+    gain_timeout: float = 300.0
+    map_topic: str = "map"
     robot_base_frame: str = "base_link"
     robot_base_frames: Tuple[str, ...] = ()
     move_base_action: str = "move_base"
     global_frame: str = ""
     autostart: bool = True
+
+    def rules(self) -> PlannerRules:
+        """The TeamPlanner's rules from these parameters."""
+        return PlannerRules(**{name: getattr(self, name) for name in SHARED_RULES},
+                            robot_timeout=self.robot_timeout)
 
 
 def strategy_from_params(name, spec) -> Strategy:
@@ -115,6 +127,13 @@ def _frame(name: str, default: str, allow_empty: bool) -> str:
     return value
 
 
+def _topic(name: str, default: str) -> str:
+    value = rospy.get_param("~" + name, default)
+    if not isinstance(value, str) or any(c.isspace() for c in value):
+        raise ValueError(f"~{name} must be a topic name (empty: none), got {value!r}")
+    return value
+
+
 def read_params() -> AllocatorParams:
     """Read and validate the private parameters; ``ValueError`` names the bad one."""
     strategy = strategy_from_params(rospy.get_param("~strategy", "coexplore"),
@@ -144,6 +163,11 @@ def read_params() -> AllocatorParams:
         blacklist_radius=read_number("~blacklist_radius", 0.5, minimum=0.0),
         blacklist_timeout=read_number("~blacklist_timeout", 60.0),
         robot_timeout=read_number("~robot_timeout", 5.0),
+        switch_cost=read_number("~switch_cost", 2.0, minimum=0.0),
+        progress_across_goals=read_bool("~progress_across_goals", True),
+        drop_after=read_int("~drop_after", 3, minimum=0),
+        gain_timeout=read_number("~gain_timeout", 300.0),
+        map_topic=_topic("map_topic", "map"),
         robot_base_frame=base_frame,
         robot_base_frames=frames,
         move_base_action=action,
@@ -213,6 +237,7 @@ class AllocatorNode:
         self.latest_serial = 0
         self.planned_serial = 0
         self._data: Optional[FrontierArrayData] = None   # the message being planned on
+        self.known_area: Optional[float] = None   # m² known in the latest ~map_topic grid
         self.planner = self.new_planner()
         #: running | paused | stopped (coexplore/start_exploration, pause_exploration, stop_exploration)
         self.state = "running" if self.params.autostart else "stopped"
@@ -226,6 +251,12 @@ class AllocatorNode:
                                           queue_size=1, latch=True)
         self.done_pub = rospy.Publisher("coexplore/exploration_done", Bool, queue_size=1,
                                         latch=True)
+        self.status_pub = rospy.Publisher("coexplore/exploration_status", String, queue_size=1,
+                                          latch=True)
+        self.map_sub = None
+        if self.params.map_topic.strip() and self.params.gain_timeout > 0:
+            self.map_sub = rospy.Subscriber(self.params.map_topic, numpy_grid_class(),
+                                            self.on_map, queue_size=1)
         for name in self.params.robots:
             self.robot(name)
         self.services = [rospy.Service("coexplore/start_exploration", Trigger, self.on_start),
@@ -243,12 +274,7 @@ class AllocatorNode:
                       else f"planning at {self.params.rate:g} Hz")
 
     def new_planner(self) -> TeamPlanner:
-        return TeamPlanner(self.strategy, self, PlannerRules(
-            goal_change_tolerance=self.params.goal_change_tolerance,
-            progress_timeout=self.params.progress_timeout,
-            blacklist_radius=self.params.blacklist_radius,
-            blacklist_timeout=self.params.blacklist_timeout,
-            robot_timeout=self.params.robot_timeout), seed=self.params.seed)
+        return TeamPlanner(self.strategy, self, self.params.rules(), seed=self.params.seed)
 
     # ---- start / pause / stop (std_srvs/Trigger, as nav2d's exploration services) ----------
 
@@ -287,6 +313,7 @@ class AllocatorNode:
                 self.generation += 1
                 self._goal_queue.clear()
                 if self.done_published:
+                    self.status_pub.publish(String(data="exploring"))
                     self.done_pub.publish(Bool(data=False))
                     self.done_published = False
             if self._data is not None:   # clear the assignment lines
@@ -339,6 +366,22 @@ class AllocatorNode:
                     return
             self.planned_serial = self.latest_serial
             self.publish(self.plan_safely(self.latest))
+
+    def on_map(self, msg) -> None:
+        """The known area of the team map, for the planner's ``~gain_timeout`` fail-safe."""
+        try:
+            grid = grid_of(msg)
+        except ValueError as exc:
+            rospy.logwarn_throttle_identical(
+                10.0, f"allocator_node: dropping malformed {self.params.map_topic}: {exc}")
+            return
+        resolution = float(msg.info.resolution)
+        if not (math.isfinite(resolution) and resolution > 0):
+            rospy.logwarn_throttle_identical(
+                10.0, f"allocator_node: dropping {self.params.map_topic} with resolution "
+                f"{resolution!r} (expected > 0)")
+            return
+        self.known_area = float(np.count_nonzero(grid >= 0)) * resolution * resolution
 
     def on_goal_done(self, name: str, goal_id: int, status: int, generation: int = 0) -> None:
         """actionlib done callback: only queue the event (no locks in actionlib's threads);
@@ -422,10 +465,9 @@ class AllocatorNode:
 
     # ---- planning ------------------------------------------------------------------------
 
-    @staticmethod
-    def frontier_set(data: FrontierArrayData) -> FrontierSet:
+    def frontier_set(self, data: FrontierArrayData) -> FrontierSet:
         return FrontierSet(data.goals, data.sizes, data.distances,
-                           {n: i for i, n in enumerate(data.robot_names)})
+                           {n: i for i, n in enumerate(data.robot_names)}, self.known_area)
 
     def plan_safely(self, data: FrontierArrayData) -> Assignment:
         try:
@@ -441,7 +483,9 @@ class AllocatorNode:
         self._data = data
         decision = self.planner.tick(self.robot_names(data), self.frontier_set(data),
                                      rospy.get_time())
-        if decision.done_changed:
+        if decision.done_changed:   # the status first: a recorder ends the run on done
+            self.status_pub.publish(String(data=f"{decision.outcome}: {decision.reason}"
+                                           if decision.done else "exploring"))
             self.done_pub.publish(Bool(data=decision.done))
             self.done_published = decision.done
         return self.finish(data, decision)

@@ -45,6 +45,7 @@ from move_base_msgs.msg import MoveBaseActionGoal
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Bool, String
 
+from coexplore.allocation import SHARED_RULES
 from coexplore.frontiers import min_size_cells
 from coexplore.msg import Assignment, FrontierArray, SimStats
 from coexplore.ros.allocator_node import strategy_from_params
@@ -58,8 +59,7 @@ from coexplore.sim.engine import COVERAGE_LEVELS, EpisodeResult, coverage_of, ex
 __all__ = ["RecorderNode", "History", "main"]
 
 #: allocator_node / frontier_node parameters that are also engine parameters (same names).
-ALLOCATOR_KEYS = ("goal_change_tolerance", "progress_timeout", "blacklist_radius",
-                  "blacklist_timeout")
+ALLOCATOR_KEYS = SHARED_RULES
 FRONTIER_KEYS = ("min_frontier_size", "distance_downsample")
 #: How long (wall s) after exploration_done to wait for the assignment of the deciding tick.
 DONE_GRACE = 2.0

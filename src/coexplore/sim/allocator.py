@@ -80,13 +80,28 @@ class TeamAllocator:
     def blacklisted(self) -> int:
         return self.planner.blacklisted
 
+    @property
+    def dropped(self) -> int:
+        """Places dropped for good (blacklisted ``drop_after`` times)."""
+        return self.planner.blacklist.dropped
+
+    @property
+    def outcome(self) -> Optional[str]:
+        """``completed`` or ``gave_up`` once exploration is done, else ``None``."""
+        return self.planner.outcome
+
+    @property
+    def reason(self) -> str:
+        return self.planner.reason
+
     def plan(self, sim, now: float, frontier_xy: np.ndarray, sizes: np.ndarray,
-             distances_m: np.ndarray) -> Optional[np.ndarray]:
+             distances_m: np.ndarray, known_area: Optional[float] = None) -> Optional[np.ndarray]:
         """One tick. ``sim``: the Simulator. ``frontier_xy`` (M, 2) map-frame goals, ``sizes``
-        (M,), ``distances_m`` (N, M) metres. Sends the goals and returns the (N,) frontier index
-        per robot (-1: none), or ``None`` when exploration is done."""
+        (M,), ``distances_m`` (N, M) metres, ``known_area`` the team map's known m². Sends the
+        goals and returns the (N,) frontier index per robot (-1: none), or ``None`` when
+        exploration is done."""
         self.port.sim = sim
         frontiers = FrontierSet(frontier_xy, sizes, distances_m,
-                                {i: i for i in range(self.n_robots)})
+                                {i: i for i in range(self.n_robots)}, known_area)
         decision = self.planner.tick(range(self.n_robots), frontiers, now)
         return None if decision.done else decision.frontier_indices

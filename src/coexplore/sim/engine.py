@@ -13,8 +13,10 @@ the ROS graph uses (README: Architecture):
 - every ``coverage_period`` (1 s) coverage is evaluated (for t_90/t_95/t_99), every
   ``sample_period`` (5 s) a series sample is recorded.
 
-The episode ends at the first tick with no reachable frontier (``t_complete``; as for
-``allocator_node``, frontiers that are all blacklisted count as none) or at ``max_time``. Within
+The episode ends when the team planner declares exploration done (``t_complete``; as for
+``allocator_node``: no reachable frontier, or every one left blacklisted / dropped for good, or
+no coverage gain for ``gain_timeout``; summary ``outcome`` and ``end_reason``) or at
+``max_time``. Within
 one step the order is: coverage, tick, sample, then the simulator step; so the tick at time t sees
 every scan taken up to t.
 
@@ -317,8 +319,15 @@ class Episode:
             # Reachable frontiers at the last tick: > 0 on completion means they were all
             # blacklisted (allocator_node's rule), so exploration ended with them open.
             "frontiers_left": int(stats.get("frontiers_left", 0)),
+            # How the run ended (TeamPlanner's Decision): completed (no frontier left), gave_up
+            # (frontiers left but all blacklisted or dropped for good, or no coverage gain for
+            # gain_timeout) or max_time; end_reason says why in one line.
+            "outcome": allocator.outcome if completed else "max_time",
+            "end_reason": allocator.reason if completed else
+            f"max_time ({p.max_time:g} s) reached",
             "goals_sent": allocator.goals_sent,
             "goals_blacklisted": allocator.blacklisted,
+            "frontiers_dropped": allocator.dropped,
             "goals_succeeded": int(sum(n.succeeded for n in navs)),
             "goals_aborted": int(sum(n.aborted for n in navs)),
             "plans": int(sum(n.plans for n in navs)),
@@ -350,7 +359,8 @@ class Episode:
         gx, gy = world.point_of(goal_cells[:, 0], goal_cells[:, 1])
         frontier_xy = np.column_stack([np.asarray(gx, dtype=float).reshape(-1),
                                        np.asarray(gy, dtype=float).reshape(-1)])
-        decision = allocator.plan(sim, sim.time, frontier_xy, sizes, dist_cells * res)
+        known_area = float(np.count_nonzero(sim.merged_map >= 0)) * res * res
+        decision = allocator.plan(sim, sim.time, frontier_xy, sizes, dist_cells * res, known_area)
         stats["frontiers_left"] = len(frontiers)   # at the end: the blacklisted ones (if any)
         return None if decision is None else len(frontiers)
 

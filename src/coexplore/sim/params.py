@@ -44,7 +44,9 @@ FIDELITY_PROFILES = ("stage", "ideal")
 #: sweep in docs/results/runs.csv, engine 5e553cb; test/python/test_v1_reproduction.py checks a
 #: sample). Every change of behaviour comes with a parameter whose v1 value is added here, so old
 #: databases stay comparable: ``coexplore run ... --param fidelity=ideal ...`` with these values.
-V1_BEHAVIOUR: Dict[str, Any] = {"fidelity": "ideal"}
+V1_BEHAVIOUR: Dict[str, Any] = {"fidelity": "ideal", "switch_cost": 0.0,
+                                 "progress_across_goals": False, "drop_after": 0,
+                                 "gain_timeout": 0.0}
 #: Bounds that keep a run finite: a sub-millisecond step makes an episode take hours of wall
 #: time per simulated second, and the ray caster allocates per beam (1e9 beams: ~24 GB).
 MIN_TIME_STEP = 1e-3
@@ -59,6 +61,7 @@ MAX_DURATION_S = 1e9         #: any time (s): periods, timeouts, max_time
 MAX_NOISE = 1e3              #: range noise (m) / actuation noise (fraction)
 MAX_DETOUR = 1e3             #: teammate_detour (a factor)
 MAX_DOWNSAMPLE = 1024        #: coarse wavefront blocks are at most this many cells wide
+MAX_DROP_AFTER = 1_000_000   #: blacklistings before a place is dropped for good
 #: The planner's step cost is 99 * max(inflated_cost_factor, 10) * max(unknown_cost_factor, 1)
 #: and must stay below its bucket queue of 8192 (include/coexplore/path_planner.h).
 MAX_PLANNER_COST_PRODUCT = (8192 - 99 - 1) // 99
@@ -68,11 +71,11 @@ MAX_FOOTPRINT_CELLS = 250
 _LENGTHS = ("robot_radius", "lidar_range_min", "lidar_range_max", "integration_distance",
             "goal_tolerance", "inflation_margin", "lookahead", "min_frontier_size",
             "goal_change_tolerance", "blacklist_radius", "start_jitter", "obstacle_range",
-            "teammate_margin", "yield_radius")
+            "teammate_margin", "yield_radius", "switch_cost")
 _DURATIONS = ("time_step", "planning_period", "sample_period", "coverage_period", "max_time",
               "scan_period", "replan_period", "stuck_timeout", "progress_timeout",
-              "blacklist_timeout", "integration_angle", "goal_yaw_tolerance", "start_yaw_jitter",
-              "yield_timeout")
+              "blacklist_timeout", "gain_timeout", "integration_angle", "goal_yaw_tolerance",
+              "start_yaw_jitter", "yield_timeout")
 
 
 @dataclass(frozen=True)
@@ -154,6 +157,13 @@ class SimParams:
     progress_timeout: float = 30.0      #: no 0.05 m closer for this long: goal blacklisted (<= 0 off)
     blacklist_radius: float = 0.5       #: frontiers within this of a blacklisted goal are skipped (m)
     blacklist_timeout: float = 60.0     #: blacklist entries expire after this (s; <= 0 never)
+    #: hysteresis (m): a robot pursuing a goal pays this much more for every other frontier
+    switch_cost: float = 2.0
+    #: the progress watch survives reassignments (a robot switching goals without getting
+    #: closer to any is caught); False: every new goal restarts it (v1)
+    progress_across_goals: bool = True
+    drop_after: int = 3                 #: the k-th blacklisting of a place drops it for good (0 never)
+    gain_timeout: float = 300.0         #: no coverage gain for this long: the run gives up (s; <= 0 off)
     # -- starts ----------------------------------------------------------------------------------
     start_jitter: float = 0.0          #: seeded uniform offset of each start within this radius (m)
     start_yaw_jitter: float = 0.0      #: seeded uniform yaw offset within +- this (rad)
@@ -223,12 +233,12 @@ class SimParams:
         non_negative = ("actuation_noise", "range_noise", "lidar_range_min", "integration_distance",
                         "integration_angle", "inflation_margin", "min_frontier_size",
                         "start_jitter", "start_yaw_jitter", "goal_change_tolerance",
-                        "blacklist_radius", "teammate_margin")
+                        "blacklist_radius", "teammate_margin", "switch_cost")
         for name in non_negative:
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
                 raise ValueError(f"parameter {name} must be a number >= 0, got {value!r}")
-        for name in ("progress_timeout", "blacklist_timeout"):
+        for name in ("progress_timeout", "blacklist_timeout", "gain_timeout"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
                 raise ValueError(f"parameter {name} must be a finite number (<= 0: off), got {value!r}")
@@ -257,7 +267,11 @@ class SimParams:
                 or self.unknown_cost_factor < 0:
             raise ValueError("parameter unknown_cost_factor must be an integer >= 0 (0: unknown is "
                              f"impassable), got {self.unknown_cost_factor!r}")
-        for name in ("integrate_when_blocked", "integrate_at_goal"):
+        if isinstance(self.drop_after, bool) or not isinstance(self.drop_after, int) or \
+                not 0 <= self.drop_after <= MAX_DROP_AFTER:
+            raise ValueError(f"parameter drop_after must be an integer in 0..{MAX_DROP_AFTER} (0: "
+                             f"never), got {self.drop_after!r}")
+        for name in ("integrate_when_blocked", "integrate_at_goal", "progress_across_goals"):
             if not isinstance(getattr(self, name), bool):
                 raise ValueError(f"parameter {name} must be true or false, got "
                                  f"{getattr(self, name)!r}")
