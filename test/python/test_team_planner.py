@@ -305,3 +305,211 @@ def test_rules_from_sim_params_take_the_allocator_fields():
     from coexplore.sim.params import SimParams
     rules = PlannerRules.from_mapping(SimParams(progress_timeout=7.0).as_dict())
     assert rules.progress_timeout == 7.0 and rules.goal_change_tolerance == 0.5
+
+
+# --- issue 16: no oscillation, an end that comes ----------------------------------------------
+V1 = dict(switch_cost=0.0, progress_across_goals=False, drop_after=0, gain_timeout=0.0)
+
+
+def test_v1_rules_are_the_sim_params_v1_behaviour():
+    from coexplore.sim.params import V1_BEHAVIOUR
+    assert {k: V1_BEHAVIOUR[k] for k in V1} == V1
+
+
+def scene(goals, rows, robots=("a",), known_area=None):
+    """Frontier data with the distances given (metres per robot row)."""
+    D = np.array(rows, dtype=float).reshape(len(robots), len(goals))
+    return FrontierSet(np.array(goals, dtype=float).reshape(-1, 2), np.full(len(goals), 10.0), D,
+                       {r: i for i, r in enumerate(robots)}, known_area)
+
+
+@pytest.mark.parametrize("cost, switches", [(0.0, True), (2.0, False)])
+def test_switch_cost_keeps_a_robot_on_its_goal_unless_clearly_better(cost, switches):
+    robots = {"a": (0.0, 0.0)}
+    port = ScriptedPort(robots)
+    p = planner(port, switch_cost=cost)
+    goals = [(5.0, 0.0), (0.0, 4.0)]
+    p.tick(["a"], scene(goals, [5.0, 6.0]), 0.0)
+    assert port.last_goal("a")[2:4] == (5.0, 0.0)
+    p.tick(["a"], scene(goals, [5.0, 4.0]), 2.0)        # B 1 m nearer: not clearly better
+    assert (port.last_goal("a")[2:4] == (0.0, 4.0)) == switches
+    p.tick(["a"], scene(goals, [5.0, 2.5]), 4.0)        # B 2.5 m nearer: worth the switch
+    assert port.last_goal("a")[2:4] == (0.0, 4.0)
+
+
+def test_switch_cost_applies_only_while_the_goal_is_pursued():
+    robots = {"a": (0.0, 0.0)}
+    port = ScriptedPort(robots)
+    p = planner(port, switch_cost=2.0)
+    goals = [(5.0, 0.0), (0.0, 4.0)]
+    p.tick(["a"], scene(goals, [5.0, 6.0]), 0.0)
+    port.finish("a", GoalOutcome.SUCCEEDED)             # reached: nothing to stick to
+    p.tick(["a"], scene(goals, [5.0, 4.0]), 2.0)
+    assert port.last_goal("a")[2:4] == (0.0, 4.0)
+
+
+def tenfold_detour(p, port, ticks):
+    """Two frontiers whose wavefront ("free-space") and drivable path distances differ tenfold:
+    A is 3.6 m away through a crack the robot cannot pass, its path is 41 m. The robot heads
+    for whichever goal it has along a path that leaves the crack behind, so the distance to its
+    goal never shrinks for long; the planner flips it between A and B (nearest, no hysteresis).
+    Returns the goals sent, in order."""
+    A, B = (3.6, 0.0), (-6.0, 0.0)
+    x = 0.0
+    for k in range(ticks):
+        t = 2.0 * k
+        goal = p.goal_of("a")
+        if goal is not None:   # drive 0.9 m per tick away from the crack, then back
+            x += 0.9 if goal[0] < 0 else -0.9
+        port.xy["a"] = np.array([x, 0.0])
+        port.keep_fresh(t)
+        d_a = abs(3.6 - x) + 0.0            # through the crack
+        d_b = abs(-6.0 - x) + 3.0           # around a pillar
+        p.tick(["a"], scene([A, B], [d_a, d_b]), t)
+    return [s[2:4] for s in port.sent]
+
+
+def test_tenfold_fixture_oscillates_for_ever_under_v1_rules():
+    port = ScriptedPort({"a": (0.0, 0.0)})
+    p = planner(port, **V1, progress_timeout=30.0)
+    sent = tenfold_detour(p, port, 300)                  # 10 minutes
+    switches = sum(1 for g, h in zip(sent, sent[1:]) if g != h)
+    assert switches > 50 and p.blacklisted == 0          # every new goal reset the watch
+
+
+def test_tenfold_fixture_no_progress_across_reassignments_is_caught():
+    port = ScriptedPort({"a": (0.0, 0.0)})
+    p = planner(port, switch_cost=0.0, progress_across_goals=True, progress_timeout=30.0)
+    tenfold_detour(p, port, 40)                          # 80 s
+    assert p.blacklisted >= 1
+    assert any("made no progress towards its goals" in m for _, m in port.reports)
+
+
+def test_tenfold_fixture_no_oscillation_with_the_default_rules():
+    """Defaults (switch_cost 2 m, progress across goals, drop_after 3): a handful of switches
+    instead of one per tick, then both frontiers are dropped for good and exploration ends."""
+    port = ScriptedPort({"a": (0.0, 0.0)})
+    p = planner(port, progress_timeout=30.0)
+    sent = tenfold_detour(p, port, 300)
+    switches = sum(1 for g, h in zip(sent, sent[1:]) if g != h)
+    assert switches <= 20, sent                          # v1: 297 in the same 10 minutes
+    assert p.done and p.outcome == "gave_up" and p.blacklist.dropped == 2, p.reason
+
+
+def test_progress_idle_time_does_not_count_across_goals():
+    """A robot that waited without a goal longer than progress_timeout is not blacklisted for
+    taking a tick to get going on its next goal."""
+    robots = {"a": (0.0, 0.0)}
+    port = ScriptedPort(robots)
+    p = planner(port, progress_timeout=5.0, blacklist_timeout=12.0)
+    p.tick(["a"], scene([(4.0, 0.0)], [4.0]), 0.0)
+    port.keep_fresh(2.0)
+    p.tick(["a"], scene([(4.0, 0.0)], [4.0]), 2.0)       # watched: the streak starts at 2 s
+    port.finish("a", GoalOutcome.FAILED, "ABORTED")
+    for t in (4.0, 6.0, 8.0, 10.0, 12.0, 14.0):          # blacklisted: nothing to do
+        port.keep_fresh(t)
+        assert list(p.tick(["a"], scene([(4.0, 0.0)], [4.0]), t).frontier_indices) == [-1]
+    x = 0.0
+    for t in (16.0, 18.0, 20.0, 22.0, 24.0):            # the entry expired: the goal again
+        port.keep_fresh(t)
+        port.xy["a"] = np.array([x, 0.0])
+        p.tick(["a"], scene([(4.0, 0.0)], [4.0 - x]), t)
+        if t >= 18.0:
+            x += 0.5                                     # under way after one tick
+    assert p.blacklisted == 1 and len(port.sent) == 2
+
+
+def always_aborting(drop_after, ticks=200, timeout=10.0):
+    """One frontier whose every goal comes back ABORTED (a goal the navigation cannot reach)."""
+    port = ScriptedPort({"a": (0.0, 0.0)})
+    p = planner(port, drop_after=drop_after, blacklist_timeout=timeout)
+    done_at = None
+    for k in range(ticks):
+        t = 2.0 * k
+        port.keep_fresh(t)
+        if p.pending_goal_id("a") is not None:
+            port.finish("a", GoalOutcome.FAILED, "ABORTED")
+        d = p.tick(["a"], scene([(3.0, 1.0)], [3.5]), t)
+        if d.done:
+            done_at = t
+            break
+    return p, port, d, done_at
+
+
+def test_a_frontier_that_always_aborts_is_dropped_for_good_and_exploration_ends():
+    p, port, d, done_at = always_aborting(drop_after=3)
+    assert d.done and d.outcome == "gave_up" and "dropped for good" in d.reason
+    assert p.blacklisted == 3 and p.blacklist.dropped == 1 and len(port.sent) == 3
+    assert 20.0 <= done_at <= 30.0          # two waits of blacklist_timeout (10 s) for retries
+    assert any("failed 3 times: dropped for good" in m for _, m in port.reports)
+
+
+def test_v1_ends_at_the_first_blacklisting_of_the_last_frontier():
+    p, port, d, done_at = always_aborting(drop_after=0)
+    assert d.done and d.outcome == "gave_up" and "all blacklisted" in d.reason
+    assert p.blacklisted == 1 and done_at == 2.0
+
+
+def test_a_dropped_place_is_never_assigned_again():
+    robots = {"a": (0.0, 0.0)}
+    port = ScriptedPort(robots)
+    p = planner(port, drop_after=2, blacklist_timeout=4.0, progress_timeout=0.0)
+    bad, good = (3.0, 0.0), (0.0, 20.0)
+    picks = []
+    for k in range(60):
+        t = 2.0 * k
+        port.keep_fresh(t)
+        if p.pending_goal_id("a") is not None and tuple(p.goal_of("a")) == bad:
+            port.finish("a", GoalOutcome.FAILED, "ABORTED")
+        d = p.tick(["a"], scene([bad, (3.1, 0.1), good], [3.0, 3.1, 20.0]), t)
+        picks.append(int(d.frontier_indices[0]))
+    assert p.blacklist.dropped == 1
+    assert set(picks[-30:]) == {2}          # only the good frontier is left to it
+
+
+def test_blacklist_drop_after_counts_per_place():
+    from coexplore.allocation.blacklist import Blacklist
+    b = Blacklist(radius=0.5, timeout=10.0, drop_after=2)
+    assert not b.add((0.0, 0.0), 0.0)
+    assert not b.add((5.0, 0.0), 0.0)       # another place
+    assert b.add((0.3, 0.0), 1.0)           # the same place a second time: dropped
+    assert b.contains((0.0, 0.1), 1e6) and not b.contains((5.0, 0.0), 1e6)
+    assert b.dropped == 1
+    with pytest.raises(ValueError, match="drop_after"):
+        Blacklist(0.5, 1.0, drop_after=-1)
+
+
+def test_no_coverage_gain_for_the_timeout_gives_up_and_a_gain_resumes():
+    robots = {"a": (0.0, 0.0)}
+    port = ScriptedPort(robots)
+    p = planner(port, gain_timeout=20.0, progress_timeout=0.0)
+    goals = [(5.0, 0.0)]
+    d = None
+    for k in range(12):                     # 0..22 s: the known area creeps by 0.5 m² a tick
+        t = 2.0 * k
+        port.keep_fresh(t)
+        d = p.tick(["a"], scene(goals, [5.0], known_area=100.0 + 0.5 * (k % 2)), t)
+    assert d.done and d.outcome == "gave_up" and d.reason == "no coverage gain for 20 s"
+    assert "a" in port.cancelled
+    port.keep_fresh(24.0)
+    d = p.tick(["a"], scene(goals, [5.0], known_area=100.4), 24.0)
+    assert d.done and not d.done_changed    # open frontiers alone do not resume it
+    port.keep_fresh(26.0)
+    d = p.tick(["a"], scene(goals, [5.0], known_area=102.0), 26.0)
+    assert not d.done and d.done_changed and list(d.frontier_indices) == [0]
+
+
+def test_gain_timeout_needs_the_known_area():
+    robots = {"a": (0.0, 0.0)}
+    port = ScriptedPort(robots)
+    p = planner(port, gain_timeout=1.0, progress_timeout=0.0)
+    for k in range(20):
+        port.keep_fresh(2.0 * k)
+        assert not p.tick(["a"], scene([(5.0, 0.0)], [5.0]), 2.0 * k).done
+
+
+def test_a_run_without_frontiers_is_completed():
+    robots = {"a": (0.0, 0.0)}
+    p = planner(ScriptedPort(robots), require_frontiers_seen=False)
+    d = p.tick(["a"], scene([], np.zeros((1, 0))), 0.0)
+    assert d.done and d.outcome == "completed" and d.reason == "no frontier left"

@@ -384,7 +384,7 @@ class TeamPlanner:
                                          self.rules.goal_change_tolerance)
             if self.progress.watch(robot, state.goal.xy, distance, now):
                 goal = state.goal.xy
-                whose = "its goals, lastly" if self.rules.progress_across_goals else ""
+                whose = "its goals, lastly " if self.rules.progress_across_goals else ""
                 self.port.report("warn", f"{robot} made no progress towards {whose}"
                                  f"({goal[0]:.2f}, {goal[1]:.2f}) for "
                                  f"{self.rules.progress_timeout:g} s; blacklisted")
