@@ -170,6 +170,12 @@ def allocator_params(monkeypatch):
     # '' made every tf lookup fail (robot_0/), so every robot was left out for ever
     ({"robot_base_frame": ""}, "~robot_base_frame must be a non-empty frame name, got ''"),
     ({"global_frame": ["a"]}, r"~global_frame must be a frame name, got \['a'\]"),
+    ({"switch_cost": -1.0}, r"~switch_cost must be >= 0.0, got -1.0"),
+    ({"drop_after": 1.5}, r"~drop_after must be an integer >= 0, got 1.5"),
+    ({"drop_after": -2}, r"~drop_after must be an integer >= 0, got -2"),
+    ({"progress_across_goals": "maybe"}, "~progress_across_goals must be true or false"),
+    ({"gain_timeout": float("nan")}, "~gain_timeout must be a finite number, got nan"),
+    ({"map_topic": "a map"}, "~map_topic must be a topic name"),
 ])
 def test_allocator_node_rejects_bad_parameters(allocator_params, values, message):
     with pytest.raises(ValueError, match=message):
@@ -183,6 +189,8 @@ def test_allocator_node_accepts_what_launch_files_pass(allocator_params):
     params = allocator_params({"robots": 3, "global_frame": "", "robot_base_frame": "base"})
     assert params.robots == ("robot_0", "robot_1", "robot_2")
     assert (params.global_frame, params.robot_base_frame) == ("", "base")
+    rules = allocator_params({"drop_after": 2.0, "switch_cost": 0, "gain_timeout": -1}).rules()
+    assert (rules.drop_after, rules.switch_cost, rules.gain_timeout) == (2, 0.0, -1.0)
 
 
 def test_world_origin_far_beyond_float_precision_is_rejected(tmp_path):

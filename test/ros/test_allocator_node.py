@@ -6,7 +6,10 @@ The phases run in order against one allocator (the blacklist carries over):
      FrontierArray is dropped;
   b) a goal that comes back ABORTED is blacklisted and never assigned again;
   c) a robot whose tf stops is dropped and its frontier goes to the other robot; it rejoins;
-  d) a FrontierArray without frontiers -> goals cancelled, exploration_done (latched) true.
+  d) a FrontierArray without frontiers -> goals cancelled, exploration_done (latched) true,
+     exploration_status "completed: no frontier left";
+  e) a map that stops growing -> after ~gain_timeout "gave_up: no coverage gain", a map that
+     grows again -> exploring.
 
 Scene (metres): robot_0 at (0, 0), robot_1 at (0.5, 0.5); F0 goal (3, 0) 50 cells,
 F1 goal (0, 3) 100 cells, F2 goal (-3, 0) 100 cells (aborted by fake_move_base).
@@ -118,6 +121,33 @@ class AllocatorNodeTest(unittest.TestCase):
         # latched: a late subscriber still gets it
         from std_msgs.msg import Bool
         self.assertTrue(rospy.wait_for_message("coexplore/exploration_done", Bool, 5).data)
+        from std_msgs.msg import String
+        self.assertEqual(rospy.wait_for_message("coexplore/exploration_status", String, 5).data,
+                         "completed: no frontier left")
+
+    def test_e_no_coverage_gain_gives_up_and_a_gain_resumes(self):
+        from nav_msgs.msg import OccupancyGrid
+        from std_msgs.msg import String
+        h = self.h
+        statuses = []
+        rospy.Subscriber("coexplore/exploration_status", String,
+                         lambda msg: statuses.append(msg.data))
+        map_pub = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
+        grid = OccupancyGrid()
+        grid.header.frame_id = "map"
+        grid.info.resolution, grid.info.width, grid.info.height = 0.1, 100, 100
+        grid.data = [0] * 2000 + [-1] * 8000            # 20 m² known
+        map_pub.publish(grid)
+        h.set_scene(*TWO)                                 # frontiers again: resumed
+        self.assertTrue(h.wait_for(lambda: "exploring" in statuses, 10), statuses)
+        # the known area stays at 20 m²: after gain_timeout (3 s) the team gives up
+        self.assertTrue(h.wait_for(lambda: "gave_up: no coverage gain for 3 s" in statuses, 15),
+                        statuses)
+        self.assertTrue(h.done[-1])
+        grid.data = [0] * 4000 + [-1] * 6000            # 40 m²: it grows again
+        map_pub.publish(grid)
+        self.assertTrue(h.wait_for(lambda: statuses[-1] == "exploring" and not h.done[-1], 10),
+                        statuses)
 
 
 if __name__ == "__main__":

@@ -189,6 +189,7 @@ class RecorderNode:
         self.done_wall: Optional[float] = None
         self.wall_start: Optional[float] = None
         self.finished = False
+        self.status = ""   # the latest coexplore/exploration_status
 
         self.metrics_pub = rospy.Publisher("coexplore/metrics", String, queue_size=10, latch=True)
         self.subs = [
@@ -202,6 +203,8 @@ class RecorderNode:
                              queue_size=100),
             rospy.Subscriber("coexplore/exploration_done", Bool, self.on_done, queue_size=10),
             rospy.Subscriber("coexplore/sim_stats", SimStats, self.on_sim_stats, queue_size=100),
+            rospy.Subscriber("coexplore/exploration_status", String, self.on_status,
+                             queue_size=10),
         ]
         grid_class = numpy_grid_class()
         self.subs += [rospy.Subscriber(f"{name}/map", grid_class,
@@ -308,6 +311,11 @@ class RecorderNode:
                 self.done_wall = time.monotonic()
             elif not msg.data:
                 self.done_wall = None
+
+    def on_status(self, msg: String) -> None:
+        """allocator_node's ``<outcome>: <reason>`` (or ``exploring``), for the summary."""
+        with self.lock:
+            self.status = str(msg.data)
 
     # ---- the end ------------------------------------------------------------------------------
 
@@ -419,6 +427,7 @@ class RecorderNode:
             "n_ticks": sum(1 for s, _, _ in self.assignments if s <= end_ns),
             "goals_sent": sum(1 for g in self.goals if g[0] <= end_ns),
             **self.interaction_at(end_ns),
+            **self.ending(completed),
             "driver": "ros",
             "lockstep": self.lockstep,
             "realtime_factor": self.realtime_factor,
@@ -434,6 +443,15 @@ class RecorderNode:
         robot_steps, near_steps, blocks = stats
         return {"proximity_fraction": near_steps / robot_steps if robot_steps else 0.0,
                 "robot_blocks": blocks}
+
+    def ending(self, completed: bool) -> Dict[str, str]:
+        """``outcome`` and ``end_reason`` as the engine records them."""
+        if not completed:
+            return {"outcome": "max_time", "end_reason": f"max_time ({self.max_time:g} s) reached"}
+        outcome, _, reason = self.status.partition(": ")
+        if outcome not in ("completed", "gave_up"):
+            return {"outcome": "completed", "end_reason": "exploration_done (no status received)"}
+        return {"outcome": outcome, "end_reason": reason}
 
     def reached_by(self, level: float, end_ns: int) -> Optional[float]:
         t = self.reached[level]
