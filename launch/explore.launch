@@ -34,5 +34,6 @@
     <param name="robot_base_frame" value="$(arg robot_base_frame)"/>
     <param name="move_base_action" value="$(arg move_base_action)"/>
     <param name="autostart" value="$(arg autostart)"/>
+    <param name="map_topic" value="$(arg map_topic)"/>   <!-- gain_timeout's fail-safe -->
   </node>
 </launch>
