@@ -101,7 +101,7 @@ install(FILES ${COEXPLORE_CHECKOUT}/package.xml DESTINATION ${CATKIN_PACKAGE_SHA
 # catkin_lint cannot follow the copies, so it reports scripts/* as executable but not installed;
 # bench/*.py are developer tools run from the checkout (bench/README.md).
 #catkin_lint: ignore uninstalled_script
-set(COEXPLORE_NODE_SCRIPTS allocator_node map_merge_node recorder_node rviz_node sim_node coexplore)
+set(COEXPLORE_NODE_SCRIPTS allocator_node map_merge_node recorder_node rviz_node sim_node world_frames coexplore)
 set(COEXPLORE_SCRIPT_DIR ${CMAKE_CURRENT_BINARY_DIR}/coexplore_scripts)
 foreach(script ${COEXPLORE_NODE_SCRIPTS})
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/${script})
@@ -115,6 +115,7 @@ catkin_install_python(PROGRAMS
   ${COEXPLORE_SCRIPT_DIR}/recorder_node
   ${COEXPLORE_SCRIPT_DIR}/rviz_node
   ${COEXPLORE_SCRIPT_DIR}/sim_node
+  ${COEXPLORE_SCRIPT_DIR}/world_frames
   ${COEXPLORE_SCRIPT_DIR}/coexplore
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 catkin_install_python(PROGRAMS ${COEXPLORE_SCRIPT_DIR}/coexplore
@@ -138,5 +139,11 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
 
   find_package(roslaunch REQUIRED)
-  roslaunch_add_file_check(launch USE_TEST_DEPENDENCIES)
+  # example_real_team.launch starts packages Debian 12 does not have (slam_toolbox, move_base,
+  # multirobot_map_merge) by default: checked with the coexplore stand-ins its rostest uses.
+  foreach(launch_file explore.launch frontier_node.launch sim.launch)
+    roslaunch_add_file_check(launch/${launch_file} USE_TEST_DEPENDENCIES)
+  endforeach()
+  roslaunch_add_file_check(launch/example_real_team.launch USE_TEST_DEPENDENCIES
+    slam:=false move_base:=false map_merge:=coexplore)
 endif()
