@@ -16,8 +16,7 @@ from std_msgs.msg import Bool
 from std_srvs.srv import Trigger
 
 from coexplore.msg import Assignment, FrontierArray
-from test_frontier_node import load_fixture, to_msg
-from test_frontier_node_naming import transform
+from test_frontier_node import load_fixture, to_msg, transform
 
 
 class ExploreSingleRobotTest(unittest.TestCase):

@@ -41,14 +41,19 @@ def to_msg(grid, stamp, data_override=None, resolution=RES):
     return m
 
 
-def robot_transform(name, x, y):
+def transform(child, x, y):
+    """map -> ``child`` at (x, y), stamped now."""
     t = TransformStamped()
     t.header.frame_id = "map"
     t.header.stamp = rospy.Time.now()
-    t.child_frame_id = name + "/base_link"
+    t.child_frame_id = child
     t.transform.translation.x, t.transform.translation.y = x, y
     t.transform.rotation.w = 1.0
     return t
+
+
+def robot_transform(name, x, y):
+    return transform(name + "/base_link", x, y)
 
 
 class FrontierNodeTest(unittest.TestCase):

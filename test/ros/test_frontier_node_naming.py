@@ -11,21 +11,10 @@ import unittest
 import rospy
 import rostest
 import tf2_ros
-from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import OccupancyGrid
 
 from coexplore.msg import FrontierArray
-from test_frontier_node import load_fixture, to_msg
-
-
-def transform(child, x, y):
-    t = TransformStamped()
-    t.header.frame_id = "map"
-    t.header.stamp = rospy.Time.now()
-    t.child_frame_id = child
-    t.transform.translation.x, t.transform.translation.y = x, y
-    t.transform.rotation.w = 1.0
-    return t
+from test_frontier_node import load_fixture, to_msg, transform
 
 
 class FrontierNodeNamingTest(unittest.TestCase):
