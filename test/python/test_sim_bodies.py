@@ -193,3 +193,29 @@ def test_start_jitter_keeps_solid_robots_apart():
         poses = start_poses(world, 6, seed, params, base)
         Simulator(world, poses, params)                      # raises if two discs overlap
         assert poses != base
+
+
+@pytest.mark.parametrize("fidelity", ["stage", "ideal"])
+def test_teammates_appear_in_each_others_lidar_in_stage_only(fidelity):
+    sim, _ = _two_robots(fidelity, 1.0)
+    centre = FAST["lidar_beams"] // 2                   # the beam straight ahead
+    ahead = sim.scan(0)[centre]
+    behind = sim.scan(1)[0], sim.scan(1)[-1]            # robot 1 faces away from robot 0
+    if fidelity == "stage":
+        assert ahead == pytest.approx(1.0 - RADIUS, abs=1e-9)   # robot 1's disc, exactly
+    else:
+        assert ahead == pytest.approx(3.9 - 1.0, abs=1e-9)      # the room's wall at x = 3.9 m
+    assert min(behind) > 0.5                            # its own lidar does not see robot 0 there
+    sim.kill(1)                                         # a dead robot is still seen
+    sim.step()
+    assert (sim.scan(0)[centre] == pytest.approx(1.0 - RADIUS, abs=1e-9)) == (fidelity == "stage")
+
+
+def test_a_teammate_seen_is_mapped_then_cleared_once_it_has_gone():
+    sim, _ = _two_robots("stage", 1.0, scan_integration="every_scan")
+    cell = sim.frame.cell(2.0 - RADIUS + 0.01, 1.5)    # where robot 0's beam hits robot 1
+    sim.step(0.5)
+    assert sim.robot_map(0)[cell] == 100
+    sim.set_cmd_vel(1, (0.0, 0.4, 0.0))                 # robot 1 drives out of the beam
+    sim.step(3.0)
+    assert sim.robot_map(0)[cell] == 0                  # the log-odds map cleared it

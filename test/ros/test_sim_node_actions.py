@@ -8,7 +8,9 @@
 - robot_i/map has the world's geometry; tf map -> robot_0/base_link matches robot_0/odom;
 - /map is the cell-wise max of the robot maps of its stamp, and map_merge_node rejects (and
   survives) a map of another size from a third robot;
-- robot_1/kill stops and silences robot_1 (no more odom), a second kill reports failure.
+- robot_1/kill stops and silences robot_1 (no more odom), a second kill reports failure;
+- (first, before anything moves) robot_1/base_scan sees robot_0's disc straight ahead
+  (fidelity stage: robots appear in each other's lidar).
 Tests run in name order (unittest); the kill comes last.
 """
 import math
@@ -25,6 +27,7 @@ from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import Twist
 from move_base_msgs.msg import MoveBaseAction
 from nav_msgs.msg import Odometry
+from sensor_msgs.msg import LaserScan
 from rospy.numpy_msg import numpy_msg
 from nav_msgs.msg import OccupancyGrid
 from std_srvs.srv import Trigger
@@ -84,6 +87,13 @@ class SimNodeActionsTest(unittest.TestCase):
     def send(self, x, y, frame="map", feedback=None):
         goal = move_base_goal(frame, rospy.Time.now(), x, y, 0.0)
         self.client.send_goal(goal, feedback_cb=feedback)
+
+    def test_0_teammates_appear_in_base_scan(self):
+        # robot_1 starts at (9.5, 8.5) facing +x, robot_0 1 m ahead at (10.5, 8.5): the middle
+        # beam ends on robot_0's disc, 1 m - 0.18 m away (the maze's wall there is farther).
+        scan = rospy.wait_for_message("robot_1/base_scan", LaserScan, timeout=30)
+        ahead = scan.ranges[len(scan.ranges) // 2]
+        self.assertAlmostEqual(ahead, 1.0 - self.episode.params.robot_radius, places=4)
 
     def test_1_goal_is_reached_with_feedback(self):
         self.assertTrue(self.episode.world.is_free_point(*GOAL))

@@ -106,7 +106,7 @@ class Simulator:
         grid = np.ascontiguousarray(world.grid, dtype=np.int8)
         #: Robots are bodies (block each other, appear in each other's lidar).
         self.solid_robots = p.fidelity == "stage"
-        self.robots_visible = False
+        self.robots_visible = self.solid_robots   #: other robots appear in the lidar
         self.caster = _core.RayCaster(grid, res, 0.0, 0.0, p.lidar_beams, p.lidar_fov,
                                       p.lidar_range_min, p.lidar_range_max,
                                       edge_is_wall=True)
