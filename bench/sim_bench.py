@@ -131,20 +131,20 @@ def bench_engine(seeds: int, repeats: int) -> None:
 
 
 def _wander(fidelity: str, seed: int, sim_time: float) -> float:
-    """Wall seconds of ``sim_time`` of 5 robots on office under seeded random cmd_vel (changed
-    every second), no planner: the simulator's own cost."""
+    """CPU seconds of ``sim_time`` of 5 robots on office under seeded random cmd_vel (changed
+    every second), no planner: the simulator's own cost (CPU time: the machine is shared)."""
     from coexplore.sim import SimParams
     from coexplore.sim.simulator import Simulator
     world = load_world("office")
     sim = Simulator(world, world.starts[:5], SimParams(fidelity=fidelity), noise_seed=seed)
     rng = np.random.default_rng(seed)
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     for _ in range(int(round(sim_time))):
         for i in range(5):
             sim.set_cmd_vel(i, (float(rng.uniform(-0.2, 0.45)), float(rng.uniform(-0.2, 0.2)),
                                 float(rng.uniform(-0.5, 0.5))))
         sim.step(1.0)
-    return time.perf_counter() - t0
+    return time.process_time() - t0
 
 
 def bench_fidelity(seeds: int, repeats: int) -> None:
@@ -156,23 +156,25 @@ def bench_fidelity(seeds: int, repeats: int) -> None:
                 walls[fidelity].append(_wander(fidelity, seed, 60.0))
     sim_ratio = float(np.median(walls["stage"]) / np.median(walls["ideal"]))
     print(f"(a) simulator alone, 60 s sim: ideal {np.median(walls['ideal']):.3f} s, stage "
-          f"{np.median(walls['stage']):.3f} s wall (medians of {len(walls['stage'])}) = "
+          f"{np.median(walls['stage']):.3f} s CPU (medians of {len(walls['stage'])}) = "
           f"{sim_ratio:.2f}x (target <= 1.5x: {'ok' if sim_ratio <= 1.5 else 'MISSED'})")
     per_sim = {"ideal": [], "stage": []}
     for seed in range(seeds):
         for _ in range(repeats):
             for fidelity in ("ideal", "stage"):
+                cpu0 = time.process_time()
                 s = Episode("office", "coexplore", 5, seed, start_jitter=0.3,
                             fidelity=fidelity).run().summary()
-                per_sim[fidelity].append(s["wall_time"] / s["sim_time"])
+                per_sim[fidelity].append((time.process_time() - cpu0) / s["sim_time"])
                 last = s
             print(f"seed {seed}: stage {last['sim_time']:.0f} s sim, completed "
                   f"{last['completed']}, coverage {last['final_coverage']:.3f}, proximity "
                   f"{last['proximity_fraction']:.2f}, {last['robot_blocks']} robot blocks")
     ep_ratio = float(np.median(per_sim["stage"]) / np.median(per_sim["ideal"]))
     print(f"(b) episodes: ideal {1 / np.median(per_sim['ideal']):.0f}x, stage "
-          f"{1 / np.median(per_sim['stage']):.0f}x real time = stage costs {ep_ratio:.2f}x ideal "
-          f"per sim second (target <= 1.5x: {'ok' if ep_ratio <= 1.5 else 'MISSED'})")
+          f"{1 / np.median(per_sim['stage']):.0f}x real time per CPU second = stage costs "
+          f"{ep_ratio:.2f}x ideal per sim second (target <= 1.5x: "
+          f"{'ok' if ep_ratio <= 1.5 else 'MISSED'})")
     world = load_world("office")
     caster = _core.RayCaster(world.grid, world.resolution, edge_is_wall=True)
     checker = _core.FootprintChecker(world.grid, world.resolution)
@@ -191,14 +193,14 @@ def bench_fidelity(seeds: int, repeats: int) -> None:
         poses = [(*points[k % n], float(rng.uniform(-math.pi, math.pi))) for k in range(200)]
         times = {"grid": [], "bodies": []}
         for _ in range(5):
-            t0 = time.perf_counter()
+            t0 = time.process_time()
             for pose in poses:
                 caster.scan(*pose)
-            times["grid"].append((time.perf_counter() - t0) / len(poses) * 1e3)
-            t0 = time.perf_counter()
+            times["grid"].append((time.process_time() - t0) / len(poses) * 1e3)
+            t0 = time.process_time()
             for k, pose in enumerate(poses):
                 caster.scan(*pose, bodies, k % n)
-            times["bodies"].append((time.perf_counter() - t0) / len(poses) * 1e3)
+            times["bodies"].append((time.process_time() - t0) / len(poses) * 1e3)
         g, b = float(np.median(times["grid"])), float(np.median(times["bodies"]))
         print(f"(c) scan from a robot among {n}: grid only {g:.3f} ms, with the other robots' "
               f"discs {b:.3f} ms ({b / g:.2f}x)")
@@ -225,13 +227,17 @@ def big_child(sim_time: float) -> None:
     episode = Episode(world, "coexplore", BIG_ROBOTS, 0, starts=starts, max_time=sim_time,
                       map_mode="shared", distance_downsample=4)
     setup = time.perf_counter() - t0
+    cpu0 = time.process_time()
     s = episode.run().summary()
+    cpu = time.process_time() - cpu0
     assert s["params"]["fidelity"] == "stage"
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     print(json.dumps({"setup_s": setup, "sim_time": s["sim_time"], "wall_time": s["wall_time"],
                       "coverage": s["final_coverage"], "completed": s["completed"],
                       "cycle_ms_p50": s["cycle_ms_p50"], "cycle_ms_p95": s["cycle_ms_p95"],
-                      "plans": s["plans"], "peak_mb": peak_mb}))
+                      "plans": s["plans"], "peak_mb": peak_mb, "cpu_s": cpu,
+                      "proximity_fraction": s["proximity_fraction"],
+                      "robot_blocks": s["robot_blocks"]}))
 
 
 def bench_big(sim_time: float) -> None:
@@ -244,8 +250,13 @@ def bench_big(sim_time: float) -> None:
         return
     r = json.loads(proc.stdout.strip().splitlines()[-1])
     factor = r["sim_time"] / r["wall_time"]
+    # On a shared machine the wall clock counts other jobs too; the run's own CPU time is what
+    # one quiet core would take.
+    cpu_factor = r["sim_time"] / r["cpu_s"]
     print(f"{r['sim_time']:.0f} s sim in {r['wall_time']:.1f} s wall = {factor:.2f}x real time "
-          f"(target >= 1x: {'ok' if factor >= 1 else 'MISSED'}); coverage {r['coverage']:.3f}; "
+          f"(target >= 1x: {'ok' if factor >= 1 else 'MISSED'}); {r['cpu_s']:.1f} s CPU = "
+          f"{cpu_factor:.2f}x per CPU second; coverage {r['coverage']:.3f}; proximity "
+          f"{r['proximity_fraction']:.3f}, {r['robot_blocks']} robot blocks; "
           f"planning cycle p50 {r['cycle_ms_p50']:.0f} ms, p95 {r['cycle_ms_p95']:.0f} ms; "
           f"{r['plans']} path plans; world set-up {r['setup_s']:.1f} s")
     print(f"peak memory {r['peak_mb']:.0f} MB (target <= 1536 MB: "
