@@ -167,9 +167,9 @@ def bench_fidelity(seeds: int, repeats: int) -> None:
                             fidelity=fidelity).run().summary()
                 per_sim[fidelity].append((time.process_time() - cpu0) / s["sim_time"])
                 last = s
-            print(f"seed {seed}: stage {last['sim_time']:.0f} s sim, completed "
-                  f"{last['completed']}, coverage {last['final_coverage']:.3f}, proximity "
-                  f"{last['proximity_fraction']:.2f}, {last['robot_blocks']} robot blocks")
+        print(f"seed {seed}: stage {last['sim_time']:.0f} s sim, completed "
+              f"{last['completed']}, coverage {last['final_coverage']:.3f}, proximity "
+              f"{last['proximity_fraction']:.2f}, {last['robot_blocks']} robot blocks")
     ep_ratio = float(np.median(per_sim["stage"]) / np.median(per_sim["ideal"]))
     print(f"(b) episodes: ideal {1 / np.median(per_sim['ideal']):.0f}x, stage "
           f"{1 / np.median(per_sim['stage']):.0f}x real time per CPU second = stage costs "
