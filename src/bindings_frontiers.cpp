@@ -4,6 +4,8 @@
 #include <string>
 
 #include "bindings_common.h"
+#include "coexplore/achievable.h"
+#include "coexplore/configuration_space.h"
 #include "coexplore/frontier_cycle.h"
 #include "coexplore/frontier_search.h"
 #include "coexplore/wavefront.h"
@@ -22,7 +24,8 @@ py::tuple frontierToTuple(const GridFrontier& f)
     w(static_cast<py::ssize_t>(k), 0) = f.cells[k].row;
     w(static_cast<py::ssize_t>(k), 1) = f.cells[k].col;
   }
-  return py::make_tuple(cells, py::make_tuple(f.centroid_row, f.centroid_col), py::make_tuple(f.goal.row, f.goal.col));
+  return py::make_tuple(cells, py::make_tuple(f.centroid_row, f.centroid_col), py::make_tuple(f.goal.row, f.goal.col),
+                        py::make_tuple(f.target.row, f.target.col));
 }
 
 py::list frontiersToList(const std::vector<GridFrontier>& frontiers)
@@ -139,24 +142,114 @@ void bindFrontiers(py::module_& m)
   m.def(
       "frontiers_with_distances",
       [](const py::array& grid, const py::array& robot_cells, std::size_t min_size, int occupied_threshold,
-         int downsample) {
+         int downsample, double footprint_radius, double view_distance, py::object inflation) {
         checkThreshold(occupied_threshold);
         if (downsample < 1)
           throw py::value_error("downsample must be an integer >= 1, got " + std::to_string(downsample));
+        if (!(footprint_radius >= 0.0) || !std::isfinite(footprint_radius))
+          throw py::value_error("footprint_radius must be a finite number of cells >= 0, got " +
+                                std::to_string(footprint_radius));
+        if (!(view_distance >= 0.0) || !std::isfinite(view_distance))
+          throw py::value_error("view_distance must be a finite number of cells >= 0, got " +
+                                std::to_string(view_distance));
         const GridView g = gridFromArray(grid);
         const std::vector<Cell> robots = robotCellsFromArray(robot_cells);
+        const InflationLayer* layer = nullptr;
+        if (!inflation.is_none())
+        {
+          layer = &inflation.cast<const InflationLayer&>();
+          if (layer->height() != g.height || layer->width() != g.width)
+            throw py::value_error("inflation layer shape differs from the grid's");
+          if (layer->inscribedRadius() != footprint_radius)
+            throw py::value_error("the inflation layer's inscribed radius (" + std::to_string(layer->inscribedRadius()) +
+                                  " cells) differs from footprint_radius (" + std::to_string(footprint_radius) + ")");
+        }
         FrontierCycleResult result;
         {
           py::gil_scoped_release release;
-          FrontierCycle cycle(FrontierCycleOptions{ min_size, occupied_threshold, downsample });
-          cycle.run(g, robots, result);
+          FrontierCycleOptions o;
+          o.min_size = min_size;
+          o.occupied_threshold = occupied_threshold;
+          o.distance_downsample = downsample;
+          o.footprint_radius = footprint_radius;
+          o.view_distance = view_distance;
+          FrontierCycle cycle(o);
+          cycle.run(g, robots, result, footprint_radius > 0.0 ? layer : nullptr);
         }
         return py::make_tuple(frontiersToList(result.frontiers),
                               matrix(result.distances, robots.size(), result.frontiers.size()));
       },
       py::arg("grid"), py::arg("robot_cells"), py::arg("min_size"),
       py::arg("occupied_threshold") = kDefaultOccupiedThreshold, py::arg("downsample") = 1,
-      "One planning tick: (frontiers, D) with frontiers no robot reaches dropped; D in cells.");
+      py::arg("footprint_radius") = 0.0, py::arg("view_distance") = 40.0, py::arg("inflation") = py::none(),
+      "One planning tick: (frontiers, D) with frontiers no robot reaches dropped; D in cells. "
+      "footprint_radius > 0 (cells) works in the configuration space (goals = viewpoints).");
+
+  m.def(
+      "configuration_space",
+      [](const py::array& grid, double radius, const py::array& seeds, int occupied_threshold) {
+        checkThreshold(occupied_threshold);
+        if (!(radius >= 0.0) || !std::isfinite(radius))
+          throw py::value_error("radius must be a finite number of cells >= 0, got " + std::to_string(radius));
+        const GridView g = gridFromArray(grid);
+        const std::vector<Cell> s = cellsFromArray(seeds, g, "seeds");
+        py::array_t<int8_t> cells({ static_cast<py::ssize_t>(g.height), static_cast<py::ssize_t>(g.width) });
+        py::array_t<bool> reached({ static_cast<py::ssize_t>(g.height), static_cast<py::ssize_t>(g.width) });
+        py::list starts;
+        {
+          ConfigurationSpace cs(occupied_threshold);
+          std::vector<Cell> starts_cells;
+          {
+            py::gil_scoped_release release;
+            cs.build(g, radius);
+            for (const Cell& c : s)
+            {
+              Cell out{ -1, -1 };
+              cs.seed(c, out);
+              starts_cells.push_back(out);
+            }
+            std::vector<Cell> valid;
+            for (const Cell& c : starts_cells)
+              if (c.row >= 0)
+                valid.push_back(c);
+            cs.flood(valid);
+            const GridView v = cs.view();
+            std::copy(v.data, v.data + v.size(), cells.mutable_data());
+            bool* r = reached.mutable_data();
+            for (std::size_t i = 0; i < v.size(); ++i)
+              r[i] = cs.reachable(i);
+          }
+          for (const Cell& c : starts_cells)
+            starts.append(py::make_tuple(c.row, c.col));
+        }
+        return py::make_tuple(cells, reached, starts);
+      },
+      py::arg("grid"), py::arg("radius"), py::arg("seeds"), py::arg("occupied_threshold") = kDefaultOccupiedThreshold,
+      "(cspace int8 grid with inscribed cells set to 100, reachable bool mask, start cell per seed or (-1, -1)).");
+
+  m.def(
+      "visible_from_reachable",
+      [](const py::array& truth, const py::array& starts, double radius, double range, const py::array& candidates,
+         int occupied_threshold) {
+        checkThreshold(occupied_threshold);
+        const GridView g = gridFromArray(truth);
+        const std::vector<Cell> s = cellsFromArray(starts, g, "starts");
+        if (candidates.ndim() != 2 || candidates.shape(0) != g.height || candidates.shape(1) != g.width)
+          throw py::value_error("candidates must be a boolean array of the grid's shape");
+        py::array_t<uint8_t, py::array::c_style | py::array::forcecast> cand(candidates);
+        std::vector<uint8_t> c(cand.data(), cand.data() + g.size());
+        std::vector<uint8_t> out;
+        {
+          py::gil_scoped_release release;
+          visibleFromReachable(g, s, radius, range, c, out, occupied_threshold);
+        }
+        py::array_t<bool> mask({ static_cast<py::ssize_t>(g.height), static_cast<py::ssize_t>(g.width) });
+        std::copy(out.begin(), out.end(), mask.mutable_data());
+        return mask;
+      },
+      py::arg("truth"), py::arg("starts"), py::arg("radius"), py::arg("range"), py::arg("candidates"),
+      py::arg("occupied_threshold") = kDefaultOccupiedThreshold,
+      "Bool mask of the candidate cells visible from the poses a disc of radius (cells) reaches from starts.");
 }
 
 }  // namespace coexplore

@@ -2,6 +2,14 @@
  * @file frontier_cycle.h
  * @brief One planning tick's frontier work: extraction, robot-to-frontier wavefront distances and
  * dropping frontiers no robot can reach. frontier_node and the in-process engine both call it.
+ *
+ * With a footprint radius > 0 every step works in the robot's configuration space
+ * (configuration_space.h), the one the navigation plans in: robots start from the cells where
+ * their disc fits, a frontier's goal is a *viewpoint* (a reachable cell from which an unknown
+ * neighbour of the frontier cell nearest the centroid can be seen, within view_distance), the
+ * distances are wavefront lengths to the viewpoints through the configuration space, and a
+ * frontier without a viewpoint is dropped. With radius 0 (v1) the goal is the frontier cell
+ * nearest the centroid and the wave runs through every free cell.
  */
 #ifndef COEXPLORE_FRONTIER_CYCLE_H
 #define COEXPLORE_FRONTIER_CYCLE_H
@@ -9,6 +17,7 @@
 #include <vector>
 
 #include "coexplore/coarse_grid.h"
+#include "coexplore/configuration_space.h"
 #include "coexplore/frontier_search.h"
 #include "coexplore/wavefront.h"
 
@@ -21,11 +30,18 @@ struct FrontierCycleOptions
   std::size_t min_size = 10;                           ///< frontiers with fewer cells are dropped
   int occupied_threshold = kDefaultOccupiedThreshold;  ///< values >= this are occupied
   int distance_downsample = 1;                         ///< 1 = full resolution (see coarse_grid.h)
+  double footprint_radius = 0.0;  ///< cells; 0 = v1 (no configuration space, goal = frontier cell)
+  double view_distance = 40.0;    ///< cells: farthest a viewpoint may be from what it sees
+  /** Other frontier cells tried (evenly spread over the frontier) when the one nearest the
+   * centroid has no viewpoint. */
+  std::size_t extra_view_targets = 4;
 };
 
 /** @brief Result of a frontier cycle. */
 struct FrontierCycleResult
 {
+  /** Frontiers kept; each one's goal is where robots are sent, its target the frontier cell
+   * the goal looks at (the same cell with radius 0). */
   std::vector<GridFrontier> frontiers;
   /** Row-major robots x frontiers, in fine cells, +infinity when unreachable. */
   std::vector<double> distances;
@@ -44,19 +60,32 @@ class FrontierCycle
 public:
   explicit FrontierCycle(FrontierCycleOptions options = FrontierCycleOptions());
 
-  /** @brief Computes frontiers and distances for robots at @p robot_cells. */
-  void run(const GridView& grid, const std::vector<Cell>& robot_cells, FrontierCycleResult& result);
+  /**
+   * @brief Computes frontiers and distances for robots at @p robot_cells.
+   * @param layer optional inflation layer of @p grid whose inscribed cells define the
+   *        configuration space (its inscribed radius must be footprint_radius); without it one
+   *        is built from the grid. Ignored when footprint_radius is 0.
+   */
+  void run(const GridView& grid, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,
+           const InflationLayer* layer = nullptr);
 
-  /** @brief True when a robot at @p cell can start a wave on @p grid. */
+  /** @brief True when a robot at @p cell can start a wave on @p grid (v1 rule: not occupied). */
   bool usableRobotCell(const GridView& grid, const Cell& cell) const;
+
+  /** @brief The configuration space of the last run (footprint_radius > 0). */
+  const ConfigurationSpace& configurationSpace() const { return cspace_; }
 
   const FrontierCycleOptions& options() const { return options_; }
 
 private:
+  /** Moves @p f's goal to a viewpoint (see the file comment); false when there is none. */
+  bool placeViewpoint(const GridView& grid, GridFrontier& f);
+
   FrontierCycleOptions options_;
   FrontierSearch search_;
   Wavefront wavefront_;
   CoarseGrid coarse_;
+  ConfigurationSpace cspace_;
   std::vector<Cell> targets_;
   std::vector<double> row_;
 };

@@ -18,7 +18,9 @@ namespace coexplore
  * @brief One frontier in grid cells: a connected group of frontier cells.
  *
  * Cells are in row-major order. The centroid is the mean of the cells (row, col); the goal is
- * the frontier cell nearest to the centroid (ties: the first in row-major order).
+ * the frontier cell nearest to the centroid (ties: the first in row-major order), and so is the
+ * target. FrontierCycle with a footprint moves the goal to a viewpoint of the target (or of
+ * another frontier cell, which then becomes the target).
  */
 struct GridFrontier
 {
@@ -26,6 +28,7 @@ struct GridFrontier
   double centroid_row = 0.0;
   double centroid_col = 0.0;
   Cell goal;
+  Cell target;
 
   /** @brief Number of cells. */
   std::size_t size() const { return cells.size(); }

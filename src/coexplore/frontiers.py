@@ -28,14 +28,22 @@ WAVEFRONT_RELATIVE_ERROR = float(_core.WAVEFRONT_RELATIVE_ERROR)
 class Frontier:
     """A connected (8-neighbour) group of frontier cells.
 
-    ``cells`` is ``(K, 2) int32`` in row-major order, ``centroid`` the mean of the cells and
-    ``goal`` the frontier cell nearest the centroid: where robots are sent and what distances
-    are measured to.
+    ``cells`` is ``(K, 2) int32`` in row-major order, ``centroid`` the mean of the cells,
+    ``goal`` where robots are sent and what distances are measured to, ``target`` the frontier
+    cell the goal looks at. From :func:`find_frontiers` (and :func:`frontiers_with_distances`
+    without a footprint) both are the frontier cell nearest the centroid; with a footprint the
+    goal is a *viewpoint*: a reachable cell from which an unknown neighbour of the target can be
+    seen (``include/coexplore/frontier_cycle.h``).
     """
 
     cells: np.ndarray
     centroid: np.ndarray
     goal: np.ndarray
+    target: Optional[np.ndarray] = None
+
+    def __post_init__(self) -> None:
+        if self.target is None:
+            object.__setattr__(self, "target", self.goal)
 
     @property
     def size(self) -> int:
@@ -53,10 +61,10 @@ def min_size_cells(min_size_m: float = DEFAULT_MIN_FRONTIER_SIZE_M,
     return int(math.ceil(min_size_m / resolution - 1e-9))
 
 
-def _frontier(raw: Tuple[np.ndarray, Tuple[float, float], Tuple[int, int]]) -> Frontier:
-    cells, centroid, goal = raw
+def _frontier(raw) -> Frontier:
+    cells, centroid, goal, target = raw
     return Frontier(cells=cells, centroid=np.asarray(centroid, dtype=float),
-                    goal=np.asarray(goal, dtype=int))
+                    goal=np.asarray(goal, dtype=int), target=np.asarray(target, dtype=int))
 
 
 def _as_grid(grid: np.ndarray) -> np.ndarray:
@@ -134,15 +142,26 @@ def distance_field(grid: np.ndarray, sources, *, occupied_threshold: int = DEFAU
 
 def frontiers_with_distances(grid: np.ndarray, robot_cells, *, min_size: int,
                              occupied_threshold: int = DEFAULT_OCCUPIED_THRESHOLD,
-                             downsample: int = 1) -> Tuple[List[Frontier], np.ndarray]:
+                             downsample: int = 1, footprint_radius: float = 0.0,
+                             view_distance: float = 40.0,
+                             inflation=None) -> Tuple[List[Frontier], np.ndarray]:
     """One planning tick's frontier work, exactly as ``frontier_node`` does it.
 
     Returns the frontiers and the ``(N, M)`` distance matrix in cells. Robots outside the grid or
     on occupied cells get an all-``inf`` row. Frontiers no robot reaches are dropped, unless no
     robot has a usable cell at all (then every frontier is kept with ``inf`` distances).
+
+    ``footprint_radius`` (cells) > 0 works in the robot's configuration space, the one the
+    navigation plans in (``include/coexplore/configuration_space.h``): robots start from a cell
+    where their disc fits (else an all-``inf`` row), each frontier's goal is a reachable viewpoint
+    within ``view_distance`` cells of what it sees, frontiers without one are dropped, and the
+    distances run through the configuration space. ``inflation``: the navigation's
+    ``_core.InflationLayer`` of ``grid`` (its inscribed radius must equal ``footprint_radius``)
+    to take the inscribed cells from instead of rebuilding them. ``0`` is v1's behaviour.
     """
     raw, dist = _core.frontiers_with_distances(_as_grid(grid), _as_cells(robot_cells, "robot_cells"),
                                                _check_min_size(min_size),
                                                _check_int(occupied_threshold, "occupied_threshold", 1, 101),
-                                               _check_int(downsample, "downsample", 1))
+                                               _check_int(downsample, "downsample", 1),
+                                               float(footprint_radius), float(view_distance), inflation)
     return [_frontier(f) for f in raw], dist

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace coexplore
 {
@@ -10,12 +11,43 @@ FrontierCycle::FrontierCycle(FrontierCycleOptions options)
   : options_(options)
   , search_(options.occupied_threshold)
   , wavefront_(TraversalOptions{ options.occupied_threshold, false })
+  , cspace_(options.occupied_threshold)
 {
+  if (!(options.footprint_radius >= 0.0) || !std::isfinite(options.footprint_radius))
+    throw std::invalid_argument("footprint_radius must be a finite number of cells >= 0");
+  if (!(options.view_distance >= 0.0) || !std::isfinite(options.view_distance))
+    throw std::invalid_argument("view_distance must be a finite number of cells >= 0");
 }
 
 bool FrontierCycle::usableRobotCell(const GridView& grid, const Cell& cell) const
 {
   return grid.contains(cell) && !isOccupied(grid.at(cell.row, cell.col), options_.occupied_threshold);
+}
+
+bool FrontierCycle::placeViewpoint(const GridView& grid, GridFrontier& f)
+{
+  Cell view;
+  if (cspace_.viewpoint(grid, f.target, options_.view_distance, view))
+  {
+    f.goal = view;
+    return true;
+  }
+  // Other cells spread evenly over the frontier, in the order of its cells.
+  const std::size_t k = f.cells.size();
+  const std::size_t extra = std::min(options_.extra_view_targets, k > 1 ? k - 1 : 0);
+  for (std::size_t e = 1; e <= extra; ++e)
+  {
+    const Cell& c = f.cells[(e * k) / (extra + 1)];
+    if (c == f.target)
+      continue;
+    if (cspace_.viewpoint(grid, c, options_.view_distance, view))
+    {
+      f.target = c;
+      f.goal = view;
+      return true;
+    }
+  }
+  return false;
 }
 
 void coarseDistances(const GridView& grid, const std::vector<Cell>& sources, const std::vector<Cell>& targets,
@@ -34,30 +66,67 @@ void coarseDistances(const GridView& grid, const std::vector<Cell>& sources, con
     d *= factor;
 }
 
-void FrontierCycle::run(const GridView& grid, const std::vector<Cell>& robot_cells, FrontierCycleResult& result)
+void FrontierCycle::run(const GridView& grid, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,
+                        const InflationLayer* layer)
 {
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<GridFrontier> all = search_.find(grid, options_.min_size);
+  const std::size_t n = robot_cells.size();
+  std::vector<Cell> usable_cells;
+  std::vector<std::size_t> usable_rows;
+  GridView wave_grid = grid;
+  if (options_.footprint_radius > 0.0)
+  {
+    if (layer)
+    {
+      if (layer->inscribedRadius() != options_.footprint_radius)
+        throw std::invalid_argument("the inflation layer's inscribed radius differs from footprint_radius");
+      cspace_.build(grid, *layer);
+    }
+    else
+      cspace_.build(grid, options_.footprint_radius);
+    wave_grid = cspace_.view();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      Cell start;
+      if (cspace_.seed(robot_cells[i], start))
+      {
+        usable_cells.push_back(start);
+        usable_rows.push_back(i);
+      }
+    }
+    cspace_.flood(usable_cells);
+    if (!usable_cells.empty())
+    {
+      // Goals become viewpoints; a frontier no reachable cell sees is dropped.
+      std::vector<GridFrontier> seen;
+      seen.reserve(all.size());
+      for (GridFrontier& f : all)
+        if (placeViewpoint(grid, f))
+          seen.push_back(std::move(f));
+      all.swap(seen);
+    }
+  }
+  else
+  {
+    for (std::size_t i = 0; i < n; ++i)
+      if (usableRobotCell(grid, robot_cells[i]))
+      {
+        usable_cells.push_back(robot_cells[i]);
+        usable_rows.push_back(i);
+      }
+  }
   targets_.clear();
   for (const GridFrontier& f : all)
     targets_.push_back(f.goal);
-  const std::size_t n = robot_cells.size();
   const std::size_t m = all.size();
   std::vector<double> dist(n * m, inf);
-  std::vector<Cell> usable_cells;
-  std::vector<std::size_t> usable_rows;
-  for (std::size_t i = 0; i < n; ++i)
-    if (usableRobotCell(grid, robot_cells[i]))
-    {
-      usable_cells.push_back(robot_cells[i]);
-      usable_rows.push_back(i);
-    }
   if (!usable_cells.empty() && m > 0)
   {
     if (options_.distance_downsample > 1)
-      coarseDistances(grid, usable_cells, targets_, options_.distance_downsample, coarse_, wavefront_, row_);
+      coarseDistances(wave_grid, usable_cells, targets_, options_.distance_downsample, coarse_, wavefront_, row_);
     else
-      wavefront_.distances(grid, usable_cells, targets_, row_);
+      wavefront_.distances(wave_grid, usable_cells, targets_, row_);
     for (std::size_t k = 0; k < usable_rows.size(); ++k)
       std::copy(row_.begin() + static_cast<std::ptrdiff_t>(k * m), row_.begin() + static_cast<std::ptrdiff_t>((k + 1) * m),
                 dist.begin() + static_cast<std::ptrdiff_t>(usable_rows[k] * m));

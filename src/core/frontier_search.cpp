@@ -67,6 +67,7 @@ void computeCentroidAndGoal(GridFrontier& f)
       first = false;
       best = d2;
       f.goal = c;
+      f.target = c;
     }
   }
 }

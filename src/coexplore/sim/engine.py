@@ -93,6 +93,17 @@ def coverage_of(grid: np.ndarray, explorable: np.ndarray, n_explorable: int) -> 
     return known_count(grid, explorable) / n_explorable
 
 
+def footprint_arguments(params: SimParams, resolution: float, inflation=None) -> Dict[str, Any]:
+    """``frontiers_with_distances`` keyword arguments for ``params`` (what frontier_node's
+    ``~footprint_radius`` / ``~view_distance`` are set to): the robot's radius and the view
+    distance in cells, or v1's footprint-free frontiers when ``footprint_reachability`` is off.
+    ``inflation``: the navigation's layer (inscribed radius = the robot's), reused as is."""
+    if not params.footprint_reachability:
+        return {"footprint_radius": 0.0}
+    return {"footprint_radius": params.robot_radius / resolution,
+            "view_distance": params.view_distance / resolution, "inflation": inflation}
+
+
 def resolve_strategy(strategy):
     """A strategy name, dict spec, YAML file path or Strategy object -> Strategy."""
     from coexplore.allocation import Strategy, get_strategy
@@ -352,8 +363,10 @@ class Episode:
         stats["ticks"] += 1
         cells = np.array([sim.robot_cell(i) if sim.alive(i) else (-1, -1)
                           for i in range(sim.n_robots)], dtype=np.int64).reshape(-1, 2)
+        p = self.params
         frontiers, dist_cells = frontiers_with_distances(
-            sim.merged_map, cells, min_size=min_size, downsample=self.params.distance_downsample)
+            sim.merged_map, cells, min_size=min_size, downsample=p.distance_downsample,
+            **footprint_arguments(p, res, sim.team_map.inflation))
         sizes = np.array([f.size for f in frontiers], dtype=np.int64)
         goal_cells = np.array([f.goal for f in frontiers], dtype=np.int64).reshape(-1, 2)
         gx, gy = world.point_of(goal_cells[:, 0], goal_cells[:, 1])

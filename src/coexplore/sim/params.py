@@ -46,7 +46,7 @@ FIDELITY_PROFILES = ("stage", "ideal")
 #: databases stay comparable: ``coexplore run ... --param fidelity=ideal ...`` with these values.
 V1_BEHAVIOUR: Dict[str, Any] = {"fidelity": "ideal", "switch_cost": 0.0,
                                  "progress_across_goals": False, "drop_after": 0,
-                                 "gain_timeout": 0.0}
+                                 "gain_timeout": 0.0, "footprint_reachability": False}
 #: Bounds that keep a run finite: a sub-millisecond step makes an episode take hours of wall
 #: time per simulated second, and the ray caster allocates per beam (1e9 beams: ~24 GB).
 MIN_TIME_STEP = 1e-3
@@ -152,6 +152,12 @@ class SimParams:
     # -- frontiers and allocation ----------------------------------------------------------------
     min_frontier_size: float = 0.5     #: frontiers shorter than this many metres of cells dropped
     distance_downsample: int = 1       #: wavefront on a grid coarsened by this factor (big maps)
+    #: Frontier reachability, distances and goals in the robot's configuration space (the cells
+    #: where its disc fits, as the navigation plans): goals are viewpoints. False: v1 (free cells,
+    #: goal = the frontier cell). frontier_node's ~footprint_radius (0 = off).
+    footprint_reachability: bool = True
+    #: Farthest a frontier's viewpoint may be from the unknown cell it looks at (m).
+    view_distance: float = 2.0
     # allocator_node's rules (config/allocator.yaml): see coexplore.sim.allocator
     goal_change_tolerance: float = 0.5  #: a goal is re-sent only if it moved farther than this (m)
     progress_timeout: float = 30.0      #: no 0.05 m closer for this long: goal blacklisted (<= 0 off)
@@ -233,7 +239,7 @@ class SimParams:
         non_negative = ("actuation_noise", "range_noise", "lidar_range_min", "integration_distance",
                         "integration_angle", "inflation_margin", "min_frontier_size",
                         "start_jitter", "start_yaw_jitter", "goal_change_tolerance",
-                        "blacklist_radius", "teammate_margin", "switch_cost")
+                        "blacklist_radius", "teammate_margin", "switch_cost", "view_distance")
         for name in non_negative:
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
@@ -271,7 +277,8 @@ class SimParams:
                 not 0 <= self.drop_after <= MAX_DROP_AFTER:
             raise ValueError(f"parameter drop_after must be an integer in 0..{MAX_DROP_AFTER} (0: "
                              f"never), got {self.drop_after!r}")
-        for name in ("integrate_when_blocked", "integrate_at_goal", "progress_across_goals"):
+        for name in ("integrate_when_blocked", "integrate_at_goal", "progress_across_goals",
+                     "footprint_reachability"):
             if not isinstance(getattr(self, name), bool):
                 raise ValueError(f"parameter {name} must be true or false, got "
                                  f"{getattr(self, name)!r}")

@@ -1,0 +1,115 @@
+/**
+ * @file configuration_space.h
+ * @brief The robot's configuration space on an occupancy grid: the cells where its disc fits,
+ * which of them the robots can reach, and from where a frontier can be seen.
+ *
+ * The footprint test is the navigation's own: a cell is *inscribed* when its centre lies closer
+ * than the footprint radius to an occupied cell's square (InflationLayer, path_planner.h), and
+ * the planner never enters inscribed cells. The configuration-space grid is the map with every
+ * inscribed cell turned occupied, so a Wavefront on it follows the planner's graph: the same
+ * cells, 8-connected with the same integer step costs, no diagonal step past an impassable
+ * corner. Its distance is the length of the planner's shortest path through known free space
+ * (to within kWavefrontRelativeError); the planner's own path can be longer, since it pays
+ * extra near walls (inflated_cost_factor), or shorter, since it may cut through unknown cells
+ * (unknown_cost_factor > 0). test/gtest/test_configuration_space.cpp compares the two on random
+ * maps.
+ */
+#ifndef COEXPLORE_CONFIGURATION_SPACE_H
+#define COEXPLORE_CONFIGURATION_SPACE_H
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "coexplore/grid.h"
+#include "coexplore/path_planner.h"
+
+namespace coexplore
+{
+
+/** @brief Value inscribed cells get in the configuration-space grid (occupied). */
+constexpr int8_t kConfigurationBlocked = 100;
+/** @brief A robot whose cell is not in the configuration space starts from the nearest cell that
+ * is, within the footprint radius plus this many cells (it stands pressed against a wall). */
+constexpr double kEscapeMargin = 2.0;
+/** @brief Step (cells) of the rays that look for a viewpoint. */
+constexpr double kViewRayStep = 0.5;
+
+/**
+ * @brief Configuration-space grid, reachability and viewpoints, with reusable buffers.
+ *
+ * Usage per planning tick: build(), seed() each robot, flood() from the seeds, then viewpoint()
+ * per frontier and Wavefront distances on view().
+ */
+class ConfigurationSpace
+{
+public:
+  explicit ConfigurationSpace(int occupied_threshold = kDefaultOccupiedThreshold);
+
+  /** @brief Builds from @p grid with a footprint of @p radius cells (an own inflation layer,
+   * rebuilt from the grid). */
+  void build(const GridView& grid, double radius);
+  /** @brief Builds from @p grid taking the inscribed cells from @p layer (same shape; e.g. the
+   * navigation's incrementally kept layer, whose inscribed radius is the footprint's). */
+  void build(const GridView& grid, const InflationLayer& layer);
+
+  /** @brief The configuration-space grid: the map with inscribed cells occupied. */
+  GridView view() const { return GridView(cells_.data(), height_, width_); }
+
+  /** @brief True when a robot may stand at @p index: known free and not inscribed. */
+  bool enterable(std::size_t index) const { return isFree(cells_[index], occupied_threshold_); }
+
+  /**
+   * @brief The cell a robot at @p robot starts from: its own when enterable, else the nearest
+   * enterable cell within radius() + kEscapeMargin (ties in a fixed offset order).
+   * @return false when there is none (or @p robot lies outside the grid)
+   */
+  bool seed(const Cell& robot, Cell& out) const;
+
+  /** @brief Marks every cell reachable from @p seeds (enterable cells, 8-connected, no
+   * diagonal step past an occupied or inscribed corner: the Wavefront's graph on view()). */
+  void flood(const std::vector<Cell>& seeds);
+
+  /** @brief True when the last flood() reached @p index. */
+  bool reachable(std::size_t index) const { return reached_[index] != 0; }
+
+  /**
+   * @brief A reachable cell from which an unknown 4-neighbour of frontier cell @p target can be
+   * seen: rays from that unknown cell's centre (one per cell of circumference at
+   * @p view_distance, stepping kViewRayStep cells) that cross only known free cells of @p grid
+   * (inscribed ones included: the lidar sees past them); the reachable cell such a ray meets
+   * first, the nearest over the unknown neighbours (up, down, left, right; rays in angle
+   * order break ties).
+   * @param view_distance cells
+   * @return false when no reachable cell within @p view_distance sees an unknown neighbour
+   */
+  bool viewpoint(const GridView& grid, const Cell& target, double view_distance, Cell& out);
+
+  double radius() const { return radius_; }
+  int occupiedThreshold() const { return occupied_threshold_; }
+
+private:
+  void applyLevels(const GridView& grid, const uint8_t* levels, double radius);
+  void prepareRays(double view_distance);
+
+  int occupied_threshold_;
+  int height_ = 0;
+  int width_ = 0;
+  double radius_ = -1.0;
+  std::vector<int8_t> cells_;
+  std::vector<uint8_t> reached_;
+  std::vector<uint32_t> queue_;
+  std::unique_ptr<InflationLayer> layer_;
+  struct Offset
+  {
+    int dr, dc;
+  };
+  std::vector<Offset> escape_;  ///< offsets within radius + kEscapeMargin, nearest first
+  double ray_distance_ = -1.0;
+  std::vector<double> ray_dr_, ray_dc_;
+  std::vector<uint8_t> ray_alive_;
+};
+
+}  // namespace coexplore
+
+#endif  // COEXPLORE_CONFIGURATION_SPACE_H

@@ -1,0 +1,190 @@
+#include "coexplore/configuration_space.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace coexplore
+{
+
+namespace
+{
+constexpr double kTwoPi = 6.283185307179586;
+// Directions as in the Wavefront: 4 straight, then 4 diagonal.
+constexpr int kDr[8] = { -1, 1, 0, 0, -1, -1, 1, 1 };
+constexpr int kDc[8] = { 0, 0, -1, 1, -1, 1, -1, 1 };
+constexpr std::size_t kMaxRays = 4096;
+}  // namespace
+
+ConfigurationSpace::ConfigurationSpace(int occupied_threshold) : occupied_threshold_(occupied_threshold)
+{
+}
+
+void ConfigurationSpace::build(const GridView& grid, double radius)
+{
+  if (!(radius >= 0.0) || !std::isfinite(radius))
+    throw std::invalid_argument("footprint radius must be a finite number of cells >= 0, got " +
+                                std::to_string(radius));
+  if (!layer_ || layer_->height() != grid.height || layer_->width() != grid.width ||
+      layer_->inscribedRadius() != radius)
+    layer_.reset(new InflationLayer(grid.height, grid.width, radius, radius));
+  layer_->rebuild(grid, occupied_threshold_);
+  applyLevels(grid, layer_->data(), radius);
+}
+
+void ConfigurationSpace::build(const GridView& grid, const InflationLayer& layer)
+{
+  if (layer.height() != grid.height || layer.width() != grid.width)
+    throw std::invalid_argument("inflation layer of shape " + std::to_string(layer.height()) + "x" +
+                                std::to_string(layer.width()) + " does not match the grid's " +
+                                std::to_string(grid.height) + "x" + std::to_string(grid.width));
+  applyLevels(grid, layer.data(), layer.inscribedRadius());
+}
+
+void ConfigurationSpace::applyLevels(const GridView& grid, const uint8_t* levels, double radius)
+{
+  height_ = grid.height;
+  width_ = grid.width;
+  const std::size_t n = grid.size();
+  cells_.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    cells_[i] = levels[i] == kLevelInscribed ? kConfigurationBlocked : grid.data[i];
+  if (radius != radius_ || escape_.empty())
+  {
+    radius_ = radius;
+    escape_.clear();
+    const double reach = radius + kEscapeMargin;
+    const int r = static_cast<int>(std::ceil(reach));
+    for (int dr = -r; dr <= r; ++dr)
+      for (int dc = -r; dc <= r; ++dc)
+        if (dr * dr + dc * dc <= reach * reach)
+          escape_.push_back(Offset{ dr, dc });
+    std::stable_sort(escape_.begin(), escape_.end(), [](const Offset& a, const Offset& b) {
+      return a.dr * a.dr + a.dc * a.dc < b.dr * b.dr + b.dc * b.dc;
+    });
+  }
+}
+
+bool ConfigurationSpace::seed(const Cell& robot, Cell& out) const
+{
+  const GridView g = view();
+  if (!g.contains(robot))
+    return false;
+  for (const Offset& o : escape_)
+  {
+    const Cell c{ robot.row + o.dr, robot.col + o.dc };
+    if (g.contains(c) && enterable(g.index(c.row, c.col)))
+    {
+      out = c;
+      return true;
+    }
+  }
+  return false;
+}
+
+void ConfigurationSpace::flood(const std::vector<Cell>& seeds)
+{
+  const GridView g = view();
+  reached_.assign(g.size(), 0);
+  queue_.clear();
+  for (const Cell& s : seeds)
+  {
+    if (!g.contains(s))
+      throw std::out_of_range("flood seed outside the grid");
+    const std::size_t i = g.index(s.row, s.col);
+    if (enterable(i) && !reached_[i])
+    {
+      reached_[i] = 1;
+      queue_.push_back(static_cast<uint32_t>(i));
+    }
+  }
+  const int w = width_;
+  for (std::size_t head = 0; head < queue_.size(); ++head)
+  {
+    const uint32_t i = queue_[head];
+    const int r = static_cast<int>(i / static_cast<uint32_t>(w));
+    const int c = static_cast<int>(i % static_cast<uint32_t>(w));
+    for (int k = 0; k < 8; ++k)
+    {
+      const int rr = r + kDr[k], cc = c + kDc[k];
+      if (!g.contains(rr, cc))
+        continue;
+      const std::size_t j = g.index(rr, cc);
+      if (reached_[j] || !enterable(j))
+        continue;
+      // No diagonal step past an occupied (or inscribed) corner, as in the Wavefront.
+      if (k >= 4 && (isOccupied(g.at(r, cc), occupied_threshold_) || isOccupied(g.at(rr, c), occupied_threshold_)))
+        continue;
+      reached_[j] = 1;
+      queue_.push_back(static_cast<uint32_t>(j));
+    }
+  }
+}
+
+void ConfigurationSpace::prepareRays(double view_distance)
+{
+  if (view_distance == ray_distance_)
+    return;
+  ray_distance_ = view_distance;
+  const std::size_t n =
+      std::min(kMaxRays, std::max<std::size_t>(16, static_cast<std::size_t>(std::ceil(kTwoPi * view_distance))));
+  ray_dr_.resize(n);
+  ray_dc_.resize(n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const double a = kTwoPi * static_cast<double>(k) / static_cast<double>(n);
+    ray_dr_[k] = std::sin(a);
+    ray_dc_[k] = std::cos(a);
+  }
+}
+
+bool ConfigurationSpace::viewpoint(const GridView& grid, const Cell& target, double view_distance, Cell& out)
+{
+  if (reached_.size() != grid.size() || grid.height != height_ || grid.width != width_)
+    throw std::logic_error("ConfigurationSpace::viewpoint needs build() and flood() on this grid first");
+  prepareRays(view_distance);
+  const std::size_t n = ray_dr_.size();
+  const int steps = static_cast<int>(std::floor(view_distance / kViewRayStep + 1e-9));
+  bool found = false;
+  int best_step = steps + 1;
+  for (int k = 0; k < 4; ++k)
+  {
+    const Cell u{ target.row + kDr[k], target.col + kDc[k] };
+    if (!grid.contains(u) || !isUnknown(grid.at(u.row, u.col)))
+      continue;
+    const double r0 = u.row + 0.5, c0 = u.col + 0.5;
+    ray_alive_.assign(n, 1);
+    std::size_t alive = n;
+    // A nearer viewpoint of an earlier neighbour wins: look no farther than it.
+    for (int s = 1; s < best_step && alive > 0; ++s)
+    {
+      const double d = s * kViewRayStep;
+      for (std::size_t j = 0; j < n; ++j)
+      {
+        if (!ray_alive_[j])
+          continue;
+        const int rr = static_cast<int>(std::floor(r0 + d * ray_dr_[j]));
+        const int cc = static_cast<int>(std::floor(c0 + d * ray_dc_[j]));
+        if (rr == u.row && cc == u.col)
+          continue;
+        if (!grid.contains(rr, cc) || !isFree(grid.at(rr, cc), occupied_threshold_))
+        {
+          ray_alive_[j] = 0;
+          --alive;
+          continue;
+        }
+        if (reached_[grid.index(rr, cc)])
+        {
+          out = Cell{ rr, cc };
+          found = true;
+          best_step = s;
+          break;
+        }
+      }
+    }
+  }
+  return found;
+}
+
+}  // namespace coexplore
