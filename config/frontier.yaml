@@ -3,6 +3,9 @@ min_frontier_size: 0.5     # m: frontiers spanning fewer cells than this length 
 occupied_threshold: 65     # OccupancyGrid values >= this are occupied
 publish_cells: false       # include every frontier cell in coexplore/frontiers
 publish_markers: true      # publish coexplore/frontier_markers (only when someone subscribes)
+footprint_radius: 0.18     # m: the robot's (move_base: its inscribed radius); reachability, distances and
+                           # goals in the cells where that disc fits; 0 = v1 (free cells, goal = frontier cell)
+view_distance: 2.0         # m: farthest a frontier's goal (viewpoint) may be from the unknown cell it looks at
 distance_downsample: 1     # >1 computes distances on a k-times coarser grid (very large maps)
 robot_base_frame: base_link   # robots are looked up as <robot>/<robot_base_frame> (<robot_base_frame> for robot ''), or a pattern with {robot}
 # robot_base_frames: [tb3_0/base_footprint, tb3_1/base_footprint]   # full frame per robot (wins)

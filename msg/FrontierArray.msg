@@ -4,5 +4,6 @@ coexplore/Frontier[] frontiers
 string[] robot_names                # robot_0 ... in the order of the rows of distances
 geometry_msgs/Pose[] robot_poses    # robots' poses in header.frame_id when the map was processed; NaN position = unknown
 # Row-major robots x frontiers: distances[i * len(frontiers) + j] is the wavefront path length
-# in metres from robot i to frontiers[j].goal; +inf when unreachable (or the robot's pose unknown).
+# in metres from robot i to frontiers[j].goal (through the configuration space when
+# frontier_node's ~footprint_radius > 0); +inf when unreachable (or the robot's pose unknown).
 float64[] distances

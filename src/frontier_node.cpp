@@ -195,6 +195,18 @@ FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     ROS_WARN("~min_frontier_size must be a non-negative length in metres, got %f; using 0.5", min_frontier_size_m_);
     min_frontier_size_m_ = 0.5;
   }
+  footprint_radius_m_ = readParam(pnh, "footprint_radius", 0.18, "a length in metres");
+  if (!(footprint_radius_m_ >= 0.0) || !std::isfinite(footprint_radius_m_))
+  {
+    ROS_WARN("~footprint_radius must be a non-negative length in metres, got %f; using 0.18", footprint_radius_m_);
+    footprint_radius_m_ = 0.18;
+  }
+  view_distance_m_ = readParam(pnh, "view_distance", 2.0, "a length in metres");
+  if (!(view_distance_m_ >= 0.0) || !std::isfinite(view_distance_m_))
+  {
+    ROS_WARN("~view_distance must be a non-negative length in metres, got %f; using 2.0", view_distance_m_);
+    view_distance_m_ = 2.0;
+  }
   transform_timeout_ = readParam(pnh, "transform_timeout", 0.2, "a time in seconds");
   if (!(transform_timeout_ >= 0.0) || !std::isfinite(transform_timeout_))
   {
@@ -213,8 +225,9 @@ FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   std::string names;
   for (std::size_t i = 0; i < robots_.size(); ++i)
     names += (i ? ", " : "") + (robots_[i].empty() ? std::string("''") : robots_[i]) + " (" + robot_frames_[i] + ")";
-  ROS_INFO("frontier_node: robots [%s], min_frontier_size %g m, distance_downsample %d", names.c_str(),
-           min_frontier_size_m_, options_.distance_downsample);
+  ROS_INFO("frontier_node: robots [%s], min_frontier_size %g m, distance_downsample %d, footprint_radius %g m, "
+           "view_distance %g m",
+           names.c_str(), min_frontier_size_m_, options_.distance_downsample, footprint_radius_m_, view_distance_m_);
 }
 
 namespace
@@ -315,6 +328,10 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
   // otherwise overflow the conversion to size_t (undefined behaviour).
   const double cells = static_cast<double>(map->data.size());
   options_.min_size = static_cast<std::size_t>(std::min(std::ceil(min_frontier_size_m_ / res - 1e-9), cells + 1.0));
+  // In cells, computed as the engine does (coexplore.sim.engine.footprint_arguments), so a
+  // lockstep run is bit-identical.
+  options_.footprint_radius = footprint_radius_m_ / res;
+  options_.view_distance = view_distance_m_ / res;
   cycle_ = FrontierCycle(options_);
 
   coexplore::FrontierArray out;
@@ -333,7 +350,7 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
       if (!grid.contains(c))
         ROS_ERROR_THROTTLE(5.0, "frontier_node: %s at (%.2f, %.2f) lies outside the map; it gets infinite distances",
                            robots_[i].c_str(), pose.position.x, pose.position.y);
-      else if (isOccupied(grid.at(c.row, c.col), options_.occupied_threshold))
+      else if (options_.footprint_radius <= 0.0 && isOccupied(grid.at(c.row, c.col), options_.occupied_threshold))
         ROS_ERROR_THROTTLE(5.0, "frontier_node: %s at (%.2f, %.2f) stands in an occupied cell; it gets infinite "
                                 "distances",
                            robots_[i].c_str(), pose.position.x, pose.position.y);
@@ -343,6 +360,15 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
   }
 
   cycle_.run(grid, robot_cells_, result_);
+  if (options_.footprint_radius > 0.0)
+    for (std::size_t i = 0; i < robots_.size(); ++i)
+    {
+      Cell start;
+      if (grid.contains(robot_cells_[i]) && !cycle_.configurationSpace().seed(robot_cells_[i], start))
+        ROS_ERROR_THROTTLE(5.0, "frontier_node: no cell near %s where a disc of ~footprint_radius %g m fits; it gets "
+                                "infinite distances",
+                           robots_[i].c_str(), footprint_radius_m_);
+    }
   out.frontiers.reserve(result_.frontiers.size());
   for (const GridFrontier& f : result_.frontiers)
     out.frontiers.push_back(toMsg(f, map->info, publish_cells_));

@@ -52,6 +52,8 @@ private:
   std::vector<std::string> robots_;
   std::vector<std::string> robot_frames_;  ///< tf frame of each robot, same order as robots_
   double min_frontier_size_m_;
+  double footprint_radius_m_;  ///< ~footprint_radius (m); 0 = v1 (no configuration space)
+  double view_distance_m_;     ///< ~view_distance (m)
   double transform_timeout_;
   bool publish_cells_;
   bool publish_markers_;

@@ -75,6 +75,7 @@ coexplore::Frontier toMsg(const GridFrontier& f, const nav_msgs::MapMetaData& in
   coexplore::Frontier msg;
   msg.centroid = cellToPoint(info, f.centroid_row, f.centroid_col);
   msg.goal = cellToPoint(info, f.goal.row, f.goal.col);
+  msg.target = cellToPoint(info, f.target.row, f.target.col);
   msg.size = static_cast<uint32_t>(f.size());
   if (with_cells)
   {
