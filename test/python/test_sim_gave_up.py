@@ -1,12 +1,14 @@
 """Regression (found by bench/soak.py): an episode whose last frontiers lie behind a gap the
 robot's footprint cannot pass ends like allocator_node's exploration_done — every frontier left
 blacklisted after its goals aborted — and its summary must say so (frontiers_left, goals_aborted)
-rather than look like a complete exploration."""
+rather than look like a complete exploration. That is v1's behaviour (``V1_BEHAVIOUR``); with the
+footprint-aware reachability (issue 16) the slit's frontiers are never offered at all."""
 from pathlib import Path
 
 import numpy as np
 
 from coexplore.sim import Episode
+from coexplore.sim.params import V1_BEHAVIOUR
 from coexplore.sim.world import World
 
 
@@ -20,8 +22,9 @@ def two_rooms_with_a_slit(slit_cells: int) -> World:
                  starts=[(1.0, 1.0, 0.0)])
 
 
-def test_a_slit_too_narrow_for_the_robot_ends_with_frontiers_left():
-    summary = Episode(two_rooms_with_a_slit(3), "coexplore", 1, 0, max_time=300).run().summary()
+def test_v1_a_slit_too_narrow_for_the_robot_ends_with_frontiers_left():
+    summary = Episode(two_rooms_with_a_slit(3), "coexplore", 1, 0, max_time=300,
+                      **V1_BEHAVIOUR).run().summary()
     assert summary["completed"]           # as allocator_node: no assignable frontier left
     assert summary["frontiers_left"] > 0  # ... but they were blacklisted, not explored
     assert summary["goals_aborted"] > 0
@@ -32,3 +35,12 @@ def test_a_door_wide_enough_is_explored_completely():
     summary = Episode(two_rooms_with_a_slit(18), "coexplore", 1, 0, max_time=600).run().summary()
     assert summary["completed"] and summary["frontiers_left"] == 0
     assert summary["final_coverage"] >= 0.99
+
+
+def test_a_slit_too_narrow_for_the_robot_is_never_a_goal():
+    summary = Episode(two_rooms_with_a_slit(3), "coexplore", 1, 0, max_time=300).run().summary()
+    assert summary["completed"] and summary["frontiers_left"] == 0
+    assert summary["goals_aborted"] == 0 and summary["goals_blacklisted"] == 0
+    # The right room can be seen through the slit from the left room (achievable), but the
+    # frontier in a 3-cell slit is below min_frontier_size, so nothing leads the robot to look.
+    assert summary["final_coverage"] < 0.6 < summary["achievable_coverage"] < 0.9

@@ -120,6 +120,15 @@ def _distance_imbalance(run: Mapping[str, Any], samples) -> Optional[float]:
     return float(max(per_robot) - min(per_robot))
 
 
+def _coverage_of_achievable(run: Mapping[str, Any], samples) -> Optional[float]:
+    """final_coverage / achievable_coverage: the share of what the robots could see at all."""
+    final = _summary_field("final_coverage")(run, samples)
+    achievable = _summary_field("achievable_coverage")(run, samples)
+    if final is None or not achievable:
+        return None
+    return final / achievable
+
+
 for _key, _label in (("t_complete", "exploration time"),
                      ("t_90", "time to 90 % coverage"), ("t_95", "time to 95 % coverage"),
                      ("t_99", "time to 99 % coverage")):
@@ -132,6 +141,11 @@ register_metric("distance_imbalance", _distance_imbalance,
                 label="max - min distance travelled by the robots", unit="m")
 register_metric("final_coverage", _summary_field("final_coverage"), label="final coverage",
                 lower_is_better=False)
+register_metric("achievable_coverage", _summary_field("achievable_coverage"),
+                label="achievable coverage (explorable cells visible from reachable poses)",
+                lower_is_better=False)
+register_metric("coverage_of_achievable", _coverage_of_achievable,
+                label="final coverage / achievable coverage", lower_is_better=False)
 register_metric("sim_time", _summary_field("sim_time"), label="simulated time", unit="s")
 register_metric("proximity_fraction", _summary_field("proximity_fraction"),
                 label="fraction of robot-time within 1 m of a teammate")

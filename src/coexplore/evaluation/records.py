@@ -21,7 +21,8 @@ __all__ = ["SUMMARY_FIELDS", "SAMPLE_FIELDS", "normalise_summary", "normalise_se
 #: Summary keys (docs/evaluation.md: The run summary) stored as columns of the ``runs`` table (type: "real", "int", "json").
 SUMMARY_FIELDS: Tuple[Tuple[str, str], ...] = (
     ("t_90", "real"), ("t_95", "real"), ("t_99", "real"), ("t_complete", "real"),
-    ("completed", "int"), ("final_coverage", "real"), ("distance_total", "real"),
+    ("completed", "int"), ("final_coverage", "real"), ("achievable_coverage", "real"),
+    ("distance_total", "real"),
     ("distance_per_robot", "json"), ("sim_time", "real"), ("wall_time", "real"),
     ("cycle_ms_p50", "real"), ("cycle_ms_p95", "real"),
     # robot-robot interaction (issue 10): NULL in runs recorded before the keys existed

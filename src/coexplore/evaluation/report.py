@@ -355,8 +355,8 @@ def _write_interaction(out: Path, rows: List[Dict[str, Any]]) -> List[Path]:
 def _write_runs(out: Path, data: _Data) -> List[Path]:
     header = ["id", "sweep", "world", "strategy", "n_robots", "seed", "status", "metric",
               "t_90", "t_95", "t_99", "t_complete", "completed", "final_coverage",
-              "distance_total", "sim_time", "wall_time", "cycle_ms_p50", "cycle_ms_p95",
-              "proximity_fraction", "robot_blocks", "fidelity", "overrides", "error"]
+              "achievable_coverage", "distance_total", "sim_time", "wall_time", "cycle_ms_p50",
+              "cycle_ms_p95", "proximity_fraction", "robot_blocks", "fidelity", "overrides", "error"]
     rows = []
     for run in sorted(data.ok + data.failed, key=lambda r: r["id"]):
         row = dict(run)

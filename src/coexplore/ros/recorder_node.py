@@ -54,6 +54,7 @@ from coexplore.ros.conversions import (assignment_goals, grid_geometry, grid_of,
 from coexplore.ros.map_merge_node import MapMerger
 from coexplore.ros.node import read_bool, read_number, run_node
 from coexplore.ros.run_setup import episode_from_params
+from coexplore.sim.achievable import achievable_area
 from coexplore.sim.engine import COVERAGE_LEVELS, EpisodeResult, coverage_of, explorable_area
 
 __all__ = ["RecorderNode", "History", "main"]
@@ -167,6 +168,8 @@ class RecorderNode:
         self.results_dir = prepare_results_dir(
             self.resolve_results_dir(str(rospy.get_param("~results_dir", ""))))
         self.explorable, self.n_explorable = explorable_area(self.world, ep.starts)
+        _, self.n_achievable = achievable_area(self.world, ep.starts, self.explorable,
+                                               ep.params.robot_radius, ep.params.lidar_range_max)
 
         self.lock = threading.Lock()
         self.names = [f"robot_{i}" for i in range(ep.n_robots)]
@@ -411,6 +414,7 @@ class RecorderNode:
             "t_complete": end if completed else None,
             "completed": bool(completed),
             "final_coverage": final["coverage"],
+            "achievable_coverage": self.n_achievable / self.n_explorable,
             "distance_total": final["distance_total"],
             "distance_per_robot": final["distance_per_robot"],
             "sim_time": end,
@@ -422,6 +426,7 @@ class RecorderNode:
             "starts": [list(map(float, s)) for s in ep.starts],
             "world_file": str(getattr(self.world, "path", "")),
             "explorable_cells": int(self.n_explorable),
+            "achievable_cells": int(self.n_achievable),
             "min_frontier_size_cells": int(min_size_cells(p.min_frontier_size,
                                                           self.world.resolution)),
             "n_ticks": sum(1 for s, _, _ in self.assignments if s <= end_ns),

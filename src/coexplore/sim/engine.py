@@ -40,6 +40,7 @@ import numpy as np
 
 from coexplore import _core
 from coexplore.frontiers import frontiers_with_distances, min_size_cells
+from coexplore.sim.achievable import achievable_area
 from coexplore.sim.frame import GridFrame
 from coexplore.sim.allocator import TeamAllocator
 from coexplore.sim.mapping import known_count
@@ -258,6 +259,8 @@ class Episode:
         sim = Simulator(world, self.starts, p, noise_seed=self.seed)
         allocator = TeamAllocator(self.strategy, self.n_robots, self.seed, p)
         explorable, n_explorable = explorable_area(world, self.starts)
+        _, n_achievable = achievable_area(world, self.starts, explorable, p.robot_radius,
+                                          p.lidar_range_max)
         min_size = min_size_cells(p.min_frontier_size, res)
         tick_steps = p.steps(p.planning_period, "planning_period")
         sample_steps = p.steps(p.sample_period, "sample_period")
@@ -314,6 +317,8 @@ class Episode:
             "t_complete": sim_time if completed else None,
             "completed": bool(completed),
             "final_coverage": float(coverage),
+            # Share of the explorable cells visible from poses the robots can reach at all.
+            "achievable_coverage": n_achievable / n_explorable,
             "distance_total": float(sum(distances)),
             "distance_per_robot": distances,
             "sim_time": sim_time,
@@ -325,6 +330,7 @@ class Episode:
             "starts": [list(map(float, s)) for s in self.starts],
             "world_file": str(getattr(world, "path", "")),
             "explorable_cells": int(n_explorable),
+            "achievable_cells": int(n_achievable),
             "min_frontier_size_cells": int(min_size),
             "n_ticks": stats["ticks"],
             # Reachable frontiers at the last tick: > 0 on completion means they were all
