@@ -185,6 +185,51 @@ void bindFrontiers(py::module_& m)
       "One planning tick: (frontiers, D) with frontiers no robot reaches dropped; D in cells. "
       "footprint_radius > 0 (cells) works in the configuration space (goals = viewpoints).");
 
+  // A FrontierCycle kept across ticks (the engine's): its buffers are reused.
+  py::class_<FrontierCycle>(m, "FrontierCycle")
+      .def(py::init([](std::size_t min_size, int occupied_threshold, int downsample, double footprint_radius,
+                       double view_distance) {
+             checkThreshold(occupied_threshold);
+             if (downsample < 1)
+               throw py::value_error("downsample must be an integer >= 1, got " + std::to_string(downsample));
+             if (!(footprint_radius >= 0.0) || !std::isfinite(footprint_radius) || !(view_distance >= 0.0) ||
+                 !std::isfinite(view_distance))
+               throw py::value_error("footprint_radius and view_distance must be finite numbers of cells >= 0");
+             FrontierCycleOptions o;
+             o.min_size = min_size;
+             o.occupied_threshold = occupied_threshold;
+             o.distance_downsample = downsample;
+             o.footprint_radius = footprint_radius;
+             o.view_distance = view_distance;
+             return FrontierCycle(o);
+           }),
+           py::arg("min_size"), py::arg("occupied_threshold") = kDefaultOccupiedThreshold, py::arg("downsample") = 1,
+           py::arg("footprint_radius") = 0.0, py::arg("view_distance") = 40.0)
+      .def(
+          "run",
+          [](FrontierCycle& self, const py::array& grid, const py::array& robot_cells, py::object inflation) {
+            const GridView g = gridFromArray(grid);
+            const std::vector<Cell> robots = robotCellsFromArray(robot_cells);
+            const InflationLayer* layer = nullptr;
+            if (!inflation.is_none() && self.options().footprint_radius > 0.0)
+            {
+              layer = &inflation.cast<const InflationLayer&>();
+              if (layer->height() != g.height || layer->width() != g.width)
+                throw py::value_error("inflation layer shape differs from the grid's");
+              if (layer->inscribedRadius() != self.options().footprint_radius)
+                throw py::value_error("the inflation layer's inscribed radius differs from footprint_radius");
+            }
+            FrontierCycleResult result;
+            {
+              py::gil_scoped_release release;
+              self.run(g, robots, result, layer);
+            }
+            return py::make_tuple(frontiersToList(result.frontiers),
+                                  matrix(result.distances, robots.size(), result.frontiers.size()));
+          },
+          py::arg("grid"), py::arg("robot_cells"), py::arg("inflation") = py::none(),
+          "(frontiers, D) as frontiers_with_distances, with this cycle's options and buffers.");
+
   m.def(
       "configuration_space",
       [](const py::array& grid, double radius, const py::array& seeds, int occupied_threshold) {

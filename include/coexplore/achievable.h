@@ -7,11 +7,12 @@
  * cells where the disc fits, 8-connected without cutting an impassable corner) connected to the
  * start cells. A target cell is visible when a straight line from its centre to a reachable
  * cell crosses only non-solid cells and is at most @p range cells long (the lidar's range;
- * the robot turns, so direction does not matter). Two approximations, both documented in
- * docs/evaluation.md: lines are sampled every kViewRayStep cells (a line grazing the corner of a
- * solid cell may pass), and a cell's lines are searched on a fixed fan of rays (one per
- * circumference cell at 16 cells, then at most 720 for long lines), so a gap seen at a
- * grazing angle from far away can be missed.
+ * the robot turns, so direction does not matter). Computed by casting rays from the boundary
+ * cells of the reachable set (a line from a reachable cell leaves that set for the last time at
+ * one). Two approximations, both documented in docs/evaluation.md: lines are sampled every
+ * kViewRayStep cells (a line grazing the corner of a solid cell may pass), and each boundary
+ * cell casts a fixed fan of at most 720 rays, so a far gap seen at a grazing angle can be
+ * missed.
  */
 #ifndef COEXPLORE_ACHIEVABLE_H
 #define COEXPLORE_ACHIEVABLE_H

@@ -70,18 +70,25 @@ public:
    * diagonal step past an occupied or inscribed corner: the Wavefront's graph on view()). */
   void flood(const std::vector<Cell>& seeds);
 
-  /** @brief True when the last flood() reached @p index. */
-  bool reachable(std::size_t index) const { return reached_[index] != 0; }
+  /** @brief True when the last flood() reached the cell with flat index @p index. */
+  bool reachable(std::size_t index) const
+  {
+    return reachableCell(static_cast<int>(index / static_cast<std::size_t>(width_)),
+                         static_cast<int>(index % static_cast<std::size_t>(width_)));
+  }
+  /** @brief True when the last flood() reached cell (row, col) (inside the grid). */
+  bool reachableCell(int row, int col) const { return state_[padded(row, col)] == kStateReached; }
 
   /**
-   * @brief A reachable cell from which an unknown 4-neighbour of frontier cell @p target can be
-   * seen: rays from that unknown cell's centre (one per cell of circumference at
-   * @p view_distance, stepping kViewRayStep cells) that cross only known free cells of @p grid
-   * (inscribed ones included: the lidar sees past them); the reachable cell such a ray meets
-   * first, the nearest over the unknown neighbours (up, down, left, right; rays in angle
-   * order break ties).
-   * @param view_distance cells
-   * @return false when no reachable cell within @p view_distance sees an unknown neighbour
+   * @brief A reachable cell from which a beam through frontier cell @p target reveals unknown
+   * space: rays from the target's centre (one per cell of circumference at @p view_distance,
+   * stepping kViewRayStep cells) whose continuation on the other side of the target runs through
+   * known free cells into an unknown one (not into a wall); the first reachable cell such a ray
+   * meets across known free cells of @p grid (inscribed ones included: the lidar sees past
+   * them), nearest first, rays in angle order breaking ties. The target itself when reachable
+   * (a robot standing on a frontier cell sees its unknown neighbour).
+   * @param view_distance cells (both for the ray and for its continuation)
+   * @return false when there is none within @p view_distance
    */
   bool viewpoint(const GridView& grid, const Cell& target, double view_distance, Cell& out);
 
@@ -91,13 +98,24 @@ public:
 private:
   void applyLevels(const GridView& grid, const uint8_t* levels, double radius);
   void prepareRays(double view_distance);
+  /** True when ray @p j's continuation beyond @p target meets an unknown cell before a wall. */
+  bool usefulRay(const GridView& grid, const Cell& target, std::size_t j, int steps) const;
 
   int occupied_threshold_;
   int height_ = 0;
   int width_ = 0;
   double radius_ = -1.0;
   std::vector<int8_t> cells_;
-  std::vector<uint8_t> reached_;
+  static constexpr uint8_t kStateOccupied = 0;  ///< blocks the flood and diagonal corners
+  static constexpr uint8_t kStateClosed = 1;    ///< not enterable (unknown), does not block corners
+  static constexpr uint8_t kStateOpen = 2;      ///< enterable, not reached yet
+  static constexpr uint8_t kStateReached = 3;
+  std::size_t padded(int row, int col) const
+  {
+    return static_cast<std::size_t>(row + 1) * padded_width_ + static_cast<std::size_t>(col + 1);
+  }
+  std::size_t padded_width_ = 0;
+  std::vector<uint8_t> state_;  ///< padded (one-cell occupied border) flood state
   std::vector<uint32_t> queue_;
   std::unique_ptr<InflationLayer> layer_;
   struct Offset

@@ -165,3 +165,20 @@ def frontiers_with_distances(grid: np.ndarray, robot_cells, *, min_size: int,
                                                _check_int(downsample, "downsample", 1),
                                                float(footprint_radius), float(view_distance), inflation)
     return [_frontier(f) for f in raw], dist
+
+
+class FrontierCycle:
+    """:func:`frontiers_with_distances` with fixed options and buffers kept between calls (what
+    the engine runs every planning tick)."""
+
+    def __init__(self, *, min_size: int, occupied_threshold: int = DEFAULT_OCCUPIED_THRESHOLD,
+                 downsample: int = 1, footprint_radius: float = 0.0,
+                 view_distance: float = 40.0) -> None:
+        self._cycle = _core.FrontierCycle(_check_min_size(min_size), int(occupied_threshold),
+                                          int(downsample), float(footprint_radius),
+                                          float(view_distance))
+
+    def run(self, grid: np.ndarray, robot_cells, inflation=None) -> Tuple[List[Frontier], np.ndarray]:
+        """Frontiers and the ``(N, M)`` distances in cells, as :func:`frontiers_with_distances`."""
+        raw, dist = self._cycle.run(_as_grid(grid), _as_cells(robot_cells, "robot_cells"), inflation)
+        return [_frontier(f) for f in raw], dist

@@ -86,39 +86,54 @@ bool ConfigurationSpace::seed(const Cell& robot, Cell& out) const
 void ConfigurationSpace::flood(const std::vector<Cell>& seeds)
 {
   const GridView g = view();
-  reached_.assign(g.size(), 0);
+  // One padded byte array: no bounds checks in the loop (the border is occupied).
+  padded_width_ = static_cast<std::size_t>(width_) + 2;
+  state_.assign(padded_width_ * (static_cast<std::size_t>(height_) + 2), kStateOccupied);
+  for (int r = 0; r < height_; ++r)
+  {
+    const int8_t* row = g.data + g.index(r, 0);
+    uint8_t* out = state_.data() + padded(r, 0);
+    for (int c = 0; c < width_; ++c)
+    {
+      const int8_t v = row[c];
+      out[c] = isFree(v, occupied_threshold_) ? kStateOpen : (isOccupied(v, occupied_threshold_) ? kStateOccupied : kStateClosed);
+    }
+  }
   queue_.clear();
   for (const Cell& s : seeds)
   {
     if (!g.contains(s))
       throw std::out_of_range("flood seed outside the grid");
-    const std::size_t i = g.index(s.row, s.col);
-    if (enterable(i) && !reached_[i])
+    const std::size_t p = padded(s.row, s.col);
+    if (state_[p] == kStateOpen)
     {
-      reached_[i] = 1;
-      queue_.push_back(static_cast<uint32_t>(i));
+      state_[p] = kStateReached;
+      queue_.push_back(static_cast<uint32_t>(p));
     }
   }
-  const int w = width_;
+  const std::ptrdiff_t pw = static_cast<std::ptrdiff_t>(padded_width_);
+  const std::ptrdiff_t straight[4] = { -pw, pw, -1, 1 };
+  uint8_t* st = state_.data();
   for (std::size_t head = 0; head < queue_.size(); ++head)
   {
-    const uint32_t i = queue_[head];
-    const int r = static_cast<int>(i / static_cast<uint32_t>(w));
-    const int c = static_cast<int>(i % static_cast<uint32_t>(w));
-    for (int k = 0; k < 8; ++k)
-    {
-      const int rr = r + kDr[k], cc = c + kDc[k];
-      if (!g.contains(rr, cc))
-        continue;
-      const std::size_t j = g.index(rr, cc);
-      if (reached_[j] || !enterable(j))
-        continue;
-      // No diagonal step past an occupied (or inscribed) corner, as in the Wavefront.
-      if (k >= 4 && (isOccupied(g.at(r, cc), occupied_threshold_) || isOccupied(g.at(rr, c), occupied_threshold_)))
-        continue;
-      reached_[j] = 1;
-      queue_.push_back(static_cast<uint32_t>(j));
-    }
+    const std::ptrdiff_t p = queue_[head];
+    for (std::ptrdiff_t d : straight)
+      if (st[p + d] == kStateOpen)
+      {
+        st[p + d] = kStateReached;
+        queue_.push_back(static_cast<uint32_t>(p + d));
+      }
+    // Diagonals: not past an occupied (or inscribed) corner, as in the Wavefront.
+    for (std::ptrdiff_t dr : { -pw, pw })
+      for (std::ptrdiff_t dc : { std::ptrdiff_t(-1), std::ptrdiff_t(1) })
+      {
+        const std::ptrdiff_t q = p + dr + dc;
+        if (st[q] == kStateOpen && st[p + dr] != kStateOccupied && st[p + dc] != kStateOccupied)
+        {
+          st[q] = kStateReached;
+          queue_.push_back(static_cast<uint32_t>(q));
+        }
+      }
   }
 }
 
@@ -139,52 +154,75 @@ void ConfigurationSpace::prepareRays(double view_distance)
   }
 }
 
+bool ConfigurationSpace::usefulRay(const GridView& grid, const Cell& target, std::size_t j, int steps) const
+{
+  const double r0 = target.row + 0.5, c0 = target.col + 0.5;
+  for (int s = 1; s <= steps; ++s)
+  {
+    const double d = -s * kViewRayStep;
+    const int rr = static_cast<int>(std::floor(r0 + d * ray_dr_[j]));
+    const int cc = static_cast<int>(std::floor(c0 + d * ray_dc_[j]));
+    if (rr == target.row && cc == target.col)
+      continue;
+    if (!grid.contains(rr, cc))
+      return false;
+    const int8_t v = grid.at(rr, cc);
+    if (!isFree(v, occupied_threshold_))
+      return isUnknown(v);
+  }
+  return false;
+}
+
 bool ConfigurationSpace::viewpoint(const GridView& grid, const Cell& target, double view_distance, Cell& out)
 {
-  if (reached_.size() != grid.size() || grid.height != height_ || grid.width != width_)
+  if (state_.empty() || grid.height != height_ || grid.width != width_)
     throw std::logic_error("ConfigurationSpace::viewpoint needs build() and flood() on this grid first");
+  if (!grid.contains(target))
+    return false;
+  // A robot that can stand on the frontier cell sees its unknown neighbour from there.
+  if (reachableCell(target.row, target.col))
+  {
+    out = target;
+    return true;
+  }
   prepareRays(view_distance);
   const std::size_t n = ray_dr_.size();
   const int steps = static_cast<int>(std::floor(view_distance / kViewRayStep + 1e-9));
-  bool found = false;
-  int best_step = steps + 1;
-  for (int k = 0; k < 4; ++k)
+  const double r0 = target.row + 0.5, c0 = target.col + 0.5;
+  ray_alive_.assign(n, 1);
+  std::size_t alive = n;
+  // The reachable cell nearest to the target along a ray across known free cells of the grid,
+  // whose continuation beyond the target is useful (usefulRay; checked only when needed).
+  for (int s = 1; s <= steps && alive > 0; ++s)
   {
-    const Cell u{ target.row + kDr[k], target.col + kDc[k] };
-    if (!grid.contains(u) || !isUnknown(grid.at(u.row, u.col)))
-      continue;
-    const double r0 = u.row + 0.5, c0 = u.col + 0.5;
-    ray_alive_.assign(n, 1);
-    std::size_t alive = n;
-    // A nearer viewpoint of an earlier neighbour wins: look no farther than it.
-    for (int s = 1; s < best_step && alive > 0; ++s)
+    const double d = s * kViewRayStep;
+    for (std::size_t j = 0; j < n; ++j)
     {
-      const double d = s * kViewRayStep;
-      for (std::size_t j = 0; j < n; ++j)
+      if (!ray_alive_[j])
+        continue;
+      const int rr = static_cast<int>(std::floor(r0 + d * ray_dr_[j]));
+      const int cc = static_cast<int>(std::floor(c0 + d * ray_dc_[j]));
+      if (rr == target.row && cc == target.col)
+        continue;
+      if (!grid.contains(rr, cc) || !isFree(grid.at(rr, cc), occupied_threshold_))
       {
-        if (!ray_alive_[j])
-          continue;
-        const int rr = static_cast<int>(std::floor(r0 + d * ray_dr_[j]));
-        const int cc = static_cast<int>(std::floor(c0 + d * ray_dc_[j]));
-        if (rr == u.row && cc == u.col)
-          continue;
-        if (!grid.contains(rr, cc) || !isFree(grid.at(rr, cc), occupied_threshold_))
-        {
-          ray_alive_[j] = 0;
-          --alive;
-          continue;
-        }
-        if (reached_[grid.index(rr, cc)])
+        ray_alive_[j] = 0;
+        --alive;
+        continue;
+      }
+      if (reachableCell(rr, cc))
+      {
+        if (usefulRay(grid, target, j, steps))
         {
           out = Cell{ rr, cc };
-          found = true;
-          best_step = s;
-          break;
+          return true;
         }
+        ray_alive_[j] = 0;
+        --alive;
       }
     }
   }
-  return found;
+  return false;
 }
 
 }  // namespace coexplore

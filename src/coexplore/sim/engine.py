@@ -39,7 +39,7 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from coexplore import _core
-from coexplore.frontiers import frontiers_with_distances, min_size_cells
+from coexplore.frontiers import FrontierCycle, min_size_cells
 from coexplore.sim.achievable import achievable_area
 from coexplore.sim.frame import GridFrame
 from coexplore.sim.allocator import TeamAllocator
@@ -248,11 +248,13 @@ class Episode:
         self.seed = int(seed)
         self.params = SimParams.from_overrides(params)
         self.starts = start_poses(self.world, self.n_robots, self.seed, self.params, starts)
+        self._cycle: Optional[FrontierCycle] = None
 
     # -- the run -----------------------------------------------------------------------------------
     def run(self) -> EpisodeResult:
         """Runs the episode to completion or ``max_time``."""
         wall_start = time.perf_counter()
+        self._cycle = None
         p = self.params
         world = self.world
         res = world.resolution
@@ -370,9 +372,13 @@ class Episode:
         cells = np.array([sim.robot_cell(i) if sim.alive(i) else (-1, -1)
                           for i in range(sim.n_robots)], dtype=np.int64).reshape(-1, 2)
         p = self.params
-        frontiers, dist_cells = frontiers_with_distances(
-            sim.merged_map, cells, min_size=min_size, downsample=p.distance_downsample,
-            **footprint_arguments(p, res, sim.team_map.inflation))
+        if self._cycle is None:
+            arguments = footprint_arguments(p, res)
+            arguments.pop("inflation", None)
+            self._cycle = FrontierCycle(min_size=min_size, downsample=p.distance_downsample,
+                                        **arguments)
+        frontiers, dist_cells = self._cycle.run(
+            sim.merged_map, cells, sim.team_map.inflation if p.footprint_reachability else None)
         sizes = np.array([f.size for f in frontiers], dtype=np.int64)
         goal_cells = np.array([f.goal for f in frontiers], dtype=np.int64).reshape(-1, 2)
         gx, gy = world.point_of(goal_cells[:, 0], goal_cells[:, 1])
