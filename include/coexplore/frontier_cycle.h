@@ -5,8 +5,9 @@
  *
  * With a footprint radius > 0 every step works in the robot's configuration space
  * (configuration_space.h), the one the navigation plans in: robots start from the cells where
- * their disc fits, a frontier's goal is a *viewpoint* (a reachable cell from which an unknown
- * neighbour of the frontier cell nearest the centroid can be seen, within view_distance), the
+ * their disc fits, a frontier's goal is a *viewpoint* (ConfigurationSpace::viewpoint: a
+ * reachable cell from which a beam through the frontier cell nearest the centroid reveals
+ * unknown space, within view_distance), the
  * distances are wavefront lengths to the viewpoints through the configuration space, and a
  * frontier without a viewpoint is dropped. With radius 0 (v1) the goal is the frontier cell
  * nearest the centroid and the wave runs through every free cell.

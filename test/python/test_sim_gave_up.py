@@ -2,7 +2,7 @@
 robot's footprint cannot pass ends like allocator_node's exploration_done — every frontier left
 blacklisted after its goals aborted — and its summary must say so (frontiers_left, goals_aborted)
 rather than look like a complete exploration. That is v1's behaviour (``V1_BEHAVIOUR``); with the
-footprint-aware reachability (issue 16) the slit's frontiers are never offered at all."""
+footprint-aware reachability (issue 16) no goal lies where the robot cannot go."""
 from pathlib import Path
 
 import numpy as np
@@ -39,8 +39,9 @@ def test_a_door_wide_enough_is_explored_completely():
 
 def test_a_slit_too_narrow_for_the_robot_is_never_a_goal():
     summary = Episode(two_rooms_with_a_slit(3), "coexplore", 1, 0, max_time=300).run().summary()
-    assert summary["completed"] and summary["frontiers_left"] == 0
-    assert summary["goals_aborted"] == 0 and summary["goals_blacklisted"] == 0
-    # The right room can be seen through the slit from the left room (achievable), but the
-    # frontier in a 3-cell slit is below min_frontier_size, so nothing leads the robot to look.
-    assert summary["final_coverage"] < 0.6 < summary["achievable_coverage"] < 0.9
+    assert summary["completed"] and summary["t_complete"] < 300
+    # The frontiers seen through the slit get viewpoints in the left room: no goal aborts for
+    # want of a path (v1's failure); the right room is only partly visible from where the robot
+    # stops (within goal_tolerance of a viewpoint), below what is achievable.
+    assert summary["goals_aborted"] == 0
+    assert summary["final_coverage"] < summary["achievable_coverage"] < 0.9
