@@ -21,6 +21,12 @@
    sim time: motion, collision, lidar, mapping), (b) whole episodes (planning included; as the
    two profiles explore differently, compared per simulated second), and (c) one scan that also
    sees 5 / 50 robots' discs against one that sees the grid only.       target stage <= 1.5x ideal
+5. Big building (issue 16): a generated 90 x 70 m office (1400 x 1800 cells at 0.05 m,
+   coexplore.sim.procedural.office_grid), 3 robots, a ``--building-time`` s episode (3600 by
+   default) with the default parameters and with ``distance_downsample=4``, in child processes;
+   sim time over wall time and over the child's CPU time (on a shared machine the CPU figure is
+   the one to compare), and where the time goes (cProfile, top entries).
+                                                                         target >= 50x real time
 
 Run: source <ws>/devel/setup.bash && /usr/bin/python3 bench/sim_bench.py [--quick] [--skip-big]
 """
@@ -263,6 +269,56 @@ def bench_big(sim_time: float) -> None:
           f"{'ok' if r['peak_mb'] <= 1536 else 'MISSED'})")
 
 
+def building_child(sim_time: float, overrides: str) -> None:
+    """Runs in a child process: the big-building case, printing one JSON line."""
+    import cProfile
+    import io
+    import pstats
+    from coexplore.sim.params import parse_param_overrides
+    from coexplore.sim.procedural import office_grid
+    from coexplore.sim.world import World
+    params = parse_param_overrides([o for o in overrides.split(",") if o])
+    grid = office_grid(1400, 1800, 0)
+    world = World(name="building90x70", path=Path("<office_grid(1400, 1800, 0)>"), grid=grid,
+                  resolution=0.05)
+    episode = Episode(world, "coexplore", 3, 0, max_time=sim_time, **params)
+    profile = cProfile.Profile()
+    cpu0 = time.process_time()
+    profile.enable()
+    s = episode.run().summary()
+    profile.disable()
+    cpu = time.process_time() - cpu0
+    out = io.StringIO()
+    pstats.Stats(profile, stream=out).sort_stats("tottime").print_stats(8)
+    top = [line.strip() for line in out.getvalue().splitlines()
+           if line.strip() and line.strip()[0].isdigit()][:8]
+    print(json.dumps({"params": params, "sim_time": s["sim_time"], "wall_time": s["wall_time"],
+                      "cpu_time": cpu, "completed": s["completed"],
+                      "coverage": s["final_coverage"], "achievable": s["achievable_coverage"],
+                      "cycle_ms_p50": s["cycle_ms_p50"], "cycle_ms_p95": s["cycle_ms_p95"],
+                      "goals_aborted": s["goals_aborted"], "top": top}))
+
+
+def bench_building(sim_time: float) -> None:
+    print(f"== big building: 90 x 70 m at 0.05 m (1400 x 1800 cells), 3 robots, {sim_time:.0f} s "
+          "sim (cProfile on: a few % slower) ==")
+    for overrides in ("", "distance_downsample=4"):
+        proc = subprocess.run([sys.executable, __file__, "--building-child", str(sim_time),
+                               "--building-params", overrides], capture_output=True, text=True)
+        if proc.returncode != 0:
+            print("building run failed:\n" + proc.stderr[-2000:])
+            continue
+        r = json.loads(proc.stdout.strip().splitlines()[-1])
+        wall, cpu = r["sim_time"] / r["wall_time"], r["sim_time"] / r["cpu_time"]
+        print(f"[{overrides or 'defaults'}] {r['sim_time']:.0f} s sim in {r['wall_time']:.0f} s wall "
+              f"= {wall:.1f}x, {r['cpu_time']:.0f} s CPU = {cpu:.1f}x real time (target >= 50x: "
+              f"{'ok' if cpu >= 50 else 'MISSED'}); completed {r['completed']}, coverage "
+              f"{r['coverage']:.3f} of achievable {r['achievable']:.3f}; planning cycle p50 "
+              f"{r['cycle_ms_p50']:.0f} ms, p95 {r['cycle_ms_p95']:.0f} ms")
+        for line in r["top"]:
+            print("    " + line)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--quick", action="store_true", help="fewer scans/seeds, short scale run")
@@ -272,9 +328,21 @@ def main() -> None:
     parser.add_argument("--big-time", type=float, default=None,
                         help="sim seconds of the scale run (default 300; 60 with --quick)")
     parser.add_argument("--big-child", type=float, default=None, help=argparse.SUPPRESS)
+    parser.add_argument("--skip-building", action="store_true", help="skip the 90 x 70 m building")
+    parser.add_argument("--building-time", type=float, default=3600.0,
+                        help="sim seconds of the big-building episode (default 3600)")
+    parser.add_argument("--building-only", action="store_true", help="run only the building case")
+    parser.add_argument("--building-child", type=float, default=None, help=argparse.SUPPRESS)
+    parser.add_argument("--building-params", default="", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.big_child is not None:
         big_child(args.big_child)
+        return
+    if args.building_child is not None:
+        building_child(args.building_child, args.building_params)
+        return
+    if args.building_only:
+        bench_building(args.building_time)
         return
     if args.only_fidelity:
         bench_fidelity(2 if args.quick else 3, 1 if args.quick else 2)
@@ -285,6 +353,8 @@ def main() -> None:
     bench_fidelity(2 if args.quick else 3, 1 if args.quick else 2)
     if not args.skip_big:
         bench_big(args.big_time or (60.0 if args.quick else 300.0))
+    if not args.skip_building:
+        bench_building(300.0 if args.quick else args.building_time)
 
 
 if __name__ == "__main__":

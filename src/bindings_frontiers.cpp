@@ -67,6 +67,51 @@ std::vector<Cell> robotCellsFromArray(const py::array& a)
   return cells;
 }
 
+/** Validated options of a frontier cycle (radii in cells). */
+FrontierCycleOptions cycleOptions(std::size_t min_size, int occupied_threshold, int downsample, double footprint_radius,
+                                  double view_distance)
+{
+  checkThreshold(occupied_threshold);
+  if (downsample < 1)
+    throw py::value_error("downsample must be an integer >= 1, got " + std::to_string(downsample));
+  if (!(footprint_radius >= 0.0) || !std::isfinite(footprint_radius))
+    throw py::value_error("footprint_radius must be a finite number of cells >= 0, got " +
+                          std::to_string(footprint_radius));
+  if (!(view_distance >= 0.0) || !std::isfinite(view_distance))
+    throw py::value_error("view_distance must be a finite number of cells >= 0, got " + std::to_string(view_distance));
+  FrontierCycleOptions o;
+  o.min_size = min_size;
+  o.occupied_threshold = occupied_threshold;
+  o.distance_downsample = downsample;
+  o.footprint_radius = footprint_radius;
+  o.view_distance = view_distance;
+  return o;
+}
+
+/** One run of @p cycle as (frontiers, D); @p inflation: an InflationLayer of the grid or None. */
+py::tuple runCycle(FrontierCycle& cycle, const py::array& grid, const py::array& robot_cells, py::object inflation)
+{
+  const GridView g = gridFromArray(grid);
+  const std::vector<Cell> robots = robotCellsFromArray(robot_cells);
+  const double radius = cycle.options().footprint_radius;
+  const InflationLayer* layer = nullptr;
+  if (!inflation.is_none() && radius > 0.0)
+  {
+    layer = &inflation.cast<const InflationLayer&>();
+    if (layer->height() != g.height || layer->width() != g.width)
+      throw py::value_error("inflation layer shape differs from the grid's");
+    if (layer->inscribedRadius() != radius)
+      throw py::value_error("the inflation layer's inscribed radius (" + std::to_string(layer->inscribedRadius()) +
+                            " cells) differs from footprint_radius (" + std::to_string(radius) + ")");
+  }
+  FrontierCycleResult result;
+  {
+    py::gil_scoped_release release;
+    cycle.run(g, robots, result, layer);
+  }
+  return py::make_tuple(frontiersToList(result.frontiers), matrix(result.distances, robots.size(), result.frontiers.size()));
+}
+
 }  // namespace
 
 void bindFrontiers(py::module_& m)
@@ -143,41 +188,8 @@ void bindFrontiers(py::module_& m)
       "frontiers_with_distances",
       [](const py::array& grid, const py::array& robot_cells, std::size_t min_size, int occupied_threshold,
          int downsample, double footprint_radius, double view_distance, py::object inflation) {
-        checkThreshold(occupied_threshold);
-        if (downsample < 1)
-          throw py::value_error("downsample must be an integer >= 1, got " + std::to_string(downsample));
-        if (!(footprint_radius >= 0.0) || !std::isfinite(footprint_radius))
-          throw py::value_error("footprint_radius must be a finite number of cells >= 0, got " +
-                                std::to_string(footprint_radius));
-        if (!(view_distance >= 0.0) || !std::isfinite(view_distance))
-          throw py::value_error("view_distance must be a finite number of cells >= 0, got " +
-                                std::to_string(view_distance));
-        const GridView g = gridFromArray(grid);
-        const std::vector<Cell> robots = robotCellsFromArray(robot_cells);
-        const InflationLayer* layer = nullptr;
-        if (!inflation.is_none())
-        {
-          layer = &inflation.cast<const InflationLayer&>();
-          if (layer->height() != g.height || layer->width() != g.width)
-            throw py::value_error("inflation layer shape differs from the grid's");
-          if (layer->inscribedRadius() != footprint_radius)
-            throw py::value_error("the inflation layer's inscribed radius (" + std::to_string(layer->inscribedRadius()) +
-                                  " cells) differs from footprint_radius (" + std::to_string(footprint_radius) + ")");
-        }
-        FrontierCycleResult result;
-        {
-          py::gil_scoped_release release;
-          FrontierCycleOptions o;
-          o.min_size = min_size;
-          o.occupied_threshold = occupied_threshold;
-          o.distance_downsample = downsample;
-          o.footprint_radius = footprint_radius;
-          o.view_distance = view_distance;
-          FrontierCycle cycle(o);
-          cycle.run(g, robots, result, footprint_radius > 0.0 ? layer : nullptr);
-        }
-        return py::make_tuple(frontiersToList(result.frontiers),
-                              matrix(result.distances, robots.size(), result.frontiers.size()));
+        FrontierCycle cycle(cycleOptions(min_size, occupied_threshold, downsample, footprint_radius, view_distance));
+        return runCycle(cycle, grid, robot_cells, inflation);
       },
       py::arg("grid"), py::arg("robot_cells"), py::arg("min_size"),
       py::arg("occupied_threshold") = kDefaultOccupiedThreshold, py::arg("downsample") = 1,
@@ -189,46 +201,13 @@ void bindFrontiers(py::module_& m)
   py::class_<FrontierCycle>(m, "FrontierCycle")
       .def(py::init([](std::size_t min_size, int occupied_threshold, int downsample, double footprint_radius,
                        double view_distance) {
-             checkThreshold(occupied_threshold);
-             if (downsample < 1)
-               throw py::value_error("downsample must be an integer >= 1, got " + std::to_string(downsample));
-             if (!(footprint_radius >= 0.0) || !std::isfinite(footprint_radius) || !(view_distance >= 0.0) ||
-                 !std::isfinite(view_distance))
-               throw py::value_error("footprint_radius and view_distance must be finite numbers of cells >= 0");
-             FrontierCycleOptions o;
-             o.min_size = min_size;
-             o.occupied_threshold = occupied_threshold;
-             o.distance_downsample = downsample;
-             o.footprint_radius = footprint_radius;
-             o.view_distance = view_distance;
-             return FrontierCycle(o);
+             return FrontierCycle(
+                 cycleOptions(min_size, occupied_threshold, downsample, footprint_radius, view_distance));
            }),
            py::arg("min_size"), py::arg("occupied_threshold") = kDefaultOccupiedThreshold, py::arg("downsample") = 1,
            py::arg("footprint_radius") = 0.0, py::arg("view_distance") = 40.0)
-      .def(
-          "run",
-          [](FrontierCycle& self, const py::array& grid, const py::array& robot_cells, py::object inflation) {
-            const GridView g = gridFromArray(grid);
-            const std::vector<Cell> robots = robotCellsFromArray(robot_cells);
-            const InflationLayer* layer = nullptr;
-            if (!inflation.is_none() && self.options().footprint_radius > 0.0)
-            {
-              layer = &inflation.cast<const InflationLayer&>();
-              if (layer->height() != g.height || layer->width() != g.width)
-                throw py::value_error("inflation layer shape differs from the grid's");
-              if (layer->inscribedRadius() != self.options().footprint_radius)
-                throw py::value_error("the inflation layer's inscribed radius differs from footprint_radius");
-            }
-            FrontierCycleResult result;
-            {
-              py::gil_scoped_release release;
-              self.run(g, robots, result, layer);
-            }
-            return py::make_tuple(frontiersToList(result.frontiers),
-                                  matrix(result.distances, robots.size(), result.frontiers.size()));
-          },
-          py::arg("grid"), py::arg("robot_cells"), py::arg("inflation") = py::none(),
-          "(frontiers, D) as frontiers_with_distances, with this cycle's options and buffers.");
+      .def("run", &runCycle, py::arg("grid"), py::arg("robot_cells"), py::arg("inflation") = py::none(),
+           "(frontiers, D) as frontiers_with_distances, with this cycle's options and buffers.");
 
   m.def(
       "configuration_space",

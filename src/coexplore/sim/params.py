@@ -68,10 +68,13 @@ MAX_PLANNER_COST_PRODUCT = (8192 - 99 - 1) // 99
 #: Footprint and inflation discs (robot_radius + inflation_margin) in cells of the world: the
 #: inflation layer stamps a disc of that radius around every wall cell.
 MAX_FOOTPRINT_CELLS = 250
+#: A frontier's viewpoint search casts rays this many cells long at most (its cost grows with
+#: the square of the view distance in cells).
+MAX_VIEW_CELLS = 2000
 _LENGTHS = ("robot_radius", "lidar_range_min", "lidar_range_max", "integration_distance",
             "goal_tolerance", "inflation_margin", "lookahead", "min_frontier_size",
             "goal_change_tolerance", "blacklist_radius", "start_jitter", "obstacle_range",
-            "teammate_margin", "yield_radius", "switch_cost")
+            "teammate_margin", "yield_radius", "switch_cost", "view_distance")
 _DURATIONS = ("time_step", "planning_period", "sample_period", "coverage_period", "max_time",
               "scan_period", "replan_period", "stuck_timeout", "progress_timeout",
               "blacklist_timeout", "gain_timeout", "integration_angle", "goal_yaw_tolerance",
@@ -326,6 +329,10 @@ class SimParams:
             raise ValueError(f"parameters robot_radius + inflation_margin ({self.inflation_radius:g} m)"
                              f" span {cells:.3g} cells of {resolution:g} m; at most "
                              f"{MAX_FOOTPRINT_CELLS} (use a coarser world or a smaller robot)")
+        view = self.view_distance / resolution
+        if not view <= MAX_VIEW_CELLS:
+            raise ValueError(f"parameter view_distance ({self.view_distance:g} m) spans {view:.3g} "
+                             f"cells of {resolution:g} m; at most {MAX_VIEW_CELLS}")
 
     def _validate_log_odds(self) -> None:
         names = ("map_log_odds_hit", "map_log_odds_miss", "map_log_odds_min", "map_log_odds_max",
