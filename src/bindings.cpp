@@ -6,4 +6,5 @@ PYBIND11_MODULE(_core, m)
   m.doc() = "coexplore C++ core: frontier extraction, wavefront distances and simulator hot loops";
   coexplore::bindFrontiers(m);
   coexplore::bindSimulation(m);
+  coexplore::bindBounds(m);
 }

@@ -18,6 +18,8 @@ namespace py = pybind11;
 void bindFrontiers(py::module_& m);
 /** @brief Registers ray casting, scan integration and other simulator hot loops (bindings_sim.cpp). */
 void bindSimulation(py::module_& m);
+/** @brief Registers the exploration-time bound helpers (bindings_bounds.cpp). */
+void bindBounds(py::module_& m);
 
 /**
  * @brief Views a numpy array as an occupancy grid, or raises ValueError saying what was expected.

@@ -170,6 +170,7 @@ COMMANDS = {
     "strategies": strategies_main,
     "bench": _evaluation("bench"),
     "report": _evaluation("report"),
+    "bound": _evaluation("bound"),
 }
 
 HELP = """usage: coexplore <command> [options]
@@ -179,6 +180,7 @@ commands:
   strategies  list the allocation strategies
   bench       run a sweep of episodes (coexplore bench SWEEP.yaml)
   report      tables and plots from sweep results
+  bound       lower bound t_lb and full-knowledge reference t_ref of a configuration (JSON)
 
 'coexplore <command> --help' describes each command."""
 

@@ -13,7 +13,9 @@ import sys
 from pathlib import Path
 from typing import List, Optional, Sequence
 
-__all__ = ["bench_main", "report_main", "bench_parser", "report_parser", "main"]
+__all__ = ["bench_main", "report_main", "bound_main", "bench_parser", "report_parser", "main"]
+
+from coexplore.evaluation.bound_cli import bound_main  # noqa: E402 - re-exported for coexplore bound
 
 
 def bench_parser() -> argparse.ArgumentParser:

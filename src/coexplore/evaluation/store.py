@@ -30,12 +30,14 @@ from typing import Any, Dict, Iterable, List, Mapping, Optional, Set, Tuple, Uni
 from coexplore.evaluation.records import SUMMARY_FIELDS
 from coexplore.evaluation.sweep import RunSpec, _json_default, canonical_json
 
-__all__ = ["ResultStore", "StoreError", "SCHEMA_VERSION"]
+__all__ = ["ResultStore", "StoreError", "SCHEMA_VERSION", "BOUND_FIELDS", "bound_key_of_row"]
 
 SCHEMA_VERSION = 2
 STATUS_OK, STATUS_FAILED = "ok", "failed"
 
 _SQL_TYPES = {"real": "REAL", "int": "INTEGER", "json": "TEXT"}
+#: A configuration's bracket (issue 14), stored per (world_ref, n_robots, seed, overrides).
+BOUND_FIELDS = ("t_lb", "t_lb_90", "t_lb_95", "t_lb_99", "t_ref", "t_ref_90", "t_ref_95", "t_ref_99")
 
 _SCHEMA = f"""
 CREATE TABLE IF NOT EXISTS runs (
@@ -71,6 +73,16 @@ CREATE TABLE IF NOT EXISTS samples (
 );
 CREATE INDEX IF NOT EXISTS runs_group ON runs (world, strategy, n_robots);
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT);
+CREATE TABLE IF NOT EXISTS bounds (
+    world_ref TEXT NOT NULL,
+    n_robots INTEGER NOT NULL,
+    seed INTEGER NOT NULL,
+    overrides TEXT NOT NULL,
+    {", ".join(f"{name} REAL" for name in BOUND_FIELDS)},
+    data TEXT NOT NULL,
+    computed_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+    PRIMARY KEY (world_ref, n_robots, seed, overrides)
+);
 """
 #: Schema 2 (issue 11): the inputs digest and the sweeps each run belongs to.
 _SCHEMA_2 = """
@@ -123,6 +135,7 @@ def _check_ours(path: Path) -> bool:
 
 
 Key = Tuple[str, str, int, int, str]
+BoundKey = Tuple[str, int, int, str]
 
 
 def _dumps(value: Any) -> Optional[str]:
@@ -366,6 +379,28 @@ class ResultStore:
         table = "run_sweeps" if self._version >= 2 else "runs"
         return [r[0] for r in self.conn.execute(f"SELECT DISTINCT sweep FROM {table} ORDER BY sweep")]
 
+    # -- bounds (issue 14) -----------------------------------------------------------------------
+    def record_bounds(self, world_ref: str, n_robots: int, seed: int,
+                      overrides: Mapping[str, Any], bounds: Mapping[str, Any]) -> None:
+        """Store (or replace) a configuration's bounds (``coexplore bound`` output)."""
+        values = [bounds.get(name) for name in BOUND_FIELDS]
+        with self._write():
+            self.conn.execute(
+                f"INSERT OR REPLACE INTO bounds (world_ref, n_robots, seed, overrides, "
+                f"{', '.join(BOUND_FIELDS)}, data) VALUES (?, ?, ?, ?, "
+                f"{', '.join('?' for _ in BOUND_FIELDS)}, ?)",
+                [world_ref, int(n_robots), int(seed), canonical_json(dict(overrides))]
+                + [None if v is None else float(v) for v in values] + [_dumps(dict(bounds))])
+
+    def bounds(self) -> Dict[BoundKey, Dict[str, Any]]:
+        """(world_ref, n_robots, seed, canonical overrides) -> the stored bounds."""
+        try:
+            rows = self.conn.execute(
+                "SELECT world_ref, n_robots, seed, overrides, data FROM bounds").fetchall()
+        except sqlite3.OperationalError:   # a read-only store written before the bounds table
+            return {}
+        return {(r[0], int(r[1]), int(r[2]), r[3]): json.loads(r[4]) for r in rows}
+
     def keys(self) -> Set[Key]:
         """Keys of every stored run."""
         return set(self.existing())
@@ -375,3 +410,9 @@ def key_of_row(row: Mapping[str, Any]) -> Key:
     """The unique key of a decoded run row (as :meth:`RunSpec.key`)."""
     return (row["world_ref"], canonical_json(row["strategy_spec"]), int(row["n_robots"]),
             int(row["seed"]), canonical_json(row["overrides"]))
+
+
+def bound_key_of_row(row: Mapping[str, Any]) -> BoundKey:
+    """The key of a decoded run row's configuration in the ``bounds`` table."""
+    return (row["world_ref"], int(row["n_robots"]), int(row["seed"]),
+            canonical_json(row["overrides"]))
