@@ -4,7 +4,7 @@ A configuration is a world, a number of robots, a seed and parameter overrides; 
 are chosen exactly as ``coexplore run`` chooses them (:func:`coexplore.sim.engine.start_poses`).
 :func:`configuration_bounds` computes :func:`~coexplore.evaluation.bounds.lower_bound` and
 :func:`~coexplore.evaluation.reference.reference` and caches the result as JSON, keyed by a hash
-of everything it depends on: the world file and image bytes, the start poses, every parameter,
+of everything it depends on: the world's grid, resolution and origin, the start poses, every parameter,
 the seed and the method version (``$COEXPLORE_CACHE_DIR/bounds``, default
 ``~/.cache/coexplore/bounds``).
 """
@@ -16,6 +16,8 @@ import os
 import time
 from pathlib import Path
 from typing import Any, Dict, Mapping, Optional
+
+import numpy as np
 
 from coexplore.evaluation.bounds import BOUND_VERSION, lower_bound
 from coexplore.evaluation.reference import reference
@@ -31,17 +33,11 @@ def cache_dir() -> Path:
     return (Path(base) if base else Path.home() / ".cache" / "coexplore") / "bounds"
 
 
-def _file_digest(path: Optional[Path]) -> str:
-    if path is None or not Path(path).is_file():
-        return ""
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
-
-
 def cache_key(world, starts, params: SimParams, seed: int, with_reference: bool) -> str:
     """Hash of everything a configuration's bounds depend on."""
-    content = {"version": BOUND_VERSION, "world": _file_digest(getattr(world, "path", None)),
-               "image": _file_digest(getattr(world, "image_path", None)),
-               "resolution": world.resolution, "origin": list(world.origin),
+    content = {"version": BOUND_VERSION,
+               "grid": hashlib.sha256(np.ascontiguousarray(world.grid).tobytes()).hexdigest(),
+               "shape": list(world.grid.shape), "resolution": world.resolution, "origin": list(world.origin),
                "starts": [list(map(float, s)) for s in starts], "params": params.as_dict(),
                "seed": int(seed), "reference": bool(with_reference)}
     text = json.dumps(content, sort_keys=True, separators=(",", ":"))

@@ -1,8 +1,9 @@
 """The full-knowledge reference ``t_ref`` (issue 14): how long the same simulated team takes when it
 knows the map, so that a strategy's time can be read against an *achievable* one.
 
-1. *Viewpoints*: candidate robot positions on a lattice (``spacing``) where the navigation can
-   stand and that it can reach from a start; what a 360-degree scan from each would map (the
+1. *Viewpoints*: candidate robot positions on a lattice (``VIEWPOINT_SPACING``) where the
+   navigation can stand and that it can reach from a start, plus, for cells no lattice point
+   sees, the reachable position nearest to them; what a 360-degree scan from each would map (the
    simulator's own ray caster and scan integrator, so hits and range are exactly the lidar's).
    A greedy set cover picks viewpoints until every explorable cell some candidate sees is covered.
 2. *Routes*: wavefront path lengths between starts and viewpoints; a min-max multi-robot routing
@@ -14,7 +15,8 @@ knows the map, so that a strategy's time can be read against an *achievable* one
    sent to its viewpoints in order. Coverage is measured from the scans only (a second map fed the
    very scans the simulator integrates), with the engine's explorable area and coverage period.
    What the 240-degree lidar missed is covered in up to ``repair_rounds`` more rounds (cover and
-   routes for the cells still unseen, from where the robots stand).
+   routes for the cells still unseen, from where the robots stand). Each viewpoint's goal yaw
+   faces the centroid of the cells it was chosen for.
 
 The result is the time the team actually needed in the simulator: an upper bound on the optimum
 with full knowledge (the heuristic is not optimal), hence the name reference, not bound.
@@ -27,6 +29,7 @@ import time
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
+from scipy import ndimage
 
 from coexplore import _core
 from coexplore.frontiers import distance_field
@@ -45,11 +48,15 @@ VIEWPOINT_SPACING = 0.5
 #: Beams of the 360-degree scans that decide what a viewpoint sees.
 COVER_BEAMS = 1440
 REPAIR_ROUNDS = 3
+#: At most this many candidates are added for cells no lattice point sees.
+MAX_EXTRA_VIEWPOINTS = 400
 
 
-def greedy_cover(seen: Sequence[np.ndarray], wanted: np.ndarray) -> List[int]:
+def greedy_cover(seen: Sequence[np.ndarray], wanted: np.ndarray,
+                 gains: Optional[List[np.ndarray]] = None) -> List[int]:
     """Lazy greedy set cover: indices of sets (flat cell index arrays) covering every wanted cell
-    any set contains, largest gain first."""
+    any set contains, largest gain first. ``gains``, when given, receives the cells each chosen
+    set newly covered."""
     covered = ~wanted.copy()
     heap = [(-int(np.count_nonzero(wanted[s])), i) for i, s in enumerate(seen)]
     heapq.heapify(heap)
@@ -63,6 +70,8 @@ def greedy_cover(seen: Sequence[np.ndarray], wanted: np.ndarray) -> List[int]:
             heapq.heappush(heap, (-gain, i))
             continue
         chosen.append(i)
+        if gains is not None:
+            gains.append(seen[i][~covered[seen[i]]])
         covered[seen[i]] = True
     return chosen
 
@@ -193,13 +202,40 @@ class _Planner:
         blank = np.full(full.shape, -1, dtype=np.int8)
         flat_explorable = explorable.reshape(-1)
         self.seen: List[np.ndarray] = []
-        for r, c in self.cells:
+
+        def look(r: int, c: int) -> np.ndarray:
             gx, gy = (c + 0.5) * res, (r + 0.5) * res
             blank.fill(-1)
             integrator.integrate(blank, gx, gy, 0.0, caster.scan(gx, gy, 0.0))
             integrator.mark_disc_free(blank, gx, gy, params.robot_radius)
             idx = np.flatnonzero(blank.reshape(-1) >= 0)
-            self.seen.append(idx[flat_explorable[idx]])
+            return idx[flat_explorable[idx]]
+
+        for r, c in self.cells:
+            self.seen.append(look(int(r), int(c)))
+        # Cells no lattice point sees (e.g. inside a corridor longer than the range): add the
+        # reachable cell nearest to one of them as a candidate, until none is left.
+        covered = np.zeros(flat_explorable.shape, dtype=bool)
+        for idx in self.seen:
+            covered[idx] = True
+        if self.reachable.any():
+            _, (near_r, near_c) = ndimage.distance_transform_edt(~self.reachable,
+                                                                 return_indices=True)
+            extra = [tuple(map(int, cell)) for cell in self.cells]
+            for _ in range(MAX_EXTRA_VIEWPOINTS):
+                left = np.flatnonzero(flat_explorable & ~covered)
+                if not len(left):
+                    break
+                r, c = np.unravel_index(left[0], explorable.shape)
+                cell = (int(near_r[r, c]), int(near_c[r, c]))
+                idx = look(*cell)
+                if cell in extra or covered[idx].all():
+                    covered[left[0]] = True      # not seen from its nearest position: give up
+                    continue
+                extra.append(cell)
+                self.seen.append(idx)
+                covered[idx] = True
+            self.cells = np.array(extra, dtype=np.int64).reshape(-1, 2)
 
     def point(self, cell) -> Tuple[float, float]:
         return self.world.point_of(int(cell[0]), int(cell[1]))
@@ -259,15 +295,23 @@ def reference(world, starts: Sequence[Sequence[float]], params: Optional[SimPara
         unseen = flat_explorable & (seen.merged.reshape(-1) < 0)
         if not unseen.any():
             break
-        chosen = greedy_cover(planner.seen, unseen)
+        gains: List[np.ndarray] = []
+        chosen = greedy_cover(planner.seen, unseen, gains)
         if not chosen:
             break
         targets = planner.cells[chosen]
+        # face what the viewpoint is for: the centroid of the cells it newly covers
+        h, w = explorable.shape
+        yaws = []
+        for (r, c), cells in zip(targets, gains):
+            rows, cols = np.divmod(cells, w)
+            yaws.append(math.atan2(float(rows.mean()) - r, float(cols.mean()) - c)
+                        + world.origin[2])
         robot_cells = np.array([_nav_cell(planner, sim.robot_cell(i)) for i in range(sim.n_robots)])
         routes = plan_routes(planner.distances(robot_cells, targets),
                              planner.distances(targets, targets), route_time_limit)
         viewpoints_used += len(chosen)
-        queues = [[planner.point(targets[v]) for v in route] for route in routes]
+        queues = [[planner.point(targets[v]) + (yaws[v],) for v in route] for route in routes]
         while sim.step_count < max_steps:
             busy = False
             for i in range(sim.n_robots):
@@ -275,8 +319,8 @@ def reference(world, starts: Sequence[Sequence[float]], params: Optional[SimPara
                 if status == GoalStatus.ACTIVE:
                     busy = True
                 elif queues[i]:
-                    x, y = queues[i].pop(0)
-                    sim.send_goal(i, x, y)
+                    x, y, yaw = queues[i].pop(0)
+                    sim.send_goal(i, x, y, yaw)
                     busy = True
             k = sim.step_count
             if k % coverage_steps == 0:
