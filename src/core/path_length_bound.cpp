@@ -112,6 +112,24 @@ void PathLengthBound::buildNeighbourhoodComponents(const uint8_t* mask, Neighbou
   out.exits.clear();
   out.entry_start.assign(1, 0);
   out.entries.clear();
+  auto flush = [&](std::vector<uint64_t>& codes, std::vector<Target>& targets, std::vector<uint32_t>& starts) {
+    // The same entry is found from several cells: keep one.
+    std::sort(codes.begin(), codes.end());
+    codes.erase(std::unique(codes.begin(), codes.end()), codes.end());
+    for (const uint64_t code : codes)
+    {
+      const std::size_t cell = static_cast<std::size_t>(code / kKinds);
+      const int kind = static_cast<int>(code % kKinds);
+      const float r = static_cast<float>(cell / static_cast<std::size_t>(w));
+      const float c = static_cast<float>(cell % static_cast<std::size_t>(w));
+      const double* b = kKindBox[kind];
+      targets.push_back(Target{ c + static_cast<float>(b[0]), c + static_cast<float>(b[1]), r + static_cast<float>(b[2]),
+                                r + static_cast<float>(b[3]),
+                                static_cast<uint32_t>(static_cast<std::size_t>(kind) * cells + cell) });
+    }
+    codes.clear();
+    starts.push_back(static_cast<uint32_t>(targets.size()));
+  };
   stamp_.assign(cells, -1);  // component id (of the neighbourhood being built) per cell
   int32_t next_id = 0;
   for (int br = 0; br < h; br += s)
@@ -150,11 +168,11 @@ void PathLengthBound::buildNeighbourhoodComponents(const uint8_t* mask, Neighbou
                 const uint64_t code = static_cast<uint64_t>(j) * kKinds + static_cast<uint64_t>(entryKind(dr, dc));
                 if (yr < nr0 || yc < nc0 || yr >= nr1 || yc >= nc1)
                 {
-                  out.exits.push_back(code);
+                  exit_codes_.push_back(code);
                   continue;
                 }
                 if (yr / s != xbr || yc / s != xbc)
-                  out.entries.push_back(code);
+                  entry_codes_.push_back(code);
                 if (stamp_[j] != id)
                 {
                   stamp_[j] = id;
@@ -162,14 +180,8 @@ void PathLengthBound::buildNeighbourhoodComponents(const uint8_t* mask, Neighbou
                 }
               }
           }
-          // The same entry is found from several cells: keep one.
-          std::sort(out.exits.begin() + out.exit_start.back(), out.exits.end());
-          out.exits.erase(std::unique(out.exits.begin() + out.exit_start.back(), out.exits.end()), out.exits.end());
-          out.exit_start.push_back(static_cast<uint32_t>(out.exits.size()));
-          std::sort(out.entries.begin() + out.entry_start.back(), out.entries.end());
-          out.entries.erase(std::unique(out.entries.begin() + out.entry_start.back(), out.entries.end()),
-                            out.entries.end());
-          out.entry_start.push_back(static_cast<uint32_t>(out.entries.size()));
+          flush(exit_codes_, out.exits, out.exit_start);
+          flush(entry_codes_, out.entries, out.entry_start);
         }
       // Stamps of this neighbourhood's components are distinct from the next ones' ids.
       (void)first_id;
@@ -187,29 +199,25 @@ void PathLengthBound::expand(const Box& a, std::size_t cell, int layer, double l
     const int32_t id = hood.of_cell[cell];
     if (id < 0)
       continue;
+    const std::size_t offset = static_cast<std::size_t>(target) * kKinds * cells;
+    double* entry_labels = entry_labels_.data() + offset;
     for (uint32_t k = hood.entry_start[id]; k < hood.entry_start[id + 1]; ++k)
     {
-      const std::size_t y = static_cast<std::size_t>(hood.entries[k] / kKinds);
-      const int kind = static_cast<int>(hood.entries[k] % kKinds);
-      const double yr = static_cast<double>(y / w), yc = static_cast<double>(y % w);
-      const double* b = kKindBox[kind];
-      const double cand = label + boxDistance(a.x0, a.x1, a.y0, a.y1, yc + b[0], yc + b[1], yr + b[2], yr + b[3]);
-      double& best = entry_labels_[(static_cast<std::size_t>(target) * kKinds + static_cast<std::size_t>(kind)) * cells + y];
-      if (cand < best)
-        best = cand;
+      const Target& t = hood.entries[k];
+      const double cand = label + boxDistance(a.x0, a.x1, a.y0, a.y1, t.x0, t.x1, t.y0, t.y1);
+      if (cand < entry_labels[t.node])
+        entry_labels[t.node] = cand;
     }
+    double* labels = labels_.data() + offset;
+    const double* dominated = dominated_.data() + offset;
     for (uint32_t k = hood.exit_start[id]; k < hood.exit_start[id + 1]; ++k)
     {
-      const std::size_t y = static_cast<std::size_t>(hood.exits[k] / kKinds);
-      const int kind = static_cast<int>(hood.exits[k] % kKinds);
-      const double yr = static_cast<double>(y / w), yc = static_cast<double>(y % w);
-      const double* b = kKindBox[kind];
-      const double cand = label + boxDistance(a.x0, a.x1, a.y0, a.y1, yc + b[0], yc + b[1], yr + b[2], yr + b[3]);
-      const std::size_t node = (static_cast<std::size_t>(target) * kKinds + static_cast<std::size_t>(kind)) * cells + y;
-      if (cand < labels_[node] && cand < dominated_[node])
+      const Target& t = hood.exits[k];
+      const double cand = label + boxDistance(a.x0, a.x1, a.y0, a.y1, t.x0, t.x1, t.y0, t.y1);
+      if (cand < labels[t.node] && cand < dominated[t.node])
       {
-        labels_[node] = cand;
-        heap_.push_back(Entry{ cand, node });
+        labels[t.node] = cand;
+        heap_.push_back(Entry{ cand, offset + t.node });
         std::push_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
       }
     }
@@ -231,8 +239,9 @@ void PathLengthBound::finish(int layer, const std::vector<SourcePoint>& sources)
     if (comp.of_cell[cell] >= 0)
       sources_in[static_cast<std::size_t>(comp.of_cell[cell])].push_back(Box{ s.x, s.x, s.y, s.y });
   }
-  std::vector<Box> boxes;
-  std::vector<double> labels;
+  std::vector<Box> boxes, sorted_boxes;
+  std::vector<double> labels, sorted_labels;
+  std::vector<std::size_t> order;
   for (std::size_t id = 0; id < n_comp; ++id)
   {
     boxes.clear();
@@ -257,17 +266,28 @@ void PathLengthBound::finish(int layer, const std::vector<SourcePoint>& sources)
         }
       }
     }
+    order.resize(boxes.size());
+    for (std::size_t e = 0; e < order.size(); ++e)
+      order[e] = e;
+    std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return labels[i] < labels[j]; });
+    sorted_boxes.clear();
+    sorted_labels.clear();
+    for (const std::size_t e : order)
+    {
+      sorted_boxes.push_back(boxes[e]);
+      sorted_labels.push_back(labels[e]);
+    }
     for (uint32_t k = comp.cell_start[id]; k < comp.cell_start[id + 1]; ++k)
     {
       const std::size_t x = comp.cells[k];
       const double xr = static_cast<double>(x / w), xc = static_cast<double>(x % w);
       double best = out[x];
-      for (std::size_t e = 0; e < boxes.size(); ++e)
+      for (std::size_t e = 0; e < sorted_boxes.size(); ++e)
       {
-        if (labels[e] >= best)
-          continue;
-        const Box& a = boxes[e];
-        const double d = labels[e] + boxDistance(a.x0, a.x1, a.y0, a.y1, xc, xc + 1.0, xr, xr + 1.0);
+        if (sorted_labels[e] >= best)
+          break;  // labels ascend: no later entry can do better
+        const Box& a = sorted_boxes[e];
+        const double d = sorted_labels[e] + boxDistance(a.x0, a.x1, a.y0, a.y1, xc, xc + 1.0, xr, xr + 1.0);
         if (d < best)
           best = d;
       }

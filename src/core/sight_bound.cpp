@@ -86,9 +86,11 @@ void minimumInSight(const uint8_t* solid, const double* value, int height, int w
     {
       const double dx = cos_d[static_cast<std::size_t>(k)], dy = sin_d[static_cast<std::size_t>(k)];
       double stop = reach;
-      for (double s = 1.0; s <= stop; s += 1.0)
+      // march by adding the direction (truncating a shifted positive number is floor)
+      double x = cx + dx + 4.0, y = cy + dy + 4.0;
+      for (double s = 1.0; s <= stop; s += 1.0, x += dx, y += dy)
       {
-        int col = static_cast<int>(std::floor(cx + s * dx)), row = static_cast<int>(std::floor(cy + s * dy));
+        int col = static_cast<int>(x) - 4, row = static_cast<int>(y) - 4;
         if (row < -2 || col < -2 || row >= height + 2 || col >= width + 2)
           break;  // no robot stands beyond the grid edge
         // off the grid: the nearest grid cell's block covers the cells within 1.5 cells
@@ -96,7 +98,7 @@ void minimumInSight(const uint8_t* solid, const double* value, int height, int w
         col = std::min(std::max(col, 0), width - 1);
         const std::size_t i = static_cast<std::size_t>(row) * static_cast<std::size_t>(width) + static_cast<std::size_t>(col);
         if (core[i] && stop > s + penetration)
-          stop = std::min(stop, s + penetration);
+          stop = s + penetration;
         if (block[i] < best)
           best = block[i];
       }

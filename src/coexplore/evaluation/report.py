@@ -12,6 +12,8 @@ Writes into ``out_dir``:
 - ``interaction.md`` / ``interaction.csv``: per strategy (per world and over all worlds) the mean
   ± std of ``proximity_fraction`` and ``robot_blocks`` (robot-robot interaction, issue 10);
 - ``runs.csv``: every run (failed ones with their error);
+- ``bounds.md`` / ``bounds.csv`` / ``bounds_ratio.png``: T / T_LB and T / T_ref per world ×
+  strategy × robots, when the database holds bounds (``coexplore bound --db``; issue 14);
 - ``README.md``: an index linking all of the above, with the headline table inline.
 """
 from __future__ import annotations
@@ -86,6 +88,7 @@ class _Data:
             self.failed = store.runs(status=STATUS_FAILED, sweep=sweep)
             self.samples = store.samples([r["id"] for r in self.ok])
             self.sweeps = sorted({r["sweep"] for r in self.ok + self.failed})
+            self.bounds = store.bounds()
         self.metric = metric
         self.worlds = _ordered([r["world"] for r in self.ok], PREFERRED_WORLD_ORDER)
         self.strategies = _ordered([r["strategy"] for r in self.ok], _strategy_order())
@@ -145,6 +148,9 @@ def write_report(db: Union[str, os.PathLike], out_dir: Union[str, os.PathLike],
     interaction = _interaction_rows(data)
     written += _write_interaction(out, interaction)
     written += _write_runs(out, data)
+    from coexplore.evaluation.bounds_report import write_bounds_report
+    written += write_bounds_report(out, data.groups, data.bounds, data.worlds, data.strategies,
+                                   plots)
     figures: List[Path] = []
     if plots:
         figures += _plot_time_vs_robots(out, data)
@@ -554,6 +560,12 @@ def _write_index(out: Path, db: Path, data: _Data, baseline: str,
         lines += ["## Robot-robot interaction (all worlds)", ""]
         lines += interaction_table(interaction, ALL_WORLDS)
         lines += ["", "Per world: [interaction.md](interaction.md) ([csv](interaction.csv)).", ""]
+    if "bounds.md" in names:
+        lines += ["## Against the bracket [T_LB, T_ref]", "",
+                  "Each strategy's time over the proven lower bound and the full-knowledge "
+                  "reference: [bounds.md](bounds.md) ([csv](bounds.csv)).", ""]
+        if "bounds_ratio.png" in names:
+            lines += ["![T over the bounds](bounds_ratio.png)", ""]
     lines += ["## All runs", "", "[runs.csv](runs.csv): one row per run (failed runs with the "
               "first line of their error).", ""]
     unlisted = sorted(n for n in names if n not in "\n".join(lines))
