@@ -89,6 +89,12 @@ private:
     std::vector<uint32_t> cell_start;  ///< CSR offsets into cells, per component
     std::vector<uint32_t> cells;       ///< flat cell indices
   };
+  /** An entry a component leads to: its box (cell units) and its node (kind * cells + cell). */
+  struct Target
+  {
+    float x0, x1, y0, y1;
+    uint32_t node;
+  };
   /**
    * Connected components of one mask inside each block's neighbourhood that contain cells of the
    * block, with the entries they lead to: into a block outside the neighbourhood (the next
@@ -98,9 +104,9 @@ private:
   {
     std::vector<int32_t> of_cell;      ///< per cell: the component of its own block's neighbourhood
     std::vector<uint32_t> exit_start;  ///< CSR offsets into exits, per component
-    std::vector<uint64_t> exits;       ///< (cell) * 8 + entry kind, outside the neighbourhood
+    std::vector<Target> exits;         ///< entries outside the neighbourhood (next anchors)
     std::vector<uint32_t> entry_start;
-    std::vector<uint64_t> entries;     ///< (cell) * 8 + entry kind, inside the neighbourhood
+    std::vector<Target> entries;       ///< entries into another block inside the neighbourhood
   };
   void buildBlockComponents(const uint8_t* mask, BlockComponents& out);
   void buildNeighbourhoodComponents(const uint8_t* mask, NeighbourhoodComponents& out);
@@ -126,6 +132,7 @@ private:
   };
   std::vector<Entry> heap_;
   std::vector<uint32_t> queue_;
+  std::vector<uint64_t> exit_codes_, entry_codes_;  ///< (cell * 8 + kind) while building
   std::size_t expanded_ = 0;
 };
 
