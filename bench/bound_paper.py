@@ -9,6 +9,9 @@ bounds_tables.md, bounds.csv, bounds_ratio.png and bounds_configs.csv (one row p
 configuration).
 
     nice python3 bench/bound_paper.py --seeds 0,1,2 --out docs/results
+
+docs/results was made with the bounds of ``coexplore bound --sweep`` (the paper sweep's params
+plus ``fidelity: ideal``, seeds 0-2) stored in a database and passed with --bounds-from.
 """
 from __future__ import annotations
 
@@ -46,6 +49,9 @@ def main() -> int:
     parser.add_argument("--seeds", default="0,1,2", help="comma-separated seeds to bound")
     parser.add_argument("--out", default=str(ROOT / "docs/results"))
     parser.add_argument("--db", default=None, help="database to build (default: a temporary one)")
+    parser.add_argument("--bounds-from", default=None, metavar="DB",
+                        help="take the bounds from this database (written by 'coexplore bound "
+                             "--sweep ... --db DB') instead of computing them")
     args = parser.parse_args()
     seeds = [int(s) for s in args.seeds.split(",") if s.strip()]
     work = Path(tempfile.mkdtemp(prefix="bound_paper_"))
@@ -67,9 +73,14 @@ def main() -> int:
             summary = {k: (None if row[k] == "" else float(row[k])) for k in REAL}
             summary["completed"] = row["completed"] == "1"
             store.record(spec, summary)
+        given = {}
+        if args.bounds_from:
+            with ResultStore(args.bounds_from, readonly=True) as source:
+                given = {(ref, n, seed): data for (ref, n, seed, _), data in source.bounds().items()}
         rows = []
         for (world, n, seed), overrides in sorted(configs.items()):
-            result = configuration_bounds(world, n, seed, {**overrides, **V1_BEHAVIOUR})
+            result = given.get((world, n, seed)) or \
+                configuration_bounds(world, n, seed, {**overrides, **V1_BEHAVIOUR})
             store.record_bounds(world, n, seed, overrides, result)
             rows.append({k: result.get(k) for k in (
                 "world", "n_robots", "seed", "t_lb", "t_lb_90", "t_lb_95", "t_lb_99", "t_ref",
