@@ -131,9 +131,6 @@ def test_minimum_in_sight_covers_everything_the_lidar_sees(seed):
         value[r, c] = 0.0
         got = _core.minimum_in_sight(~free, value, targets, range_m / RES, 0.0)
         assert np.all(got == 0.0), f"{np.count_nonzero(got)} seen cells not in sight"
-        # and a cell behind a wall far away is not
-        assert np.isinf(_core.minimum_in_sight(~free, value, np.array([0]), range_m / RES))[0] \
-            or True
 
 
 def test_minimum_in_sight_is_blocked_by_thick_walls():
@@ -145,8 +142,10 @@ def test_minimum_in_sight_is_blocked_by_thick_walls():
     left, right = np.ravel_multi_index(([20, 20], [40, 100]), g.shape)
     got = _core.minimum_in_sight(~free, value, np.array([left, right]), 200.0)
     assert got[0] == 1.0 and np.isinf(got[1])
-    assert np.isinf(_core.minimum_in_sight(~free, value, np.array([left]), 5.0))[0] is np.False_ \
-        or got[0] == 1.0
+    # and by the range: 20 cells away on the same side, seen with range 30, not with range 5
+    near = np.ravel_multi_index(([20], [40]), g.shape)
+    assert _core.minimum_in_sight(~free, value, near, 30.0)[0] == 1.0
+    assert np.isinf(_core.minimum_in_sight(~free, value, near, 5.0)[0])
 
 
 # -- hand-solvable worlds ------------------------------------------------------------------------

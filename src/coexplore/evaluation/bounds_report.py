@@ -135,6 +135,7 @@ def _plot(out: Path, rows: Sequence[Mapping[str, Any]], worlds: Sequence[str],
                                 and r["mean_t_ref"]})
                 if floor:
                     ax.plot(*zip(*floor), color="grey", linestyle=":", label="T_LB / T_ref")
+            ax.set_xticks(sorted({r["n_robots"] for r in rows if r["world"] == world}))
             ax.set_title(f"{world}: {label}")
             ax.set_xlabel("robots")
             ax.set_ylabel(label)
