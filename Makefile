@@ -115,7 +115,7 @@ demo: deps build
 	  timeout 300 roslaunch -p $$port coexplore sim.launch headless:=true $(DEMO_ARGS) \
 	    results_dir:=$(DEMO_DIR) > $(DEMO_DIR)/launch.log 2>&1 || \
 	  { echo "== make demo: FAILED, see $(DEMO_DIR)/launch.log"; tail -n 30 $(DEMO_DIR)/launch.log; exit 1; }
-	@test -s $(DEMO_DIR)/summary.json || { echo "== make demo: FAILED: no summary, see $(DEMO_DIR)/launch.log"; exit 1; }
+	@$(SETUP) && $(PY) -m coexplore.evaluation.summary_check $(DEMO_DIR) || { echo "== make demo: FAILED: no valid summary, see $(DEMO_DIR)/launch.log"; exit 1; }
 	@grep '^{"world"' $(DEMO_DIR)/launch.log
 	@$(PY) -c 'import json, sys; s = json.load(open(sys.argv[1])); \
 	  print("== make demo: {world}, {strategy}, {n_robots} robots: {state} at {sim_time:.0f} s sim time, coverage {final_coverage:.3f}, {distance_total:.0f} m driven, {wall_time:.1f} s wall ({rtf:.0f}x real time)".format( \

@@ -16,7 +16,6 @@ Target (issue 5): ROS run >= 10x real time on office with 3 robots.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import socket
 import statistics
@@ -25,6 +24,8 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+
+from coexplore.evaluation.summary_check import check_summary
 
 
 def free_port() -> int:
@@ -45,10 +46,13 @@ def ros_run(args, out: Path) -> dict:
         code = subprocess.run(argv, env=env, stdout=log, stderr=subprocess.STDOUT,
                               timeout=args.timeout).returncode
     launch_wall = time.perf_counter() - start
-    if code != 0 or not (out / "summary.json").is_file():
-        log = out.parent / f"{out.name}.log"
+    log = out.parent / f"{out.name}.log"
+    if code != 0:
         raise RuntimeError(f"sim.launch failed (exit {code}); see {log}")
-    summary = json.loads((out / "summary.json").read_text())
+    try:   # roslaunch exits 0 whatever its nodes did: the summary decides
+        summary = check_summary(out)
+    except ValueError as exc:
+        raise RuntimeError(f"sim.launch ended without a valid summary: {exc}; see {log}") from None
     summary["launch_wall"] = launch_wall
     return summary
 

@@ -5,6 +5,7 @@ seed: 0                    # start poses/jitter and noise (the allocator's ~seed
 realtime_factor: 1.0       # sim seconds per wall second; 0 = as fast as possible
 lockstep: false            # true: hold /clock at each planning tick until its coexplore/assignment and goals are in
 lockstep_timeout: 30.0     # wall s a lockstep tick waits before it logs and continues
+lockstep_max_missed: 3     # ticks in a row without their assignment that end the run as failed (coexplore/run_failed)
 lockstep_settle: 0.003     # wall s a lockstep tick waits before its maps (results, tf, /clock get a head start)
 startup_timeout: 30.0      # wall s the first lockstep tick waits for map merge, frontier_node, allocator and recorder
 startup_settle: 1.0        # wall s after that, for the connections to finish both ways

@@ -4,8 +4,9 @@
      itself under the relative names robot_0/... robot_{N-1}/... (topics, tf frames, the
      robot_i/move_base actions and robot_i/kill services), for any robots:=N.
      headless:=true runs without rviz, in lockstep and as fast as possible; the recorder writes
-     the results and ends the launch (README.md, "ROS API"). frontier_node and allocator_node
-     are restarted by roslaunch when they die (respawn_frontier, respawn_allocator). -->
+     the results and ends the launch (README.md, "ROS API"). map_merge_node, frontier_node and
+     allocator_node are restarted by roslaunch when they die (respawn_map_merge,
+     respawn_frontier, respawn_allocator). -->
 <launch>
   <arg name="world" default="office" doc="shipped world (maze, office, open) or a world YAML path"/>
   <arg name="robots" default="3" doc="number of robots robot_0 ... robot_{N-1}"/>
@@ -16,6 +17,8 @@
   <arg name="headless" default="false" doc="true: no rviz"/>
   <arg name="lockstep" default="$(arg headless)"
        doc="true: the clock waits for each planning tick's assignment (deterministic, same goals as coexplore run)"/>
+  <arg name="lockstep_timeout" default="30.0"
+       doc="wall s a lockstep tick waits for its assignment; ~lockstep_max_missed (3) such ticks in a row end the run as failed"/>
   <arg name="realtime_factor" default="$(eval 0.0 if headless else 1.0)"
        doc="sim seconds per wall second; 0 = as fast as possible"/>
   <arg name="max_time" default="1800" doc="sim seconds after which an unfinished run is recorded and ends"/>
@@ -25,6 +28,8 @@
   <arg name="required" default="true" doc="true: the launch ends when the recorder has written the results"/>
   <arg name="rviz_config" default=""
        doc="rviz display config; empty: rviz_node generates one for the run's robots and world"/>
+  <arg name="respawn_map_merge" default="true"
+       doc="true: roslaunch restarts map_merge_node when it dies (it rebuilds /map from the next robot maps)"/>
   <arg name="respawn_frontier" default="true"
        doc="true: roslaunch restarts frontier_node when it dies (fault tolerance)"/>
   <arg name="respawn_allocator" default="true"
@@ -40,10 +45,12 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="realtime_factor" value="$(arg realtime_factor)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
     <param name="fidelity" value="$(arg fidelity)"/>
   </node>
 
-  <node pkg="coexplore" type="map_merge_node" name="map_merge_node" output="screen">
+  <node pkg="coexplore" type="map_merge_node" name="map_merge_node" output="screen"
+        respawn="$(arg respawn_map_merge)" respawn_delay="$(arg respawn_delay)">
     <rosparam command="load" file="$(find coexplore)/config/map_merge.yaml"/>
     <param name="robots" value="$(arg robots)"/>
     <!-- lockstep: one /map (so one FrontierArray and one plan) per 2 s planning tick -->

@@ -598,3 +598,49 @@ def test_killing_the_parent_kills_its_workers(tmp_path, sig):
     for pid in orphans:      # do not leave them running when the test fails
         os.kill(pid, signal.SIGKILL)
     assert not orphans
+
+
+# -- item 2: a summary that is the record of a run that ended as planned -------------------------
+
+from coexplore.evaluation.summary_check import SUMMARY_KEYS, check_summary  # noqa: E402
+from coexplore.evaluation.summary_check import main as summary_check_main  # noqa: E402
+
+
+def _summary(**changes):
+    summary = {key: None for key in SUMMARY_KEYS}
+    summary.update(world="maze", completed=True, t_complete=100.0, final_coverage=0.99,
+                   outcome="completed", end_reason="no reachable frontier")
+    summary.update(changes)
+    return summary
+
+
+@pytest.mark.parametrize("content,message", [
+    (None, "no summary"),
+    ("{not json", "not valid JSON"),
+    ("[1, 2]", "a summary is a JSON object"),
+    ('{"world": "maze"}', "summary lacks strategy"),
+    (_summary(completed=False, outcome="interrupted", end_reason="interrupted (signal-2)"),
+     "did not end as planned: interrupted"),
+    (_summary(completed=False, outcome="failed", end_reason="lockstep: 3 ticks in a row"),
+     "did not end as planned: failed"),
+    (_summary(t_complete=None), "completed without t_complete"),
+])
+def test_summary_check_rejects(tmp_path, capsys, content, message):
+    import json
+    if content is not None:
+        (tmp_path / "summary.json").write_text(content if isinstance(content, str)
+                                               else json.dumps(content))
+    with pytest.raises(ValueError, match=message):
+        check_summary(tmp_path)
+    assert summary_check_main([str(tmp_path)]) == 1
+    assert message.split(":")[0] in _one_line_error(capsys)
+
+
+@pytest.mark.parametrize("changes", [{}, {"completed": False, "t_complete": None,
+                                          "outcome": "max_time"}, {"outcome": "gave_up"},
+                                     {"outcome": None}])
+def test_summary_check_accepts(tmp_path, changes):
+    import json
+    (tmp_path / "summary.json").write_text(json.dumps(_summary(**changes)))
+    assert check_summary(tmp_path / "summary.json")["world"] == "maze"
+    assert summary_check_main([str(tmp_path)]) == 0

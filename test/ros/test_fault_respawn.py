@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """rostest fault: a free-running (not lockstep) office exploration, 3 robots at realtime_factor
-6, in which one node (``frontier_node`` or ``allocator_node``, the first argument) is killed with
-SIGKILL at 30 s of sim time, as a crash would, and respawned by roslaunch (sim.launch's
-``respawn_frontier`` / ``respawn_allocator``). Exploration resumes and completes (coverage >=
+6, in which one node (``frontier_node``, ``allocator_node`` or ``map_merge_node``, the first
+argument) is killed with SIGKILL at 30 s of sim time, as a crash would, and respawned by roslaunch
+(sim.launch's ``respawn_frontier`` / ``respawn_allocator`` / ``respawn_map_merge``). Exploration resumes and completes (coverage >=
 0.99, summary written, the launch ends by itself).
 
 frontier_node: no coexplore/frontiers while it is dead, fresh ones after the respawn.
@@ -29,7 +29,7 @@ from coexplore.msg import FrontierArray
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from sim_launch_harness import LaunchRun, SimClock, results_dir  # noqa: E402
 
-NODES = ("frontier_node", "allocator_node")
+NODES = ("frontier_node", "allocator_node", "map_merge_node")
 ROBOTS = 3
 KILL_AT = 30.0          # sim s
 MAX_TIME = 600.0        # sim s: 100 s wall at realtime_factor 6
@@ -73,6 +73,8 @@ class FaultRespawnTest(unittest.TestCase):
         cls.statuses = {}              # robot -> [(sim time, GoalStatusArray)]
         cls.clock = SimClock()
         rospy.Subscriber("coexplore/frontiers", FrontierArray, cls.on_frontiers, queue_size=5)
+        cls.map_walls = []             # wall arrival of every /map
+        rospy.Subscriber("/map", rospy.AnyMsg, cls.on_map, queue_size=5)
         for i in range(ROBOTS):
             rospy.Subscriber(f"robot_{i}/move_base/status", GoalStatusArray, cls.on_status,
                              f"robot_{i}", queue_size=20)
@@ -101,6 +103,11 @@ class FaultRespawnTest(unittest.TestCase):
     def on_frontiers(cls, msg):
         with cls.lock:
             cls.frontier_stamps.append((time.monotonic(), msg.header.stamp.to_sec()))
+
+    @classmethod
+    def on_map(cls, _msg):
+        with cls.lock:
+            cls.map_walls.append(time.monotonic())
 
     @classmethod
     def on_status(cls, msg, robot):
@@ -184,9 +191,17 @@ class FaultRespawnTest(unittest.TestCase):
                                      f"ACTIVE at {t:.1f} s next to the new allocator's goals")
             self.assertTrue(new_goal_seen, f"{robot} never got a goal from the new allocator")
 
+    def check_map_comes_back(self):
+        with self.lock:
+            arrivals = list(self.map_walls)
+        fresh = [a for a in arrivals if a > self.respawn_wall]
+        self.assertGreater(len(fresh), 5, "no /map from the respawned map_merge_node")
+
     def test_4_victim_specific(self):
         if self.victim == "frontier_node":
             self.check_frontiers_stop_and_come_back()
+        elif self.victim == "map_merge_node":
+            self.check_map_comes_back()
         else:
             self.check_new_allocator_drives_every_robot()
             self.check_dead_allocators_goals_do_not_stay_active()

@@ -25,6 +25,15 @@ On ``coexplore/exploration_done`` (the run completes at the planning tick that d
 into ``~results_dir`` (each written to a temporary file and renamed), prints the summary as one
 JSON line, publishes ``coexplore/metrics`` one last time and exits; it is ``required`` in
 ``launch/sim.launch``, so the launch ends with it. ROS API: the README ("ROS API").
+
+A run survives its nodes (issue 11): ``goals.csv`` and ``series.csv`` grow while the run goes
+(each goal as it is sent, each 5 s sample once its data is in), so a crash loses nothing recorded;
+on SIGINT/SIGTERM (Ctrl-C, roslaunch ending because a required node died) and on
+``coexplore/run_failed`` (sim_node: the lockstep graph is broken) the summary is written with
+``completed: false``, ``outcome`` ``interrupted`` or ``failed`` and the reason in ``end_reason``.
+Completion is not taken from whoever
+publishes on ``coexplore/exploration_done``: only the allocator's message counts (its ROS node
+name), confirmed by the allocator's assignment of that tick, which assigns no robot a goal.
 """
 from __future__ import annotations
 
@@ -54,6 +63,7 @@ from coexplore.ros.conversions import (assignment_goals, grid_geometry, grid_of,
 from coexplore.ros.map_merge_node import MapMerger
 from coexplore.ros.node import read_bool, read_number, run_node
 from coexplore.ros.run_setup import episode_from_params
+from coexplore.ros.senders import is_from, resolve_node_name, sender_of
 from coexplore.sim.achievable import achievable_area
 from coexplore.sim.engine import COVERAGE_LEVELS, EpisodeResult, coverage_of, explorable_area
 
@@ -68,6 +78,10 @@ DONE_GRACE = 2.0
 QUIET = 0.5
 #: At most this long (wall s) the end waits for the robots' poses up to the end time.
 CATCH_UP = 5.0
+#: ``outcome`` of the runs that ended as planned (the engine's); a run that ended early is
+#: ``interrupted`` (SIGINT/SIGTERM/shutdown) or ``failed`` (coexplore/run_failed, a refused done).
+PLANNED_OUTCOMES = ("completed", "gave_up", "max_time")
+INTERRUPTED, FAILED = "interrupted", "failed"
 
 
 class History:
@@ -193,6 +207,14 @@ class RecorderNode:
         self.wall_start: Optional[float] = None
         self.finished = False
         self.status = ""   # the latest coexplore/exploration_status
+        self.allocator_name = resolve_node_name(allocator_ns)
+        self.sim_name = resolve_node_name(sim_ns)
+        self.failure: Optional[str] = None          # coexplore/run_failed from sim_node
+        self.shutdown_reason: Optional[str] = None  # SIGINT / SIGTERM / roslaunch ending
+        rospy.core.add_preshutdown_hook(self.on_shutdown)
+        self.live = LiveFiles(self.results_dir, ep.n_robots)
+        self.samples_written = 0
+        self.outcome: Optional[str] = None
 
         self.metrics_pub = rospy.Publisher("coexplore/metrics", String, queue_size=10, latch=True)
         self.subs = [
@@ -208,6 +230,7 @@ class RecorderNode:
             rospy.Subscriber("coexplore/sim_stats", SimStats, self.on_sim_stats, queue_size=100),
             rospy.Subscriber("coexplore/exploration_status", String, self.on_status,
                              queue_size=10),
+            rospy.Subscriber("coexplore/run_failed", String, self.on_failed, queue_size=10),
         ]
         grid_class = numpy_grid_class()
         self.subs += [rospy.Subscriber(f"{name}/map", grid_class,
@@ -294,7 +317,17 @@ class RecorderNode:
     def on_assignment(self, msg: Assignment) -> None:
         wall = time.monotonic()
         stamp = msg.header.stamp.to_nsec()
-        no_goals = all(g is None for g in assignment_goals(msg).values())
+        if not is_from(msg, self.allocator_name):
+            rospy.logwarn_throttle_identical(
+                30.0, f"recorder_node: ignoring coexplore/assignment from "
+                f"{sender_of(msg) or 'an unknown node'} (not {self.allocator_name})")
+            return
+        try:
+            no_goals = all(g is None for g in assignment_goals(msg).values())
+        except (ValueError, IndexError) as exc:
+            rospy.logerr_throttle_identical(10.0, f"recorder_node: dropping a malformed "
+                                            f"coexplore/assignment: {exc}")
+            return
         with self.lock:
             self.n_ticks += 1
             self.assignments.append((stamp, no_goals, wall))
@@ -304,11 +337,19 @@ class RecorderNode:
 
     def on_goal(self, name: str, msg: MoveBaseActionGoal) -> None:
         pose = msg.goal.target_pose
+        goal = (pose.header.stamp.to_nsec(), name, float(pose.pose.position.x),
+                float(pose.pose.position.y), yaw_of(pose.pose.orientation))
         with self.lock:
-            self.goals.append((pose.header.stamp.to_nsec(), name, float(pose.pose.position.x),
-                               float(pose.pose.position.y), yaw_of(pose.pose.orientation)))
+            self.goals.append(goal)
+            if not self.finished:
+                self.live.goal(goal)
 
     def on_done(self, msg: Bool) -> None:
+        if not is_from(msg, self.allocator_name):
+            rospy.logwarn_throttle_identical(
+                30.0, f"recorder_node: ignoring coexplore/exploration_done from "
+                f"{sender_of(msg) or 'an unknown node'} (only {self.allocator_name} ends a run)")
+            return
         with self.lock:
             if msg.data and self.done_wall is None:
                 self.done_wall = time.monotonic()
@@ -319,6 +360,39 @@ class RecorderNode:
         """allocator_node's ``<outcome>: <reason>`` (or ``exploring``), for the summary."""
         with self.lock:
             self.status = str(msg.data)
+
+    def on_failed(self, msg: String) -> None:
+        if not is_from(msg, self.sim_name):
+            rospy.logwarn_throttle_identical(
+                30.0, f"recorder_node: ignoring coexplore/run_failed from "
+                f"{sender_of(msg) or 'an unknown node'} (not {self.sim_name})")
+            return
+        with self.lock:
+            self.failure = str(msg.data)[:500] or "run_failed"
+
+    def on_shutdown(self, reason) -> None:
+        """rospy pre-shutdown hook (SIGINT, SIGTERM, a shutdown request): spin() writes what was
+        recorded, with the reason."""
+        self.shutdown_reason = str(reason or "shutdown")
+
+    def write_live_samples(self) -> None:
+        """Appends the 5 s samples whose data is complete (lock held): coverage is known beyond
+        the sample time and every robot's pose is in up to it."""
+        if not self.coverage.stamps:
+            return
+        sample_ns = ns(self.params.sample_period)
+        latest = self.coverage.stamps[-1]
+        while True:
+            t = self.samples_written * sample_ns
+            if t >= latest or not all(track.distance.stamps and track.distance.stamps[-1] >= t
+                                      for track in self.tracks):
+                return
+            distances = [float(track.distance.at(t)) for track in self.tracks]
+            self.live.sample({"t": round(t * 1e-9, 9), "coverage": float(self.coverage.at(t)),
+                              "n_frontiers": int(self.frontiers.at(t)),
+                              "distance_total": float(sum(distances)),
+                              "distance_per_robot": distances})
+            self.samples_written += 1
 
     # ---- the end ------------------------------------------------------------------------------
 
@@ -334,12 +408,17 @@ class RecorderNode:
 
     def spin(self) -> None:
         """Waits (wall clock) for the end of the run, then records it."""
-        while not rospy.is_shutdown():
+        early: Optional[Tuple[str, str]] = None   # (outcome, end_reason)
+        while not rospy.is_shutdown() and self.shutdown_reason is None:
             time.sleep(0.02)
             with self.lock:
                 wall = time.monotonic()
                 for stamp, merged in self.merger.due(wall):
                     self.record_coverage(stamp, merged, wall)
+                self.write_live_samples()
+                if self.failure is not None:
+                    early = (FAILED, self.failure)
+                    break
                 if self.done_wall is not None:
                     stamp = self.completion_stamp(time.monotonic())
                     if stamp is not None:
@@ -348,6 +427,9 @@ class RecorderNode:
                     stamp = None
                     break
         else:
+            early = (INTERRUPTED, f"interrupted ({self.shutdown_reason or 'shutdown'})")
+        if early is not None:
+            self.finish_early(*early)
             return
         end_ns = stamp if stamp is not None else ns(self.max_time)
         deadline = time.monotonic() + CATCH_UP
@@ -359,12 +441,26 @@ class RecorderNode:
             time.sleep(0.01)
         self.finish(stamp)
 
-    def finish(self, complete_ns: Optional[int]) -> Dict[str, Any]:
-        """Writes the results; ``complete_ns``: the completing tick, None at max_time."""
+    def finish_early(self, outcome: str, reason: str) -> None:
+        """The run ended before completion or max_time: write what was recorded up to the last
+        sim time seen, with ``completed: false``, ``outcome`` and ``reason``."""
+        rospy.logerr(f"recorder_node: the run ends early ({outcome}): {reason}; writing what was "
+                     "recorded")
+        end_ns = min(ns(self.max_time), max([ns(rospy.get_time())] + self.coverage.stamps[-1:]))
+        self.finish(None, early=(outcome, reason), end_ns=end_ns)
+
+    def finish(self, complete_ns: Optional[int], early: Optional[Tuple[str, str]] = None,
+               end_ns: Optional[int] = None) -> Dict[str, Any]:
+        """Writes the results; ``complete_ns``: the completing tick, None at max_time or when the
+        run ended early (then ``early`` is its (outcome, end_reason), ``end_ns`` where it ended)."""
         with self.lock:
             completed = complete_ns is not None
-            end_ns = complete_ns if completed else ns(self.max_time)
+            if end_ns is None:
+                end_ns = complete_ns if completed else ns(self.max_time)
             summary, series = self.summarise(end_ns, completed)
+            if early is not None:
+                summary["outcome"], summary["end_reason"] = early
+            self.outcome = summary.get("outcome")
             result = EpisodeResult(
                 summary_data=summary, series=series,
                 merged_map=self.last_grid if self.last_grid is not None
@@ -375,14 +471,19 @@ class RecorderNode:
                 world=self.world)
             goals = list(self.goals)
             self.finished = True
+        self.live.close()
         self.write(result, goals)
         line = json.dumps(result.summary())
         print(line, flush=True)
         self.write_picture(result)
         rospy.loginfo(f"recorder_node: {'complete' if completed else 'not complete'} at "
                       f"{summary['sim_time']:.0f} s sim time, coverage "
-                      f"{summary['final_coverage']:.3f}; results in {self.results_dir}")
-        self.metrics_pub.publish(String(data=line))
+                      f"{summary['final_coverage']:.3f} ({summary['end_reason']}); results in "
+                      f"{self.results_dir}")
+        try:
+            self.metrics_pub.publish(String(data=line))
+        except rospy.ROSException:   # shutting down
+            pass
         return summary
 
     def summarise(self, end_ns: int, completed: bool):
@@ -485,6 +586,45 @@ class RecorderNode:
             rospy.logerr(f"recorder_node: could not draw map.png: {exc!r}")
 
 
+class LiveFiles:
+    """``goals.csv`` and ``series.csv`` written while the run goes (appended and flushed line by
+    line; the end rewrites both whole, atomically, in the same format)."""
+
+    def __init__(self, directory: Path, n_robots: int) -> None:
+        self.goals = (directory / "goals.csv").open("w")
+        self.goals.write("t,robot,x,y,yaw\n")
+        self.goals.flush()
+        self.series = (directory / "series.csv").open("w")
+        self.series.write(",".join(["t", "coverage", "n_frontiers", "distance_total"]
+                                   + [f"distance_{i}" for i in range(n_robots)]) + "\n")
+        self.series.flush()
+
+    def goal(self, goal) -> None:
+        stamp, name, x, y, yaw = goal
+        self._line(self.goals, f"{stamp * 1e-9:.9f},{name},{x!r},{y!r},{yaw!r}")
+
+    def sample(self, row) -> None:
+        self._line(self.series, ",".join(
+            [f"{row['t']:.1f}", f"{row['coverage']:.6f}", str(row["n_frontiers"]),
+             f"{row['distance_total']:.4f}"] + [f"{d:.4f}" for d in row["distance_per_robot"]]))
+
+    @staticmethod
+    def _line(handle, text: str) -> None:
+        if handle.closed:
+            return
+        try:
+            handle.write(text + "\n")
+            handle.flush()
+        except OSError as exc:   # e.g. a full disk: the run goes on, the end tries again
+            rospy.logerr_throttle_identical(30.0, f"recorder_node: cannot append to "
+                                            f"{handle.name}: {exc}")
+
+    def close(self) -> None:
+        for handle in (self.goals, self.series):
+            if not handle.closed:
+                handle.close()
+
+
 def _import_matplotlib() -> None:
     import matplotlib
     matplotlib.use("Agg")
@@ -521,8 +661,8 @@ def _record(node: "RecorderNode") -> int:
     node.spin()
     if node.finished:
         rospy.signal_shutdown("recorder_node: run recorded")
-        return 0
-    return 1 if not rospy.is_shutdown() else 0
+    # 0 only for a run that ended as planned (complete or at max_time)
+    return 0 if node.outcome in PLANNED_OUTCOMES else 1
 
 
 if __name__ == "__main__":  # pragma: no cover

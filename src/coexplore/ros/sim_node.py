@@ -34,15 +34,16 @@ from geometry_msgs.msg import Twist
 from move_base_msgs.msg import MoveBaseAction, MoveBaseFeedback, MoveBaseResult
 from nav_msgs.msg import Odometry, Path
 from rosgraph_msgs.msg import Clock
-from std_msgs.msg import Bool
+from std_msgs.msg import Bool, String
 from std_srvs.srv import Trigger, TriggerResponse
 
 from coexplore.msg import Assignment, SimStats
 from coexplore.ros.conversions import (assignment_goals, laser_scan, numpy_grid_class,
                                        numpy_scan_class, occupancy_grid, odometry, path_message,
                                        pose_stamped, transform_stamped, yaw_of)
-from coexplore.ros.node import read_bool, read_number, run_node
+from coexplore.ros.node import read_bool, read_int, read_number, run_node
 from coexplore.ros.run_setup import episode_from_params
+from coexplore.ros.senders import is_from, resolve_node_name, sender_of
 from coexplore.sim import GoalStatus, Simulator
 
 __all__ = ["SimNode", "main"]
@@ -113,6 +114,15 @@ class SimNode:
         self.realtime_factor = read_number("~realtime_factor", 1.0, minimum=0.0)
         self.lockstep = read_bool("~lockstep", False)
         self.lockstep_timeout = read_number("~lockstep_timeout", 30.0, positive=True)
+        # Consecutive ticks without their assignment after which the graph counts as broken and
+        # the run ends with a recorded failure (instead of ~lockstep_timeout per tick for hours).
+        self.lockstep_max_missed = read_int("~lockstep_max_missed", 3, minimum=1)
+        self.missed_ticks = 0
+        self.run_failed = False
+        # Only the allocator ends (and resumes) a run: exploration_done from anybody else is
+        # ignored (see coexplore.ros.senders).
+        self.allocator_name = resolve_node_name(rospy.get_param("~allocator_node",
+                                                                "allocator_node"))
         self.lockstep_settle = read_number("~lockstep_settle", 0.003, minimum=0.0)
         self.startup_timeout = read_number("~startup_timeout", 30.0, minimum=0.0)
         self.startup_settle = read_number("~startup_settle", 1.0, minimum=0.0)
@@ -150,6 +160,8 @@ class SimNode:
         self.exploration_done = False
         self.done_sub = rospy.Subscriber("coexplore/exploration_done", Bool, self.on_done,
                                          queue_size=1)
+        self.failed_pub = rospy.Publisher("coexplore/run_failed", String, queue_size=1,
+                                          latch=True)
         rospy.loginfo("sim_node: %s, %d robots, seed %d, %s, realtime_factor %g%s",
                       self.world.name, self.sim.n_robots, self.episode.seed,
                       "lockstep" if self.lockstep else "free-running", self.realtime_factor,
@@ -167,11 +179,21 @@ class SimNode:
             self._wake.notify_all()
 
     def on_assignment(self, msg: Assignment) -> None:
+        if not is_from(msg, self.allocator_name):   # a lockstep tick waits for the allocator's
+            rospy.logwarn_throttle_identical(
+                30.0, f"sim_node: ignoring coexplore/assignment from "
+                f"{sender_of(msg) or 'an unknown node'} (not {self.allocator_name})")
+            return
         with self._wake:
             self._assignments[msg.header.stamp.to_nsec()] = msg
             self._wake.notify_all()
 
     def on_done(self, msg: Bool) -> None:
+        if not is_from(msg, self.allocator_name):
+            rospy.logwarn_throttle_identical(
+                30.0, f"sim_node: ignoring coexplore/exploration_done from "
+                f"{sender_of(msg) or 'an unknown node'} (only {self.allocator_name} ends a run)")
+            return
         self.exploration_done = bool(msg.data)
         self.wake()
 
@@ -200,7 +222,7 @@ class SimNode:
             self.wait_for_pipeline()
         wall_ref, step_ref = time.monotonic(), 0
         while not rospy.is_shutdown():
-            if self.lockstep and self.exploration_done:
+            if self.lockstep and (self.exploration_done or self.run_failed):
                 # the experiment is over: hold the clock (and the CPU) until told otherwise
                 self.sleep_processing(0.05)
                 wall_ref, step_ref = time.monotonic(), self.sim.step_count
@@ -474,15 +496,36 @@ class SimNode:
                 break
             now = time.monotonic()
             if now >= deadline:
-                rospy.logwarn(f"sim_node: lockstep tick t = {stamp.to_sec():.1f} s: no {missing} "
-                              f"after {self.lockstep_timeout:g} s (wall); continuing")
+                self.tick_timed_out(stamp, missing)
                 break
             with self._wake:
                 if not self._requests:
                     self._wake.wait(min(0.05, deadline - now))
+        else:
+            missing = "shutdown"
+        if missing is None and self.missed_ticks:
+            rospy.loginfo(f"sim_node: lockstep tick t = {stamp.to_sec():.1f} s complete again "
+                          f"after {self.missed_ticks} tick(s) without")
+            self.missed_ticks = 0
         with self._wake:
             for key in [s for s in self._assignments if s <= stamp.to_nsec()]:
                 del self._assignments[key]
+
+    def tick_timed_out(self, stamp: rospy.Time, missing: str) -> None:
+        """A tick waited ``~lockstep_timeout`` for ``missing``: the tick goes on; the condition is
+        reported once per streak, and ``~lockstep_max_missed`` ticks in a row end the run."""
+        self.missed_ticks += 1
+        if self.missed_ticks == 1:
+            rospy.logwarn(f"sim_node: lockstep tick t = {stamp.to_sec():.1f} s: no {missing} "
+                          f"after {self.lockstep_timeout:g} s (wall); continuing (reported once; "
+                          f"{self.lockstep_max_missed} such ticks in a row end the run)")
+        if self.missed_ticks >= self.lockstep_max_missed:
+            reason = (f"lockstep: {self.missed_ticks} ticks in a row without their "
+                      f"assignment (last: no {missing} at t = {stamp.to_sec():.1f} s); "
+                      "map_merge_node, frontier_node or allocator_node is not working")
+            rospy.logerr(f"sim_node: {reason}; the run ends")
+            self.run_failed = True
+            self.failed_pub.publish(String(data=reason))
 
     def tick_missing(self, stamp: rospy.Time) -> Optional[str]:
         """None when the assignment of ``stamp`` and every goal it implies are in, else what is
