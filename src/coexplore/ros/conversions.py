@@ -15,6 +15,7 @@ from std_msgs.msg import ColorRGBA, Header
 from visualization_msgs.msg import Marker, MarkerArray
 
 from coexplore.msg import Assignment, FrontierArray
+from coexplore.ros.message_checks import grid_geometry_problem, grid_size_problem
 
 
 @dataclass
@@ -209,6 +210,9 @@ def grid_of(msg) -> np.ndarray:
     """The (H, W) int8 array of an OccupancyGrid (plain or numpy_msg); ``ValueError`` when
     ``data`` does not hold width x height cells."""
     h, w = int(msg.info.height), int(msg.info.width)
+    problem = grid_size_problem(msg.info)   # before data is converted (a 2**31 x 2**31 claim)
+    if problem is not None:
+        raise ValueError(f"OccupancyGrid: {problem}")
     data = msg.data
     if isinstance(data, np.ndarray):
         arr = data.astype(np.int8, copy=False)
@@ -229,6 +233,9 @@ def grid_of(msg) -> np.ndarray:
     if not all(math.isfinite(v) for v in (o.position.x, o.position.y, o.position.z, o.orientation.x,
                                           o.orientation.y, o.orientation.z, o.orientation.w)):
         raise ValueError("OccupancyGrid: origin position and orientation must be finite")
+    problem = grid_geometry_problem(msg.info)
+    if problem is not None:
+        raise ValueError(f"OccupancyGrid: {problem}")
     return arr.reshape(h, w)
 
 

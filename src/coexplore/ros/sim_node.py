@@ -43,6 +43,7 @@ from coexplore.ros.conversions import (assignment_goals, laser_scan, numpy_grid_
                                        pose_stamped, transform_stamped, yaw_of)
 from coexplore.ros.node import read_bool, read_int, read_number, run_node
 from coexplore.ros.run_setup import episode_from_params
+from coexplore.ros.message_checks import pose_problem
 from coexplore.ros.senders import is_from, resolve_node_name, sender_of
 from coexplore.sim import GoalStatus, Simulator
 
@@ -347,7 +348,12 @@ class SimNode:
                 break
             robot = self.robots[index]
             if kind == "goal":
-                self.apply_goal(robot, payload)
+                try:
+                    self.apply_goal(robot, payload)
+                except Exception as exc:  # noqa: BLE001 - a goal must never end the simulation
+                    rospy.logerr_throttle_identical(10.0, f"sim_node: {robot.name}/move_base goal "
+                                                    f"aborted: {type(exc).__name__}: {exc}")
+                    self.abort_quietly(payload, f"{type(exc).__name__}: {exc}")
             elif kind == "cancel":
                 self.apply_cancel(robot, payload)
             elif kind == "kill":
@@ -368,6 +374,17 @@ class SimNode:
                 self.sim.set_cmd_vel(robot.index, None)   # watchdog: back to navigation
                 robot.cmd_time = None
 
+    @staticmethod
+    def abort_quietly(gh, text: str) -> None:
+        """End a goal that could not be applied (REJECTED while pending, else ABORTED)."""
+        try:
+            if gh.get_goal_status().status == ActionStatus.PENDING:
+                gh.set_rejected(MoveBaseResult(), text)
+            else:
+                gh.set_aborted(MoveBaseResult(), text)
+        except Exception:  # noqa: BLE001 - already terminal or the server is shutting down
+            pass
+
     def apply_goal(self, robot: RobotIO, gh) -> None:
         target = gh.get_goal().target_pose
         x, y = float(target.pose.position.x), float(target.pose.position.y)
@@ -387,6 +404,12 @@ class SimNode:
             return
         if not (math.isfinite(x) and math.isfinite(y)):
             gh.set_rejected(MoveBaseResult(), f"goal position ({x}, {y}) is not finite")
+            return
+        problem = pose_problem(target.pose, "target_pose.pose")
+        if problem is not None:   # absurd coordinates or orientation: nothing to drive to
+            rospy.logwarn_throttle_identical(10.0, f"sim_node: {robot.name}/move_base goal "
+                                             f"rejected: {problem}")
+            gh.set_rejected(MoveBaseResult(), problem)
             return
         previous = robot.active_handle
         # preempt the old goal before accepting the new one (as move_base's SimpleActionServer
