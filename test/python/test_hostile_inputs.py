@@ -644,3 +644,85 @@ def test_summary_check_accepts(tmp_path, changes):
     (tmp_path / "summary.json").write_text(json.dumps(_summary(**changes)))
     assert check_summary(tmp_path / "summary.json")["world"] == "maze"
     assert summary_check_main([str(tmp_path)]) == 0
+
+
+# -- item 1: the checks of incoming messages (the fuzz rostest runs them in the nodes) ----------
+
+def _ros_messages():
+    return pytest.importorskip("nav_msgs.msg"), pytest.importorskip("geometry_msgs.msg")
+
+
+@pytest.mark.parametrize("width,height,data,resolution,x,message", [
+    (2**31, 2**31, [0] * 4, 0.05, 0.0, "more than 64000000"),
+    (2**32 - 1, 2**32 - 1, [], 0.05, 0.0, "more than 64000000"),
+    (4, 4, [0] * 16, 1e308, 0.0, r"info.resolution must be in \[0.0001, 1000\]"),
+    (4, 4, [0] * 16, 1e-300, 0.0, r"info.resolution must be in"),
+    (4, 4, [0] * 16, 0.05, 1e308, "info.origin.position .* more than 1e\\+06 m"),
+    (4, 4, [0] * 16, float("nan"), 0.0, "resolution must be a positive number"),
+    (4, 4, [0] * 15, 0.05, 0.0, "data has 15 cells"),
+])
+def test_occupancy_grid_checks(width, height, data, resolution, x, message):
+    nav_msgs, _ = _ros_messages()
+    from coexplore.ros.conversions import grid_of
+    msg = nav_msgs.OccupancyGrid()
+    msg.info.width, msg.info.height, msg.info.resolution = width, height, resolution
+    msg.info.origin.position.x, msg.info.origin.orientation.w = x, 1.0
+    msg.data = data
+    start = time.perf_counter()
+    with pytest.raises(ValueError, match=message):
+        grid_of(msg)
+    assert time.perf_counter() - start < 0.5
+
+
+def test_absurd_first_robot_map_does_not_fix_the_merge():
+    nav_msgs, _ = _ros_messages()
+    from coexplore.ros.conversions import grid_geometry, grid_of
+    from coexplore.ros.map_merge_node import MapMerger
+    merger = MapMerger(["robot_0"], 3.0, 1.0)
+
+    def feed(resolution):
+        msg = nav_msgs.OccupancyGrid()
+        msg.info.width = msg.info.height = 4
+        msg.info.resolution, msg.info.origin.orientation.w = resolution, 1.0
+        msg.data = [0] * 16
+        grid = grid_of(msg)        # the node drops what this rejects
+        return merger.feed("robot_0", grid, 1, grid_geometry(msg), 0.0)
+
+    with pytest.raises(ValueError):
+        feed(1e308)
+    assert list(feed(0.05))        # the first good map is merged
+
+
+@pytest.mark.parametrize("x,qz,qw,message", [
+    (1e308, 0.0, 1.0, r"position \(1e\+308, 0, 0\) is more than 1e\+06 m"),
+    (float("nan"), 0.0, 1.0, "position .* is not finite"),
+    (0.0, float("nan"), 1.0, "orientation .* is not finite"),
+    (0.0, 1e308, 1e308, "orientation has components beyond"),
+    (0.0, float("inf"), 0.0, "orientation .* is not finite"),
+])
+def test_goal_pose_checks(x, qz, qw, message):
+    _, geometry_msgs = _ros_messages()
+    from coexplore.ros.message_checks import pose_problem
+    pose = geometry_msgs.Pose()
+    pose.position.x, pose.orientation.z, pose.orientation.w = x, qz, qw
+    assert __import__("re").search(message, pose_problem(pose, "target_pose.pose"))
+    pose = geometry_msgs.Pose()
+    pose.position.x, pose.orientation.w = 1e5, 1.0
+    assert pose_problem(pose, "p") is None
+    assert pose_problem(geometry_msgs.Pose(), "p") is None    # zero quaternion: no yaw, fine
+
+
+def test_frontier_array_with_absurd_coordinates():
+    pytest.importorskip("coexplore.msg")
+    from geometry_msgs.msg import Point, Pose
+    from coexplore.msg import Frontier, FrontierArray
+    from coexplore.ros.conversions import frontier_array_to_data
+    msg = FrontierArray(robot_names=["a", "b"], distances=[1.0, 2.0], frontiers=[
+        Frontier(centroid=Point(1, 1, 0), goal=Point(1e308, 0, 0), size=3)])
+    with pytest.raises(ValueError, match="must lie within 1e\\+06 m"):
+        frontier_array_to_data(msg)
+    msg.frontiers[0].goal = Point(1, 1, 0)
+    far, lost = Pose(), Pose()
+    far.position.x, lost.position.y = 1e308, float("nan")
+    msg.robot_poses = [far, lost]
+    assert np.isnan(frontier_array_to_data(msg).robot_xy).all()   # left out, not planned with

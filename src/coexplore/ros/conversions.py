@@ -15,7 +15,8 @@ from std_msgs.msg import ColorRGBA, Header
 from visualization_msgs.msg import Marker, MarkerArray
 
 from coexplore.msg import Assignment, FrontierArray
-from coexplore.ros.message_checks import grid_geometry_problem, grid_size_problem
+from coexplore.ros.message_checks import (MAX_COORDINATE_M, grid_geometry_problem,
+                                          grid_size_problem)
 
 
 @dataclass
@@ -60,12 +61,17 @@ def frontier_array_to_data(msg: FrontierArray) -> FrontierArrayData:
                          dtype=np.float64).reshape(m, 2)
     if not (np.isfinite(goals).all() and np.isfinite(centroids).all()):
         raise ValueError("FrontierArray: frontier goals and centroids must be finite")
+    if m and max(np.abs(goals).max(), np.abs(centroids).max()) > MAX_COORDINATE_M:
+        raise ValueError(f"FrontierArray: frontier goals and centroids must lie within "
+                         f"{MAX_COORDINATE_M:g} m of the origin")
     sizes = np.array([f.size for f in msg.frontiers], dtype=np.float64)
     robot_xy = None
     if msg.robot_poses:
         robot_xy = np.array([(p.position.x, p.position.y) for p in msg.robot_poses],
                             dtype=np.float64).reshape(n, 2)
-        robot_xy[~np.isfinite(robot_xy).all(axis=1)] = np.nan
+        with np.errstate(invalid="ignore"):
+            unusable = ~(np.abs(robot_xy) <= MAX_COORDINATE_M).all(axis=1)   # NaN, inf, 1e308
+        robot_xy[unusable] = np.nan
     return FrontierArrayData(msg.header, list(msg.robot_names), D, sizes, goals, centroids,
                              robot_xy)
 
