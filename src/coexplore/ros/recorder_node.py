@@ -191,6 +191,7 @@ class RecorderNode:
         self.coverage = History(0.0)
         self.frontiers = History(0)
         self.sim_stats = History(None)     # (robot_steps, near_steps, robot_blocks)
+        self.reachable = History(0)
         self.reached: Dict[float, Optional[float]] = {level: None for level in COVERAGE_LEVELS}
         self.map_wall: Dict[int, float] = {}
         self.cycle_ms: List[float] = []
@@ -311,8 +312,17 @@ class RecorderNode:
                 "distance_per_robot": distances})))
 
     def on_frontiers(self, msg: FrontierArray) -> None:
+        n, m = len(msg.robot_names), len(msg.frontiers)
+        reachable = 0
+        if n * m and len(msg.distances) == n * m:
+            # frontiers some robot reaches: > 0 at completion means the allocator had them all
+            # blacklisted (its rule), so exploration ended with them open
+            with np.errstate(invalid="ignore"):
+                d = np.asarray(msg.distances, dtype=np.float64).reshape(n, m)
+                reachable = int(np.count_nonzero((np.isfinite(d) & (d >= 0)).any(axis=0)))
         with self.lock:
-            self.frontiers.add(msg.header.stamp.to_nsec(), len(msg.frontiers))
+            self.frontiers.add(msg.header.stamp.to_nsec(), m)
+            self.reachable.add(msg.header.stamp.to_nsec(), reachable)
 
     def on_assignment(self, msg: Assignment) -> None:
         wall = time.monotonic()
@@ -534,6 +544,7 @@ class RecorderNode:
             "goals_sent": sum(1 for g in self.goals if g[0] <= end_ns),
             **self.interaction_at(end_ns),
             **self.ending(completed),
+            "frontiers_left": int(self.reachable.at(end_ns)),
             "driver": "ros",
             "lockstep": self.lockstep,
             "realtime_factor": self.realtime_factor,
