@@ -6,7 +6,8 @@ its nodes subscribes to (and on both sides of the robots' move_base actions), a 
 messages (every field drawn from a hostile palette: NaN, +-inf, +-1e308, 5e-324, integer bounds,
 empty/huge/odd strings and frame names, arrays of random length) and hand-made near-valid
 messages with one bad field (a goal at x = 1e308, a NaN quaternion, a 2**31 x 2**31 map with 4
-cells, a map with a NaN origin, a FrontierArray whose distances do not match, ...). Then every
+cells, a map with a NaN origin, a map update far outside the map, a FrontierArray whose distances
+do not match, ...). Then every
 node must have its original pid, sim time must still advance and the pipeline must still produce
 maps and frontiers, and a Ctrl-C still writes the summary.
 
@@ -27,6 +28,7 @@ import rospy
 import rostest
 from actionlib_msgs.msg import GoalID, GoalStatusArray
 from geometry_msgs.msg import Twist
+from map_msgs.msg import OccupancyGridUpdate
 from move_base_msgs.msg import (MoveBaseActionFeedback, MoveBaseActionGoal,
                                 MoveBaseActionResult)
 from nav_msgs.msg import OccupancyGrid, Odometry
@@ -161,6 +163,11 @@ def hostile_messages():
     out.append(("/map", grid(460, 380, [-1] * (460 * 380), resolution=nan)))
     out.append(("/map", grid(460, 380, [-1] * (460 * 380), resolution=1e-300)))
     out.append(("/map", grid(460, 380, [-1] * (460 * 380), x=inf, y=-inf)))
+    for x, y, w, h, n in [(2**31 - 1, 2**31 - 1, 2, 2, 4), (0, 0, 2**31, 2**31, 4),
+                          (0, 0, 10, 10, 3), (4294967295, 0, 1, 1, 1)]:
+        update = OccupancyGridUpdate(x=x, y=y, width=w, height=h, data=[100] * n)
+        update.header.frame_id = "map"
+        out.append(("/map_updates", update))
     fa = FrontierArray()
     fa.robot_names = ["robot_0", "robot_1"]
     fa.distances = [1.0]                              # wrong length
@@ -184,7 +191,8 @@ def hostile_messages():
 
 def topics():
     """Every topic a node of sim.launch subscribes to (and the action topics), with its type."""
-    out = [("/map", OccupancyGrid), ("coexplore/frontiers", FrontierArray),
+    out = [("/map", OccupancyGrid), ("/map_updates", OccupancyGridUpdate),
+           ("coexplore/frontiers", FrontierArray),
            ("coexplore/assignment", Assignment), ("coexplore/exploration_done", Bool),
            ("coexplore/run_failed", String), ("/tf", TFMessage)]
     for i in range(ROBOTS):

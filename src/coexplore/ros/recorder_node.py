@@ -55,7 +55,7 @@ from nav_msgs.msg import Odometry
 from std_msgs.msg import Bool, String
 
 from coexplore.allocation import SHARED_RULES
-from coexplore.frontiers import min_size_cells
+from coexplore.frontiers import frontiers_with_distances, min_size_cells
 from coexplore.msg import Assignment, FrontierArray, SimStats
 from coexplore.ros.allocator_node import strategy_from_params
 from coexplore.ros.conversions import (assignment_goals, grid_geometry, grid_of,
@@ -63,6 +63,7 @@ from coexplore.ros.conversions import (assignment_goals, grid_geometry, grid_of,
 from coexplore.ros.map_merge_node import MapMerger
 from coexplore.ros.node import read_bool, read_number, run_node
 from coexplore.ros.run_setup import episode_from_params
+from coexplore.ros.message_checks import pose_problem
 from coexplore.ros.senders import is_from, resolve_node_name, sender_of
 from coexplore.sim.achievable import achievable_area
 from coexplore.sim.engine import COVERAGE_LEVELS, EpisodeResult, coverage_of, explorable_area
@@ -192,6 +193,7 @@ class RecorderNode:
         self.frontiers = History(0)
         self.sim_stats = History(None)     # (robot_steps, near_steps, robot_blocks)
         self.reachable = History(0)
+        self.reachable_by_stamp: Dict[int, int] = {}
         self.reached: Dict[float, Optional[float]] = {level: None for level in COVERAGE_LEVELS}
         self.map_wall: Dict[int, float] = {}
         self.cycle_ms: List[float] = []
@@ -210,6 +212,7 @@ class RecorderNode:
         self.status = ""   # the latest coexplore/exploration_status
         self.allocator_name = resolve_node_name(allocator_ns)
         self.sim_name = resolve_node_name(sim_ns)
+        self.frontier_name = resolve_node_name(frontier_ns)
         self.failure: Optional[str] = None          # coexplore/run_failed from sim_node
         self.shutdown_reason: Optional[str] = None  # SIGINT / SIGTERM / roslaunch ending
         rospy.core.add_preshutdown_hook(self.on_shutdown)
@@ -261,6 +264,16 @@ class RecorderNode:
 
     def on_truth(self, index: int, msg: Odometry) -> None:
         p = msg.pose.pose
+        # distances and trajectories come from the simulator's ground truth only, and only
+        # from usable poses (one pose at 1e308 made a distance of inf)
+        problem = None if is_from(msg, self.sim_name) else \
+            f"from {sender_of(msg) or 'an unknown node'} (not {self.sim_name})"
+        problem = problem or pose_problem(p, "pose.pose")
+        if problem is not None:
+            # per call site: the texts carry the (random) values
+            rospy.logwarn_throttle(10.0, f"recorder_node: ignoring {self.names[index]}/"
+                                   f"base_pose_ground_truth: {problem}")
+            return
         with self.lock:
             self.tracks[index].on_pose(msg.header.stamp.to_nsec(), p.position.x, p.position.y,
                                        yaw_of(p.orientation))
@@ -312,6 +325,11 @@ class RecorderNode:
                 "distance_per_robot": distances})))
 
     def on_frontiers(self, msg: FrontierArray) -> None:
+        if not is_from(msg, self.frontier_name):
+            rospy.logwarn_throttle_identical(
+                30.0, f"recorder_node: ignoring coexplore/frontiers from "
+                f"{sender_of(msg) or 'an unknown node'} (not {self.frontier_name})")
+            return
         n, m = len(msg.robot_names), len(msg.frontiers)
         reachable = 0
         if n * m and len(msg.distances) == n * m:
@@ -320,9 +338,15 @@ class RecorderNode:
             with np.errstate(invalid="ignore"):
                 d = np.asarray(msg.distances, dtype=np.float64).reshape(n, m)
                 reachable = int(np.count_nonzero((np.isfinite(d) & (d >= 0)).any(axis=0)))
+        stamp = msg.header.stamp.to_nsec()
         with self.lock:
-            self.frontiers.add(msg.header.stamp.to_nsec(), m)
-            self.reachable.add(msg.header.stamp.to_nsec(), reachable)
+            self.frontiers.add(stamp, m)
+            self.reachable.add(stamp, reachable)
+            # by exact stamp too: a completion is checked against the FrontierArray of its own
+            # tick (History keeps no out-of-order stamps, and a foreign map may carry any stamp)
+            self.reachable_by_stamp[stamp] = reachable
+            if len(self.reachable_by_stamp) > 1000:
+                del self.reachable_by_stamp[next(iter(self.reachable_by_stamp))]
 
     def on_assignment(self, msg: Assignment) -> None:
         wall = time.monotonic()
@@ -408,13 +432,54 @@ class RecorderNode:
 
     def completion_stamp(self, wall: float) -> Optional[int]:
         """The stamp of the tick that declared exploration done: its assignment (published right
-        after exploration_done) assigns nothing. None while it has not arrived yet."""
-        for stamp, no_goals, arrived in self.assignments:
+        after exploration_done) assigns nothing. None while it has not arrived yet, or when the
+        recorded data contradicts the claim (see :meth:`done_contradicted`)."""
+        stamp = None
+        for tick, no_goals, arrived in self.assignments:
             if no_goals and arrived >= self.done_wall - 0.5:
-                return stamp
-        if wall - self.done_wall > DONE_GRACE:
-            return self.frontiers.stamps[-1] if self.frontiers.stamps else ns(rospy.get_time())
-        return None
+                stamp = tick
+                break
+        if stamp is None and wall - self.done_wall > DONE_GRACE:
+            stamp = self.frontiers.stamps[-1] if self.frontiers.stamps else ns(rospy.get_time())
+        if stamp is not None:
+            problem = self.done_contradicted(stamp)
+            if problem is not None:
+                text = (f"exploration_done at t = {stamp * 1e-9:.1f} s not confirmed by the "
+                        f"recorded data: {problem}")
+                if self.lockstep:
+                    # sim_node holds the clock on exploration_done: nothing would resume the run
+                    self.failure = text
+                else:
+                    rospy.logwarn(f"recorder_node: {text}; the run goes on")
+                self.done_wall = None
+                return None
+        return stamp
+
+    def done_contradicted(self, stamp: int) -> Optional[str]:
+        """Completion is decided from the data, not from the message alone (issue 11): the
+        allocator may stop when no frontier is reachable, or when it has blacklisted every
+        reachable one (its state: the tick's FrontierArray then shows reachable frontiers). If
+        that FrontierArray shows none while the team map the recorder merged from the robots'
+        own maps has reachable frontiers, the frontier data the allocator decided on was not
+        the team's map (a foreign /map, say), and the claim is refused."""
+        if self.reachable_by_stamp.get(stamp, 0) > 0 or self.last_grid is None:
+            return None
+        res = self.world.resolution
+        cells = [self.world.cell_of(t.pose[0], t.pose[1]) for t in self.tracks]
+        try:
+            _, distances = frontiers_with_distances(
+                self.last_grid, np.array(cells, dtype=np.int64).reshape(-1, 2),
+                min_size=min_size_cells(self.params.min_frontier_size, res),
+                downsample=self.params.distance_downsample)
+        except ValueError as exc:   # e.g. a robot pose outside the grid: cannot tell
+            rospy.logwarn_throttle_identical(30.0, f"recorder_node: cannot check completion: {exc}")
+            return None
+        reachable = int(np.count_nonzero(np.isfinite(distances).any(axis=0))) \
+            if distances.size else 0
+        if reachable == 0:
+            return None
+        return (f"{reachable} frontier(s) reachable in the robots' merged map, none in the "
+                "coexplore/frontiers the allocator decided on")
 
     def spin(self) -> None:
         """Waits (wall clock) for the end of the run, then records it."""

@@ -407,8 +407,9 @@ class SimNode:
             return
         problem = pose_problem(target.pose, "target_pose.pose")
         if problem is not None:   # absurd coordinates or orientation: nothing to drive to
-            rospy.logwarn_throttle_identical(10.0, f"sim_node: {robot.name}/move_base goal "
-                                             f"rejected: {problem}")
+            # per call site (the text carries the values); the goal's result says it in full
+            rospy.logwarn_throttle(5.0, f"sim_node: {robot.name}/move_base goal rejected: "
+                                   f"{problem}")
             gh.set_rejected(MoveBaseResult(), problem)
             return
         previous = robot.active_handle
