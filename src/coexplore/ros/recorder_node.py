@@ -64,7 +64,7 @@ from coexplore.ros.map_merge_node import MapMerger
 from coexplore.ros.node import read_bool, read_number, run_node
 from coexplore.ros.run_setup import episode_from_params
 from coexplore.ros.message_checks import pose_problem
-from coexplore.ros.senders import is_from, resolve_node_name, sender_of
+from coexplore.ros.senders import accept_from, is_from, resolve_node_name, sender_of
 from coexplore.sim.achievable import achievable_area
 from coexplore.sim.engine import COVERAGE_LEVELS, EpisodeResult, coverage_of, explorable_area
 
@@ -325,10 +325,7 @@ class RecorderNode:
                 "distance_per_robot": distances})))
 
     def on_frontiers(self, msg: FrontierArray) -> None:
-        if not is_from(msg, self.frontier_name):
-            rospy.logwarn_throttle_identical(
-                30.0, f"recorder_node: ignoring coexplore/frontiers from "
-                f"{sender_of(msg) or 'an unknown node'} (not {self.frontier_name})")
+        if not accept_from(msg, self.frontier_name, "recorder_node", "coexplore/frontiers"):
             return
         n, m = len(msg.robot_names), len(msg.frontiers)
         reachable = 0
@@ -351,10 +348,7 @@ class RecorderNode:
     def on_assignment(self, msg: Assignment) -> None:
         wall = time.monotonic()
         stamp = msg.header.stamp.to_nsec()
-        if not is_from(msg, self.allocator_name):
-            rospy.logwarn_throttle_identical(
-                30.0, f"recorder_node: ignoring coexplore/assignment from "
-                f"{sender_of(msg) or 'an unknown node'} (not {self.allocator_name})")
+        if not accept_from(msg, self.allocator_name, "recorder_node", "coexplore/assignment"):
             return
         try:
             no_goals = all(g is None for g in assignment_goals(msg).values())
@@ -379,10 +373,8 @@ class RecorderNode:
                 self.live.goal(goal)
 
     def on_done(self, msg: Bool) -> None:
-        if not is_from(msg, self.allocator_name):
-            rospy.logwarn_throttle_identical(
-                30.0, f"recorder_node: ignoring coexplore/exploration_done from "
-                f"{sender_of(msg) or 'an unknown node'} (only {self.allocator_name} ends a run)")
+        if not accept_from(msg, self.allocator_name, "recorder_node", "coexplore/exploration_done",
+                           f"only {self.allocator_name} ends a run"):
             return
         with self.lock:
             if msg.data and self.done_wall is None:
@@ -396,10 +388,7 @@ class RecorderNode:
             self.status = str(msg.data)
 
     def on_failed(self, msg: String) -> None:
-        if not is_from(msg, self.sim_name):
-            rospy.logwarn_throttle_identical(
-                30.0, f"recorder_node: ignoring coexplore/run_failed from "
-                f"{sender_of(msg) or 'an unknown node'} (not {self.sim_name})")
+        if not accept_from(msg, self.sim_name, "recorder_node", "coexplore/run_failed"):
             return
         with self.lock:
             self.failure = str(msg.data)[:500] or "run_failed"

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import rospy
 
-__all__ = ["sender_of", "resolve_node_name", "is_from"]
+__all__ = ["sender_of", "resolve_node_name", "is_from", "accept_from"]
 
 
 def sender_of(msg) -> str:
@@ -27,3 +27,14 @@ def resolve_node_name(name: str) -> str:
 def is_from(msg, node: str) -> bool:
     """Whether ``msg`` was published by the node ``node`` (a resolved name)."""
     return sender_of(msg) == node
+
+
+def accept_from(msg, node: str, me: str, topic: str, note: str = "") -> bool:
+    """Whether ``msg`` (received on ``topic`` by the node ``me``) is ``node``'s; if not, warn
+    (throttled per sender and topic) that it is ignored."""
+    if is_from(msg, node):
+        return True
+    rospy.logwarn_throttle_identical(
+        30.0, f"{me}: ignoring {topic} from {sender_of(msg) or 'an unknown node'} "
+        f"({note or 'not ' + node})")
+    return False

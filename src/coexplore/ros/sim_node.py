@@ -44,7 +44,7 @@ from coexplore.ros.conversions import (assignment_goals, laser_scan, numpy_grid_
 from coexplore.ros.node import read_bool, read_int, read_number, run_node
 from coexplore.ros.run_setup import episode_from_params
 from coexplore.ros.message_checks import pose_problem
-from coexplore.ros.senders import is_from, resolve_node_name, sender_of
+from coexplore.ros.senders import accept_from, resolve_node_name
 from coexplore.sim import GoalStatus, Simulator
 
 __all__ = ["SimNode", "main"]
@@ -180,20 +180,15 @@ class SimNode:
             self._wake.notify_all()
 
     def on_assignment(self, msg: Assignment) -> None:
-        if not is_from(msg, self.allocator_name):   # a lockstep tick waits for the allocator's
-            rospy.logwarn_throttle_identical(
-                30.0, f"sim_node: ignoring coexplore/assignment from "
-                f"{sender_of(msg) or 'an unknown node'} (not {self.allocator_name})")
-            return
+        if not accept_from(msg, self.allocator_name, "sim_node", "coexplore/assignment"):
+            return   # a lockstep tick waits for the allocator's
         with self._wake:
             self._assignments[msg.header.stamp.to_nsec()] = msg
             self._wake.notify_all()
 
     def on_done(self, msg: Bool) -> None:
-        if not is_from(msg, self.allocator_name):
-            rospy.logwarn_throttle_identical(
-                30.0, f"sim_node: ignoring coexplore/exploration_done from "
-                f"{sender_of(msg) or 'an unknown node'} (only {self.allocator_name} ends a run)")
+        if not accept_from(msg, self.allocator_name, "sim_node", "coexplore/exploration_done",
+                           f"only {self.allocator_name} ends a run"):
             return
         self.exploration_done = bool(msg.data)
         self.wake()
