@@ -384,6 +384,9 @@ class RecorderNode:
 
     def on_status(self, msg: String) -> None:
         """allocator_node's ``<outcome>: <reason>`` (or ``exploring``), for the summary."""
+        if not accept_from(msg, self.allocator_name, "recorder_node",
+                           "coexplore/exploration_status"):
+            return
         with self.lock:
             self.status = str(msg.data)
 
@@ -450,8 +453,11 @@ class RecorderNode:
         reachable one (its state: the tick's FrontierArray then shows reachable frontiers). If
         that FrontierArray shows none while the team map the recorder merged from the robots'
         own maps has reachable frontiers, the frontier data the allocator decided on was not
-        the team's map (a foreign /map, say), and the claim is refused."""
-        if self.reachable_by_stamp.get(stamp, 0) > 0 or self.last_grid is None:
+        the team's map (a foreign /map, say), and the claim is refused. An allocator that gave up
+        (its status: ``gave_up: <reason>``, e.g. no coverage gain for ``gain_timeout``) stops
+        with frontiers open by design."""
+        if self.reachable_by_stamp.get(stamp, 0) > 0 or self.last_grid is None \
+                or self.status.startswith("gave_up"):
             return None
         res = self.world.resolution
         cells = [self.world.cell_of(t.pose[0], t.pose[1]) for t in self.tracks]
