@@ -49,3 +49,34 @@ def test_results_dir_is_created_and_checked_up_front(tmp_path):
     blocker.write_text("x")
     with pytest.raises(ValueError, match=r"~results_dir .*file/sub.* cannot hold the results"):
         prepare_results_dir(blocker / "sub")
+
+
+def test_first_known_is_the_ever_known_coverage_of_the_merges_in_any_arrival_order():
+    """FirstKnown vs a reference: merge every stamp's robot maps in stamp order (cell-wise max),
+    OR the known cells into an ever-known mask, count; maps that clear (stage) and maps fed in
+    a shuffled order (a robot's map arriving after its teammates' later ones)."""
+    import numpy as np
+    from coexplore.ros.recorder_node import FirstKnown
+    rng = np.random.default_rng(7)
+    shape, robots, stamps = (12, 15), 3, [k * 10**9 for k in range(8)]
+    explorable = rng.random(shape) < 0.7
+    n = int(explorable.sum())
+    maps = {(s, r): rng.choice(np.array([-1, 0, 100], np.int8), size=shape, p=[0.6, 0.3, 0.1])
+            for s in stamps for r in range(robots)}
+    ever = np.zeros(shape, bool)
+    expected = {}
+    for s in stamps:
+        ever |= np.maximum.reduce([maps[s, r] for r in range(robots)]) >= 0
+        expected[s] = int(np.count_nonzero(ever & explorable)) / n
+    order = list(maps)
+    rng.shuffle(order)
+    first = FirstKnown(explorable)
+    for s, r in order:
+        first.add(s, maps[s, r])
+    for s in stamps:
+        assert first.coverage_at(s) == expected[s]
+        assert first.coverage_at(s + 5 * 10**8) == expected[s]
+    assert first.coverage_at(-1) == 0.0
+    for level in (0.3, 0.5, expected[stamps[3]], 0.99, 1.0):
+        reached = [s for s in stamps if expected[s] >= level - 1e-12]
+        assert first.reached(level) == (reached[0] if reached else None)

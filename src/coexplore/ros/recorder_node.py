@@ -8,9 +8,11 @@ and therefore the explorable cells. While the run goes it keeps time-stamped his
 - coverage (the engine's coverage function: known cells of the team map among the explorable
   cells) of every set of ``robot_i/map`` with one stamp, merged by cell-wise max as
   map_merge_node does (the robot maps come every second, while ``/map`` is one per planning tick
-  in lockstep), which gives t_90 / t_95 / t_99 at the engine's 1 s resolution. Under fidelity
-  ``stage`` maps clear, and coverage counts the cells any of these merges has known (as the
-  engine's ever-known mask; the engine updates it at every scan, the recorder once per stamp);
+  in lockstep), which gives t_90 / t_95 / t_99 at the engine's 1 s resolution. Maps may clear
+  (fidelity ``stage``), so coverage counts the cells the team map has ever known, as the engine's
+  ever-known mask: a cell counts from the earliest stamp of any robot map that knew it
+  (:class:`FirstKnown`; the same for any order the robots' maps arrive in, so a robot map that
+  comes late, after its teammates' later maps, still counts at its own stamp);
 - the frontier count of every ``coexplore/frontiers``;
 - each robot's travelled distance and trajectory from ``robot_i/base_pose_ground_truth``;
 - the goals sent on ``robot_i/move_base/goal`` and the planning cycle time (wall time from the
@@ -66,7 +68,7 @@ from coexplore.ros.run_setup import episode_from_params
 from coexplore.ros.message_checks import pose_problem
 from coexplore.ros.senders import accept_from, is_from, resolve_node_name, sender_of
 from coexplore.sim.achievable import achievable_area
-from coexplore.sim.engine import COVERAGE_LEVELS, EpisodeResult, coverage_of, explorable_area
+from coexplore.sim.engine import EpisodeResult, explorable_area
 
 __all__ = ["RecorderNode", "History", "main"]
 
@@ -126,6 +128,53 @@ def write_atomically(path: Path, write: Callable[[Path], Any]) -> Path:
 def ns(t: float) -> int:
     """Seconds -> integer nanoseconds."""
     return int(round(t * 1e9))
+
+
+class FirstKnown:
+    """Per explorable cell, the earliest stamp (ns) at which a robot map knew it (free or
+    occupied). The team map is the cell-wise max of the robot maps and a cell is known in the max
+    iff it is known in one of them, so the cells that the merges of the stamps up to ``t`` have
+    known are exactly those with a first stamp ``<= t``: coverage with an ever-known mask, computed
+    from the robot maps in whatever order they arrive."""
+
+    NEVER = np.iinfo(np.int64).max
+
+    def __init__(self, explorable: np.ndarray) -> None:
+        self.cells = np.flatnonzero(np.asarray(explorable, dtype=bool).reshape(-1))
+        self.first = np.full(self.cells.size, self.NEVER, dtype=np.int64)
+        self._sorted: Optional[np.ndarray] = None
+
+    def add(self, stamp_ns: int, grid: np.ndarray) -> None:
+        """A robot map stamped ``stamp_ns`` (the world's shape)."""
+        known = grid.reshape(-1)[self.cells] >= 0
+        np.minimum(self.first, np.where(known, np.int64(stamp_ns), self.NEVER), out=self.first)
+        self._sorted = None
+
+    def sorted(self) -> np.ndarray:
+        if self._sorted is None:
+            self._sorted = np.sort(self.first)
+        return self._sorted
+
+    def coverage_at(self, stamp_ns: int) -> float:
+        """The fraction of explorable cells known by a robot map stamped at or before it."""
+        if not self.cells.size:
+            return 0.0
+        return int(np.searchsorted(self.sorted(), stamp_ns, side="right")) / self.cells.size
+
+    def reached(self, level: float) -> Optional[int]:
+        """The first stamp at which coverage reaches ``level`` (1e-12 slack, as the engine);
+        None when it never does."""
+        n = self.cells.size
+        if not n:
+            return None
+        need = max(1, math.ceil((level - 1e-12) * n))
+        while need > 1 and (need - 1) / n >= level - 1e-12:
+            need -= 1
+        while need <= n and need / n < level - 1e-12:
+            need += 1
+        if need > n or self.sorted()[need - 1] == self.NEVER:
+            return None
+        return int(self.sorted()[need - 1])
 
 
 class RobotTrack:
@@ -189,21 +238,20 @@ class RecorderNode:
         self.lock = threading.Lock()
         self.names = [f"robot_{i}" for i in range(ep.n_robots)]
         self.tracks = [RobotTrack(s) for s in ep.starts]
-        self.coverage = History(0.0)
+        self.first_known = FirstKnown(self.explorable)
         self.frontiers = History(0)
         self.sim_stats = History(None)     # (robot_steps, near_steps, robot_blocks)
         self.reachable = History(0)
         self.reachable_by_stamp: Dict[int, int] = {}
-        self.reached: Dict[float, Optional[float]] = {level: None for level in COVERAGE_LEVELS}
+        #: the coverage of each merge as it was recorded (live; the final values are
+        #: first_known's: a robot map may still come for an earlier stamp)
+        self.coverage = History(0.0)
         self.map_wall: Dict[int, float] = {}
         self.cycle_ms: List[float] = []
         self.n_ticks = 0
         self.goals: List[Tuple[int, str, float, float, float]] = []
         self.assignments: List[Tuple[int, bool, float]] = []   # stamp, no goals at all, wall
         self.last_grid: Optional[np.ndarray] = None
-        #: fidelity stage: the cells the team map has ever known (coverage; maps clear)
-        self.ever_known: Optional[np.ndarray] = \
-            np.zeros(self.explorable.shape, dtype=bool) if self.params.fidelity == "stage" else None
         self.merger = MapMerger(self.names, read_number("~robot_timeout", 3.0, positive=True),
                                 read_number("~wait_timeout", 1.0, positive=True))
         self.done_wall: Optional[float] = None
@@ -296,17 +344,16 @@ class RecorderNode:
                                   f"{self.world.height}; dropped")
             return
         with self.lock:
+            self.first_known.add(msg.header.stamp.to_nsec(), grid)
             for stamp, merged in self.merger.feed(name, grid, msg.header.stamp.to_nsec(),
                                                   grid_geometry(msg), wall):
                 self.record_coverage(stamp, merged, wall)
 
     def record_coverage(self, stamp: int, grid: np.ndarray, wall: float) -> None:
-        """Coverage of the team map once a stamp's robot maps are in (lock held)."""
-        if self.ever_known is not None:
-            np.logical_or(self.ever_known, grid >= 0, out=self.ever_known)
-            value = int(np.count_nonzero(self.ever_known & self.explorable)) / self.n_explorable
-        else:
-            value = coverage_of(grid, self.explorable, self.n_explorable)
+        """The team map of a stamp whose robot maps are in (lock held): live metrics, the last
+        map, the cycle time. (The recorded coverage is :attr:`first_known`'s, final only at the
+        end: a robot map may still come for this stamp.)"""
+        value = self.first_known.coverage_at(stamp)
         if self.wall_start is None:
             self.wall_start = wall
         self.map_wall[stamp] = wall
@@ -314,9 +361,6 @@ class RecorderNode:
             del self.map_wall[old]   # stamps no assignment came for (maps between ticks)
         self.coverage.add(stamp, value)
         self.last_grid = grid
-        for level in COVERAGE_LEVELS:
-            if self.reached[level] is None and value >= level - 1e-12:
-                self.reached[level] = round(stamp * 1e-9, 9)
         distances = [float(t.distance.at(stamp)) for t in self.tracks]
         if not self.finished and not rospy.is_shutdown():
             self.metrics_pub.publish(String(data=json.dumps({
@@ -414,7 +458,7 @@ class RecorderNode:
                                       for track in self.tracks):
                 return
             distances = [float(track.distance.at(t)) for track in self.tracks]
-            self.live.sample({"t": round(t * 1e-9, 9), "coverage": float(self.coverage.at(t)),
+            self.live.sample({"t": round(t * 1e-9, 9), "coverage": self.first_known.coverage_at(t),
                               "n_frontiers": int(self.frontiers.at(t)),
                               "distance_total": float(sum(distances)),
                               "distance_per_robot": distances})
@@ -568,7 +612,7 @@ class RecorderNode:
         for t in times:
             distances = [float(track.distance.at(t)) for track in self.tracks]
             n_frontiers = 0 if (completed and t == end_ns) else int(self.frontiers.at(t))
-            series.append({"t": round(t * 1e-9, 9), "coverage": float(self.coverage.at(t)),
+            series.append({"t": round(t * 1e-9, 9), "coverage": self.first_known.coverage_at(t),
                            "n_frontiers": n_frontiers, "distance_total": float(sum(distances)),
                            "distance_per_robot": distances})
         final = series[-1]
@@ -631,8 +675,8 @@ class RecorderNode:
         return {"outcome": outcome, "end_reason": reason}
 
     def reached_by(self, level: float, end_ns: int) -> Optional[float]:
-        t = self.reached[level]
-        return t if t is not None and ns(t) <= end_ns else None
+        stamp = self.first_known.reached(level)
+        return round(stamp * 1e-9, 9) if stamp is not None and stamp <= end_ns else None
 
     def write(self, result: EpisodeResult, goals) -> None:
         out = self.results_dir

@@ -82,7 +82,9 @@ class RobotIO:
         self.truth_pub = rospy.Publisher(f"{self.name}/base_pose_ground_truth", Odometry,
                                          queue_size=50)
         self.scan_pub = rospy.Publisher(f"{self.name}/base_scan", scan_class, queue_size=10)
-        self.map_pub = rospy.Publisher(f"{self.name}/map", grid_class, queue_size=5, latch=True)
+        # a subscriber that lags (the recorder, on a loaded machine, while the headless run goes
+        # as fast as it can) must not lose maps: coverage counts every stamp
+        self.map_pub = rospy.Publisher(f"{self.name}/map", grid_class, queue_size=20, latch=True)
         self.trajectory_pub = rospy.Publisher(f"{self.name}/trajectory", Path, queue_size=1,
                                               latch=True)
         self.plan_pub = rospy.Publisher(f"{self.name}/move_base/plan", Path, queue_size=1,
