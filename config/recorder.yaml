@@ -4,5 +4,5 @@ max_time: 1800.0           # s (sim): the run ends here when exploration is not 
 sim_node: sim_node         # node whose private parameters describe the run (world, robots, seed, engine parameters)
 allocator_node: allocator_node  # strategy and allocation parameters are read from here
 frontier_node: frontier_node    # min_frontier_size and distance_downsample are read from here
-robot_timeout: 3.0         # s (sim): as map_merge_node's, for the team map the recorder measures coverage on
+robot_timeout: 3.0         # s (sim): as map_merge_node's, for the recorder's merge (live metrics, map.png; coverage counts every robot map at its own stamp)
 wait_timeout: 1.0          # s (wall): as map_merge_node's
