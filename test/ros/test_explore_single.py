@@ -16,7 +16,7 @@ from std_msgs.msg import Bool
 from std_srvs.srv import Trigger
 
 from coexplore.msg import Assignment, FrontierArray
-from test_frontier_node import load_fixture, to_msg, transform
+from test_frontier_node import load_fixture, to_msg, transform, wait_locked
 
 
 class ExploreSingleRobotTest(unittest.TestCase):
@@ -51,13 +51,7 @@ class ExploreSingleRobotTest(unittest.TestCase):
             return len(what)
 
     def wait(self, pred, timeout=20.0):
-        deadline = rospy.Time.now() + rospy.Duration(timeout)
-        while rospy.Time.now() < deadline and not rospy.is_shutdown():
-            with self.lock:
-                if pred():
-                    return True
-            rospy.sleep(0.05)
-        return False
+        return wait_locked(self.lock, pred, timeout)
 
     def test_one_robot_without_namespace_and_the_services(self):
         # frontier_node places the robot '' from base_link

@@ -56,6 +56,18 @@ def robot_transform(name, x, y):
     return transform(name + "/base_link", x, y)
 
 
+
+def wait_locked(lock, pred, timeout):
+    """Polls ``pred()`` under ``lock`` every 0.05 s until it is true (True) or ``timeout`` s of ROS
+    time pass (False); shared by the rostests whose callbacks fill lists under a lock."""
+    deadline = rospy.Time.now() + rospy.Duration(timeout)
+    while not rospy.is_shutdown() and rospy.Time.now() < deadline:
+        with lock:
+            if pred():
+                return True
+        rospy.sleep(0.05)
+    return False
+
 class FrontierNodeTest(unittest.TestCase):
     def setUp(self):
         self.tf_broadcaster = tf2_ros.StaticTransformBroadcaster()
@@ -80,13 +92,7 @@ class FrontierNodeTest(unittest.TestCase):
             self.markers.append(msg)
 
     def wait_for(self, pred, timeout=15.0):
-        deadline = rospy.Time.now() + rospy.Duration(timeout)
-        while not rospy.is_shutdown() and rospy.Time.now() < deadline:
-            with self.lock:
-                if pred():
-                    return True
-            rospy.sleep(0.05)
-        return False
+        return wait_locked(self.lock, pred, timeout)
 
     def test_frontiers_distances_markers_and_bad_maps(self):
         grid = load_fixture()

@@ -14,6 +14,7 @@ from move_base_msgs.msg import MoveBaseActionGoal
 from visualization_msgs.msg import MarkerArray
 
 from coexplore.ros.conversions import ROBOT_COLOURS
+from test_frontier_node import wait_locked
 
 
 class RvizNodeTest(unittest.TestCase):
@@ -30,13 +31,7 @@ class RvizNodeTest(unittest.TestCase):
             self.goals[robot].append(msg)
 
     def wait(self, pred, timeout=20.0):
-        deadline = rospy.Time.now() + rospy.Duration(timeout)
-        while rospy.Time.now() < deadline and not rospy.is_shutdown():
-            with self.lock:
-                if pred():
-                    return True
-            rospy.sleep(0.05)
-        return False
+        return wait_locked(self.lock, pred, timeout)
 
     def test_config_legend_and_goal_relay(self):
         path = rospy.get_param("/rviz_node/config_out")
