@@ -7,6 +7,7 @@ setup(**generate_distutils_setup(
         "coexplore",
         "coexplore.allocation",
         "coexplore.sim",
+        "coexplore.sim.importers",
         "coexplore.evaluation",
         "coexplore.ros",
     ],

@@ -7,6 +7,7 @@
     coexplore strategies
     coexplore bench SWEEP.yaml ...      (coexplore.evaluation.cli.bench_main)
     coexplore report ...                (coexplore.evaluation.cli.report_main)
+    coexplore worlds import SRC... --out DIR   (coexplore.sim.importers.cli.worlds_main)
 
 ``run`` prints the episode summary as one JSON object on stdout (logs go to stderr) and, with
 ``--out``, writes ``series.csv``, ``summary.json`` and ``map.png`` (the final merged map with each
@@ -165,12 +166,18 @@ def _evaluation(name: str):
     return run
 
 
+def _worlds(argv: Sequence[str]) -> int:
+    from coexplore.sim.importers.cli import worlds_main
+    return worlds_main(list(argv))
+
+
 COMMANDS = {
     "run": run_main,
     "strategies": strategies_main,
     "bench": _evaluation("bench"),
     "report": _evaluation("report"),
     "bound": _evaluation("bound"),
+    "worlds": _worlds,
 }
 
 HELP = """usage: coexplore <command> [options]
@@ -181,6 +188,7 @@ commands:
   bench       run a sweep of episodes (coexplore bench SWEEP.yaml)
   report      tables and plots from sweep results
   bound       lower bound t_lb and full-knowledge reference t_ref of a configuration (JSON)
+  worlds      import world sources (HouseExpo .json, Stage .world) as map_server YAML + PNG
 
 'coexplore <command> --help' describes each command."""
 

@@ -18,7 +18,7 @@ import os
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterable, List, Optional, Tuple, Union
+from typing import Any, Dict, Iterable, List, Optional, Tuple, Union
 
 import numpy as np
 import yaml
@@ -27,7 +27,7 @@ from scipy import ndimage
 
 from coexplore import safe_yaml
 
-__all__ = ["World", "WorldError", "load_world", "shipped_worlds", "worlds_dir",
+__all__ = ["World", "WorldError", "load_world", "load_map_server", "shipped_worlds", "worlds_dir",
            "OCCUPIED_THRESHOLD", "START_SPACING", "START_CLEARANCE"]
 
 UNKNOWN, FREE, OCCUPIED = -1, 0, 100
@@ -36,6 +36,7 @@ START_SPACING = 1.0              # metres between generated start poses
 START_CLEARANCE = 0.5            # metres from any solid cell to the generated group's centre
 ROBOT_START_CLEARANCE = 0.3      # metres from any solid cell to each generated start
 MODES = ("trinary", "scale", "raw")
+START_COMPONENTS = ("any", "largest")
 MAX_ORIGIN_M = 1e9               # |origin x, y| bound (metres)
 #: Largest world image (pixels = cells), checked from the image header before any pixel is
 #: decoded: a 60 kB PNG can claim 100000 x 100000 white pixels (a decompression bomb), and the
@@ -88,6 +89,12 @@ class World:
         origin: ``(x, y, yaw)`` of cell (0, 0)'s lower-left corner in the map frame.
         starts: the file's start poses ``(x, y, yaw)`` (may be empty).
         image_path: the image the grid was read from.
+        start_component: where generated starts go: ``"any"`` (a seeded free point anywhere)
+            or ``"largest"`` (only in the largest 4-connected free component: imported plans,
+            whose outside or closets may be free too; YAML field ``start_component``).
+        meta: what an importer knows about the source (format, rooms, ...), else empty.
+        inputs: every file the world was read from (YAML, image, includes, bitmaps), so a
+            run's inputs digest changes when any of them does; empty = ``path`` + ``image_path``.
     """
 
     name: str
@@ -97,6 +104,9 @@ class World:
     origin: Pose = (0.0, 0.0, 0.0)
     starts: List[Pose] = field(default_factory=list)
     image_path: Optional[Path] = None
+    start_component: str = "any"
+    meta: Dict[str, Any] = field(default_factory=dict)
+    inputs: List[Path] = field(default_factory=list)
 
     # -- shape and masks -----------------------------------------------------------------------
     @property
@@ -207,7 +217,8 @@ class World:
         fewer). Without: a seeded free point with at least ``START_CLEARANCE`` to any solid cell
         is chosen and the robots are put on a lattice ``START_SPACING`` apart around it (nearest
         lattice points first, each free, ``ROBOT_START_CLEARANCE`` from solid cells and connected
-        to the centre), all with one seeded yaw. ``rng`` is a numpy Generator or an int seed
+        to the centre), all with one seeded yaw. With ``start_component == "largest"`` the centre
+        and every robot lie in the largest 4-connected free component (the one a lidar explores). ``rng`` is a numpy Generator or an int seed
         (default seed 0), so the same seed always gives the same poses.
 
         Generated starts always fit: the map's edge counts as a wall, and with ``robot_radius``
@@ -240,7 +251,13 @@ class World:
         # (else a map white to the edge puts robots half outside it).
         padded = np.pad(free, 1, constant_values=False)
         clearance = ndimage.distance_transform_edt(padded)[1:-1, 1:-1] * self.resolution
-        labels, _ = ndimage.label(free, structure=np.ones((3, 3), dtype=bool))
+        if self.start_component == "largest":
+            labels4, count = ndimage.label(free)   # 4-connected, as explorable_mask
+            sizes = np.bincount(labels4.ravel(), minlength=count + 1)
+            sizes[0] = 0
+            labels = np.where(labels4 == int(np.argmax(sizes)), 1, 0)
+        else:
+            labels, _ = ndimage.label(free, structure=np.ones((3, 3), dtype=bool))
         # Clearance is measured between cell centres, and a lattice point lies anywhere in its
         # cell: a disc there stays off every solid cell's square when the clearance exceeds the
         # radius by two half-diagonals of a cell (plus a rounding margin).
@@ -251,10 +268,12 @@ class World:
             robot_clearance = max(robot_clearance, needed)
             centre_clearance = max(centre_clearance, needed)
             spacing = max(spacing, 2.0 * robot_radius + 2.0 * self.resolution)
-        candidates = np.argwhere(clearance >= centre_clearance)
+        candidates = np.argwhere((clearance >= centre_clearance) & (labels > 0))
         if len(candidates) == 0:
-            raise WorldError(f"{self.path}: no free point with {centre_clearance:g} m clearance "
-                             "to place robots (add 'starts' to the world file)")
+            where = (" in the largest free component" if self.start_component == "largest"
+                     else "")
+            raise WorldError(f"{self.path}: no free point{where} with {centre_clearance:g} m "
+                             "clearance to place robots (add 'starts' to the world file)")
         # Lattice offsets (in spacings), nearest first, ties broken by angle for determinism.
         reach = int(math.ceil(math.sqrt(n_robots))) + 2
         offsets = [(i, j) for i in range(-reach, reach + 1) for j in range(-reach, reach + 1)]
@@ -396,8 +415,25 @@ def _occupancy(pixels: np.ndarray, mode: str, negate: bool, occupied_thresh: flo
     return out
 
 
-def load_world(name_or_path: Union[str, os.PathLike]) -> World:
-    """Load a shipped world by name (``maze``, ``office``, ``open``) or any map_server YAML.
+def load_world(name_or_path: Union[str, os.PathLike], *, resolution: Optional[float] = None,
+               wall_thickness: Optional[float] = None) -> World:
+    """Load a shipped world by name (``maze``, ``office``, ``open``) or a world file of any
+    supported format: map_server YAML, HouseExpo JSON, Stage ``.world`` (README: World sources;
+    the format is told by the extension, else by the content, see
+    :func:`coexplore.sim.importers.detect_format`).
+
+    ``resolution`` (m per cell, default 0.05) and ``wall_thickness`` (m, default one cell) apply
+    to the formats that are rasterised on import (HouseExpo, Stage); a map_server map keeps its
+    own resolution and passing them for one is an error. Raises :class:`WorldError` (a
+    ``ValueError``) naming the file and field of anything malformed.
+    """
+    path = _resolve(name_or_path)
+    from coexplore.sim.importers import load_source
+    return load_source(path, resolution=resolution, wall_thickness=wall_thickness)
+
+
+def load_map_server(path: Union[str, os.PathLike]) -> World:
+    """Load a map_server map YAML (+ optional ``starts`` and ``start_component``).
 
     Raises :class:`WorldError` (a ``ValueError``) naming the file and field for: a missing or
     unreadable image, missing or non-positive resolution, an invalid origin / thresholds / mode,
@@ -405,7 +441,7 @@ def load_world(name_or_path: Union[str, os.PathLike]) -> World:
     ``negate``, ``occupied_thresh``, ``free_thresh`` and ``mode`` default to map_server's usual
     0, 0.65, 0.196 and ``trinary``.
     """
-    path = _resolve(name_or_path)
+    path = Path(path)
     try:
         meta = safe_yaml.load_file(path)
     except OSError as exc:
@@ -450,8 +486,15 @@ def load_world(name_or_path: Union[str, os.PathLike]) -> World:
     grid = np.ascontiguousarray(np.flipud(
         _occupancy(pixels, mode, bool(negate), occupied_thresh, free_thresh)))
 
+    start_component = meta.get("start_component", "any")
+    if start_component not in START_COMPONENTS:
+        raise WorldError(f"{path}: field 'start_component' must be one of "
+                         f"{', '.join(START_COMPONENTS)}, got {start_component!r}")
+    source = meta.get("source")
     world = World(name=path.stem, path=path, grid=grid, resolution=resolution,
-                  origin=origin, starts=[], image_path=image_path)
+                  origin=origin, starts=[], image_path=image_path,
+                  start_component=start_component,
+                  meta=dict(source) if isinstance(source, dict) else {})
     if not world.free_mask.any():
         raise WorldError(f"{path}: field 'image': {image_path.name} has no free space")
 

@@ -1,0 +1,75 @@
+"""World importers: every world file format ``load_world`` reads (README: World sources).
+
+One module per format:
+
+- ``map_server`` YAML (``.yaml`` / ``.yml``): the native format, :func:`coexplore.sim.world.load_map_server`;
+- HouseExpo JSON (``.json``): :mod:`coexplore.sim.importers.houseexpo`;
+- Stage worldfile (``.world``): :mod:`coexplore.sim.importers.stage`.
+
+:func:`detect_format` tells them apart by extension, else by content; :func:`load_source` loads
+any of them; :mod:`coexplore.sim.importers.export` writes any World back as map_server YAML +
+image (+ starts), which is what ``coexplore worlds import`` does.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Optional, Union
+
+from coexplore.sim.world import World, WorldError
+
+__all__ = ["FORMATS", "detect_format", "load_source"]
+
+#: format name -> file extensions
+FORMATS = {"map_server": (".yaml", ".yml"), "houseexpo": (".json",), "stage": (".world",)}
+SNIFF_BYTES = 4096
+
+
+def detect_format(path: Union[str, os.PathLike]) -> str:
+    """``"map_server"``, ``"houseexpo"`` or ``"stage"`` for a world file: by extension, else by
+    its first bytes (``{`` starts JSON; a ``key: value`` line naming ``image`` is a map_server
+    YAML; a Stage entity ``name (`` or ``include "..."`` is a worldfile)."""
+    path = Path(path)
+    suffix = path.suffix.lower()
+    for name, suffixes in FORMATS.items():
+        if suffix in suffixes:
+            return name
+    try:
+        with open(path, "rb") as handle:
+            head = handle.read(SNIFF_BYTES).decode("utf-8", errors="replace")
+    except OSError as exc:
+        raise WorldError(f"{path}: cannot read world file: {exc.strerror or exc}") from None
+    lines = [line.split("#", 1)[0].strip() for line in head.splitlines()]
+    lines = [line for line in lines if line]
+    if head.lstrip().startswith("{"):
+        return "houseexpo"
+    if any(line.startswith(("image:", "resolution:", "origin:")) for line in lines):
+        return "map_server"
+    if any(line.startswith(("include ", "floorplan", "define ")) or line.endswith("(")
+           for line in lines):
+        return "stage"
+    raise WorldError(f"{path}: unknown world format (expected a map_server YAML "
+                     f"{'/'.join(FORMATS['map_server'])}, a HouseExpo JSON .json or a Stage "
+                     ".world file)")
+
+
+def load_source(path: Union[str, os.PathLike], resolution: Optional[float] = None,
+                wall_thickness: Optional[float] = None) -> World:
+    """Load a world file of any supported format (see :func:`detect_format`)."""
+    path = Path(path)
+    kind = detect_format(path)
+    if kind == "map_server":
+        if resolution is not None or wall_thickness is not None:
+            raise WorldError(f"{path}: a map_server map keeps its own resolution and walls; "
+                             "resolution / wall thickness apply to HouseExpo and Stage sources")
+        from coexplore.sim.world import load_map_server
+        return load_map_server(path)
+    if kind == "houseexpo":
+        from coexplore.sim.importers.houseexpo import load_houseexpo
+        return load_houseexpo(path, resolution=resolution, wall_thickness=wall_thickness)
+    try:
+        from coexplore.sim.importers.stage import load_stage
+    except ImportError:
+        raise WorldError(f"{path}: Stage .world files cannot be imported by this version "
+                         "yet") from None
+    return load_stage(path, resolution=resolution, wall_thickness=wall_thickness)

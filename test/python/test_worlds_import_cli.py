@@ -1,0 +1,89 @@
+"""``coexplore worlds import`` (issue 15 item 1): any source -> map_server YAML + PNG + starts that
+load back to the same grid; one-line errors with exit code 2."""
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from coexplore.cli import main
+from coexplore.sim.importers.export import export_world
+from coexplore.sim.world import load_world
+
+DATA = Path(__file__).resolve().parents[1] / "data"
+
+
+def test_import_houseexpo_round_trips_with_starts(tmp_path, capsys):
+    assert main(["worlds", "import", str(DATA / "houseexpo_comb.json"), "--out",
+                 str(tmp_path), "--seed", "3", "--starts", "5"]) == 0
+    line = json.loads(capsys.readouterr().out.strip())
+    assert line["format"] == "houseexpo" and line["starts"] == 5
+    source = load_world(DATA / "houseexpo_comb.json")
+    imported = load_world(tmp_path / "houseexpo_comb.yaml")
+    assert np.array_equal(imported.grid, source.grid)
+    assert imported.origin == source.origin and imported.resolution == source.resolution
+    assert imported.start_component == "largest"
+    assert imported.meta["format"] == "houseexpo" and imported.meta["starts_seed"] == 3
+    assert imported.starts == source.starts_for(5, 3, robot_radius=0.18)
+    assert (tmp_path / "houseexpo_comb.png").is_file()
+    # the same seed gives the same files, another seed other starts
+    assert main(["worlds", "import", str(DATA / "houseexpo_comb.json"), "--out",
+                 str(tmp_path / "again"), "--seed", "3", "--starts", "5"]) == 0
+    assert ((tmp_path / "again" / "houseexpo_comb.yaml").read_text()
+            == (tmp_path / "houseexpo_comb.yaml").read_text())
+    assert main(["worlds", "import", str(DATA / "houseexpo_comb.json"), "--out",
+                 str(tmp_path / "other"), "--seed", "4", "--starts", "5"]) == 0
+    assert load_world(tmp_path / "other" / "houseexpo_comb.yaml").starts != imported.starts
+
+
+def test_import_options_and_map_server_passthrough(tmp_path, capsys):
+    assert main(["worlds", "import", str(DATA / "houseexpo_comb.json"), "--out", str(tmp_path),
+                 "--resolution", "0.1", "--wall-thickness", "0.2", "--starts", "0",
+                 "--name", "coarse"]) == 0
+    world = load_world(tmp_path / "coarse.yaml")
+    assert world.resolution == 0.1 and world.starts == [] and world.meta["wall_thickness"] == 0.2
+    assert world.start_component == "largest"
+    # a map_server world passes through unchanged (its starts kept)
+    assert main(["worlds", "import", str(DATA / "tiny_world.yaml"), "--out", str(tmp_path)]) == 0
+    a, b = load_world(DATA / "tiny_world.yaml"), load_world(tmp_path / "tiny_world.yaml")
+    assert np.array_equal(a.grid, b.grid) and a.starts == b.starts and a.origin == b.origin
+
+
+def test_export_keeps_unknown_cells():
+    world = load_world(DATA / "tiny_world.yaml")
+    assert (world.grid == -1).any()
+
+
+@pytest.mark.parametrize("argv, text", [
+    (["import"], "required"),
+    (["import", "x.json"], "--out"),
+    (["import", "missing.json", "--out", "OUT"], "unknown world"),
+    (["import", str(DATA / "houseexpo_bad_vert.json"), "--out", "OUT"], "verts[5]"),
+    (["import", str(DATA / "houseexpo_comb.json"), "--out", "OUT", "--resolution", "-1"],
+     "--resolution"),
+    (["import", str(DATA / "houseexpo_comb.json"), "--out", "OUT", "--wall-thickness", "nan"],
+     "--wall-thickness"),
+    (["import", str(DATA / "houseexpo_comb.json"), "--out", "OUT", "--starts", "-2"], "--starts"),
+    (["import", str(DATA / "houseexpo_comb.json"), str(DATA / "houseexpo_comb.json"),
+      "--out", "OUT"], "both be written"),
+    (["frobnicate"], "unknown command"),
+])
+def test_errors_are_one_line_with_exit_code_2(tmp_path, capsys, argv, text):
+    argv = [a.replace("OUT", str(tmp_path / "out")) for a in argv]
+    assert main(["worlds"] + argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert text in err and "\n" not in err
+
+
+def test_out_is_a_file(tmp_path, capsys):
+    (tmp_path / "f").write_text("")
+    assert main(["worlds", "import", str(DATA / "houseexpo_comb.json"), "--out",
+                 str(tmp_path / "f")]) == 2
+    assert "not a directory" in capsys.readouterr().err
+
+
+def test_export_world_writes_loadable_files(tmp_path):
+    world = load_world(DATA / "houseexpo_comb.json", resolution=0.1)
+    path = export_world(world, tmp_path, name="w", starts=[(1.0, 0.75, 0.5)])
+    back = load_world(path)
+    assert np.array_equal(back.grid, world.grid) and back.starts == [(1.0, 0.75, 0.5)]
