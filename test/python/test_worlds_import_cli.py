@@ -47,11 +47,21 @@ def test_import_options_and_map_server_passthrough(tmp_path, capsys):
     assert main(["worlds", "import", str(DATA / "tiny_world.yaml"), "--out", str(tmp_path)]) == 0
     a, b = load_world(DATA / "tiny_world.yaml"), load_world(tmp_path / "tiny_world.yaml")
     assert np.array_equal(a.grid, b.grid) and a.starts == b.starts and a.origin == b.origin
+    assert (b.grid == -1).any()                  # unknown cells stay unknown (205 grey)
 
 
-def test_export_keeps_unknown_cells():
-    world = load_world(DATA / "tiny_world.yaml")
-    assert (world.grid == -1).any()
+def test_import_stage_keeps_the_robots_poses(tmp_path, capsys):
+    assert main(["worlds", "import", str(DATA / "stage_rooms.world"), "--out", str(tmp_path),
+                 "--resolution", "0.1"]) == 0
+    line = json.loads(capsys.readouterr().out.strip())
+    assert line["format"] == "stage" and line["starts"] == 2 and line["cells"] == [110, 60]
+    source = load_world(DATA / "stage_rooms.world", resolution=0.1)
+    imported = load_world(tmp_path / "stage_rooms.yaml")
+    assert np.array_equal(imported.grid, source.grid) and imported.starts == source.starts
+    assert imported.meta["format"] == "stage" and "starts_seed" not in imported.meta
+    assert main(["worlds", "import", str(DATA / "stage_rooms.world"), "--out", str(tmp_path),
+                 "--wall-thickness", "0.1"]) == 2
+    assert "wall thickness applies to HouseExpo" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("argv, text", [

@@ -141,13 +141,14 @@ def _file_digest(path: Path) -> str:
 
 
 def _world_digest(world_ref: str) -> str:
-    """The bytes of the world file and its image (not the path: an edited world is rerun)."""
+    """The bytes of the world file and its image, or of every file an imported world was read
+    from (includes, bitmaps; not the paths: an edited world is rerun)."""
     from coexplore.sim.world import load_world
     world = load_world(world_ref)
-    parts = [_file_digest(Path(world.path))]
-    if getattr(world, "image_path", None):
-        parts.append(_file_digest(Path(world.image_path)))
-    return ":".join(parts)
+    inputs = list(getattr(world, "inputs", None) or [])
+    if not inputs:
+        inputs = [world.path] + ([world.image_path] if getattr(world, "image_path", None) else [])
+    return ":".join(_file_digest(Path(p)) for p in inputs)
 
 
 def inputs_digest(run: RunSpec, run_fn: Optional[RunFn] = None,

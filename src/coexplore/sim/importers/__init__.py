@@ -67,9 +67,5 @@ def load_source(path: Union[str, os.PathLike], resolution: Optional[float] = Non
     if kind == "houseexpo":
         from coexplore.sim.importers.houseexpo import load_houseexpo
         return load_houseexpo(path, resolution=resolution, wall_thickness=wall_thickness)
-    try:
-        from coexplore.sim.importers.stage import load_stage
-    except ImportError:
-        raise WorldError(f"{path}: Stage .world files cannot be imported by this version "
-                         "yet") from None
+    from coexplore.sim.importers.stage import load_stage
     return load_stage(path, resolution=resolution, wall_thickness=wall_thickness)
