@@ -2,7 +2,7 @@
 
 One module per format:
 
-- ``map_server`` YAML (``.yaml`` / ``.yml``): the native format, :func:`coexplore.sim.world.load_map_server`;
+- ``map_server`` YAML (``.yaml`` / ``.yml``): the native format, :mod:`coexplore.sim.importers.map_server`;
 - HouseExpo JSON (``.json``): :mod:`coexplore.sim.importers.houseexpo`;
 - Stage worldfile (``.world``): :mod:`coexplore.sim.importers.stage`.
 
@@ -62,7 +62,7 @@ def load_source(path: Union[str, os.PathLike], resolution: Optional[float] = Non
         if resolution is not None or wall_thickness is not None:
             raise WorldError(f"{path}: a map_server map keeps its own resolution and walls; "
                              "resolution / wall thickness apply to HouseExpo and Stage sources")
-        from coexplore.sim.world import load_map_server
+        from coexplore.sim.importers.map_server import load_map_server
         return load_map_server(path)
     if kind == "houseexpo":
         from coexplore.sim.importers.houseexpo import load_houseexpo
