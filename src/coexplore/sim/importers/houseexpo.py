@@ -64,6 +64,21 @@ def _point(path: Path, value: Any, where: str) -> np.ndarray:
     return np.asarray(value, dtype=np.float64)
 
 
+def _fast_points(raw: list) -> Optional[np.ndarray]:
+    """``raw`` as an ``(N, 2)`` array when every point is two finite, in-range non-bool
+    numbers, else None (the slow path then names the offending point)."""
+    try:
+        if any(type(v) is bool for p in raw for v in p):
+            return None
+        verts = np.array(raw, dtype=np.float64)
+    except (TypeError, ValueError):
+        return None
+    if verts.ndim != 2 or verts.shape[1] != 2 or not np.isfinite(verts).all() \
+            or np.abs(verts).max() > MAX_ORIGIN_M:
+        return None
+    return verts
+
+
 def check_options(path: Path, resolution: Optional[float],
                   wall_thickness: Optional[float]) -> tuple:
     """Validated ``(resolution, wall_thickness)`` with defaults (0.05 m, one cell)."""
@@ -120,7 +135,9 @@ def parse_houseexpo(path: Path, text: str) -> Dict[str, Any]:
     if len(raw) > MAX_VERTS:
         raise WorldError(f"{path}: field 'verts': {len(raw)} points, more than the limit of "
                          f"{MAX_VERTS}")
-    verts = np.vstack([_point(path, v, f"verts[{i}]") for i, v in enumerate(raw)])
+    verts = _fast_points(raw)
+    if verts is None:   # something is wrong: find and name the first bad point
+        verts = np.vstack([_point(path, v, f"verts[{i}]") for i, v in enumerate(raw)])
     x, y = verts[:, 0], verts[:, 1]
     area = 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
     if abs(area) <= 0:

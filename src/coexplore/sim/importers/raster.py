@@ -61,39 +61,57 @@ def fill_polygons(edges: np.ndarray, shape: Tuple[int, int], origin: Tuple[float
 
 
 def stroke_outline(edges: np.ndarray, shape: Tuple[int, int], origin: Tuple[float, float],
-                   resolution: float, distance: float) -> np.ndarray:
+                   resolution: float, distance: float, chunk: int = 1 << 21) -> np.ndarray:
     """Boolean ``shape`` mask of the cells a pen of width ``2 * distance`` drawn along the edges
     covers: centre closer than ``distance`` to an edge, or exactly at ``distance`` (a tie, within
-    1e-6 cells) on the edge's right-hand side. For a counter-clockwise outline the right-hand side
-    is the outside, so the ties that grid-aligned edges produce cost no free cell, while a
-    zero-width slit (walked once up, once down) still gets a cell on each side: with
-    ``distance >= resolution / 2`` no wall of the outline can vanish. Each edge visits only the
-    cells of its bounding box grown by ``distance``."""
+    1e-6 cells) beside the edge on its right-hand side. For a counter-clockwise outline the
+    right-hand side is the outside, so the ties that grid-aligned edges produce cost no free cell,
+    while a zero-width slit (walked once up, once down) still gets a cell on each side: with
+    ``distance >= resolution / 2`` no wall of the outline can vanish.
+
+    Each edge visits only the cells of its bounding box grown by ``distance``; all (edge, cell)
+    pairs are evaluated at once, ``chunk`` pairs at a time.
+    """
     height, width = int(shape[0]), int(shape[1])
     x0, y0 = float(origin[0]), float(origin[1])
     out = np.zeros((height, width), dtype=bool)
+    edges = np.asarray(edges, dtype=np.float64)
+    xa, ya, xb, yb = (edges[:, k] for k in range(4))
+    keep = (xa != xb) | (ya != yb)
+    xa, ya, xb, yb = xa[keep], ya[keep], xb[keep], yb[keep]
+    if len(xa) == 0:
+        return out
+    c_lo = np.maximum(np.floor((np.minimum(xa, xb) - distance - x0) / resolution - 0.5), 0)
+    c_hi = np.minimum(np.ceil((np.maximum(xa, xb) + distance - x0) / resolution - 0.5), width - 1)
+    r_lo = np.maximum(np.floor((np.minimum(ya, yb) - distance - y0) / resolution - 0.5), 0)
+    r_hi = np.minimum(np.ceil((np.maximum(ya, yb) + distance - y0) / resolution - 0.5), height - 1)
+    n_cols = np.maximum(c_hi - c_lo + 1, 0).astype(np.int64)
+    n_rows = np.maximum(r_hi - r_lo + 1, 0).astype(np.int64)
+    c_lo, r_lo = c_lo.astype(np.int64), r_lo.astype(np.int64)
+    counts = n_cols * n_rows
     eps = 1e-6 * resolution
     inner2, outer2 = max(distance - eps, 0.0) ** 2, (distance + eps) ** 2
-    for xa, ya, xb, yb in edges:
-        c_lo = max(int(np.floor((min(xa, xb) - distance - x0) / resolution - 0.5)), 0)
-        c_hi = min(int(np.ceil((max(xa, xb) + distance - x0) / resolution - 0.5)), width - 1)
-        r_lo = max(int(np.floor((min(ya, yb) - distance - y0) / resolution - 0.5)), 0)
-        r_hi = min(int(np.ceil((max(ya, yb) + distance - y0) / resolution - 0.5)), height - 1)
-        if c_lo > c_hi or r_lo > r_hi:
-            continue
-        px = x0 + (np.arange(c_lo, c_hi + 1) + 0.5) * resolution
-        py = y0 + (np.arange(r_lo, r_hi + 1) + 0.5) * resolution
-        dx, dy = xb - xa, yb - ya
-        length2 = dx * dx + dy * dy
-        qx = np.broadcast_to(px[None, :] - xa, (len(py), len(px)))
-        qy = np.broadcast_to(py[:, None] - ya, (len(py), len(px)))
-        if length2 == 0:
-            continue
-        t_line = (qx * dx + qy * dy) / length2
+    bounds = np.cumsum(counts)
+    first = 0
+    while first < len(counts):
+        # edges [first, last) whose pairs fit in a chunk (at least one edge)
+        last = int(np.searchsorted(bounds, bounds[first] - counts[first] + chunk, side="right"))
+        last = max(last, first + 1)
+        cnt = counts[first:last]
+        edge = np.repeat(np.arange(first, last), cnt)
+        k = np.arange(int(cnt.sum())) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+        rows = r_lo[edge] + k // n_cols[edge]
+        cols = c_lo[edge] + k % n_cols[edge]
+        qx = x0 + (cols + 0.5) * resolution - xa[edge]
+        qy = y0 + (rows + 0.5) * resolution - ya[edge]
+        dx, dy = xb[edge] - xa[edge], yb[edge] - ya[edge]
+        t_line = (qx * dx + qy * dy) / (dx * dx + dy * dy)
         t = np.clip(t_line, 0.0, 1.0)
         ex, ey = qx - t * dx, qy - t * dy
         d2 = ex * ex + ey * ey
         # ties count beside the edge only (not around its end points), on its right
         right = ((dx * qy - dy * qx) < 0) & (t_line >= 0.0) & (t_line <= 1.0)
-        out[r_lo:r_hi + 1, c_lo:c_hi + 1] |= (d2 < inner2) | ((d2 <= outer2) & right)
+        hit = (d2 < inner2) | ((d2 <= outer2) & right)
+        out[rows[hit], cols[hit]] = True
+        first = last
     return out

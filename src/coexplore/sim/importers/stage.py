@@ -301,11 +301,20 @@ def load_stage(path: Path, resolution: Optional[float] = None,
         if shape.bitmap is not None:
             _draw_bitmap(solid, shape, origin, res)
         else:
-            mask = fill_polygons(polygon_edges(shape.polygons), solid.shape, origin, res)
+            # only the cells of the shape's bounding box (a world has many small models)
+            corners = shape.corners()
+            c0, r0 = np.maximum(np.floor((corners.min(axis=0) - origin) / res).astype(int), 0)
+            c1, r1 = np.ceil((corners.max(axis=0) - origin) / res).astype(int) + 1
+            c1, r1 = min(c1, width), min(r1, height)
+            if c0 >= c1 or r0 >= r1:
+                continue
+            sub_origin = (origin[0] + c0 * res, origin[1] + r0 * res)
+            mask = fill_polygons(polygon_edges(shape.polygons), (r1 - r0, c1 - c0), sub_origin,
+                                 res)
             if shape.thin or not mask.any():
                 # thin parts (boundaries, 1 cm blocks) still cover the cells they touch
-                mask |= _touched(shape.polygons, solid.shape, origin, res)
-            solid |= mask
+                mask |= _touched(shape.polygons, mask.shape, sub_origin, res)
+            solid[r0:r1, c0:c1] |= mask
     grid = np.where(solid, OCCUPIED, FREE).astype(np.int8)
     world = World(name=path.stem, path=path, grid=grid, resolution=res,
                   origin=(origin[0], origin[1], 0.0), starts=[],
