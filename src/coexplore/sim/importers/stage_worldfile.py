@@ -31,9 +31,7 @@ MAX_ENTITIES = 200_000
 Value = Union[float, str, List[Union[float, str]]]
 
 _TOKEN = re.compile(r"""
-    (?P<space>[ \t\r\f\v]+)
-  | (?P<eol>\n)
-  | (?P<comment>\#[^\n]*)
+    (?P<skip>(?:[ \t\r\f\v\n]+|\#[^\n]*)+)
   | (?P<string>"[^"\n]*")
   | (?P<number>[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?(?![A-Za-z_]))
   | (?P<word>[A-Za-z_][A-Za-z0-9_.\-]*(?:\[\d+\])?)
@@ -41,7 +39,8 @@ _TOKEN = re.compile(r"""
   | (?P<close>\))
   | (?P<tuple_open>\[)
   | (?P<tuple_close>\])
-""", re.VERBOSE)
+  | (?P<bad>.)
+""", re.VERBOSE | re.DOTALL)
 
 
 @dataclass
@@ -114,20 +113,15 @@ def tokenize(path: Path, files: List[Path], depth: int = 0, where: Optional[str]
     text = _read(path, where or str(path))
     files.append(path)
     tokens: List[Token] = []
-    line, pos = 1, 0
+    line = 1
     pending_include: Optional[Token] = None
-    while pos < len(text):
-        match = _TOKEN.match(text, pos)
-        if match is None:
-            raise WorldError(f"{path}:{line}: syntax error: unexpected character "
-                             f"{text[pos]!r}")
+    for match in _TOKEN.finditer(text):
         kind, value = match.lastgroup, match.group()
-        pos = match.end()
-        if kind == "eol":
-            line += 1
+        if kind == "skip":
+            line += value.count("\n")
             continue
-        if kind in ("space", "comment"):
-            continue
+        if kind == "bad":
+            raise WorldError(f"{path}:{line}: syntax error: unexpected character {value!r}")
         token = Token(kind, value, path, line)
         if pending_include is not None:
             if kind != "string":
