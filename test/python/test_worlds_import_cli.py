@@ -50,6 +50,36 @@ def test_import_options_and_map_server_passthrough(tmp_path, capsys):
     assert (b.grid == -1).any()                  # unknown cells stay unknown (205 grey)
 
 
+def test_import_slam_map_unknown_is_solid_and_starts_avoid_stray_pockets(tmp_path, capsys):
+    """A SLAM-like map: grey unknown all round, a big room and a stray free pocket (as a lidar
+    seeing through a window leaves): unknown stays unknown (solid), starts go to the room."""
+    from PIL import Image
+    img = np.full((80, 160), 205, dtype=np.uint8)       # unknown
+    img[5:75, 5:85] = 0                                 # walls
+    img[7:73, 7:83] = 254                               # the room
+    img[15:65, 95:150] = 254                            # a stray pocket in the unknown
+    Image.fromarray(img).save(tmp_path / "slam.pgm")
+    (tmp_path / "slam.yaml").write_text("image: slam.pgm\nresolution: 0.05\n"
+                                        "origin: [-1.0, -2.0, 0.0]\nnegate: 0\n"
+                                        "occupied_thresh: 0.65\nfree_thresh: 0.196\n")
+    assert main(["worlds", "import", str(tmp_path / "slam.yaml"), "--out",
+                 str(tmp_path / "out"), "--seed", "5"]) == 0
+    imported = load_world(tmp_path / "out" / "slam.yaml")
+    source = load_world(tmp_path / "slam.yaml")
+    assert np.array_equal(imported.grid, source.grid) and (imported.grid == -1).sum() > 2000
+    assert not imported.free_mask[imported.grid == -1].any()
+    assert imported.start_component == "largest" and len(imported.starts) == 8
+    assert all(imported.cell_of(x, y)[1] < 85 for x, y, _ in imported.starts)
+    # the run-time generation agrees on every seed; without the rule, some seeds use the pocket
+    in_pocket = {"largest": 0, "any": 0}
+    for mode in in_pocket:
+        world = imported.__class__(**{**imported.__dict__, "starts": [], "start_component": mode})
+        for seed in range(30):
+            for x, y, _ in world.starts_for(3, seed, robot_radius=0.18):
+                in_pocket[mode] += world.cell_of(x, y)[1] >= 85
+    assert in_pocket["largest"] == 0 and in_pocket["any"] > 0
+
+
 def test_import_stage_keeps_the_robots_poses(tmp_path, capsys):
     assert main(["worlds", "import", str(DATA / "stage_rooms.world"), "--out", str(tmp_path),
                  "--resolution", "0.1"]) == 0

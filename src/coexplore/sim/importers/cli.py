@@ -1,9 +1,9 @@
 """``coexplore worlds import SRC... --out DIR``: any world source -> map_server YAML + PNG + starts.
 
 Every other tool then reads one format. Each source gives ``DIR/<stem>.yaml`` and
-``DIR/<stem>.png``; start poses are the source's (Stage ``position`` models) or ``--starts``
-poses generated with ``--seed`` in the largest free component, each robot's disc
-(``--robot-radius``) clear of walls. One JSON line per world goes to stdout (what was written,
+``DIR/<stem>.png``; start poses are the source's (Stage ``position`` models, a YAML's
+``starts``) or ``--starts`` poses generated with ``--seed`` in the largest free component, each
+robot's disc (``--robot-radius``) clear of walls; the YAML gets ``start_component: largest``. One JSON line per world goes to stdout (what was written,
 the grid size, the free area, the import time), errors to stderr as one line (exit code 2).
 """
 from __future__ import annotations
@@ -61,6 +61,8 @@ def import_world(source: Path, out: Path, *, resolution: Optional[float] = None,
     started = time.perf_counter()
     world = load_world(source, resolution=resolution, wall_thickness=wall_thickness)
     load_ms = (time.perf_counter() - started) * 1e3
+    # Every imported world, a map_server (SLAM) map too, starts in its largest free component.
+    world.start_component = "largest"
     starts = list(world.starts)
     if not starts and n_starts > 0:
         # As many as fit, up to n_starts: a tiny plan still imports (with fewer starts).
