@@ -198,3 +198,29 @@ def test_format_is_told_by_extension_else_content(tmp_path):
     (tmp_path / "what.txt").write_text("hello\n")
     with pytest.raises(WorldError, match="unknown world format"):
         load_world(tmp_path / "what.txt")
+
+
+def test_random_corruptions_give_a_world_or_a_world_error(tmp_path):
+    """Fuzz: any value of the plan replaced by a random JSON value, or the text cut or spliced,
+    gives either a World or a WorldError naming the file (never another exception)."""
+    rng = np.random.default_rng(5)
+    junk = [None, True, -1, 0, 1e308, float("nan"), "x", [], [1], [[1, 2, 3]], {}, {"a": 1},
+            [[0, 0]] * 2, [["a", "b"]] * 3]
+    base = fixtures.comb_house(2)
+    for trial in range(60):
+        doc = json.loads(json.dumps(base))
+        key = list(doc)[int(rng.integers(len(doc)))]
+        if key == "verts" and rng.random() < 0.5:
+            doc["verts"][int(rng.integers(len(doc["verts"])))] = junk[int(rng.integers(len(junk)))]
+        else:
+            doc[key] = junk[int(rng.integers(len(junk)))]
+        text = json.dumps(doc, allow_nan=True)
+        if trial % 3 == 0:
+            cut = int(rng.integers(len(text)))
+            text = text[:cut] + text[cut + int(rng.integers(1, 20)):]
+        path = tmp_path / f"fuzz{trial}.json"
+        path.write_text(text)
+        try:
+            load_world(path)
+        except WorldError as exc:
+            assert f"fuzz{trial}.json" in str(exc) and "\n" not in str(exc)

@@ -213,3 +213,33 @@ def test_sweep_inputs_digest_follows_includes_and_bitmaps(tmp_path):
     img[40, 40] = 0
     Image.fromarray(img).save(tmp_path / "stage_rooms.png")
     assert len({first, second, _world_digest(str(path))}) == 3
+
+
+def test_random_corruptions_give_a_world_or_a_world_error(tmp_path):
+    """Fuzz: the fixture world with tokens deleted, duplicated or swapped for junk gives either a
+    World or a WorldError naming a file (never another exception)."""
+    import re
+    rng = np.random.default_rng(3)
+    shutil.copy(DATA / "stage_rooms.png", tmp_path / "stage_rooms.png")
+    shutil.copy(DATA / "stage_defs.inc", tmp_path / "stage_defs.inc")
+    tokens = re.findall(r'"[^"]*"|[^\s]+|\s+', (DATA / "stage_rooms.world").read_text())
+    junk = ["(", ")", "[", "]", '"x"', "-1e999", "0", "define", "include", "model", "bitmap",
+            "pose", "point[9]", "nan", "#"]
+    for trial in range(60):
+        mutated = list(tokens)
+        for _ in range(int(rng.integers(1, 4))):
+            i = int(rng.integers(len(mutated)))
+            choice = rng.random()
+            if choice < 0.4:
+                mutated[i] = ""
+            elif choice < 0.7:
+                mutated[i] = " " + junk[int(rng.integers(len(junk)))] + " "
+            else:
+                mutated.insert(i, mutated[i])
+        path = tmp_path / f"fuzz{trial}.world"
+        path.write_text("".join(mutated))
+        try:
+            load_world(path)
+        except WorldError as exc:
+            assert ".world" in str(exc) or ".inc" in str(exc) or ".png" in str(exc)
+            assert "\n" not in str(exc)

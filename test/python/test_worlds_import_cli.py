@@ -127,3 +127,18 @@ def test_export_world_writes_loadable_files(tmp_path):
     path = export_world(world, tmp_path, name="w", starts=[(1.0, 0.75, 0.5)])
     back = load_world(path)
     assert np.array_equal(back.grid, world.grid) and back.starts == [(1.0, 0.75, 0.5)]
+
+
+@pytest.mark.parametrize("source", ["houseexpo_comb.json", "stage_rooms.world"])
+def test_imported_worlds_are_explored_end_to_end(tmp_path, source):
+    """Both the source and its imported YAML run in the engine, with the same result."""
+    from coexplore.sim import Episode
+    assert main(["worlds", "import", str(DATA / source), "--out", str(tmp_path), "--starts",
+                 "2", "--seed", "1"]) == 0
+    direct = Episode(str(DATA / source), "coexplore", 2, 1, max_time=120.0).run().summary()
+    yaml_path = tmp_path / (Path(source).stem + ".yaml")
+    via_yaml = Episode(str(yaml_path), "coexplore", 2, 1, max_time=120.0).run().summary()
+    assert direct["outcome"] == "completed" and direct["final_coverage"] > 0.99
+    if source.endswith(".world"):    # the robots' poses are in both
+        assert via_yaml["sim_time"] == direct["sim_time"]
+    assert via_yaml["outcome"] == "completed" and via_yaml["final_coverage"] > 0.99
