@@ -8,7 +8,7 @@
      allocator_node are restarted by roslaunch when they die (respawn_map_merge,
      respawn_frontier, respawn_allocator). -->
 <launch>
-  <arg name="world" default="office" doc="shipped world (maze, office, open) or a world YAML path"/>
+  <arg name="world" default="office" doc="shipped world (maze, office, open) or a world file: map_server YAML, HouseExpo .json, Stage .world"/>
   <arg name="robots" default="3" doc="number of robots robot_0 ... robot_{N-1}"/>
   <arg name="strategy" default="coexplore" doc="allocation strategy name or strategy YAML file"/>
   <arg name="seed" default="0" doc="seed of start poses, noise and the allocation's random fallback"/>
