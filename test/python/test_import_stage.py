@@ -243,3 +243,17 @@ def test_random_corruptions_give_a_world_or_a_world_error(tmp_path):
         except WorldError as exc:
             assert ".world" in str(exc) or ".inc" in str(exc) or ".png" in str(exc)
             assert "\n" not in str(exc)
+
+
+def test_rotated_bitmap(tmp_path):
+    """A floorplan turned by 90 degrees about its pose: the 11 x 6 m plan becomes 6 x 11 m and
+    the block of the top-left room (local (-3.85, 1.95)) lands at (-1.95, -3.85)."""
+    path = write(tmp_path, 'model( bitmap "stage_rooms.png" size [11 6] pose [0 0 0 90] )\n')
+    world = load_world(path)
+    assert world.size_m == pytest.approx((6.0, 11.0))
+    assert not world.is_free_point(-1.95, -3.85) and world.is_free_point(1.95, 3.85)
+    assert world.is_free_point(1.95, -3.85) and world.is_free_point(-1.95, 3.85)
+    # and the unrotated one has it at (-3.85, 1.95)
+    flat = load_world(write(tmp_path, 'model( bitmap "stage_rooms.png" size [11 6] )\n', "f.world"))
+    assert not flat.is_free_point(-3.85, 1.95) and flat.is_free_point(3.85, -1.95)
+    assert flat.is_free_point(3.85, 1.95) and flat.is_free_point(-3.85, -1.95)

@@ -289,8 +289,9 @@ def load_stage(path: Path, resolution: Optional[float] = None,
         raise WorldError(f"{path}: no floorplan: expected a model with a 'bitmap' (or blocks), "
                          "e.g. floorplan ( bitmap \"map.png\" size [20 20 1] )")
     corners = np.vstack([s.corners() for s in shapes])
-    lo = np.floor(corners.min(axis=0) / res)
-    hi = np.ceil(corners.max(axis=0) / res)
+    # (a millionth of a cell of slack: a model turned by 90 degrees has corners at 3.0000000004)
+    lo = np.floor(corners.min(axis=0) / res + 1e-6)
+    hi = np.ceil(corners.max(axis=0) / res - 1e-6)
     width, height = int(hi[0] - lo[0]), int(hi[1] - lo[1])
     if width * height > MAX_WORLD_CELLS:
         raise WorldError(f"{path}: the world is {width}x{height} cells at {res:g} m, more than "
