@@ -50,13 +50,15 @@ def test_raster_matches_brute_force_reference_on_random_polygons(seed):
     n = int(rng.integers(3, 30))
     angles = np.sort(rng.uniform(0, 2 * math.pi, n))
     radii = rng.uniform(0.5, 4.0, n)
-    verts = np.column_stack([radii * np.cos(angles), radii * np.sin(angles)]) + rng.uniform(-3, 3, 2)
+    verts = np.column_stack([radii * np.cos(angles), radii * np.sin(angles)])
+    verts += rng.uniform(-3, 3, 2)
     res = float(rng.choice([0.05, 0.1, 0.137]))
     radius = float(rng.uniform(0.0, 0.3))
     origin = (-8.0 + rng.uniform(0, res), -8.0 + rng.uniform(0, res))
     shape = (int(16 / res), int(16 / res))
     edges = polygon_edges([verts])
-    got = fill_polygons(edges, shape, origin, res) & ~stroke_outline(edges, shape, origin, res, radius)
+    got = (fill_polygons(edges, shape, origin, res)
+           & ~stroke_outline(edges, shape, origin, res, radius))
     want = reference_free(verts, shape, origin, res, radius)
     # random coordinates: no ties, the two must agree cell for cell
     assert np.array_equal(got, want), int((got != want).sum())
@@ -86,7 +88,7 @@ def test_comb_fixture_rooms_doors_and_frame():
     inner = solid_cols[(solid_cols > 2) & (solid_cols < world.width - 3)]
     xs = [world.point_of(r3, c)[0] for c in inner]
     assert xs == pytest.approx([2.975, 3.025, 5.975, 6.025])
-    assert not free[0].any() and not free[-1].any() and not free[:, 0].any() and not free[:, -1].any()
+    assert not (free[0].any() or free[-1].any() or free[:, 0].any() or free[:, -1].any())
     assert world.is_free_point(4.5, 0.75) and not world.is_free_point(4.5, -0.2)
 
 
@@ -176,7 +178,8 @@ def test_bad_content(tmp_path, doc, field):
 
 def test_bad_options_and_unreadable_bytes(tmp_path):
     path = write_plan(tmp_path, fixtures.comb_house(1))
-    for kwargs, text in (({"resolution": 0}, "resolution"), ({"resolution": float("inf")}, "resolution"),
+    for kwargs, text in (({"resolution": 0}, "resolution"),
+                         ({"resolution": float("inf")}, "resolution"),
                          ({"wall_thickness": -0.1}, "wall thickness")):
         with pytest.raises(WorldError, match=text):
             load_world(path, **kwargs)

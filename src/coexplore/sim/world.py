@@ -215,7 +215,8 @@ class World:
         is chosen and the robots are put on a lattice ``START_SPACING`` apart around it (nearest
         lattice points first, each free, ``ROBOT_START_CLEARANCE`` from solid cells and connected
         to the centre), all with one seeded yaw. With ``start_component == "largest"`` the centre
-        and every robot lie in the largest 4-connected free component (the one a lidar explores). ``rng`` is a numpy Generator or an int seed
+        and every robot lie in the largest 4-connected free component (the one a lidar
+        explores). ``rng`` is a numpy Generator or an int seed
         (default seed 0), so the same seed always gives the same poses.
 
         Generated starts always fit: the map's edge counts as a wall, and with ``robot_radius``
@@ -327,6 +328,6 @@ def load_world(name_or_path: Union[str, os.PathLike], *, resolution: Optional[fl
 
 
 def load_map_server(path: Union[str, os.PathLike]) -> World:
-    """Load a map_server map YAML (see :func:`coexplore.sim.importers.map_server.load_map_server`)."""
+    """Load a map_server map YAML (:func:`coexplore.sim.importers.map_server.load_map_server`)."""
     from coexplore.sim.importers.map_server import load_map_server as load
     return load(path)

@@ -2,7 +2,8 @@
 
 One module per format:
 
-- ``map_server`` YAML (``.yaml`` / ``.yml``): the native format, :mod:`coexplore.sim.importers.map_server`;
+- ``map_server`` YAML (``.yaml`` / ``.yml``): the native format,
+  :mod:`coexplore.sim.importers.map_server`;
 - HouseExpo JSON (``.json``): :mod:`coexplore.sim.importers.houseexpo`;
 - Stage worldfile (``.world``): :mod:`coexplore.sim.importers.stage`.
 

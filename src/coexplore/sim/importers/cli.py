@@ -3,8 +3,9 @@
 Every other tool then reads one format. Each source gives ``DIR/<stem>.yaml`` and
 ``DIR/<stem>.png``; start poses are the source's (Stage ``position`` models, a YAML's
 ``starts``) or ``--starts`` poses generated with ``--seed`` in the largest free component, each
-robot's disc (``--robot-radius``) clear of walls; the YAML gets ``start_component: largest``. One JSON line per world goes to stdout (what was written,
-the grid size, the free area, the import time), errors to stderr as one line (exit code 2).
+robot's disc (``--robot-radius``) clear of walls; the YAML gets ``start_component: largest``.
+One JSON line per world goes to stdout (what was written, the grid size, the free area, the
+import time), errors to stderr as one line (exit code 2).
 """
 from __future__ import annotations
 
