@@ -404,6 +404,75 @@ def test_concurrent_bench_processes_on_one_database(tmp_path):
         assert store.conn.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
 
 
+@pytest.fixture
+def dask_cluster():
+    """A dask.distributed LocalCluster (2 worker processes) on localhost; its address."""
+    distributed = pytest.importorskip("distributed")
+    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                       host="127.0.0.1", dashboard_address=None)
+    try:
+        yield cluster.scheduler_address
+    finally:
+        cluster.close()
+
+
+def test_dask_cluster_and_bench_processes_on_one_database(tmp_path, dask_cluster):
+    """Two sweeps through one dask cluster and two local bench processes, all at once, on one
+    database; the sweeps overlap (a, c the same runs under two names, b a superset): every process
+    exits 0, each run is stored once with its samples, no run is lost, every sweep reports."""
+    db = tmp_path / "r.sqlite"
+    a = _sweep(tmp_path, "a", seeds=5, sleep=0.02)
+    b = _sweep(tmp_path, "b", seeds=7, sleep=0.02)      # seeds 0..4 are a's
+    c = _sweep(tmp_path, "c", seeds=5, sleep=0.02)      # a's runs under another name
+    procs = [_bench(a, "--db", db, "--scheduler", dask_cluster),
+             _bench(b, "--db", db, "--scheduler", dask_cluster),
+             _bench(b, "--db", db, "--workers", "2"),
+             _bench(c, "--db", db, "--workers", "1")]
+    for proc in procs:
+        out, err = proc.communicate(timeout=240)
+        assert proc.returncode == 0, err
+        assert "0 failed" in err, err
+    rows = _rows(db)
+    keys = [(r["world"], r["strategy"], r["n_robots"], r["seed"]) for r in rows]
+    assert len(keys) == len(set(keys)) == 2 * 2 * 2 * 7
+    assert all(r["status"] == "ok" for r in rows)
+    with ResultStore(db, readonly=True) as store:
+        for name, seeds in (("a", 5), ("b", 7), ("c", 5)):
+            members = store.runs(sweep=name)
+            assert sorted((r["world"], r["strategy"], r["n_robots"], r["seed"]) for r in members) \
+                == sorted(k for k in keys if k[3] < seeds), name
+        samples = store.samples([r["id"] for r in rows])
+        assert all(samples.get(r["id"]) for r in rows)
+        assert store.conn.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+        orphans = store.conn.execute(
+            "SELECT COUNT(*) FROM samples WHERE run_id NOT IN (SELECT id FROM runs)").fetchone()[0]
+        assert orphans == 0
+    for name in ("a", "b", "c"):
+        assert report_main(["--db", str(db), "--out", str(tmp_path / f"report_{name}"),
+                            "--sweep", name, "--no-plots"]) == 0
+    # all stored now: a rerun through the cluster runs nothing
+    proc = _bench(b, "--db", db, "--scheduler", dask_cluster)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 0 and "56 already stored" in err, err
+
+
+def test_a_run_that_kills_its_dask_worker_is_recorded_failed(tmp_path, dask_cluster):
+    """A run that kills every dask worker it lands on (the nanny restarts them) is stored as failed
+    with dask's KilledWorker, a run that raises with its error; the others are stored ok."""
+    sweep = tmp_path / "crash.yaml"
+    sweep.write_text("name: crash\nworlds: [maze]\nstrategies: [coexplore]\nrobots: [2]\n"
+                     "seeds: 6\nparams: {sleep: 0.01, crash_seeds: [2], fail_seeds: [3]}\n")
+    db = tmp_path / "r.sqlite"
+    proc = _bench(sweep, "--db", db, "--scheduler", dask_cluster)
+    _, err = proc.communicate(timeout=180)
+    assert proc.returncode == 1 and "4 done, 2 failed" in err, err
+    rows = {r["seed"]: r for r in _rows(db)}
+    assert sorted(rows) == list(range(6))
+    assert rows[2]["status"] == "failed" and "KilledWorker" in rows[2]["error"]
+    assert rows[3]["status"] == "failed" and "synthetic failure" in rows[3]["error"]
+    assert all(rows[s]["status"] == "ok" for s in (0, 1, 4, 5))
+
+
 def test_run_key_is_the_content_of_its_inputs(tmp_path, capsys):
     """Edited world (image bytes, YAML) or strategy file: rerun and replaced; unchanged: skipped."""
     Image.new("L", (60, 60), 255).save(tmp_path / "room.png")
