@@ -71,15 +71,73 @@ def test_a_robot_that_never_sends_is_given_up_after_the_wall_timeout():
 
 
 def test_a_silent_robot_keeps_its_last_map_in_the_merge_and_is_not_awaited():
-    m = MapMerger(NAMES[:2], robot_timeout=3.0, wait_timeout=100.0)
+    m = MapMerger(NAMES[:2], robot_timeout=3.0, wait_timeout=1.0)
     m.feed("robot_0", grid(0), 0, GEOMETRY, 0.0)
     m.feed("robot_1", grid(100, (1, 1)), 0, GEOMETRY, 0.0)
-    for t in range(1, 4):   # robot_1 died after t=0; within robot_timeout it is still awaited
-        assert m.feed("robot_0", grid(0), t * S, GEOMETRY, 0.0) == []
-    due = m.feed("robot_0", grid(0), 4 * S, GEOMETRY, 0.0)   # now robot_1 is 4 s behind
+    # robot_1 died after t=0; robot_0's maps of t = 1..3 come at wall 1.5 s (the sim ran ahead):
+    # within robot_timeout robot_1 is still awaited
+    for t in range(1, 4):
+        assert m.feed("robot_0", grid(0), t * S, GEOMETRY, 1.5) == []
+    # now robot_1 is 4 s (sim) behind and has sent nothing for 1.5 s (wall): gone
+    due = m.feed("robot_0", grid(0), 4 * S, GEOMETRY, 1.5)
     assert stamps(due) == [1, 2, 3, 4]
     assert due[-1][1][1, 1] == 100
     assert m.awaited() == ["robot_0"]
+
+
+def test_a_robot_behind_in_sim_time_but_still_sending_is_awaited():
+    """The loss under load: a headless run at 20x real time; robot_1's maps come 0.3 s (wall)
+    after robot_0's of the same stamp, that is 6 s of sim time behind the team's newest map,
+    beyond robot_timeout. robot_1 is alive, so every merge of stamp t must hold robot_1's map of
+    stamp t (it marks cell t). Judged by sim time alone, robot_1 was left out of the merges of
+    its own stamps (they went out with its map of 6 s before)."""
+    names = NAMES[:2]
+    m = MapMerger(names, robot_timeout=3.0, wait_timeout=1.0)
+    shape = (4, 8)
+    geometry = GridGeometry(8, 4, 0.05, (0.0, 0.0, 0.0))
+    rate, lag = 20.0, 0.3            # sim s per wall s; robot_1's delay (wall s)
+    events = []
+    for t in range(1, 31):
+        events.append((t / rate, "robot_0", t))
+        events.append((t / rate + lag, "robot_1", t))
+    events.sort()
+    robot_1_map = {}
+    published = []
+    for wall, name, t in events:
+        g = np.full(shape, -1, np.int8)
+        if name == "robot_1":
+            g.reshape(-1)[:t] = 0     # robot_1's map of stamp t knows cells 0..t-1
+        else:
+            g[0, 0] = 0
+        robot_1_map[t] = g if name == "robot_1" else robot_1_map.get(t)
+        published += m.feed(name, g, t * S, geometry, wall)
+        published += m.due(wall)
+    published += m.due(100.0)
+    assert [s // S for s, _ in published] == list(range(1, 31))
+    for stamp, merged in published:
+        known = int(np.count_nonzero(merged.reshape(-1) >= 0))
+        assert known == stamp // S, (stamp // S, known)   # robot_1's map of that very stamp
+    assert m.newly_silent == []
+
+
+def test_a_robot_that_stops_sending_is_gone_after_the_wall_timeout_at_any_sim_rate():
+    """The other side: robot_1 dies at t = 5 while the sim runs at 20x; the merges wait for it
+    at most wait_timeout (wall) once, then go on without waiting (its last map kept)."""
+    m = MapMerger(NAMES[:2], robot_timeout=3.0, wait_timeout=1.0)
+    published = []
+    for t in range(0, 6):
+        published += m.feed("robot_0", grid(0), t * S, GEOMETRY, t / 20)
+        published += m.feed("robot_1", grid(100, (1, 1)), t * S, GEOMETRY, t / 20)
+    assert stamps(published) == list(range(6))
+    when = {}                                   # stamp -> wall time it went out
+    for t in range(6, 60):                      # robot_1 silent from here
+        for s, g in m.feed("robot_0", grid(0), t * S, GEOMETRY, t / 20):
+            when[s // S] = t / 20
+            assert g[1, 1] == 100               # its last map stays in the merge
+    assert sorted(when) == list(range(6, 60))
+    assert when[6] - 0.3 <= 1.0 + 0.05        # the merge of t=6 waited <= wait_timeout
+    assert all(when[t] == t / 20 for t in range(27, 60))   # then no more waiting
+    assert "robot_1" not in m.awaited()
 
 
 def test_publish_period_skips_merges_between_ticks():

@@ -9,11 +9,15 @@ Merges are stamped: every stamp a robot map arrives with is a merge to publish, 
 once every *awaited* robot has sent a map stamped at or after it (topics are not ordered with
 respect to each other, so robot_1's map of t + 1 may come before robot_2's map of t). The merge
 of stamp t takes each robot's newest map stamped at or before t. A robot is awaited unless it is
-silent: its newest map is more than ``~robot_timeout`` (sim time) older than the team's newest,
-or it kept a merge waiting for ``~wait_timeout`` (wall clock), or its maps are rejected. A silent
-robot's last map stays in the merge; it is awaited again as soon as it sends a map. A robot that
-never sent a map is awaited until it makes a merge wait ``~wait_timeout``. ``~publish_period``
-(sim s, 0 = off) skips merges stamped sooner than that after the last published one.
+silent: it kept a merge waiting for ``~wait_timeout`` (wall clock), or its maps are rejected, or
+it is gone: its newest map is more than ``~robot_timeout`` (sim time) older than the team's newest
+*and* it has sent nothing for ``~wait_timeout`` of wall time. (Sim time alone is no measure of
+being gone: a headless run crosses ``~robot_timeout`` of sim time in a fraction of a wall second,
+so under load a robot whose maps merely come late, still arriving, was left out of the merges of
+its own stamps.) A silent robot's last map stays in the merge; it is awaited again as soon as it
+sends a map. A robot that never sent a map is awaited until it makes a merge wait
+``~wait_timeout``. ``~publish_period`` (sim s, 0 = off) skips merges stamped sooner than that
+after the last published one.
 
 Robot maps may clear (sim_node under fidelity ``stage``, or any probabilistic SLAM: a cell goes
 back from occupied to free or unknown), so a merge is not accumulated but kept equal to the
@@ -75,6 +79,8 @@ class MapMerger:
         self.geometry: Optional[GridGeometry] = None
         self.maps: Dict[str, Dict[int, np.ndarray]] = {n: {} for n in self.names}
         self.newest: Dict[str, int] = {}
+        self.heard: Dict[str, float] = {}      # robot -> wall time of its last map
+        self.wall = 0.0                        # the latest wall time fed or asked about
         self.pending: Dict[int, float] = {}    # stamp -> wall time it was first seen
         self.silent: Set[str] = set()
         self.newly_silent: List[str] = []      # for the node's log
@@ -97,6 +103,7 @@ class MapMerger:
             self.geometry = geometry
         self.maps.setdefault(name, {})[stamp] = grid
         self.newest[name] = max(stamp, self.newest.get(name, stamp))
+        self.heard[name] = wall
         self.silent.discard(name)
         if self.last_processed is None or stamp > self.last_processed:
             self.pending.setdefault(stamp, wall)
@@ -107,23 +114,31 @@ class MapMerger:
         self.silent.add(name)
         return self.due(wall)
 
-    def awaited(self) -> List[str]:
-        """Robots whose maps a merge waits for."""
+    def awaited(self, wall: Optional[float] = None) -> List[str]:
+        """Robots whose maps a merge waits for (at wall time ``wall``, default the latest
+        seen): not silent and not gone (behind the team's newest map by ``robot_timeout`` of sim
+        time *and* unheard of for ``wait_timeout`` of wall time)."""
+        wall = self.wall if wall is None else wall
         team_newest = max(self.newest.values()) if self.newest else 0
-        return [n for n in self.names if n not in self.silent and
-                (n not in self.newest or self.newest[n] >= team_newest - self.robot_timeout_ns)]
 
-    def missing(self, stamp: int) -> List[str]:
+        def gone(n: str) -> bool:
+            return self.newest[n] < team_newest - self.robot_timeout_ns and \
+                wall - self.heard[n] >= self.wait_timeout
+        return [n for n in self.names if n not in self.silent and
+                (n not in self.newest or not gone(n))]
+
+    def missing(self, stamp: int, wall: Optional[float] = None) -> List[str]:
         """Awaited robots without a map stamped at or after ``stamp``."""
-        return [n for n in self.awaited() if self.newest.get(n, -1) < stamp]
+        return [n for n in self.awaited(wall) if self.newest.get(n, -1) < stamp]
 
     def due(self, wall: float) -> List[Tuple[int, np.ndarray]]:
         """The merges that are complete, or have waited ``wait_timeout`` (their missing robots
         become silent), oldest first; throttled ones are dropped."""
+        self.wall = max(self.wall, wall)
         out = []
         while self.pending:
             stamp = min(self.pending)
-            missing = self.missing(stamp)
+            missing = self.missing(stamp, wall)
             if missing:
                 if wall - self.pending[stamp] < self.wait_timeout:
                     break
