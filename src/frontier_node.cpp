@@ -183,11 +183,38 @@ FrontierCycleOptions readOptions(ros::NodeHandle& pnh)
   o.distance_downsample = downsample;
   return o;
 }
+/// @brief A copy of @p nh whose subscriptions are served by @p queue.
+ros::NodeHandle onQueue(ros::NodeHandle nh, ros::CallbackQueue* queue)
+{
+  nh.setCallbackQueue(queue);
+  return nh;
+}
 }  // namespace
 
 FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : nh_(nh), tf_listener_(tf_buffer_), robots_(readRobots(pnh)), options_(readOptions(pnh)), cycle_(options_)
+  : nh_(nh)
+  , tf_nh_(onQueue(nh, &tf_queue_))
+  , tf_listener_(new tf2_ros::TransformListener(tf_buffer_, tf_nh_, false))
+  , robots_(readRobots(pnh))
+  , options_(readOptions(pnh))
+  , cycle_(options_)
 {
+  tf_thread_ = std::thread([this] {
+    while (tf_running_ && tf_nh_.ok())
+    {
+      try
+      {
+        tf_queue_.callAvailable(ros::WallDuration(0.01));
+      }
+      catch (const std::exception& e)
+      {
+        ROS_ERROR_STREAM_THROTTLE(10.0, "frontier_node: dropped a tf message: " << e.what()
+                                  << "; tf listener restarted");
+        tf_listener_.reset();
+        tf_listener_.reset(new tf2_ros::TransformListener(tf_buffer_, tf_nh_, false));
+      }
+    }
+  });
   robot_frames_ = readRobotFrames(pnh, robots_);
   min_frontier_size_m_ = readParam(pnh, "min_frontier_size", 0.5, "a length in metres");
   if (!(min_frontier_size_m_ >= 0.0) || !std::isfinite(min_frontier_size_m_))
@@ -271,6 +298,13 @@ void FrontierNode::updateCallback(const map_msgs::OccupancyGridUpdate::ConstPtr&
                 map.data.begin() + (update->y + row) * width + update->x);
   map.header.stamp = update->header.stamp;
   mapCallback(last_map_);
+}
+
+FrontierNode::~FrontierNode()
+{
+  tf_running_ = false;
+  if (tf_thread_.joinable())
+    tf_thread_.join();
 }
 
 bool FrontierNode::lookupRobot(std::size_t index, const std::string& map_frame, const ros::Time& stamp,

@@ -2,11 +2,15 @@
 #ifndef COEXPLORE_FRONTIER_NODE_H
 #define COEXPLORE_FRONTIER_NODE_H
 
+#include <atomic>
+#include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <map_msgs/OccupancyGridUpdate.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -24,6 +28,7 @@ class FrontierNode
 {
 public:
   FrontierNode(ros::NodeHandle nh, ros::NodeHandle private_nh);
+  ~FrontierNode();
 
   /** @brief Robot names in the order of the distance rows. */
   const std::vector<std::string>& robots() const { return robots_; }
@@ -47,7 +52,16 @@ private:
   ros::Publisher frontiers_pub_;
   ros::Publisher markers_pub_;
   tf2_ros::Buffer tf_buffer_;
-  tf2_ros::TransformListener tf_listener_;
+  /// tf is received on a queue and thread of our own (as tf2_ros's dedicated thread does), so that
+  /// an exception in tf2_ros's callback is caught instead of ending the process: a /clock jump
+  /// back by more than 2^31 s makes it throw "Duration is out of dual 32-bit range", and then
+  /// throw for every later message (its last update time is never reset), so the listener is
+  /// rebuilt (the buffer is kept).
+  ros::CallbackQueue tf_queue_;
+  ros::NodeHandle tf_nh_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::atomic<bool> tf_running_{true};
+  std::thread tf_thread_;
 
   std::vector<std::string> robots_;
   std::vector<std::string> robot_frames_;  ///< tf frame of each robot, same order as robots_

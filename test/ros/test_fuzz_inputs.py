@@ -11,8 +11,14 @@ do not match, ...). Then every
 node must have its original pid, sim time must still advance and the pipeline must still produce
 maps and frontiers, and a Ctrl-C still writes the summary.
 
-Not fuzzed: ``/clock`` (the time source of every node by design) and the ``robot_i/kill``
-services (their request is empty).
+Also (issue 11, round three): every service of every node is called in hostile patterns (the
+allocator's start/pause/stop Trigger services in bursts from three threads at once, every node's
+``~get_loggers`` / ``~set_logger_level`` with bad logger names and levels, ``robot_1/kill`` twice);
+map_merge_node is SIGKILLed in the middle of the message fuzz (respawned by roslaunch; every other
+node keeps running); and ``/clock`` gets hostile sim time from a second publisher: time going
+backwards (to 0 and step by step), stamps at the end of time (2**32 - 1 s, non-canonical
+nanoseconds), far in the future, and bursts of random times. Afterwards the allocator must still
+plan (assignments after the fuzz), and the run must not have ended (the summary is the Ctrl-C's).
 """
 import math
 import os
@@ -23,6 +29,7 @@ import threading
 import time
 import unittest
 
+import genpy
 import rosgraph
 import rospy
 import rostest
@@ -32,7 +39,9 @@ from map_msgs.msg import OccupancyGridUpdate
 from move_base_msgs.msg import (MoveBaseActionFeedback, MoveBaseActionGoal,
                                 MoveBaseActionResult)
 from nav_msgs.msg import OccupancyGrid, Odometry
+from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Bool, String
+from std_srvs.srv import Trigger
 from tf2_msgs.msg import TFMessage
 
 from coexplore.msg import Assignment, FrontierArray
@@ -43,7 +52,10 @@ from test_fault_respawn import node_pid, wall_wait  # noqa: E402
 
 ROBOTS = 2
 NODES = ("sim_node", "map_merge_node", "frontier_node", "allocator_node", "recorder_node")
+KILLED = "map_merge_node"          # SIGKILLed mid-fuzz (respawned by roslaunch)
 RANDOM_PER_TOPIC = 25
+ALLOCATOR_SERVICES = ("coexplore/start_exploration", "coexplore/pause_exploration",
+                      "coexplore/stop_exploration")
 
 FLOATS = [math.nan, math.inf, -math.inf, 1e308, -1e308, 5e-324, 0.0, -0.0, 1.0, -1.0, 0.05,
           1e9, -1e9, 3.4e38]
@@ -189,6 +201,22 @@ def hostile_messages():
     return out
 
 
+def hostile_clocks(rng, now):
+    """``/clock`` values from a second publisher: backwards, the end of time, bursts."""
+    def at(secs, nsecs=0):
+        t = rospy.Time()
+        t.secs, t.nsecs = secs, nsecs        # bypass canonicalisation: nsecs may be >= 1e9
+        return Clock(clock=t)
+    out = [at(0), at(1), at(int(now) - 5)]                               # backwards
+    out += [at(max(0, int(now) - k)) for k in range(20)]                # step by step back
+    out += [at(2**32 - 1, 999999999), at(2**32 - 1, 2**32 - 1), at(0, 2**32 - 1),
+            at(2**31), at(int(now) + 10**6), at(int(now) + 3600), at(0)]   # end of time, future
+    out += [at(rng.randrange(2**32), rng.randrange(2**32)) for _ in range(300)]   # a burst
+    out += [at(int(now) + rng.randint(-50, 50)) for _ in range(300)]
+    out += [at(0)]
+    return out
+
+
 def topics():
     """Every topic a node of sim.launch subscribes to (and the action topics), with its type."""
     out = [("/map", OccupancyGrid), ("/map_updates", OccupancyGridUpdate),
@@ -213,22 +241,36 @@ class FuzzInputsTest(unittest.TestCase):
         if master.hasParam("/use_sim_time"):
             master.deleteParam("/use_sim_time")
         rospy.init_node("test_fuzz_inputs")
-        cls.clock = SimClock()
+        cls.clock = SimNodeClock()
         cls.lock = threading.Lock()
         cls.frontier_walls = []
-        rospy.Subscriber("coexplore/frontiers", rospy.AnyMsg, cls.on_frontiers, queue_size=5)
+        cls.assignment_walls = []
+        cls.map_walls = []
+        rospy.Subscriber("coexplore/assignment", rospy.AnyMsg, cls.on_assignment, queue_size=5)
+        rospy.Subscriber("/map", rospy.AnyMsg, cls.on_map, queue_size=5)
+        cls.poses_seen = []       # (wall, stamp ns, robot_0's pose in the FrontierArray)
+        cls.truth = {}            # stamp ns -> robot_0's ground truth (x, y)
+        rospy.Subscriber("coexplore/frontiers", FrontierArray, cls.on_frontiers, queue_size=5)
+        rospy.Subscriber("robot_0/base_pose_ground_truth", Odometry, cls.on_truth,
+                         queue_size=100)
         cls.launch = LaunchRun(results_dir("fuzz"), world="office", robots=ROBOTS, seed=0,
                                lockstep="false", realtime_factor=2, max_time=1800,
-                               respawn_map_merge="false", respawn_frontier="false",
+                               respawn_map_merge="true", respawn_frontier="false",
                                respawn_allocator="false")
         cls.started = cls.clock.wait_until(8.0, timeout=90)
         cls.pids = {name: wall_wait(lambda n=name: node_pid(n), 20) for name in NODES}
         cls.publishers = {}
         cls.sent = 0
+        cls.calls = {"answered": 0, "failed": []}
+        cls.clocks_sent = 0
+        cls.killed_pid = None
         if cls.started:
             cls.fuzz()
+            cls.fuzz_services()
+            cls.fuzz_clock()
+            cls.restart_exploration()
         cls.after_fuzz = (time.monotonic(), cls.clock.now)
-        time.sleep(6.0)           # the graph keeps working after the fuzz
+        time.sleep(8.0)           # the graph keeps working after the fuzz
         cls.pids_after = {name: node_pid(name) for name in NODES}
         cls.alive = cls.launch.proc.poll() is None
         cls.end_sim = cls.clock.now
@@ -236,9 +278,33 @@ class FuzzInputsTest(unittest.TestCase):
         cls.launch.wait(timeout=40)
 
     @classmethod
-    def on_frontiers(cls, _msg):
+    def on_frontiers(cls, msg):
+        if msg._connection_header.get("callerid") != "/frontier_node":
+            return
         with cls.lock:
             cls.frontier_walls.append(time.monotonic())
+            if msg.robot_poses:
+                p = msg.robot_poses[0].position
+                cls.poses_seen.append((time.monotonic(), msg.header.stamp.to_nsec(), (p.x, p.y)))
+
+    @classmethod
+    def on_truth(cls, msg):
+        if msg._connection_header.get("callerid") == "/sim_node":
+            p = msg.pose.pose.position
+            with cls.lock:
+                cls.truth[msg.header.stamp.to_nsec()] = (p.x, p.y)
+
+    @classmethod
+    def on_assignment(cls, msg):
+        if msg._connection_header.get("callerid") == "/allocator_node":
+            with cls.lock:
+                cls.assignment_walls.append(time.monotonic())
+
+    @classmethod
+    def on_map(cls, msg):
+        if msg._connection_header.get("callerid") == "/map_merge_node":
+            with cls.lock:
+                cls.map_walls.append(time.monotonic())
 
     @classmethod
     def publisher(cls, topic, msg_class):
@@ -258,7 +324,11 @@ class FuzzInputsTest(unittest.TestCase):
         for topic, msg in plan:       # create first, then let the subscribers connect
             cls.publisher(topic, type(msg))
         time.sleep(2.0)
-        for topic, msg in plan:
+        for i, (topic, msg) in enumerate(plan):
+            if i == len(plan) // 2:     # a node dies mid-fuzz: the rest keep running
+                cls.killed_pid = node_pid(KILLED)
+                if cls.killed_pid:
+                    os.kill(cls.killed_pid, signal.SIGKILL)
             try:
                 cls.publisher(topic, type(msg)).publish(msg)
                 cls.sent += 1
@@ -267,13 +337,84 @@ class FuzzInputsTest(unittest.TestCase):
                 pass   # not even serialisable: nobody can receive it
             time.sleep(0.005)
 
+    @classmethod
+    def call(cls, name, srv_class, *args):
+        try:
+            rospy.ServiceProxy(name, srv_class)(*args)
+            with cls.lock:
+                cls.calls["answered"] += 1
+        except rospy.ServiceException as exc:
+            answered = "responded with an error" in str(exc)   # an error answer: fine
+            with cls.lock:
+                cls.calls["answered"] += int(answered)
+                if not answered:
+                    cls.calls["failed"].append(f"{name}: {exc}")
+        except Exception as exc:  # noqa: BLE001 - recorded, checked by the test
+            with cls.lock:
+                cls.calls["failed"].append(f"{name}: {type(exc).__name__}: {exc}")
+
+    @classmethod
+    def fuzz_services(cls):
+        """Every node's services, in hostile patterns (all requests of Trigger are empty: the
+        patterns are the input)."""
+        from roscpp.srv import GetLoggers, SetLoggerLevel
+        for name in ALLOCATOR_SERVICES:
+            rospy.wait_for_service(name, timeout=10)
+        rng = random.Random(12)
+
+        def burst(seed):
+            r = random.Random(seed)
+            for _ in range(25):
+                cls.call(r.choice(ALLOCATOR_SERVICES), Trigger)
+        threads = [threading.Thread(target=burst, args=(k,)) for k in range(3)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join(timeout=60)
+        for name in [n for n in NODES if n != KILLED]:
+            if name != "frontier_node":
+                # roscpp nodes: not get_loggers (any roscpp node, rosout too, dies of a
+                # set_logger_level after a get_loggers with Debian's rosconsole 1.14.3 and
+                # log4cxx 1.0: upstream, docs/robustness.md "Left")
+                cls.call(f"/{name}/get_loggers", GetLoggers)
+            for logger, level in [("", "info"), ("rosout", "nonsense"), ("x" * 5000, "warn"),
+                                  ("rospy", ""), ("ros", "INFO\x00"), ("ü" * 40, "error"),
+                                  (rng.choice(STRINGS), rng.choice(STRINGS))]:
+                cls.call(f"/{name}/set_logger_level", SetLoggerLevel, logger, level)
+        for _ in range(2):                    # a robot of the team dies, twice
+            cls.call("robot_1/kill", Trigger)
+
+    @classmethod
+    def fuzz_clock(cls):
+        """Hostile sim time from a second ``/clock`` publisher."""
+        pub = cls.publisher("/clock", Clock)
+        time.sleep(1.0)
+        for msg in hostile_clocks(random.Random(13), cls.clock.now):
+            try:
+                pub.publish(msg)
+                cls.clocks_sent += 1
+            except (rospy.ROSSerializationException, struct_error(), genpy.SerializationError):
+                pass   # negative seconds: not serialisable
+            time.sleep(0.002)
+        pub.unregister()
+
+    @classmethod
+    def restart_exploration(cls):
+        """The services left the allocator paused or stopped: start it again."""
+        rospy.ServiceProxy("coexplore/start_exploration", Trigger)()
+
     def test_1_every_node_survives(self):
         self.assertTrue(self.started, self.launch.log_tail())
         self.assertGreater(self.sent, 500)
         for name in NODES:
             self.assertIsNotNone(self.pids[name], f"/{name} never answered")
+            if name == KILLED:
+                continue
             self.assertEqual(self.pids_after[name], self.pids[name],
                              f"/{name} died during the fuzz:\n" + self.launch.log_tail(80))
+        self.assertEqual(self.killed_pid, self.pids[KILLED])
+        self.assertIsNotNone(self.pids_after[KILLED], f"/{KILLED} was not respawned")
+        self.assertNotEqual(self.pids_after[KILLED], self.killed_pid)
         self.assertTrue(self.alive, self.launch.log_tail(80))
         self.assertNotIn("Traceback", self.launch.log)
 
@@ -282,10 +423,45 @@ class FuzzInputsTest(unittest.TestCase):
         self.assertGreater(self.end_sim, sim + 4.0, "sim time stopped after the fuzz")
         with self.lock:
             fresh = [w for w in self.frontier_walls if w > wall + 1.0]
+            plans = [w for w in self.assignment_walls if w > wall + 1.0]
+            maps = [w for w in self.map_walls if w > wall + 1.0]
         self.assertGreater(len(fresh), 0, "no coexplore/frontiers after the fuzz")
+        self.assertGreater(len(maps), 0, "no /map after the fuzz (map_merge_node respawned?)")
+        self.assertGreater(len(plans), 0, "allocator_node plans no more after the fuzz:\n"
+                           + self.launch.log_tail(60))
         s = self.launch.summary()
         self.assertTrue(s["end_reason"].startswith("interrupted"), s)
         self.assertGreater(s["final_coverage"], 0.1)
+
+    def test_2b_frontier_node_still_follows_tf(self):
+        """After the /clock fuzz frontier_node's robot poses are the robots' (tf2_ros's
+        listener threw on a jump back of more than 2**31 s, for every later message)."""
+        wall, _ = self.after_fuzz
+        with self.lock:
+            seen = [(stamp, xy) for w, stamp, xy in self.poses_seen if w > wall + 2.0]
+            truth = dict(self.truth)
+        self.assertGreater(len(seen), 0)
+        stamps = sorted(truth)
+        errors = []
+        for stamp, (x, y) in seen:
+            near = min(stamps, key=lambda t: abs(t - stamp))
+            tx, ty = truth[near]
+            errors.append(math.hypot(x - tx, y - ty) if math.isfinite(x) else math.inf)
+        self.assertLess(errors[-1], 0.5, f"robot_0 in coexplore/frontiers vs ground truth: "
+                                         f"{errors}")
+
+    def test_3_every_service_call_was_answered(self):
+        self.assertEqual(self.calls["failed"], [])
+        self.assertEqual(self.calls["answered"], 3 * 25 + 3 * 8 + 7 + 2)
+        self.assertGreater(self.clocks_sent, 500)
+
+
+class SimNodeClock(SimClock):
+    """The latest ``/clock`` of sim_node only (the fuzz publishes hostile ones)."""
+
+    def _on_clock(self, msg):
+        if msg._connection_header.get("callerid") == "/sim_node":
+            super()._on_clock(msg)
 
 
 def struct_error():

@@ -34,7 +34,8 @@ from coexplore.ros.conversions import (FrontierArrayData, assignment_markers, as
                                        frontier_array_to_data, grid_of, move_base_goal,
                                        numpy_grid_class)
 from coexplore.ros.naming import robot_frames, robot_scoped
-from coexplore.ros.node import read_bool, read_int, read_number, run_node
+from coexplore.ros.node import read_bool, read_int, read_number, run_node, steady_timer
+from coexplore.ros.senders import SenderClock
 
 #: Goal states that blacklist the goal (the robot gets a new one at the next tick).
 FAILED_STATES = {GoalStatus.ABORTED: "ABORTED", GoalStatus.REJECTED: "REJECTED"}
@@ -244,6 +245,10 @@ class AllocatorNode:
         self.done_published = False
         self.generation = 0   # planners made so far - 1: a stopped planner's late goal events are dropped
 
+        #: on sim time, the time of the graph's /clock publisher only (a foreign /clock must not
+        #: fire every timeout at once); on wall time, rospy's
+        self.sim_clock = SenderClock(None, "allocator_node") \
+            if bool(rospy.get_param("/use_sim_time", False)) else None
         self.tf_buffer = tf2_ros.Buffer(cache_time=rospy.Duration(30.0))
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
         self.assignment_pub = rospy.Publisher("coexplore/assignment", Assignment, queue_size=10)
@@ -267,11 +272,18 @@ class AllocatorNode:
                                              queue_size=10 if self.params.lockstep else 1)
         self.timer = None
         if not self.params.lockstep:
-            self.timer = rospy.Timer(rospy.Duration(1.0 / self.params.rate), self.on_timer)
+            # survives ROS time going backwards (a sim restarted, a foreign /clock), which
+            # ended rospy's timer thread and the allocator's planning for good
+            self.timer = steady_timer(rospy.Duration(1.0 / self.params.rate), self.on_timer,
+                                      "allocator_node: planning tick")
         rospy.loginfo("allocator_node: strategy %s, seed %d, %s", self.strategy.to_spec(),
                       self.params.seed,
                       "lockstep (one assignment per FrontierArray)" if self.params.lockstep
                       else f"planning at {self.params.rate:g} Hz")
+
+    def now(self) -> float:
+        """The time the planner's timeouts are measured in (see ``sim_clock``)."""
+        return self.sim_clock.now() if self.sim_clock is not None else rospy.get_time()
 
     def new_planner(self) -> TeamPlanner:
         return TeamPlanner(self.strategy, self, self.params.rules(), seed=self.params.seed)
@@ -362,7 +374,7 @@ class AllocatorNode:
                 # nothing new to plan on: the planner still watches goals and progress
                 self._data = self.latest
                 if not self.planner.poll(self.robot_names(self.latest),
-                                         self.frontier_set(self.latest), rospy.get_time()):
+                                         self.frontier_set(self.latest), self.now()):
                     return
             self.planned_serial = self.latest_serial
             self.publish(self.plan_safely(self.latest))
@@ -482,7 +494,7 @@ class AllocatorNode:
         """One planning tick on ``data``: returns the Assignment (and sends goals)."""
         self._data = data
         decision = self.planner.tick(self.robot_names(data), self.frontier_set(data),
-                                     rospy.get_time())
+                                     self.now())
         if decision.done_changed:   # the status first: a recorder ends the run on done
             self.status_pub.publish(String(data=f"{decision.outcome}: {decision.reason}"
                                            if decision.done else "exploring"))

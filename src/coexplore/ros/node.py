@@ -7,11 +7,11 @@ fatal and exits 1), then run it until shutdown.
 from __future__ import annotations
 
 import math
-from typing import Callable, Optional, TypeVar
+from typing import Any, Callable, Optional, TypeVar
 
 import rospy
 
-__all__ = ["run_node", "read_int", "read_number", "read_bool"]
+__all__ = ["run_node", "read_int", "read_number", "read_bool", "guarded", "steady_timer"]
 
 NodeT = TypeVar("NodeT")
 
@@ -69,3 +69,24 @@ def read_bool(name: str, default: bool) -> bool:
     if not isinstance(value, bool) and not (isinstance(value, int) and value in (0, 1)):
         raise ValueError(f"{name} must be true or false, got {value!r}")
     return bool(value)
+
+
+def guarded(callback: Callable[..., Any], what: str) -> Callable[..., None]:
+    """``callback`` for a thread that must not end: an exception is logged (10 s throttle, wall
+    clock) and the thread goes on. (A rospy.Timer ends for good at its callback's first
+    exception: under a hostile /clock, any message stamped with ``rospy.Time.now()`` fails to
+    serialise while the time is past 2**32 s.)"""
+    from coexplore.ros.senders import warn_wall_throttled
+
+    def run(*args: Any) -> None:
+        try:
+            callback(*args)
+        except Exception as exc:  # noqa: BLE001 - logged, and the timer goes on
+            warn_wall_throttled(10.0, f"{what} failed: {type(exc).__name__}: {exc}"[:500])
+    return run
+
+
+def steady_timer(period: rospy.Duration, callback: Callable[..., Any], what: str) -> rospy.Timer:
+    """A ``rospy.Timer`` that survives ROS time going backwards (``reset``: rospy's default
+    timer ends its thread then) and exceptions of ``callback`` (:func:`guarded`)."""
+    return rospy.Timer(period, guarded(callback, what), reset=True)

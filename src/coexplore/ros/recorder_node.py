@@ -66,7 +66,8 @@ from coexplore.ros.map_merge_node import MapMerger
 from coexplore.ros.node import read_bool, read_number, run_node
 from coexplore.ros.run_setup import episode_from_params
 from coexplore.ros.message_checks import pose_problem
-from coexplore.ros.senders import accept_from, is_from, resolve_node_name, sender_of
+from coexplore.ros.senders import (SenderClock, accept_from, is_from, resolve_node_name,
+                                  sender_of)
 from coexplore.sim.achievable import achievable_area
 from coexplore.sim.engine import EpisodeResult, explorable_area
 
@@ -261,6 +262,8 @@ class RecorderNode:
         self.allocator_name = resolve_node_name(allocator_ns)
         self.sim_name = resolve_node_name(sim_ns)
         self.frontier_name = resolve_node_name(frontier_ns)
+        #: sim time from sim_node's /clock only (a foreign /clock must not end the run)
+        self.sim_clock = SenderClock(self.sim_name, "recorder_node")
         self.failure: Optional[str] = None          # coexplore/run_failed from sim_node
         self.shutdown_reason: Optional[str] = None  # SIGINT / SIGTERM / roslaunch ending
         rospy.core.add_preshutdown_hook(self.on_shutdown)
@@ -476,7 +479,7 @@ class RecorderNode:
                 stamp = tick
                 break
         if stamp is None and wall - self.done_wall > DONE_GRACE:
-            stamp = self.frontiers.stamps[-1] if self.frontiers.stamps else ns(rospy.get_time())
+            stamp = self.frontiers.stamps[-1] if self.frontiers.stamps else ns(self.sim_clock.now())
         if stamp is not None:
             problem = self.done_contradicted(stamp)
             if problem is not None:
@@ -537,7 +540,7 @@ class RecorderNode:
                     stamp = self.completion_stamp(time.monotonic())
                     if stamp is not None:
                         break
-                if rospy.get_time() >= self.max_time - 1e-9:
+                if self.sim_clock.now() >= self.max_time - 1e-9:
                     stamp = None
                     break
         else:
@@ -560,7 +563,7 @@ class RecorderNode:
         sim time seen, with ``completed: false``, ``outcome`` and ``reason``."""
         rospy.logerr(f"recorder_node: the run ends early ({outcome}): {reason}; writing what was "
                      "recorded")
-        end_ns = min(ns(self.max_time), max([ns(rospy.get_time())] + self.coverage.stamps[-1:]))
+        end_ns = min(ns(self.max_time), max([ns(self.sim_clock.now())] + self.coverage.stamps[-1:]))
         self.finish(None, early=(outcome, reason), end_ns=end_ns)
 
     def finish(self, complete_ns: Optional[int], early: Optional[Tuple[str, str]] = None,

@@ -41,7 +41,7 @@ from coexplore.msg import Assignment, SimStats
 from coexplore.ros.conversions import (assignment_goals, laser_scan, numpy_grid_class,
                                        numpy_scan_class, occupancy_grid, odometry, path_message,
                                        pose_stamped, transform_stamped, yaw_of)
-from coexplore.ros.node import read_bool, read_int, read_number, run_node
+from coexplore.ros.node import read_bool, read_int, read_number, run_node, steady_timer
 from coexplore.ros.run_setup import episode_from_params
 from coexplore.ros.message_checks import pose_problem
 from coexplore.ros.senders import accept_from, resolve_node_name
@@ -56,6 +56,19 @@ KEPT_STATES = ("ACTIVE", "SUCCEEDED")
 #: Action goal states from which a goal may still be cancelled.
 CANCELLABLE = (ActionStatus.PENDING, ActionStatus.ACTIVE, ActionStatus.PREEMPTING,
                ActionStatus.RECALLING)
+
+
+def restart_on_time_jumps(server: actionlib.ActionServer) -> None:
+    """actionlib's ActionServer publishes its goal status from a ``rospy.Timer`` without
+    ``reset``: ROS time going backwards (a foreign ``/clock``, a sim restarted) ends that thread,
+    and ``move_base/status`` with it (found by the fuzz rostest). Replace it by a
+    :func:`~coexplore.ros.node.steady_timer`."""
+    timer = getattr(server, "status_timer", None)
+    if timer is None:
+        return
+    timer.shutdown()
+    server.status_timer = steady_timer(timer._period, server.publish_status_async,
+                                       f"sim_node: {server.ns}/status")
 
 
 class RobotIO:
@@ -94,6 +107,7 @@ class RobotIO:
             goal_cb=lambda gh: node.request("goal", index, gh),
             cancel_cb=lambda gh: node.request("cancel", index, gh), auto_start=False)
         self.server.start()
+        restart_on_time_jumps(self.server)
         self.cmd_sub = rospy.Subscriber(f"{self.name}/cmd_vel", Twist, self.on_cmd_vel,
                                         queue_size=1)
         self.kill_srv = rospy.Service(f"{self.name}/kill", Trigger,
