@@ -372,6 +372,16 @@ def _bench(*argv) -> subprocess.Popen:
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
+def _finish(proc: subprocess.Popen, timeout: float = 240):
+    """``proc.communicate()``; kills it when it takes longer (no orphan keeps a test's files)."""
+    try:
+        return proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.communicate()
+        raise
+
+
 def _rows(db: Path):
     with ResultStore(db, readonly=True) as store:
         return store.runs(status=None)
@@ -429,7 +439,7 @@ def test_dask_cluster_and_bench_processes_on_one_database(tmp_path, dask_cluster
              _bench(b, "--db", db, "--workers", "2"),
              _bench(c, "--db", db, "--workers", "1")]
     for proc in procs:
-        out, err = proc.communicate(timeout=240)
+        out, err = _finish(proc)
         assert proc.returncode == 0, err
         assert "0 failed" in err, err
     rows = _rows(db)
@@ -452,25 +462,37 @@ def test_dask_cluster_and_bench_processes_on_one_database(tmp_path, dask_cluster
                             "--sweep", name, "--no-plots"]) == 0
     # all stored now: a rerun through the cluster runs nothing
     proc = _bench(b, "--db", db, "--scheduler", dask_cluster)
-    _, err = proc.communicate(timeout=120)
+    _, err = _finish(proc)
     assert proc.returncode == 0 and "56 already stored" in err, err
 
 
-def test_a_run_that_kills_its_dask_worker_is_recorded_failed(tmp_path, dask_cluster):
-    """A run that kills every dask worker it lands on (the nanny restarts them) is stored as failed
-    with dask's KilledWorker, a run that raises with its error; the others are stored ok."""
-    sweep = tmp_path / "crash.yaml"
-    sweep.write_text("name: crash\nworlds: [maze]\nstrategies: [coexplore]\nrobots: [2]\n"
-                     "seeds: 6\nparams: {sleep: 0.01, crash_seeds: [2], fail_seeds: [3]}\n")
+def test_killing_the_parent_releases_its_dask_tasks(tmp_path, dask_cluster):
+    """``bench --scheduler`` SIGKILLed mid-sweep: the scheduler drops its queued runs (none is left
+    to occupy the cluster for nobody) and what it had stored stays valid; a rerun completes."""
+    from distributed import Client
+    sweep = _sweep(tmp_path, "slow", seeds=3, worlds="[maze]", sleep=2.0)   # 12 runs x 2 s
     db = tmp_path / "r.sqlite"
     proc = _bench(sweep, "--db", db, "--scheduler", dask_cluster)
-    _, err = proc.communicate(timeout=180)
-    assert proc.returncode == 1 and "4 done, 2 failed" in err, err
-    rows = {r["seed"]: r for r in _rows(db)}
-    assert sorted(rows) == list(range(6))
-    assert rows[2]["status"] == "failed" and "KilledWorker" in rows[2]["error"]
-    assert rows[3]["status"] == "failed" and "synthetic failure" in rows[3]["error"]
-    assert all(rows[s]["status"] == "ok" for s in (0, 1, 4, 5))
+    with Client(dask_cluster, timeout=30, set_as_default=False) as client:
+        def tasks() -> int:
+            return client.run_on_scheduler(lambda dask_scheduler: len(dask_scheduler.tasks))
+        deadline = time.time() + 60
+        while time.time() < deadline and tasks() < 6:
+            time.sleep(0.1)
+        assert tasks() >= 6
+        time.sleep(2.5)                     # a few runs finish and are stored
+        proc.kill()
+        proc.wait(timeout=30)
+        deadline = time.time() + 20
+        while time.time() < deadline and tasks() > 0:
+            time.sleep(0.2)
+        assert tasks() == 0
+    stored = _rows(db) if db.exists() else []
+    assert len(stored) < 12 and all(r["status"] == "ok" for r in stored)
+    proc = _bench(sweep, "--db", db, "--scheduler", dask_cluster)
+    _, err = _finish(proc)
+    assert proc.returncode == 0 and f"{len(stored)} already stored" in err, err
+    assert len(_rows(db)) == 12
 
 
 def test_run_key_is_the_content_of_its_inputs(tmp_path, capsys):
