@@ -34,6 +34,7 @@ map_log_odds_min: -2.0     # clamp below (how free a cell can get)
 map_log_odds_max: 3.5      # clamp above (how sticky an obstacle is: 9 clearing scans)
 map_free_threshold: -0.1   # free (0) at or below
 map_occupied_threshold: 0.1  # occupied (100) at or above; unknown (-1) in between
+filter_teammates: true     # (stage) the robot filter: beams returned by live teammates map free space up to them, no hit
 goal_tolerance: 0.3        # m: move_base goal tolerance
 stuck_timeout: 5.0         # s: a goal without 0.1 m of progress this long is ABORTED (also while waiting for a teammate)
 obstacle_range: 2.5        # m (stage): teammates this close, in line of sight, are obstacles for planning and following

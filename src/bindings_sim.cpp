@@ -61,6 +61,7 @@ struct PyRayCaster
   RayCaster caster;
   LidarConfig config;
   std::vector<double> buffer;
+  std::vector<int32_t> sources;
 };
 
 constexpr double kDefaultFov = 240.0 * M_PI / 180.0;
@@ -332,6 +333,24 @@ void bindSimulation(py::module_& m)
           "Ranges (float64, metres) of one scan from (x, y, yaw); range_max where a beam has no return. "
           "With bodies (a DiscBodies), the discs of all bodies but exclude (the sensor's own) are seen too. "
           "Integrate these (exact); a sensor_msgs/LaserScan takes them as float32.")
+      .def(
+          "scan_with_sources",
+          [](PyRayCaster& self, double x, double y, double yaw, const DiscBodies& bodies, int exclude) {
+            if (exclude < -1 || exclude >= static_cast<int>(bodies.size()))
+              throw py::value_error("exclude must be -1 or a body index, got " + std::to_string(exclude));
+            {
+              py::gil_scoped_release release;
+              self.caster.scan(x, y, yaw, self.config, self.buffer, &bodies, exclude, &self.sources);
+            }
+            py::array_t<double> out(static_cast<py::ssize_t>(self.buffer.size()));
+            std::copy(self.buffer.begin(), self.buffer.end(), out.mutable_data());
+            py::array_t<int32_t> sources(static_cast<py::ssize_t>(self.sources.size()));
+            std::copy(self.sources.begin(), self.sources.end(), sources.mutable_data());
+            return py::make_tuple(out, sources);
+          },
+          py::arg("x"), py::arg("y"), py::arg("yaw"), py::arg("bodies"), py::arg("exclude") = -1,
+          "(ranges, sources): scan(x, y, yaw, bodies, exclude), and per beam (int32) the index of the body whose "
+          "disc returned it, -1 where the grid did or nothing did.")
       .def_property_readonly("edge_is_wall", [](const PyRayCaster& self) { return self.caster.edgeIsWall(); })
       .def(
           "cast_beam",
@@ -490,11 +509,21 @@ void bindSimulation(py::module_& m)
           "integrate_log_odds",
           [](PyScanIntegrator& self, py::array& log_odds, py::array& map, double x, double y, double yaw,
              const py::array& ranges, const LogOddsModel& model, py::object merge, py::object merged,
-             py::object inflation, py::object known) {
+             py::object inflation, py::object known, py::object unmapped) {
             MutableGridView view = mutableGridFromArray(map, "map");
             LogOddsGridView lo = logOddsFromArray(log_odds, view);
             const int beams = checkRanges(self, ranges);
             const LogOddsTargets targets = logOddsTargets(view, merge, merged, inflation, known);
+            py::array_t<uint8_t, py::array::c_style | py::array::forcecast> flags;
+            const uint8_t* unmapped_beams = nullptr;
+            if (!unmapped.is_none())
+            {
+              flags = py::array_t<uint8_t, py::array::c_style | py::array::forcecast>(unmapped);
+              if (flags.ndim() != 1 || static_cast<int>(flags.shape(0)) != beams)
+                throw py::value_error("unmapped must be a 1-D array of " + std::to_string(beams) +
+                                      " beam flags (one per reading)");
+              unmapped_beams = flags.data();
+            }
             self.changes.clear();
             std::size_t n;
             if (ranges.dtype().is(py::dtype::of<float>()))
@@ -502,7 +531,7 @@ void bindSimulation(py::module_& m)
               py::array_t<float, py::array::c_style | py::array::forcecast> r(ranges);
               py::gil_scoped_release release;
               n = self.integrator.integrateLogOdds(lo, view, model, x, y, yaw, r.data(),
-                                                   static_cast<std::size_t>(beams), &self.changes);
+                                                   static_cast<std::size_t>(beams), &self.changes, unmapped_beams);
               applyLogOddsChanges(self, targets);
             }
             else
@@ -510,18 +539,20 @@ void bindSimulation(py::module_& m)
               py::array_t<double, py::array::c_style | py::array::forcecast> r(ranges);
               py::gil_scoped_release release;
               n = self.integrator.integrateLogOdds(lo, view, model, x, y, yaw, r.data(),
-                                                   static_cast<std::size_t>(beams), &self.changes);
+                                                   static_cast<std::size_t>(beams), &self.changes, unmapped_beams);
               applyLogOddsChanges(self, targets);
             }
             return n;
           },
           py::arg("log_odds"), py::arg("map"), py::arg("x"), py::arg("y"), py::arg("yaw"), py::arg("ranges"),
           py::arg("model"), py::arg("merge") = py::none(), py::arg("merged") = py::none(),
-          py::arg("inflation") = py::none(), py::arg("known") = py::none(),
+          py::arg("inflation") = py::none(), py::arg("known") = py::none(), py::arg("unmapped") = py::none(),
           "Integrates one scan with the log-odds rule into log_odds (int16) and map (int8, kept equal to the "
           "model's classes), in place; returns the number of map values changed. The map's changes go into "
           "merged through the MapMerge merge when given (else map is the team map); the team map's changes "
-          "stamp / unstamp the InflationLayer inflation and set known (ever-known mask) when given.")
+          "stamp / unstamp the InflationLayer inflation and set known (ever-known mask) when given. unmapped: "
+          "per-beam flags (bool / uint8); a flagged beam's return is no obstacle of the map (a teammate): the "
+          "cells before it get the miss, its end cell nothing.")
       .def(
           "clear_disc_log_odds",
           [](PyScanIntegrator& self, py::array& log_odds, py::array& map, double x, double y, double radius,

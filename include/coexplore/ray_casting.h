@@ -200,12 +200,15 @@ public:
    * into a disc. Discs farther than range_max are culled once per scan and each remaining disc
    * is tested only against the beams of its angular sector, so the cost is O(bodies + beams hit),
    * not O(bodies) per beam. With @p bodies null this is scan() above exactly.
+   * @param returned_by when given, resized to config.beam_count and set per beam to the index of
+   *        the body whose disc returned it, -1 where the grid did (or nothing): what a robot filter
+   *        needs to keep teammates out of a map (ScanIntegrator::integrateLogOdds' unmapped).
    */
   void scan(double x, double y, double yaw, const LidarConfig& config, std::vector<double>& ranges,
-            const DiscBodies* bodies, int exclude);
+            const DiscBodies* bodies, int exclude, std::vector<int32_t>* returned_by = nullptr);
   /** @brief Same with float ranges. */
   void scan(double x, double y, double yaw, const LidarConfig& config, std::vector<float>& ranges,
-            const DiscBodies* bodies, int exclude);
+            const DiscBodies* bodies, int exclude, std::vector<int32_t>* returned_by = nullptr);
 
   /** @brief True when cell (row, col) is solid; cells outside the grid are not. */
   bool solid(int row, int col) const
@@ -223,7 +226,7 @@ private:
   double castCells(double cx, double cy, double dx, double dy, double max_cells) const;
   template <typename T>
   void scanImpl(double x, double y, double yaw, const LidarConfig& config, std::vector<T>& ranges,
-                const DiscBodies* bodies, int exclude);
+                const DiscBodies* bodies, int exclude, std::vector<int32_t>* returned_by);
   /** Fills limits_ with each beam's nearest disc entry (cells; max_cells without one). */
   void castBodies(double cx, double cy, double yaw, const LidarConfig& config, double max_cells,
                   const DiscBodies& bodies, int exclude);
@@ -246,6 +249,7 @@ private:
   bool have_cache_ = false;
   std::vector<double> cos_offsets_, sin_offsets_;
   std::vector<double> limits_;  ///< per-beam disc entry (cells) of the current scan
+  std::vector<int32_t> limit_bodies_;  ///< per beam: the body of that entry, -1 without one
 };
 
 /** @brief Cosines and sines of a lidar's beam offsets (shared by casting and integration). */

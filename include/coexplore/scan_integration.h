@@ -13,8 +13,9 @@
  *   octomap: every cell keeps a clamped log-odds of occupancy; per scan each cell a beam ended in
  *   gets the hit increment and each other cell a beam crossed the miss increment (once per scan
  *   however many beams touched it, a hit winning over a miss, as octomap's computeUpdate), and
- *   its -1/0/100 value follows from two thresholds. So an obstacle that moved away (a teammate)
- *   is erased by the beams that later pass where it stood.
+ *   its -1/0/100 value follows from two thresholds. So an obstacle that moved away is erased by
+ *   the beams that later pass where it stood. Beams flagged `unmapped` (returned by a teammate:
+ *   the robot filter) map the cells before their range and no hit.
  */
 #ifndef COEXPLORE_SCAN_INTEGRATION_H
 #define COEXPLORE_SCAN_INTEGRATION_H
@@ -134,15 +135,18 @@ public:
    * The beams are traced exactly as by integrate(); the cells they reach are collected first
    * (a reusable mark buffer, cleared again afterwards), then each is updated once.
    * @param changes when given, every cell whose map value changed is appended (with its values)
+   * @param unmapped when given, range_count flags: a beam flagged non-zero is a return that is no
+   *        obstacle of the map (a teammate's disc: the robot filter, docs/mapping.md); the cells it
+   *        leaves before its range get the miss as usual, the cell it ends in gets nothing
    * @return the number of cells whose map value changed
    */
   std::size_t integrateLogOdds(LogOddsGridView log_odds, MutableGridView map, const LogOddsModel& model, double x,
                                double y, double yaw, const double* ranges, std::size_t range_count,
-                               std::vector<CellChange>* changes = nullptr);
+                               std::vector<CellChange>* changes = nullptr, const uint8_t* unmapped = nullptr);
   /** @brief Same with float ranges (sensor_msgs/LaserScan); see kFloatHitTolerance. */
   std::size_t integrateLogOdds(LogOddsGridView log_odds, MutableGridView map, const LogOddsModel& model, double x,
                                double y, double yaw, const float* ranges, std::size_t range_count,
-                               std::vector<CellChange>* changes = nullptr);
+                               std::vector<CellChange>* changes = nullptr, const uint8_t* unmapped = nullptr);
 
   /**
    * @brief The log-odds counterpart of markDiscFree(): the robot stands there, so every cell whose
@@ -162,14 +166,15 @@ private:
   template <typename T>
   std::size_t integrateLogOddsImpl(LogOddsGridView log_odds, MutableGridView map, const LogOddsModel& model, double x,
                                    double y, double yaw, const T* ranges, std::size_t range_count,
-                                   std::vector<CellChange>* changes, double tolerance);
+                                   std::vector<CellChange>* changes, double tolerance, const uint8_t* unmapped);
   /** Calls visit(row, col) for every cell of @p map whose centre lies within @p radius m of (x, y). */
   template <typename Visit>
   void forEachDiscCell(const MutableGridView& map, double x, double y, double radius, Visit&& visit) const;
-  /** Calls free(row, col) for every cell a beam crosses and hit(row, col) for the cell it ends in. */
+  /** Calls free(row, col) for every cell a beam crosses and hit(row, col) for the cell it ends in
+   * (not for beams flagged in @p unmapped, when given). */
   template <typename T, typename Free, typename Hit>
   void traceScan(int height, int width, double x, double y, double yaw, const T* ranges, std::size_t range_count,
-                 double tolerance, Free&& free, Hit&& hit) const;
+                 double tolerance, const uint8_t* unmapped, Free&& free, Hit&& hit) const;
 
   GridGeometry geometry_;
   LidarConfig config_;

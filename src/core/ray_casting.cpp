@@ -107,24 +107,24 @@ void RayCaster::cacheDirections(const LidarConfig& config)
 
 void RayCaster::scan(double x, double y, double yaw, const LidarConfig& config, std::vector<double>& ranges)
 {
-  scanImpl(x, y, yaw, config, ranges, nullptr, -1);
+  scanImpl(x, y, yaw, config, ranges, nullptr, -1, nullptr);
 }
 
 void RayCaster::scan(double x, double y, double yaw, const LidarConfig& config, std::vector<float>& ranges)
 {
-  scanImpl(x, y, yaw, config, ranges, nullptr, -1);
+  scanImpl(x, y, yaw, config, ranges, nullptr, -1, nullptr);
 }
 
 void RayCaster::scan(double x, double y, double yaw, const LidarConfig& config, std::vector<double>& ranges,
-                     const DiscBodies* bodies, int exclude)
+                     const DiscBodies* bodies, int exclude, std::vector<int32_t>* returned_by)
 {
-  scanImpl(x, y, yaw, config, ranges, bodies, exclude);
+  scanImpl(x, y, yaw, config, ranges, bodies, exclude, returned_by);
 }
 
 void RayCaster::scan(double x, double y, double yaw, const LidarConfig& config, std::vector<float>& ranges,
-                     const DiscBodies* bodies, int exclude)
+                     const DiscBodies* bodies, int exclude, std::vector<int32_t>* returned_by)
 {
-  scanImpl(x, y, yaw, config, ranges, bodies, exclude);
+  scanImpl(x, y, yaw, config, ranges, bodies, exclude, returned_by);
 }
 
 void RayCaster::castBodies(double cx, double cy, double yaw, const LidarConfig& config, double max_cells,
@@ -132,6 +132,7 @@ void RayCaster::castBodies(double cx, double cy, double yaw, const LidarConfig& 
 {
   const std::size_t n = static_cast<std::size_t>(config.beam_count);
   limits_.assign(n, max_cells);
+  limit_bodies_.assign(n, -1);
   const double res = geometry_.resolution;
   const double a0 = config.angleMin(), inc = config.angleIncrement();
   const double cyaw = std::cos(yaw), syaw = std::sin(yaw);
@@ -154,7 +155,12 @@ void RayCaster::castBodies(double cx, double cy, double yaw, const LidarConfig& 
         const std::size_t b = static_cast<std::size_t>(k);
         double dx, dy;
         beamDirection(cyaw, syaw, cos_offsets_[b], sin_offsets_[b], dx, dy);
-        limits_[b] = std::min(limits_[b], rayDiscEntry(cx, cy, dx, dy, bx, by, radius));
+        const double entry = rayDiscEntry(cx, cy, dx, dy, bx, by, radius);
+        if (entry < limits_[b])
+        {
+          limits_[b] = entry;
+          limit_bodies_[b] = body;
+        }
       }
     };
     // Beams whose offset lies in the disc's angular sector [bearing - half, bearing + half], with
@@ -182,11 +188,13 @@ void RayCaster::castBodies(double cx, double cy, double yaw, const LidarConfig& 
 
 template <typename T>
 void RayCaster::scanImpl(double x, double y, double yaw, const LidarConfig& config, std::vector<T>& ranges,
-                         const DiscBodies* bodies, int exclude)
+                         const DiscBodies* bodies, int exclude, std::vector<int32_t>* returned_by)
 {
   cacheDirections(config);
   const std::size_t n = static_cast<std::size_t>(config.beam_count);
   ranges.resize(n);
+  if (returned_by)
+    returned_by->assign(n, -1);
   const double res = geometry_.resolution;
   const double cx = geometry_.toCellX(x), cy = geometry_.toCellY(y);
   const double max_cells = config.range_max / res;
@@ -201,6 +209,9 @@ void RayCaster::scanImpl(double x, double y, double yaw, const LidarConfig& conf
     // A disc hit shortens the grid traversal: the grid is cast only up to it.
     const double t = castCells(cx, cy, dx, dy, with_bodies ? limits_[k] : max_cells);
     ranges[k] = t >= max_cells ? static_cast<T>(config.range_max) : hitRange<T>(t, res, config.range_max);
+    // No grid cell before the disc entry: the disc returned the beam.
+    if (returned_by && with_bodies && limits_[k] < max_cells && t >= limits_[k])
+      (*returned_by)[k] = limit_bodies_[k];
   }
 }
 

@@ -48,7 +48,8 @@ void ScanIntegrator::forEachDiscCell(const MutableGridView& map, double x, doubl
 
 template <typename T, typename Free, typename Hit>
 void ScanIntegrator::traceScan(int height, int width, double x, double y, double yaw, const T* ranges,
-                               std::size_t range_count, double tolerance, Free&& free, Hit&& hit) const
+                               std::size_t range_count, double tolerance, const uint8_t* unmapped, Free&& free,
+                               Hit&& hit) const
 {
   if (range_count != cos_offsets_.size())
     throw std::invalid_argument("scan has " + std::to_string(range_count) + " ranges, the lidar has " +
@@ -78,11 +79,13 @@ void ScanIntegrator::traceScan(int height, int width, double x, double y, double
       continue;
     }
     const double end = static_cast<double>(r) / res + tolerance;
+    const bool mapped = unmapped == nullptr || unmapped[k] == 0;
     while (contains(ray.row(), ray.col()))
     {
       if (ray.exit() > end)
       {
-        hit(ray.row(), ray.col());
+        if (mapped)
+          hit(ray.row(), ray.col());
         break;
       }
       free(ray.row(), ray.col());
@@ -105,7 +108,7 @@ std::size_t ScanIntegrator::integrateImpl(MutableGridView map, double x, double 
       changed_cells->push_back(static_cast<uint32_t>(static_cast<std::size_t>(row) * w + static_cast<std::size_t>(col)));
   };
   traceScan(
-      map.height, map.width, x, y, yaw, ranges, range_count, tolerance,
+      map.height, map.width, x, y, yaw, ranges, range_count, tolerance, nullptr,
       [&](int row, int col) {
         int8_t& v = map.at(row, col);
         if (v < 0)
@@ -121,16 +124,20 @@ std::size_t ScanIntegrator::integrateImpl(MutableGridView map, double x, double 
 
 std::size_t ScanIntegrator::integrateLogOdds(LogOddsGridView log_odds, MutableGridView map, const LogOddsModel& model,
                                              double x, double y, double yaw, const double* ranges,
-                                             std::size_t range_count, std::vector<CellChange>* changes)
+                                             std::size_t range_count, std::vector<CellChange>* changes,
+                                             const uint8_t* unmapped)
 {
-  return integrateLogOddsImpl(log_odds, map, model, x, y, yaw, ranges, range_count, changes, kDoubleHitTolerance);
+  return integrateLogOddsImpl(log_odds, map, model, x, y, yaw, ranges, range_count, changes, kDoubleHitTolerance,
+                              unmapped);
 }
 
 std::size_t ScanIntegrator::integrateLogOdds(LogOddsGridView log_odds, MutableGridView map, const LogOddsModel& model,
                                              double x, double y, double yaw, const float* ranges,
-                                             std::size_t range_count, std::vector<CellChange>* changes)
+                                             std::size_t range_count, std::vector<CellChange>* changes,
+                                             const uint8_t* unmapped)
 {
-  return integrateLogOddsImpl(log_odds, map, model, x, y, yaw, ranges, range_count, changes, kFloatHitTolerance);
+  return integrateLogOddsImpl(log_odds, map, model, x, y, yaw, ranges, range_count, changes, kFloatHitTolerance,
+                              unmapped);
 }
 
 namespace
@@ -151,7 +158,8 @@ template <typename T>
 std::size_t ScanIntegrator::integrateLogOddsImpl(LogOddsGridView log_odds, MutableGridView map,
                                                  const LogOddsModel& model, double x, double y, double yaw,
                                                  const T* ranges, std::size_t range_count,
-                                                 std::vector<CellChange>* changes, double tolerance)
+                                                 std::vector<CellChange>* changes, double tolerance,
+                                                 const uint8_t* unmapped)
 {
   checkSameShape(log_odds, map);
   const std::size_t w = static_cast<std::size_t>(map.width);
@@ -161,7 +169,7 @@ std::size_t ScanIntegrator::integrateLogOddsImpl(LogOddsGridView log_odds, Mutab
   touched_.clear();
   // Collect first: a cell crossed by many beams (near the robot) is updated once per scan.
   traceScan(
-      map.height, map.width, x, y, yaw, ranges, range_count, tolerance,
+      map.height, map.width, x, y, yaw, ranges, range_count, tolerance, unmapped,
       [&](int row, int col) {
         const std::size_t i = static_cast<std::size_t>(row) * w + static_cast<std::size_t>(col);
         if (marks_[i] == 0)

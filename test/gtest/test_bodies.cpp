@@ -157,9 +157,16 @@ TEST(Bodies, RayDiscEntryLiesOnTheCircle)
   EXPECT_GT(hits, 200);
 }
 
-/** Brute-force scan: per beam the grid's castBeam and every disc (no culling), nearest wins. */
+/** Brute-force scan: per beam the grid's castBeam and every disc (no culling), nearest wins.
+ * @p source, when given, gets per beam the nearest disc's index and its range (m; range_max
+ * without a disc in range) and the grid's range, for the returned_by check. */
+struct BeamSource
+{
+  int disc = -1;
+  double disc_m = 0.0, grid_m = 0.0;
+};
 std::vector<double> referenceScan(const RayCaster& caster, const DiscBodies& bodies, int exclude, double x, double y,
-                                  double yaw, const LidarConfig& config)
+                                  double yaw, const LidarConfig& config, std::vector<BeamSource>* source = nullptr)
 {
   const GridGeometry& geo = caster.geometry();
   const double res = geo.resolution, max_cells = config.range_max / res;
@@ -167,19 +174,31 @@ std::vector<double> referenceScan(const RayCaster& caster, const DiscBodies& bod
   coexplore::beamOffsets(config, cos_off, sin_off);
   const double cx = geo.toCellX(x), cy = geo.toCellY(y);
   std::vector<double> out(static_cast<std::size_t>(config.beam_count));
+  if (source)
+    source->assign(out.size(), BeamSource{});
   for (std::size_t k = 0; k < out.size(); ++k)
   {
     double dx, dy;
     coexplore::beamDirection(std::cos(yaw), std::sin(yaw), cos_off[k], sin_off[k], dx, dy);
     double t_disc = std::numeric_limits<double>::infinity();
+    int nearest = -1;
     for (std::size_t j = 0; j < bodies.size(); ++j)
       if (static_cast<int>(j) != exclude && bodies.radius(static_cast<int>(j)) > 0)
-        t_disc = std::min(t_disc, coexplore::rayDiscEntry(cx, cy, dx, dy, geo.toCellX(bodies.x(static_cast<int>(j))),
-                                                          geo.toCellY(bodies.y(static_cast<int>(j))),
-                                                          bodies.radius(static_cast<int>(j)) / res));
+      {
+        const double t = coexplore::rayDiscEntry(cx, cy, dx, dy, geo.toCellX(bodies.x(static_cast<int>(j))),
+                                                 geo.toCellY(bodies.y(static_cast<int>(j))),
+                                                 bodies.radius(static_cast<int>(j)) / res);
+        if (t < t_disc)
+        {
+          t_disc = t;
+          nearest = static_cast<int>(j);
+        }
+      }
     const double grid_m = caster.castBeam(x, y, std::atan2(dy, dx), config.range_max);
     const double disc_m = t_disc < max_cells ? t_disc * res : config.range_max;
     out[k] = std::min(grid_m, disc_m);
+    if (source)
+      (*source)[k] = BeamSource{ t_disc < max_cells ? nearest : -1, disc_m, grid_m };
   }
   return out;
 }
@@ -190,7 +209,7 @@ TEST(Bodies, ScanSeesDiscsLikeBruteForce)
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const int h = 120, w = 160;
   const GridGeometry geo{ 0.05, 0.5, -0.25 };
-  int disc_hits = 0;
+  int disc_hits = 0, sourced = 0;
   for (int trial = 0; trial < 12; ++trial)
   {
     std::vector<int8_t> g(static_cast<std::size_t>(h * w), 0);
@@ -221,11 +240,38 @@ TEST(Bodies, ScanSeesDiscsLikeBruteForce)
           y = bodies.y(exclude);
         }
         const double yaw = unit(rng) * 4 * M_PI - 2 * M_PI;
-        std::vector<double> ranges, plain;
+        std::vector<double> ranges, plain, again;
+        std::vector<int32_t> returned_by;
         caster.scan(x, y, yaw, config, ranges, &bodies, exclude);
+        caster.scan(x, y, yaw, config, again, &bodies, exclude, &returned_by);
         caster.scan(x, y, yaw, config, plain);
-        const std::vector<double> expected = referenceScan(caster, bodies, exclude, x, y, yaw, config);
+        std::vector<BeamSource> source;
+        const std::vector<double> expected = referenceScan(caster, bodies, exclude, x, y, yaw, config, &source);
         ASSERT_EQ(ranges.size(), expected.size());
+        ASSERT_EQ(again, ranges);  // asking for the sources changes no range
+        ASSERT_EQ(returned_by.size(), ranges.size());
+        for (std::size_t k = 0; k < ranges.size(); ++k)
+        {
+          const BeamSource& b = source[k];
+          // Away from ties (a disc entry within rounding of the grid's hit), the nearer one returned it.
+          if (b.disc >= 0 && b.disc_m < b.grid_m - 1e-9)
+          {
+            ASSERT_GE(returned_by[k], 0) << "trial " << trial << " beam " << k;
+            ASSERT_NE(returned_by[k], exclude);
+            // that disc, or another one entered at the same distance
+            const int j = returned_by[k];
+            double dx, dy;
+            std::vector<double> co, si;
+            coexplore::beamOffsets(config, co, si);
+            coexplore::beamDirection(std::cos(yaw), std::sin(yaw), co[k], si[k], dx, dy);
+            const double t = coexplore::rayDiscEntry(geo.toCellX(x), geo.toCellY(y), dx, dy, geo.toCellX(bodies.x(j)),
+                                                     geo.toCellY(bodies.y(j)), bodies.radius(j) / geo.resolution);
+            ASSERT_NEAR(t * geo.resolution, b.disc_m, 1e-9) << "trial " << trial << " beam " << k;
+            ++sourced;
+          }
+          else if (b.disc < 0 || b.grid_m < b.disc_m - 1e-9)
+            ASSERT_EQ(returned_by[k], -1) << "trial " << trial << " beam " << k;
+        }
         for (std::size_t k = 0; k < ranges.size(); ++k)
         {
           // castBeam recomputes the beam's direction from its angle: equal to rounding.
@@ -237,6 +283,7 @@ TEST(Bodies, ScanSeesDiscsLikeBruteForce)
       }
   }
   EXPECT_GT(disc_hits, 1000);  // the discs were seen, not only the grid
+  EXPECT_GT(sourced, 1000);    // and named as the beams' sources
 }
 
 TEST(Bodies, EdgeIsAWallForRaysWhenAsked)

@@ -191,6 +191,73 @@ TEST(LogOddsMapping, MatchesTheReferenceOnRandomScanSequences)
   }
 }
 
+TEST(LogOddsMapping, UnmappedBeamsMapFreeSpaceButNoHit)
+{
+  // The robot filter: a flagged beam's cells before its range get the miss, its end cell nothing.
+  // Reference: the monotone traversal of the unflagged beams (hits and crossed cells) and of each
+  // flagged beam alone (its crossed cells only), combined per scan with a hit winning.
+  const GridGeometry geo{ kRes, 0.0, 0.0 };
+  int dropped_hits = 0;
+  for (int seed = 0; seed < 10; ++seed)
+  {
+    std::mt19937 rng(static_cast<unsigned>(100 + seed));
+    std::uniform_real_distribution<double> ux(0.0, kW * kRes), uy(0.0, kH * kRes), uyaw(-M_PI, M_PI), u(0.0, 1.0);
+    const LogOddsModel m;
+    ScanIntegrator fast(geo, lidar()), monotone(geo, lidar());
+    RobotMap robot;
+    std::vector<int> ref(static_cast<std::size_t>(kH * kW), 0);
+    for (int scan = 0; scan < 40; ++scan)
+    {
+      const double x = ux(rng), y = uy(rng), yaw = uyaw(rng);
+      const std::vector<double> ranges = randomRanges(rng, lidar());
+      std::vector<uint8_t> flags(ranges.size());
+      std::vector<double> kept = ranges, filtered = ranges;
+      for (std::size_t k = 0; k < ranges.size(); ++k)
+      {
+        flags[k] = u(rng) < 0.3 ? 1 : 0;
+        (flags[k] ? kept : filtered)[k] = std::numeric_limits<double>::quiet_NaN();
+        dropped_hits += flags[k] && ranges[k] >= 0.03 && ranges[k] < 1.5 ? 1 : 0;
+      }
+      const std::vector<int8_t> before = robot.map;
+      std::vector<CellChange> changes;
+      fast.integrateLogOdds(robot.lo(), robot.view(), m, x, y, yaw, ranges.data(), ranges.size(), &changes,
+                            flags.data());
+      std::vector<int8_t> hits(static_cast<std::size_t>(kH * kW), -1);
+      std::vector<bool> crossed(hits.size(), false);
+      monotone.integrate(MutableGridView{ hits.data(), kH, kW }, x, y, yaw, kept.data(), kept.size());
+      // each flagged beam alone (another one's hit would hide the cells it crosses)
+      for (std::size_t k = 0; k < ranges.size(); ++k)
+      {
+        if (!flags[k])
+          continue;
+        std::vector<double> one(ranges.size(), std::numeric_limits<double>::quiet_NaN());
+        one[k] = filtered[k];
+        std::vector<int8_t> beam(hits.size(), -1);
+        monotone.integrate(MutableGridView{ beam.data(), kH, kW }, x, y, yaw, one.data(), one.size());
+        for (std::size_t i = 0; i < beam.size(); ++i)
+          crossed[i] = crossed[i] || beam[i] == 0;
+      }
+      for (std::size_t i = 0; i < ref.size(); ++i)
+      {
+        int delta = 0;
+        if (hits[i] == 100)
+          delta = m.hit;
+        else if (hits[i] == 0 || crossed[i])
+          delta = m.miss;
+        if (delta != 0)
+          ref[i] = std::min(m.max, std::max(m.min, ref[i] + delta));
+      }
+      expectChanges(before, robot.map, changes);
+      for (std::size_t i = 0; i < ref.size(); ++i)
+      {
+        ASSERT_EQ(robot.log_odds[i], ref[i]) << "seed " << seed << " scan " << scan << " cell " << i;
+        ASSERT_EQ(robot.map[i], referenceClass(m, ref[i]));
+      }
+    }
+  }
+  EXPECT_GT(dropped_hits, 1000);
+}
+
 TEST(LogOddsMapping, FloatRangesMatchTheMonotoneTraversal)
 {
   const GridGeometry geo{ kRes, 0.0, 0.0 };

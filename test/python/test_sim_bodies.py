@@ -212,10 +212,29 @@ def test_teammates_appear_in_each_others_lidar_in_stage_only(fidelity):
 
 
 def test_a_teammate_seen_is_mapped_then_cleared_once_it_has_gone():
-    sim, _ = _two_robots("stage", 1.0, scan_integration="every_scan")
+    # without the robot filter (filter_teammates false) a teammate is mapped like any obstacle
+    sim, _ = _two_robots("stage", 1.0, scan_integration="every_scan", filter_teammates=False)
     cell = sim.frame.cell(2.0 - RADIUS + 0.01, 1.5)    # where robot 0's beam hits robot 1
     sim.step(0.5)
     assert sim.robot_map(0)[cell] == 100
     sim.set_cmd_vel(1, (0.0, 0.4, 0.0))                 # robot 1 drives out of the beam
     sim.step(3.0)
     assert sim.robot_map(0)[cell] == 0                  # the log-odds map cleared it
+
+
+def test_the_robot_filter_keeps_live_teammates_out_of_the_maps_but_not_the_dead():
+    sim, _ = _two_robots("stage", 1.0, scan_integration="every_scan")
+    hit = sim.frame.cell(2.0 - RADIUS + 0.01, 1.5)     # where robot 0's beam hits robot 1
+    before = sim.frame.cell(2.0 - RADIUS - 0.04, 1.5)  # on that beam, just before the disc
+    behind = sim.frame.cell(2.5, 1.5)                   # in robot 1's shadow
+    centre = FAST["lidar_beams"] // 2
+    sim.step(0.5)
+    assert sim.scan(0)[centre] == pytest.approx(1.0 - RADIUS, abs=1e-9)   # the lidar sees it
+    assert sim.robots[0].last_unmapped[centre]
+    own = sim.robot_map(0)
+    assert own[hit] == -1 and own[before] == 0 and own[behind] == -1  # free up to it, no hit
+    assert not (sim.merged_map == 100)[25:35, 34:44].any()          # nowhere near robot 1
+    sim.kill(1)                                 # a dead robot is mapped, as a wall would be
+    sim.step(0.5)
+    assert sim.robot_map(0)[hit] == 100
+    assert not sim.robots[0].last_unmapped[centre]

@@ -147,7 +147,9 @@ def _disc_cells(x, y, radius, shape):
 def test_a_teammate_that_stood_in_view_and_left_is_erased(lidar):
     grid = room(60, 100)                                   # 3 x 5 m
     world = make_world(grid, starts=[(0.5, 1.5, 0.0), (2.5, 1.5, 0.0)])
-    sim = Simulator(world, world.starts, SimParams(fidelity="stage",
+    # the log-odds clearing of a teammate that was mapped: without the robot filter, which
+    # keeps live teammates out of the maps altogether (test_sim_bodies)
+    sim = Simulator(world, world.starts, SimParams(fidelity="stage", filter_teammates=False,
                                                    scan_integration="every_scan"))
     if lidar == "injected":     # scans cast against a grid with the teammates painted in
         sim.caster = _TeammatesInLidar(sim, grid)
@@ -181,8 +183,9 @@ def test_an_obstacle_that_went_away_is_cleared(map_mode):
     grid = room(60, 100)
     world = make_world(grid, starts=[(0.5, 1.5, 0.0), (4.5, 1.5, math.pi)])
     sim = Simulator(world, world.starts, SimParams(fidelity="stage", map_mode=map_mode,
+                                                   filter_teammates=False,
                                                    scan_integration="every_scan"))
-    sim.caster = _TeammatesInLidar(sim, grid)
+    sim.caster = _TeammatesInLidar(sim, grid)   # (the robot filter would ask the real caster)
     box = np.zeros(grid.shape, bool)
     box[25:35, 45:52] = True
     sim.caster.extra = box
@@ -204,7 +207,9 @@ def test_in_shared_mode_a_robot_clears_its_own_footprint_from_the_team_map():
     # integrates) overrides robot 0's hits on it, so teammates do not persist where they stand.
     grid = room(60, 100)
     world = make_world(grid, starts=[(0.5, 1.5, 0.0), (2.5, 1.5, 0.0)])
+    # (without the robot filter, which keeps teammates out of every map mode's maps)
     sim = Simulator(world, world.starts, SimParams(fidelity="stage", map_mode="shared",
+                                                   filter_teammates=False,
                                                    scan_integration="every_scan"))
     sim.caster = _TeammatesInLidar(sim, grid)
     for _ in range(20):

@@ -197,15 +197,15 @@ def test_junction_four_robots_cross():
 
 @pytest.mark.parametrize("known_map", [True, False])
 def test_meetings_with_robots_in_each_others_maps(known_map):
-    """With robots visible to each other's lidar, teammates get into the (log-odds) maps: planning
-    masks them out where they stand and the maps clear where they stood, so the corridor swap and
-    (on a mapped junction) the crossing still end with everybody at its goal. (On an unmapped
-    junction a robot's first scan maps the robot opposite on its own goal, that robot then stands
-    between them and hides the mark, and the goal is ABORTED after stuck_timeout: docs/navigation.md,
-    known limits.)"""
+    """Without the robot filter (filter_teammates false) teammates get into the (log-odds) maps:
+    planning masks them out where they stand and the maps clear where they stood, so the corridor
+    swap and (on a mapped junction) the crossing still end with everybody at its goal. (On an
+    unmapped junction a robot's first scan maps the robot opposite on its own goal, that robot then
+    stands between them and hides the mark, and the goal is ABORTED after stuck_timeout: what the
+    filter is for, see test_unmapped_junction_four_robots_cross_with_the_robot_filter.)"""
     y = 0.6
-    run = Run(corridor_world(), [(0.7, y, 0.0), (7.5, y, math.pi)], known_map=known_map)
-    run.sim.robots_visible = True
+    params = _params(filter_teammates=False)
+    run = Run(corridor_world(), [(0.7, y, 0.0), (7.5, y, math.pi)], params, known_map=known_map)
     run.sim.send_goal(0, 7.5, y)
     run.sim.send_goal(1, 0.7, y)
     run.until_done(60.0)
@@ -215,14 +215,33 @@ def test_meetings_with_robots_in_each_others_maps(known_map):
     grid, c = junction_world()
     ends = [(0.5, c, 0.0), (2 * c - 0.5, c, math.pi), (c, 0.5, math.pi / 2),
             (c, 2 * c - 0.5, -math.pi / 2)]
-    run = Run(grid, ends, known_map=known_map)
-    run.sim.robots_visible = True
+    run = Run(grid, ends, params, known_map=known_map)
     for i, j in enumerate([1, 0, 3, 2]):
         run.sim.send_goal(i, ends[j][0], ends[j][1])
     run.until_done(90.0)
     assert run.status() == [GoalStatus.SUCCEEDED] * 4
     # The teammates were mapped on the way (the test means something) ...
     assert any(r.navigator.teammate_replans for r in run.sim.robots)
+
+
+@pytest.mark.parametrize("filter_teammates", [False, True])
+def test_unmapped_junction_four_robots_cross_with_the_robot_filter(filter_teammates):
+    """The crossing on an unmapped junction: with teammates mapped, each robot's first scan maps
+    the robot opposite on its own goal and the marks, hidden by the robots in between, stay: the
+    goals are ABORTED. With the robot filter nobody is ever mapped and all four arrive."""
+    grid, c = junction_world()
+    ends = [(0.5, c, 0.0), (2 * c - 0.5, c, math.pi), (c, 0.5, math.pi / 2),
+            (c, 2 * c - 0.5, -math.pi / 2)]
+    run = Run(grid, ends, _params(filter_teammates=filter_teammates), known_map=False)
+    for i, j in enumerate([1, 0, 3, 2]):
+        run.sim.send_goal(i, ends[j][0], ends[j][1])
+    t = run.until_done(90.0)
+    reasons = [r.navigator.abort_reason for r in run.sim.robots]
+    if filter_teammates:
+        assert run.status() == [GoalStatus.SUCCEEDED] * 4, (t, reasons)
+        assert any(r.navigator.teammate_replans for r in run.sim.robots)   # they did meet
+    else:
+        assert GoalStatus.ABORTED in run.status(), (t, reasons)
 
 
 def test_detour_around_a_teammate_in_open_space_and_cleared_when_it_leaves():

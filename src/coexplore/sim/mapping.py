@@ -10,7 +10,9 @@ scan. Two update rules, chosen by ``SimParams.fidelity``:
 ``ideal`` (v1, bit for bit): monotone updates, unknown -> free -> occupied. The team map is
 ``numpy.maximum`` of the robot maps, raised cell by cell; the inflation layer only ever stamps.
 
-``stage``: probabilistic mapping as gmapping / slam_toolbox / octomap. Every robot map keeps an
+``stage``: probabilistic mapping as gmapping / slam_toolbox / octomap (with the robot filter,
+``filter_teammates``: beams a live teammate returned are flagged ``unmapped`` by the simulator and
+map free space up to it, no hit, so teammates never enter the maps). Every robot map keeps an
 int16 log-odds per cell (fixed point, ``_core.LOG_ODDS_SCALE`` units); each integrated scan adds
 ``map_log_odds_hit`` to every cell a beam ended in and ``map_log_odds_miss`` to every other cell a
 beam crossed (once per scan per cell, a hit winning), clamped to [``map_log_odds_min``,
@@ -107,12 +109,15 @@ class TeamMap:
             raise ValueError("map_mode 'shared' keeps no per-robot maps; use map_mode=per_robot")
         return grid
 
-    def integrate(self, index: int, gx: float, gy: float, gyaw: float, ranges: np.ndarray) -> int:
+    def integrate(self, index: int, gx: float, gy: float, gyaw: float, ranges: np.ndarray,
+                  unmapped: Optional[np.ndarray] = None) -> int:
         """Integrates robot ``index``'s scan taken at grid-frame pose (gx, gy, gyaw) and marks its
-        footprint free. Returns the number of cells that changed in the robot's (or team) map."""
+        footprint free. Returns the number of cells that changed in the robot's (or team) map.
+        ``unmapped`` (``stage`` only; bool per beam, or None): beams whose return is no obstacle of
+        the map (a teammate, the robot filter) map free space up to it and no hit."""
         radius = self.params.robot_radius
         if self.log_odds:
-            changed = self._integrate_log_odds(index, gx, gy, gyaw, ranges, radius)
+            changed = self._integrate_log_odds(index, gx, gy, gyaw, ranges, radius, unmapped)
         elif self.per_robot:
             own = self.robot_maps[index]
             changed = self.integrator.integrate(own, gx, gy, gyaw, ranges, self.merged, self.inflation)
@@ -127,10 +132,12 @@ class TeamMap:
         return changed
 
     def _integrate_log_odds(self, index: int, gx: float, gy: float, gyaw: float,
-                            ranges: np.ndarray, radius: float) -> int:
+                            ranges: np.ndarray, radius: float,
+                            unmapped: Optional[np.ndarray] = None) -> int:
         lo, own, targets = self._log_odds_targets[index]
         integ, model = self.integrator, self.model
-        changed = integ.integrate_log_odds(lo, own, gx, gy, gyaw, ranges, model, *targets)
+        changed = integ.integrate_log_odds(lo, own, gx, gy, gyaw, ranges, model, *targets,
+                                           unmapped=unmapped)
         changed += integ.clear_disc_log_odds(lo, own, gx, gy, radius, model, *targets)
         return changed
 

@@ -129,6 +129,11 @@ class SimParams:
     map_free_threshold: float = -0.1
     #: ... occupied (100) at or above this one (> 0), unknown (-1) in between.
     map_occupied_threshold: float = 0.1
+    #: The robot filter (fidelity ``stage``): a beam returned by a live teammate's disc is mapped
+    #: free up to the teammate and leaves no hit, so teammates never enter the maps (navigation
+    #: sees them live, coexplore.sim.traffic) and cannot leave stale obstacles behind; a dead
+    #: robot is mapped like a wall. False: teammates are mapped as obstacles (engine 6174ab7).
+    filter_teammates: bool = True
     # -- navigation (move_base stand-in) ---------------------------------------------------------
     goal_tolerance: float = 0.3
     goal_yaw_tolerance: float = 0.5    #: at the goal the robot turns to face it within this (rad)
@@ -281,7 +286,7 @@ class SimParams:
             raise ValueError(f"parameter drop_after must be an integer in 0..{MAX_DROP_AFTER} (0: "
                              f"never), got {self.drop_after!r}")
         for name in ("integrate_when_blocked", "integrate_at_goal", "progress_across_goals",
-                     "footprint_reachability"):
+                     "footprint_reachability", "filter_teammates"):
             if not isinstance(getattr(self, name), bool):
                 raise ValueError(f"parameter {name} must be true or false, got "
                                  f"{getattr(self, name)!r}")

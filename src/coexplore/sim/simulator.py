@@ -13,8 +13,10 @@ a spatial hash). Robots move one after the other in index order within a step, a
 slide candidate) that would make the robot's disc overlap another robot's, live or dead, is
 blocked exactly as one into a wall: so no two discs ever overlap. A killed robot stays where it
 died, as an obstacle. Each lidar scan intersects the other robots' discs exactly (besides the
-grid), so teammates appear in each other's scans and maps. Under ``ideal`` (v1) robots pass
-through each other and are invisible to each other's lidar.
+grid), so teammates appear in each other's scans. The robot filter (``filter_teammates``, on by
+default) keeps them out of the maps: a beam a live teammate returned is integrated as free space up
+to it with no hit (docs/mapping.md); a dead robot is mapped like a wall. Under ``ideal`` (v1)
+robots pass through each other and are invisible to each other's lidar.
 
 Proximity statistics (both profiles, see :attr:`Simulator.stats`): after every step, each live
 robot counts as *near* when another live robot's centre is within ``PROXIMITY_DISTANCE`` (1 m);
@@ -74,6 +76,8 @@ class Robot:
     distance: float = 0.0      #: cumulative path length (m)
     cmd_vel: Optional[Tuple[float, float, float]] = None   #: body-frame override
     last_scan: Optional[np.ndarray] = None
+    #: per beam of last_scan: returned by a live teammate's disc (stage's robot filter), or None
+    last_unmapped: Optional[np.ndarray] = None
     last_scan_time: float = -math.inf
     scans_integrated: int = 0
     integrated_pose: Optional[Pose] = None
@@ -107,6 +111,8 @@ class Simulator:
         #: Robots are bodies (block each other, appear in each other's lidar).
         self.solid_robots = p.fidelity == "stage"
         self.robots_visible = self.solid_robots   #: other robots appear in the lidar
+        #: ... but their returns are kept out of the maps (``filter_teammates``, docs/mapping.md)
+        self.filter_teammates = self.robots_visible and p.filter_teammates
         self.caster = _core.RayCaster(grid, res, 0.0, 0.0, p.lidar_beams, p.lidar_fov,
                                       p.lidar_range_min, p.lidar_range_max,
                                       edge_is_wall=True)
@@ -293,20 +299,37 @@ class Simulator:
         robot.last_scan = ranges
         robot.last_scan_time = self.time
         if due:
-            self.team_map.integrate(robot.index, robot.x, robot.y, robot.yaw, ranges)
+            self.team_map.integrate(robot.index, robot.x, robot.y, robot.yaw, ranges,
+                                    robot.last_unmapped)
             robot.integrated_pose = (robot.x, robot.y, robot.yaw)
             robot.scans_integrated += 1
             robot.integrate_next = False
 
     def _cast(self, robot: Robot) -> np.ndarray:
-        """A scan from ``robot``'s pose: the grid, and under ``stage`` the other robots' discs."""
-        if self.robots_visible:
+        """A scan from ``robot``'s pose: the grid, and under ``stage`` the other robots' discs.
+        With the robot filter, ``robot.last_unmapped`` flags the beams live teammates returned."""
+        if self.filter_teammates:
+            ranges, sources = self.caster.scan_with_sources(robot.x, robot.y, robot.yaw,
+                                                            self.bodies, robot.index)
+            robot.last_unmapped = self._live_returns(sources)
+        elif self.robots_visible:
             ranges = self.caster.scan(robot.x, robot.y, robot.yaw, self.bodies, robot.index)
         else:
             ranges = self.caster.scan(robot.x, robot.y, robot.yaw)
         if self.params.range_noise > 0:
             ranges = self._add_noise(robot, ranges)
         return ranges
+
+    def _live_returns(self, sources: np.ndarray) -> Optional[np.ndarray]:
+        """Per beam: returned by a live robot's disc (a dead robot stays in the maps, as a wall
+        would: it no longer broadcasts a pose to filter by). None when no robot returned a beam."""
+        hit = sources >= 0
+        if not hit.any():
+            return None
+        if all(r.alive for r in self.robots):
+            return hit
+        alive = np.array([r.alive for r in self.robots], dtype=bool)
+        return hit & alive[np.where(hit, sources, 0)]
 
     def _add_noise(self, robot: Robot, ranges: np.ndarray) -> np.ndarray:
         """Gaussian range noise on hits, keyed by (noise_seed, robot, scan index). A noisy hit
