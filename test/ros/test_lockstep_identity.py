@@ -2,8 +2,11 @@
 """rostest: a headless lockstep ``sim.launch`` run makes exactly the decisions of the in-process
 engine (``coexplore.sim.Episode``, i.e. ``coexplore run``) for the same world, strategy, robots
 and seed: the same goals (robot, tick, position) in the same order, the same T_complete, and
-the same coverage times, final coverage, distances and 5 s series. Two configurations: open with
-3 robots (coexplore) and office with 2 robots (co122, seed 1)."""
+the same coverage times, final coverage, distances and 5 s series. Three configurations, all
+under fidelity stage (the default): open with 3 robots (coexplore), office with 2 robots (co122,
+seed 1), and open with 3 robots under nearest, which drives them as a pack: they meet (robot
+blocks, time within 1 m of a teammate, yields, the robot filter at work), asserted so that the
+case cannot silently stop testing meetings."""
 import math
 import os
 import sys
@@ -20,7 +23,7 @@ from coexplore.sim.engine import Episode  # noqa: E402
 from coexplore.sim.simulator import Simulator  # noqa: E402
 
 MAX_TIME = 900.0
-CASES = [("open", 3, "coexplore", 0), ("office", 2, "co122", 1)]
+CASES = [("open", 3, "coexplore", 0), ("office", 2, "co122", 1), ("open", 3, "nearest", 0)]
 
 
 def engine_run(world, robots, strategy, seed, results_dir):
@@ -53,13 +56,17 @@ class LockstepIdentityTest(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node("test_lockstep_identity")
 
-    def check(self, world, robots, strategy, seed):
+    def check(self, world, robots, strategy, seed, meet=False):
         launch = run_sim_launch(f"identity_{world}", timeout=180, world=world, robots=robots,
                                 strategy=strategy, seed=seed, max_time=MAX_TIME)
         self.assertEqual(launch.returncode, 0, launch.log_tail())
         ros = launch.summary()
         eng, eng_series, eng_goals = engine_run(world, robots, strategy, seed, launch.results_dir)
         self.assertTrue(eng["completed"] and ros["completed"], (eng, ros))
+        self.assertEqual(eng["params"]["fidelity"], "stage")
+        if meet:     # the robots demonstrably meet (and the ROS run agrees below)
+            self.assertGreater(eng["robot_blocks"], 0, eng)
+            self.assertGreater(eng["proximity_fraction"], 0.1, eng)
         self.assertEqual(ros["t_complete"], eng["t_complete"])
         ros_goals, eng_goals = by_tick(launch.goals()), by_tick(eng_goals)
         self.assertEqual(len(ros_goals), len(eng_goals))
@@ -84,6 +91,9 @@ class LockstepIdentityTest(unittest.TestCase):
 
     def test_office_two_robots_co122(self):
         self.check(*CASES[1])
+
+    def test_open_three_robots_nearest_meeting(self):
+        self.check(*CASES[2], meet=True)
 
 
 if __name__ == "__main__":
