@@ -78,6 +78,9 @@ ALLOCATOR_KEYS = SHARED_RULES
 FRONTIER_KEYS = ("min_frontier_size", "distance_downsample")
 #: How long (wall s) after exploration_done to wait for the assignment of the deciding tick.
 DONE_GRACE = 2.0
+#: Wall seconds a done claim waits for the merge of its tick's robot maps before it is checked
+#: against the data (the newest merge there is, then).
+DONE_MAPS_GRACE = 10.0
 #: A robot without ground truth for this long (wall s) is not waited for at the end (killed).
 QUIET = 0.5
 #: At most this long (wall s) the end waits for the robots' poses up to the end time.
@@ -480,6 +483,11 @@ class RecorderNode:
                 break
         if stamp is None and wall - self.done_wall > DONE_GRACE:
             stamp = self.frontiers.stamps[-1] if self.frontiers.stamps else ns(self.sim_clock.now())
+        if stamp is not None and wall - self.done_wall <= DONE_MAPS_GRACE and \
+                (not self.coverage.stamps or self.coverage.stamps[-1] < stamp):
+            # The merge of the done tick's robot maps is not in yet: checking the claim against an
+            # older merge would find the frontiers that tick's scans closed (a loaded machine).
+            return None
         if stamp is not None:
             problem = self.done_contradicted(stamp)
             if problem is not None:
