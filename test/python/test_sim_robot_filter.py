@@ -105,3 +105,26 @@ def test_teammates_never_enter_any_map_in_random_meetings(map_mode):
         filtered += sum(int(np.count_nonzero(r.last_unmapped)) for r in sim.robots
                         if r.last_unmapped is not None)
     assert filtered > 100          # they did see each other
+
+
+#: The stage paper sweep's parameters (bench/paper.yaml).
+PAPER = dict(fidelity="stage", max_time=1200.0, range_noise=0.01, start_jitter=0.3,
+             start_yaw_jitter=0.5)
+
+
+@pytest.mark.parametrize("filter_teammates", [False, True])
+def test_paper_runs_that_stale_marks_spoiled(filter_teammates):
+    """Two runs of the stage paper sweep (engine 6174ab7, without the filter): open with 5 robots,
+    where a robot boxed in at the start by its neighbours' marks never moved, and the office run
+    that ended "completed" at 90.7 % with two rooms behind a doorway shut by a teammate's mark."""
+    from coexplore.sim.engine import Episode
+    open_run = Episode("open", "coexplore", 5, 3, filter_teammates=filter_teammates,
+                       **PAPER).run().summary()
+    office = Episode("office", "co122_repo", 5, 13, filter_teammates=filter_teammates,
+                     **PAPER).run().summary()
+    if filter_teammates:
+        assert min(open_run["distance_per_robot"]) > 5.0, open_run["distance_per_robot"]
+        assert office["outcome"] == "completed" and office["final_coverage"] > 0.999, office
+    else:   # what the sweep recorded
+        assert min(open_run["distance_per_robot"]) < 1.0, open_run["distance_per_robot"]
+        assert office["outcome"] == "completed" and office["final_coverage"] < 0.91, office
