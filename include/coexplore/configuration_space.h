@@ -85,7 +85,9 @@ public:
    * stepping kViewRayStep cells) whose continuation on the other side of the target runs through
    * known free cells into an unknown one (not into a wall); the first reachable cell such a ray
    * meets across known free cells of @p grid (inscribed ones included: the lidar sees past
-   * them), nearest first, rays in angle order breaking ties. The target itself when reachable
+   * them), nearest first, rays in angle order breaking ties, and from whose centre the same
+   * holds along the exact line through the target's centre (a ray that only grazes a cell does
+   * not make it a viewpoint: the robot stands at centres). The target itself when reachable
    * (a robot standing on a frontier cell sees its unknown neighbour).
    * @param view_distance cells (both for the ray and for its continuation)
    * @return false when there is none within @p view_distance
@@ -98,6 +100,13 @@ public:
 private:
   void applyLevels(const GridView& grid, const uint8_t* levels, double radius);
   void prepareRays(double view_distance);
+  /** True when the line from the centre of @p from through the centre of @p target crosses
+   * known free cells only (exact traversal, as the lidar's beams) and, beyond the target, meets
+   * an unknown cell before a wall within @p view_distance. */
+  bool seesPast(const GridView& grid, const Cell& from, const Cell& target, double view_distance) const;
+  /** seesPast() from @p from and from each of its reachable 8-neighbours (a robot stops within
+   * about a cell of its goal). */
+  bool seesPastAround(const GridView& grid, const Cell& from, const Cell& target, double view_distance) const;
   /** True when ray @p j's continuation beyond @p target meets an unknown cell before a wall. */
   bool usefulRay(const GridView& grid, const Cell& target, std::size_t j, int steps) const;
 

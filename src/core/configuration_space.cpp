@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +16,41 @@ constexpr double kTwoPi = 6.283185307179586;
 constexpr int kDr[8] = { -1, 1, 0, 0, -1, -1, 1, 1 };
 constexpr int kDc[8] = { 0, 0, -1, 1, -1, 1, -1, 1 };
 constexpr std::size_t kMaxRays = 4096;
+
+/** Visits the cells a segment from (r0, c0) along the unit direction (dr, dc) crosses, for
+ * @p length cells, by exact traversal (Amanatides & Woo, as the lidar's ray caster), until
+ * @p visit returns false. */
+template <class Visit>
+void traverseCells(double r0, double c0, double dr, double dc, double length, Visit&& visit)
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  int r = static_cast<int>(std::floor(r0)), c = static_cast<int>(std::floor(c0));
+  const int sr = dr > 0.0 ? 1 : -1, sc = dc > 0.0 ? 1 : -1;
+  const double step_r = dr != 0.0 ? 1.0 / std::abs(dr) : inf;
+  const double step_c = dc != 0.0 ? 1.0 / std::abs(dc) : inf;
+  double next_r = dr != 0.0 ? (sr > 0 ? r + 1 - r0 : r0 - r) * step_r : inf;
+  double next_c = dc != 0.0 ? (sc > 0 ? c + 1 - c0 : c0 - c) * step_c : inf;
+  if (!visit(r, c))
+    return;
+  while (true)
+  {
+    double t;
+    if (next_r < next_c)
+    {
+      t = next_r;
+      r += sr;
+      next_r += step_r;
+    }
+    else
+    {
+      t = next_c;
+      c += sc;
+      next_c += step_c;
+    }
+    if (t > length || !visit(r, c))
+      return;
+  }
+}
 }  // namespace
 
 ConfigurationSpace::ConfigurationSpace(int occupied_threshold) : occupied_threshold_(occupied_threshold)
@@ -173,6 +209,49 @@ bool ConfigurationSpace::usefulRay(const GridView& grid, const Cell& target, std
   return false;
 }
 
+bool ConfigurationSpace::seesPast(const GridView& grid, const Cell& from, const Cell& target,
+                                  double view_distance) const
+{
+  const double r0 = from.row + 0.5, c0 = from.col + 0.5;
+  const double dr = target.row - from.row, dc = target.col - from.col;
+  const double to_target = std::hypot(dr, dc);
+  if (to_target == 0.0)
+    return true;
+  bool passed = false, seen = false;
+  traverseCells(r0, c0, dr / to_target, dc / to_target, to_target + view_distance, [&](int r, int c) {
+    if (r == from.row && c == from.col)
+      return true;
+    if (r == target.row && c == target.col)
+    {
+      passed = true;
+      return true;
+    }
+    if (!grid.contains(r, c))
+      return false;
+    const int8_t v = grid.at(r, c);
+    if (isFree(v, occupied_threshold_))
+      return true;
+    seen = passed && isUnknown(v);  // before the target: blocked; after it: unknown is the point
+    return false;
+  });
+  return seen;
+}
+
+bool ConfigurationSpace::seesPastAround(const GridView& grid, const Cell& from, const Cell& target,
+                                        double view_distance) const
+{
+  if (!seesPast(grid, from, target, view_distance))
+    return false;
+  for (int k = 0; k < 8; ++k)
+  {
+    const Cell next{ from.row + kDr[k], from.col + kDc[k] };
+    if (grid.contains(next) && reachableCell(next.row, next.col) && !(next == target) &&
+        !seesPast(grid, next, target, view_distance))
+      return false;
+  }
+  return true;
+}
+
 bool ConfigurationSpace::viewpoint(const GridView& grid, const Cell& target, double view_distance, Cell& out)
 {
   if (state_.empty() || grid.height != height_ || grid.width != width_)
@@ -212,13 +291,18 @@ bool ConfigurationSpace::viewpoint(const GridView& grid, const Cell& target, dou
       }
       if (reachableCell(rr, cc))
       {
-        if (usefulRay(grid, target, j, steps))
+        if (!usefulRay(grid, target, j, steps))
+        {
+          ray_alive_[j] = 0;
+          --alive;
+        }
+        else if (seesPastAround(grid, Cell{ rr, cc }, target, view_distance))
         {
           out = Cell{ rr, cc };
           return true;
         }
-        ray_alive_[j] = 0;
-        --alive;
+        // else the ray only grazes the cell: a robot at its centre would not see the target;
+        // the ray goes on to the next reachable cell.
       }
     }
   }

@@ -69,6 +69,9 @@ Robot = Hashable
 #: Newly known area (m²) that counts as a coverage gain for ``gain_timeout`` (a 0.05 m map: 400
 #: cells), so sensor noise at the edge of the known area does not keep a stuck team going.
 MIN_GAIN_M2 = 1.0
+#: Step 7's push (``arrival_tolerance``): the robot is sent this far (m) short of the point it
+#: stopped short of, and not pushed again once it is within twice this of it.
+ARRIVAL_MARGIN_M = 0.01
 
 
 class GoalOutcome(str, enum.Enum):
@@ -139,6 +142,10 @@ class PlannerRules:
     progress_across_goals: bool = True  #: the progress watch survives reassignments (v1: False)
     drop_after: int = 3                 #: blacklistings of a place that drop it for good (0: never)
     gain_timeout: float = 300.0         #: s without coverage gain: give up (<= 0: off)
+    #: m: the navigation's goal tolerance (move_base's xy_goal_tolerance). A robot that reached
+    #: its goal but is assigned the same frontier again is sent on to the goal's point (step 7);
+    #: 0: off (v1, and the engine without footprint_reachability).
+    arrival_tolerance: float = 0.0
     #: Declare done on "no open frontier" only after some tick had frontiers (a ROS allocator
     #: may get frontier data before any map exists); the engine's first tick already sees the
     #: start scans, so it ends on no frontier at all.
@@ -172,6 +179,9 @@ class FrontierSet:
     distances: np.ndarray
     rows: Mapping[Robot, int]
     known_area: Optional[float] = None
+    #: (M, 2) m: the point each goal looks at (a viewpoint's frontier cell); ``None``: the goals
+    #: themselves (v1: the goal is the frontier cell).
+    targets: Optional[np.ndarray] = None
 
     @property
     def n_frontiers(self) -> int:
@@ -307,7 +317,9 @@ class TeamPlanner:
                 continue  # reaches no frontier now: keeps its goal (navigation aborts if hopeless)
             column = int(open_columns[goal])
             indices[robots.index(robot)] = column
-            self._send_if_moved(robot, frontiers.goals[column], observations[robot].plan_xy)
+            facing = None if frontiers.targets is None else frontiers.targets[column]
+            self._send_if_moved(robot, frontiers.goals[column], observations[robot].plan_xy,
+                                facing)
         return decision()
 
     def poll(self, robots: Sequence[Robot], frontiers: FrontierSet, now: float) -> bool:
@@ -394,14 +406,27 @@ class TeamPlanner:
                 self._replan = True
 
     def _send_if_moved(self, robot: Robot, goal_xy: np.ndarray,
-                       robot_xy: Optional[np.ndarray]) -> None:
-        """Step 7: send ``goal_xy`` unless the robot pursues a goal within the tolerance."""
+                       robot_xy: Optional[np.ndarray], facing: Optional[np.ndarray] = None) -> None:
+        """Step 7: send ``goal_xy`` unless the robot pursues a goal within the tolerance (a
+        reached one may be pushed, :meth:`_push`). The goal's yaw faces ``facing`` (the frontier
+        cell a viewpoint looks at) when that is not the goal itself, else the goal from the
+        robot."""
         state = self._robots[robot]
+        if facing is not None and float(np.hypot(*(facing - goal_xy))) > 1e-6:
+            yaw = math.atan2(facing[1] - goal_xy[1], facing[0] - goal_xy[0])
+        else:
+            yaw = 0.0 if robot_xy is None else math.atan2(goal_xy[1] - robot_xy[1],
+                                                          goal_xy[0] - robot_xy[0])
         if state.goal is not None and \
                 float(np.hypot(*(goal_xy - state.goal.xy))) <= self.rules.goal_change_tolerance:
-            return
-        yaw = 0.0 if robot_xy is None else math.atan2(goal_xy[1] - robot_xy[1],
-                                                      goal_xy[0] - robot_xy[0])
+            pushed = None if state.goal.pending else self._push(goal_xy, robot_xy)
+            if pushed is None:
+                return
+            goal_xy = pushed
+        elif robot_xy is not None and self.rules.arrival_tolerance > 0 and \
+                float(np.hypot(*(goal_xy - robot_xy))) <= self.rules.arrival_tolerance:
+            goal_xy = self._push(goal_xy, robot_xy) if self._push(goal_xy, robot_xy) is not None \
+                else goal_xy   # it would stop where it stands
         goal_id = state.next_id + 1
         if not self.port.send_goal(robot, goal_id, float(goal_xy[0]), float(goal_xy[1]), yaw):
             return
@@ -410,6 +435,21 @@ class TeamPlanner:
         self.goals_sent += 1
         if not self.rules.progress_across_goals:
             self.progress.clear(robot)  # the next tick starts watching from the current distance
+
+    def _push(self, goal_xy: np.ndarray, robot_xy: Optional[np.ndarray]) -> Optional[np.ndarray]:
+        """Step 7 for a robot that reached its goal and still has the goal's frontier: the
+        navigation stopped it up to ``arrival_tolerance`` short of the point (a viewpoint, from
+        where the frontier may be out of sight from the stop: a room seen through a gap), so it
+        is sent to a point that far beyond along its line to the point, and stops at the point.
+        ``None`` when off, or when the robot is there already."""
+        tolerance = self.rules.arrival_tolerance
+        if tolerance <= 0 or robot_xy is None:
+            return None
+        line = np.asarray(goal_xy, dtype=np.float64) - robot_xy
+        length = float(np.hypot(line[0], line[1]))
+        if length <= 2.0 * ARRIVAL_MARGIN_M:
+            return None
+        return goal_xy + line * (max(0.0, tolerance - ARRIVAL_MARGIN_M) / length)
 
     def _add_switch_cost(self, D: np.ndarray, live: List[Robot], goals: np.ndarray) -> None:
         """Step 6's hysteresis: ``switch_cost`` metres on every (reachable) open frontier but the

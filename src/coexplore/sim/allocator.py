@@ -69,7 +69,11 @@ class TeamAllocator:
         self.n_robots = int(n_robots)
         self.port = SimulatorPort()
         # The first tick sees the start scans: no frontier at all then means nothing to explore.
-        rules = PlannerRules.from_mapping(params.as_dict(), require_frontiers_seen=False)
+        # The push of reached goals (arrival_tolerance) is for viewpoint goals (a frontier cell
+        # goal is seen from anywhere near it): on with footprint_reachability.
+        rules = PlannerRules.from_mapping(
+            params.as_dict(), require_frontiers_seen=False,
+            arrival_tolerance=params.goal_tolerance if params.footprint_reachability else 0.0)
         self.planner = TeamPlanner(strategy, self.port, rules, seed)
 
     @property
@@ -95,13 +99,15 @@ class TeamAllocator:
         return self.planner.reason
 
     def plan(self, sim, now: float, frontier_xy: np.ndarray, sizes: np.ndarray,
-             distances_m: np.ndarray, known_area: Optional[float] = None) -> Optional[np.ndarray]:
+             distances_m: np.ndarray, known_area: Optional[float] = None,
+             targets: Optional[np.ndarray] = None) -> Optional[np.ndarray]:
         """One tick. ``sim``: the Simulator. ``frontier_xy`` (M, 2) map-frame goals, ``sizes``
-        (M,), ``distances_m`` (N, M) metres, ``known_area`` the team map's known m². Sends the
+        (M,), ``distances_m`` (N, M) metres, ``known_area`` the team map's known m²,
+        ``targets`` (M, 2) the frontier cells viewpoint goals look at (or None). Sends the
         goals and returns the (N,) frontier index per robot (-1: none), or ``None`` when
         exploration is done."""
         self.port.sim = sim
         frontiers = FrontierSet(frontier_xy, sizes, distances_m,
-                                {i: i for i in range(self.n_robots)}, known_area)
+                                {i: i for i in range(self.n_robots)}, known_area, targets)
         decision = self.planner.tick(range(self.n_robots), frontiers, now)
         return None if decision.done else decision.frontier_indices

@@ -385,7 +385,14 @@ class Episode:
         frontier_xy = np.column_stack([np.asarray(gx, dtype=float).reshape(-1),
                                        np.asarray(gy, dtype=float).reshape(-1)])
         known_area = float(np.count_nonzero(sim.merged_map >= 0)) * res * res
-        decision = allocator.plan(sim, sim.time, frontier_xy, sizes, dist_cells * res, known_area)
+        targets = None
+        if p.footprint_reachability:   # the frontier cells the viewpoints look at (goal yaw)
+            target_cells = np.array([f.target for f in frontiers], dtype=np.int64).reshape(-1, 2)
+            tx, ty = world.point_of(target_cells[:, 0], target_cells[:, 1])
+            targets = np.column_stack([np.asarray(tx, dtype=float).reshape(-1),
+                                       np.asarray(ty, dtype=float).reshape(-1)])
+        decision = allocator.plan(sim, sim.time, frontier_xy, sizes, dist_cells * res, known_area,
+                                  targets)
         stats["frontiers_left"] = len(frontiers)   # at the end: the blacklisted ones (if any)
         return None if decision is None else len(frontiers)
 

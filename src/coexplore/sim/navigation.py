@@ -426,6 +426,11 @@ class Navigator:
     def _set_path(self, cells: np.ndarray, x: float, y: float) -> None:
         res = self.resolution
         self.path = (cells[:, ::-1].astype(np.float64) + 0.5) * res   # (row, col) -> (x, y) centres
+        if len(self.path) == 1 and self.params.enter_goal_cell:
+            # The robot's own cell is in the goal region (its centre lies within the tolerance)
+            # while the robot itself may not be: drive to the centre, or it would stand still
+            # until stuck_timeout aborts the goal (v1).
+            self.path = np.vstack([self.path, self.path])
         self.path[0] = (x, y)                                            # start from where we are
         self._points = [tuple(p) for p in self.path.tolist()]
         self._index = 0

@@ -46,7 +46,8 @@ FIDELITY_PROFILES = ("stage", "ideal")
 #: databases stay comparable: ``coexplore run ... --param fidelity=ideal ...`` with these values.
 V1_BEHAVIOUR: Dict[str, Any] = {"fidelity": "ideal", "switch_cost": 0.0,
                                  "progress_across_goals": False, "drop_after": 0,
-                                 "gain_timeout": 0.0, "footprint_reachability": False}
+                                 "gain_timeout": 0.0, "footprint_reachability": False,
+                                 "enter_goal_cell": False}
 #: Bounds that keep a run finite: a sub-millisecond step makes an episode take hours of wall
 #: time per simulated second, and the ray caster allocates per beam (1e9 beams: ~24 GB).
 MIN_TIME_STEP = 1e-3
@@ -144,6 +145,10 @@ class SimParams:
     unknown_cost_factor: int = 2
     lookahead: float = 0.3             #: path-following carrot distance (m)
     stuck_timeout: float = 5.0         #: ABORTED after this long without 0.1 m of progress (s)
+    #: A robot whose own cell lies in the goal region (its centre within goal_tolerance of the
+    #: goal) while the robot itself does not drives to the cell's centre; False (v1): its path is
+    #: only its own position, it stands still and the goal is ABORTED after stuck_timeout.
+    enter_goal_cell: bool = True
     # -- teammates in navigation (fidelity "stage"; see coexplore.sim.traffic) --------------------
     #: Teammates whose disc is this close (m) and in line of sight are obstacles (costmap_2d's
     #: obstacle_range).
@@ -286,7 +291,7 @@ class SimParams:
             raise ValueError(f"parameter drop_after must be an integer in 0..{MAX_DROP_AFTER} (0: "
                              f"never), got {self.drop_after!r}")
         for name in ("integrate_when_blocked", "integrate_at_goal", "progress_across_goals",
-                     "footprint_reachability", "filter_teammates"):
+                     "footprint_reachability", "filter_teammates", "enter_goal_cell"):
             if not isinstance(getattr(self, name), bool):
                 raise ValueError(f"parameter {name} must be true or false, got "
                                  f"{getattr(self, name)!r}")

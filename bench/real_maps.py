@@ -1,0 +1,125 @@
+#!/usr/bin/python3
+"""Real SLAM maps (issue 16): every map_server map in a folder x strategies x a team, to the end.
+
+Each run is one ``coexplore.sim.Episode`` (default parameters: fidelity ``stage``, the issue-16
+planner rules on) with ``--robots`` robots from the world's generated starts (seed ``--seed``),
+``max_time`` ``--max-time`` s, in its own child process (``--jobs`` at a time; run the script
+under ``nice -n 10`` on a shared machine). Maps are the ``*.yaml`` files of ``--maps`` whose
+image exists; two YAML files naming the same image bytes are one map (the first by name).
+
+Prints a Markdown table (and writes it with ``--out``; ``--json`` keeps every summary): map,
+size (m) and resolution, how the run ended (completed, outcome, end_reason), coverage, achievable
+coverage and their ratio, sim time, wall time and sim/wall. A run that ends at ``max_time``
+while the team still gains is fine; one that sits there without gaining is a fault (the
+``gain_timeout`` fail-safe should have ended it).
+
+Reproduce docs/results/real_maps.md:
+  source build/ws/devel/setup.bash
+  nice -n 10 /usr/bin/python3 bench/real_maps.py --maps /work/wt/reach_maps \\
+      --out docs/results/real_maps.md --json /tmp/real_maps.json
+(the maps' sources and licences: test/data/real/SOURCES.md; three of them are committed there.)
+"""
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import multiprocessing
+import sys
+import time
+from pathlib import Path
+from typing import Any, Dict, List, Tuple
+
+STRATEGIES = ("coexplore", "nearest")
+
+
+def find_maps(folder: Path) -> List[Path]:
+    """The map YAML files of ``folder`` whose image exists, one per distinct image."""
+    from coexplore import safe_yaml
+    seen: Dict[str, Path] = {}
+    for path in sorted(folder.glob("*.yaml")):
+        try:
+            meta = safe_yaml.load_file(path)
+        except Exception:   # noqa: BLE001 - not a map
+            continue
+        if not isinstance(meta, dict) or "image" not in meta:
+            continue
+        image = path.parent / str(meta["image"])
+        if not image.is_file():
+            continue
+        digest = hashlib.sha1(image.read_bytes()).hexdigest()
+        seen.setdefault(digest, path)
+    return sorted(seen.values())
+
+
+def run_one(job: Tuple[str, str, int, int, float]) -> Dict[str, Any]:
+    """One episode in this (child) process; its summary plus the map's geometry."""
+    world_file, strategy, robots, seed, max_time = job
+    from coexplore.sim import Episode, load_world
+    world = load_world(world_file)
+    start = time.perf_counter()
+    summary = Episode(world, strategy, robots, seed, max_time=max_time).run().summary()
+    summary["wall_time_total"] = time.perf_counter() - start
+    h, w = world.grid.shape
+    summary["map_file"] = Path(world_file).stem
+    summary["size_m"] = (w * world.resolution, h * world.resolution)
+    summary["resolution"] = world.resolution
+    summary["cells"] = (w, h)
+    return summary
+
+
+def table(rows: List[Dict[str, Any]]) -> str:
+    lines = ["| map | size (m), resolution | strategy | completed / outcome / end_reason | "
+             "coverage | achievable | coverage / achievable | sim time (s) | wall time (s) | "
+             "sim/wall |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for s in rows:
+        w, h = s["size_m"]
+        cov, ach = s["final_coverage"], s["achievable_coverage"]
+        lines.append(
+            f"| {s['map_file']} | {w:.1f} x {h:.1f} ({s['cells'][0]} x {s['cells'][1]} cells), "
+            f"{s['resolution']:g} m | {s['strategy']} | {str(s['completed']).lower()} / "
+            f"{s['outcome']} / {s['end_reason']} | {cov:.4f} | {ach:.4f} | "
+            f"{cov / ach if ach else float('nan'):.4f} | {s['sim_time']:.0f} | "
+            f"{s['wall_time']:.1f} | {s['sim_time'] / s['wall_time']:.1f} |")
+    return "\n".join(lines) + "\n"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--maps", type=Path, required=True, help="folder of map_server YAML maps")
+    parser.add_argument("--strategies", nargs="+", default=list(STRATEGIES))
+    parser.add_argument("--robots", type=int, default=3)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--max-time", type=float, default=3600.0)
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--out", type=Path, help="write the Markdown table here")
+    parser.add_argument("--json", type=Path, help="write every summary here (JSON lines)")
+    args = parser.parse_args()
+    maps = find_maps(args.maps)
+    if not maps:
+        sys.exit(f"no map_server YAML map with its image in {args.maps}")
+    jobs = [(str(m), s, args.robots, args.seed, args.max_time) for m in maps
+            for s in args.strategies]
+    started = time.perf_counter()
+    with multiprocessing.get_context("spawn").Pool(args.jobs) as pool:
+        rows = []
+        for summary in pool.imap(run_one, jobs):
+            rows.append(summary)
+            print(f"{summary['map_file']} {summary['strategy']}: {summary['outcome']} "
+                  f"({summary['end_reason']}), coverage {summary['final_coverage']:.4f} of "
+                  f"achievable {summary['achievable_coverage']:.4f}, sim {summary['sim_time']:.0f}"
+                  f" s, wall {summary['wall_time']:.1f} s", flush=True)
+    text = table(rows)
+    print(text)
+    print(f"{len(rows)} runs in {time.perf_counter() - started:.0f} s wall")
+    if args.out:
+        args.out.write_text(text)
+    if args.json:
+        with open(args.json, "w") as fh:
+            for s in rows:
+                fh.write(json.dumps(s, default=str) + "\n")
+
+
+if __name__ == "__main__":
+    main()
