@@ -35,7 +35,7 @@ struct FrontierCycleOptions
   double view_distance = 40.0;    ///< cells: farthest a viewpoint may be from what it sees
   /** Other frontier cells tried (evenly spread over the frontier) when the one nearest the
    * centroid has no viewpoint. */
-  std::size_t extra_view_targets = 4;
+  std::size_t extra_view_targets = 16;
 };
 
 /** @brief Result of a frontier cycle. */

@@ -1,8 +1,8 @@
 #include "coexplore/configuration_space.h"
+#include "coexplore/grid_traversal.h"
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -17,40 +17,6 @@ constexpr int kDr[8] = { -1, 1, 0, 0, -1, -1, 1, 1 };
 constexpr int kDc[8] = { 0, 0, -1, 1, -1, 1, -1, 1 };
 constexpr std::size_t kMaxRays = 4096;
 
-/** Visits the cells a segment from (r0, c0) along the unit direction (dr, dc) crosses, for
- * @p length cells, by exact traversal (Amanatides & Woo, as the lidar's ray caster), until
- * @p visit returns false. */
-template <class Visit>
-void traverseCells(double r0, double c0, double dr, double dc, double length, Visit&& visit)
-{
-  const double inf = std::numeric_limits<double>::infinity();
-  int r = static_cast<int>(std::floor(r0)), c = static_cast<int>(std::floor(c0));
-  const int sr = dr > 0.0 ? 1 : -1, sc = dc > 0.0 ? 1 : -1;
-  const double step_r = dr != 0.0 ? 1.0 / std::abs(dr) : inf;
-  const double step_c = dc != 0.0 ? 1.0 / std::abs(dc) : inf;
-  double next_r = dr != 0.0 ? (sr > 0 ? r + 1 - r0 : r0 - r) * step_r : inf;
-  double next_c = dc != 0.0 ? (sc > 0 ? c + 1 - c0 : c0 - c) * step_c : inf;
-  if (!visit(r, c))
-    return;
-  while (true)
-  {
-    double t;
-    if (next_r < next_c)
-    {
-      t = next_r;
-      r += sr;
-      next_r += step_r;
-    }
-    else
-    {
-      t = next_c;
-      c += sc;
-      next_c += step_c;
-    }
-    if (t > length || !visit(r, c))
-      return;
-  }
-}
 }  // namespace
 
 ConfigurationSpace::ConfigurationSpace(int occupied_threshold) : occupied_threshold_(occupied_threshold)

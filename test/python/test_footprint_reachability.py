@@ -3,8 +3,7 @@
 The allocator's distances, the reachable-frontier filter and the goals come from the robot's
 configuration space (the navigation's inscribed cells), so no frontier is offered that the
 planner cannot get to, a frontier's goal is a reachable viewpoint, and every run ends by itself
-(never at max_time) without a goal aborted for want of a path, at (or, where a gap narrower than the robot hides a
-room, below) its achievable coverage. ``V1_BEHAVIOUR`` shows what v1 did on the same worlds.
+(never at max_time) without an aborted or blacklisted goal, at its achievable coverage. ``V1_BEHAVIOUR`` shows what v1 did on the same worlds.
 """
 from pathlib import Path
 
@@ -95,12 +94,16 @@ def test_a_frontier_in_a_niche_narrower_than_the_robot_gets_a_viewpoint_outside(
     assert planner.plan(known, layer, *start[0], v1[0] + 0.5, v1[1] + 0.5, tolerance) is None
 
 
-@pytest.mark.parametrize("name, at_least", [
-    ("detour", 0.99),     # everything is reachable: the run ends at full coverage
-    ("niche", 0.97),      # the niche is seen from its mouth if the robot stops on its axis
-    ("gap_room", 0.74),   # the room behind the gap is seen only from the few poses in line
+@pytest.mark.parametrize("name, params, slack", [
+    ("detour", {}, 0.0),        # everything is reachable: full coverage
+    # the niche's mouth (0.25 m) is a frontier only below the default min_frontier_size (0.5 m)
+    ("niche", {"min_frontier_size": 0.2}, 0.0),
+    # the room behind the gap: achievable counts cells whose centre a reachable cell centre sees
+    # (rays sampled every half cell), the lidar maps every cell a beam crosses, so the run may
+    # see slightly more (or the few cells of a line no beam falls on, less)
+    ("gap_room", {}, 0.01),
 ])
-def test_runs_end_by_themselves_without_unreachable_goals(name, at_least, monkeypatch):
+def test_runs_end_by_themselves_at_their_achievable_coverage(name, params, slack, monkeypatch):
     reasons = []
     abort = Navigator.abort
 
@@ -109,12 +112,37 @@ def test_runs_end_by_themselves_without_unreachable_goals(name, at_least, monkey
         return abort(self, reason)
 
     monkeypatch.setattr(Navigator, "abort", recording_abort)
-    s = run(name)
+    s = run(name, **params)
     assert s["completed"] and s["t_complete"] < 900          # ended by itself
-    # never a goal the planner cannot reach (v1's failure; a goal may still time out on progress)
-    assert not [r for r in reasons if r.startswith("no path")], reasons
-    assert s["final_coverage"] <= s["achievable_coverage"] + 1e-9
-    assert s["final_coverage"] >= at_least * s["achievable_coverage"]
+    assert s["outcome"] == "completed" and s["goals_blacklisted"] == 0, s["end_reason"]
+    # never a goal the planner cannot reach (v1's failure)
+    assert not reasons, reasons
+    ratio = s["final_coverage"] / s["achievable_coverage"]
+    assert 1.0 - slack - 1e-9 <= ratio <= 1.0 + slack + 1e-9
+
+
+def test_a_niche_narrower_than_min_frontier_size_is_left_unseen():
+    """With the default min_frontier_size (0.5 m) the 0.25 m niche never is a frontier: the run
+    completes below its achievable coverage (a limit of the frontier filter, not of reach)."""
+    s = run("niche")
+    assert s["outcome"] == "completed" and s["achievable_coverage"] == pytest.approx(1.0)
+    assert 0.97 < s["final_coverage"] < 0.99
+
+
+@pytest.mark.parametrize("enter, status", [(True, "SUCCEEDED"), (False, "ABORTED")])
+def test_a_goal_in_the_robots_own_cell_is_reached_not_aborted(enter, status):
+    """niche's start (0.6, 0.6) lies on a cell corner: the centre of the robot's cell is within
+    the 0.3 m goal tolerance of (0.425, 0.325), the robot itself is not. v1's navigation
+    (enter_goal_cell false) planned a path of its own position only and stood still until
+    stuck_timeout aborted the goal (in a run: three times, then the run gave up at the start)."""
+    from coexplore.sim.simulator import Simulator
+    sim = Simulator(world("niche"), [(0.6, 0.6, 0.0)], SimParams(enter_goal_cell=enter),
+                    noise_seed=0)
+    sim.step()
+    sim.send_goal(0, 0.425, 0.325, 0.0)
+    for _ in range(100):    # 10 s, twice stuck_timeout
+        sim.step()
+    assert sim.goal_status(0).value == status
 
 
 def test_v1_sends_the_robot_to_frontiers_behind_the_gap():
