@@ -17,7 +17,8 @@ Reproduce docs/results/real_maps.md:
   source build/ws/devel/setup.bash
   nice -n 10 /usr/bin/python3 bench/real_maps.py --maps /work/wt/reach_maps \\
       --out docs/results/real_maps.md --json /tmp/real_maps.json
-(the maps' sources and licences: test/data/real/SOURCES.md; three of them are committed there.)
+(the maps' sources: /work/wt/reach_maps/SOURCES.md; two are committed with their licences in
+test/data/real/SOURCES.md.)
 """
 from __future__ import annotations
 
