@@ -59,6 +59,7 @@ class AllocatorParams:
     progress_across_goals: bool = True
     drop_after: int = 3
     gain_timeout: float = 300.0
+    arrival_tolerance: float = 0.3
     map_topic: str = "map"
     robot_base_frame: str = "base_link"
     robot_base_frames: Tuple[str, ...] = ()
@@ -69,7 +70,8 @@ class AllocatorParams:
     def rules(self) -> PlannerRules:
         """The TeamPlanner's rules from these parameters."""
         return PlannerRules(**{name: getattr(self, name) for name in SHARED_RULES},
-                            robot_timeout=self.robot_timeout)
+                            robot_timeout=self.robot_timeout,
+                            arrival_tolerance=self.arrival_tolerance)
 
 
 def strategy_from_params(name, spec) -> Strategy:
@@ -168,6 +170,7 @@ def read_params() -> AllocatorParams:
         progress_across_goals=read_bool("~progress_across_goals", True),
         drop_after=read_int("~drop_after", 3, minimum=0),
         gain_timeout=read_number("~gain_timeout", 300.0),
+        arrival_tolerance=read_number("~arrival_tolerance", 0.3, minimum=0.0),
         map_topic=_topic("map_topic", "map"),
         robot_base_frame=base_frame,
         robot_base_frames=frames,
@@ -479,7 +482,8 @@ class AllocatorNode:
 
     def frontier_set(self, data: FrontierArrayData) -> FrontierSet:
         return FrontierSet(data.goals, data.sizes, data.distances,
-                           {n: i for i, n in enumerate(data.robot_names)}, self.known_area)
+                           {n: i for i, n in enumerate(data.robot_names)}, self.known_area,
+                           data.targets)
 
     def plan_safely(self, data: FrontierArrayData) -> Assignment:
         try:

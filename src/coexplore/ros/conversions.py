@@ -36,6 +36,9 @@ class FrontierArrayData:
     goals: np.ndarray
     centroids: np.ndarray
     robot_xy: Optional[np.ndarray]
+    #: (M, 2) m: the frontier cell each goal looks at (Frontier.target; a viewpoint's frontier
+    #: cell, the goal itself without a footprint)
+    targets: Optional[np.ndarray] = None
 
     @property
     def n_frontiers(self) -> int:
@@ -59,10 +62,14 @@ def frontier_array_to_data(msg: FrontierArray) -> FrontierArrayData:
     goals = np.array([(f.goal.x, f.goal.y) for f in msg.frontiers], dtype=np.float64).reshape(m, 2)
     centroids = np.array([(f.centroid.x, f.centroid.y) for f in msg.frontiers],
                          dtype=np.float64).reshape(m, 2)
-    if not (np.isfinite(goals).all() and np.isfinite(centroids).all()):
-        raise ValueError("FrontierArray: frontier goals and centroids must be finite")
-    if m and max(np.abs(goals).max(), np.abs(centroids).max()) > MAX_COORDINATE_M:
-        raise ValueError(f"FrontierArray: frontier goals and centroids must lie within "
+    targets = np.array([(f.target.x, f.target.y) for f in msg.frontiers],
+                       dtype=np.float64).reshape(m, 2)
+    if not (np.isfinite(goals).all() and np.isfinite(centroids).all() and
+            np.isfinite(targets).all()):
+        raise ValueError("FrontierArray: frontier goals, centroids and targets must be finite")
+    if m and max(np.abs(goals).max(), np.abs(centroids).max(),
+                 np.abs(targets).max()) > MAX_COORDINATE_M:
+        raise ValueError(f"FrontierArray: frontier goals, centroids and targets must lie within "
                          f"{MAX_COORDINATE_M:g} m of the origin")
     sizes = np.array([f.size for f in msg.frontiers], dtype=np.float64)
     robot_xy = None
@@ -73,7 +80,7 @@ def frontier_array_to_data(msg: FrontierArray) -> FrontierArrayData:
             unusable = ~(np.abs(robot_xy) <= MAX_COORDINATE_M).all(axis=1)   # NaN, inf, 1e308
         robot_xy[unusable] = np.nan
     return FrontierArrayData(msg.header, list(msg.robot_names), D, sizes, goals, centroids,
-                             robot_xy)
+                             robot_xy, targets)
 
 
 def yaw_to_quaternion(yaw: float) -> Quaternion:
