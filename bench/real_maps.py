@@ -86,6 +86,42 @@ def table(rows: List[Dict[str, Any]]) -> str:
     return "\n".join(lines) + "\n"
 
 
+def engine_commit() -> str:
+    """The repository's commit (and whether the tree has changes), for the record."""
+    import subprocess
+    here = Path(__file__).resolve().parent
+    try:
+        commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=here, text=True,
+                                capture_output=True, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=here,
+                               text=True, capture_output=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+    return commit + (" (with local changes)" if dirty else "")
+
+
+def document(text: str, rows: List[Dict[str, Any]], args, wall: float) -> str:
+    """docs/results/real_maps.md: how it was made, the table, what ended how."""
+    ended = sum(1 for s in rows if s["completed"])
+    return (
+        "# Real SLAM maps (issue 16)\n\n"
+        f"Every map of `{args.maps}` (one per distinct image) x {', '.join(args.strategies)} x "
+        f"{args.robots} robots, seed {args.seed}, `max_time` {args.max_time:g} s, default "
+        "parameters (fidelity `stage`, the issue-16 planner rules on), engine "
+        f"{engine_commit()}. {ended} of {len(rows)} runs ended by themselves; "
+        f"{len(rows)} runs took {wall:.0f} s wall on a shared 2-core machine (sim/wall is "
+        "wall-clock, not CPU: it reflects the load of the other sessions).\n\n"
+        "Reproduce (maps and licences: `/work/wt/reach_maps/SOURCES.md`; lse_arena and "
+        "tb3_world are in `test/data/real/`):\n\n"
+        "```bash\nsource build/ws/devel/setup.bash\n"
+        f"nice -n 10 /usr/bin/python3 bench/real_maps.py --maps {args.maps} --jobs {args.jobs} "
+        "--out docs/results/real_maps.md --json /tmp/real_maps.json\n```\n\n"
+        "Columns: coverage = known explorable cells / explorable cells (ground-truth free cells "
+        "8-connected to the starts); achievable = explorable cells visible from a pose the robot "
+        "can reach (docs/evaluation.md); coverage / achievable = the share of what this robot "
+        "could see.\n\n" + text)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--maps", type=Path, required=True, help="folder of map_server YAML maps")
@@ -115,7 +151,7 @@ def main() -> None:
     print(text)
     print(f"{len(rows)} runs in {time.perf_counter() - started:.0f} s wall")
     if args.out:
-        args.out.write_text(text)
+        args.out.write_text(document(text, rows, args, time.perf_counter() - started))
     if args.json:
         with open(args.json, "w") as fh:
             for s in rows:

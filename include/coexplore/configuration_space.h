@@ -101,7 +101,7 @@ private:
   void applyLevels(const GridView& grid, const uint8_t* levels, double radius);
   void prepareRays(double view_distance);
   /** True when the line from the centre of @p from through the centre of @p target crosses
-   * known free cells only (exact traversal, as the lidar's beams) and, beyond the target, meets
+   * known free cells only (the lidar's exact traversal, GridRay) and, beyond the target, meets
    * an unknown cell before a wall within @p view_distance. */
   bool seesPast(const GridView& grid, const Cell& from, const Cell& target, double view_distance) const;
   /** seesPast() from @p from and from each of its reachable 8-neighbours (a robot stops within

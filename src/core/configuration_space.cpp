@@ -1,5 +1,5 @@
 #include "coexplore/configuration_space.h"
-#include "coexplore/grid_traversal.h"
+#include "coexplore/ray_casting.h"
 
 #include <algorithm>
 #include <cmath>
@@ -183,24 +183,27 @@ bool ConfigurationSpace::seesPast(const GridView& grid, const Cell& from, const 
   const double to_target = std::hypot(dr, dc);
   if (to_target == 0.0)
     return true;
-  bool passed = false, seen = false;
-  traverseCells(r0, c0, dr / to_target, dc / to_target, to_target + view_distance, [&](int r, int c) {
+  bool passed = false;
+  // The lidar's own traversal (GridRay, ray_casting.h): the cells a beam from there crosses.
+  GridRay ray(c0, r0, dc / to_target, dr / to_target);
+  const double length = to_target + view_distance;
+  for (; ray.entry() <= length; ray.advance())
+  {
+    const int r = ray.row(), c = ray.col();
     if (r == from.row && c == from.col)
-      return true;
+      continue;
     if (r == target.row && c == target.col)
     {
       passed = true;
-      return true;
+      continue;
     }
     if (!grid.contains(r, c))
       return false;
     const int8_t v = grid.at(r, c);
-    if (isFree(v, occupied_threshold_))
-      return true;
-    seen = passed && isUnknown(v);  // before the target: blocked; after it: unknown is the point
-    return false;
-  });
-  return seen;
+    if (!isFree(v, occupied_threshold_))
+      return passed && isUnknown(v);  // before the target: blocked; after it: unknown is the point
+  }
+  return false;
 }
 
 bool ConfigurationSpace::seesPastAround(const GridView& grid, const Cell& from, const Cell& target,
