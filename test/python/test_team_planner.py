@@ -516,23 +516,29 @@ def test_a_run_without_frontiers_is_completed():
 
 
 # --- issue 16: viewpoint goals (arrival_tolerance, goal yaw facing the target) -----------------
+def viewpoint(goals, robots_xy, targets):
+    data = frontiers(goals, robots_xy)
+    data.targets = np.array(targets, dtype=float).reshape(-1, 2)
+    return data
+
+
 def test_a_reached_goal_whose_frontier_stays_is_pushed_on_to_its_point():
     """The navigation stopped the robot 0.25 m short of a viewpoint (within its 0.3 m
     tolerance): the same frontier again sends it to a point 0.29 m beyond, along its line."""
     robots = {"a": (0.0, 0.0)}
     port = ScriptedPort(robots)
     p = planner(port, arrival_tolerance=0.3)
-    p.tick(["a"], frontiers([(1.0, 0.0)], robots), 0.0)
+    p.tick(["a"], viewpoint([(1.0, 0.0)], robots, [(3.0, 0.0)]), 0.0)
     port.finish("a", GoalOutcome.SUCCEEDED)
     port.xy["a"] = np.array([0.75, 0.0])
-    p.tick(["a"], frontiers([(1.0, 0.0)], {"a": (0.75, 0.0)}), 1.0)
+    p.tick(["a"], viewpoint([(1.0, 0.0)], {"a": (0.75, 0.0)}, [(3.0, 0.0)]), 1.0)
     assert len(port.sent) == 2
     robot, goal_id, x, y, _ = port.sent[-1]
     assert goal_id == 2 and x == pytest.approx(1.0 + 0.3 - 0.01) and y == pytest.approx(0.0)
     # reached again, now at the point: nothing more to push
     port.finish("a", GoalOutcome.SUCCEEDED)
     port.xy["a"] = np.array([0.995, 0.0])
-    p.tick(["a"], frontiers([(1.0, 0.0)], {"a": (0.995, 0.0)}), 2.0)
+    p.tick(["a"], viewpoint([(1.0, 0.0)], {"a": (0.995, 0.0)}, [(3.0, 0.0)]), 2.0)
     assert len(port.sent) == 2
 
 
@@ -541,11 +547,11 @@ def test_no_push_without_arrival_tolerance_or_while_the_goal_is_pursued():
     for tolerance, reached in ((0.0, True), (0.3, False)):
         port = ScriptedPort(robots)
         p = planner(port, arrival_tolerance=tolerance)
-        p.tick(["a"], frontiers([(1.0, 0.0)], robots), 0.0)
+        p.tick(["a"], viewpoint([(1.0, 0.0)], robots, [(3.0, 0.0)]), 0.0)
         if reached:
             port.finish("a", GoalOutcome.SUCCEEDED)
         port.xy["a"] = np.array([0.75, 0.0])
-        p.tick(["a"], frontiers([(1.0, 0.0)], {"a": (0.75, 0.0)}), 1.0)
+        p.tick(["a"], viewpoint([(1.0, 0.0)], {"a": (0.75, 0.0)}, [(3.0, 0.0)]), 1.0)
         assert len(port.sent) == 1
 
 
@@ -553,8 +559,12 @@ def test_a_goal_the_robot_already_stands_at_is_pushed_so_it_moves():
     robots = {"a": (0.8, 0.0)}
     port = ScriptedPort(robots)
     p = planner(port, arrival_tolerance=0.3)
-    p.tick(["a"], frontiers([(1.0, 0.0)], robots), 0.0)
+    p.tick(["a"], viewpoint([(1.0, 0.0)], robots, [(3.0, 0.0)]), 0.0)
     assert port.sent[-1][2] == pytest.approx(1.29)
+    # a goal that is its own frontier cell (no viewpoint): seen from where the robot stands
+    port2 = ScriptedPort(robots)
+    planner(port2, arrival_tolerance=0.3).tick(["a"], frontiers([(1.0, 0.0)], robots), 0.0)
+    assert port2.sent[-1][2] == pytest.approx(1.0)
 
 
 def test_a_viewpoint_goal_faces_its_target():

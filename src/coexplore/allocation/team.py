@@ -407,26 +407,27 @@ class TeamPlanner:
 
     def _send_if_moved(self, robot: Robot, goal_xy: np.ndarray,
                        robot_xy: Optional[np.ndarray], facing: Optional[np.ndarray] = None) -> None:
-        """Step 7: send ``goal_xy`` unless the robot pursues a goal within the tolerance (a
-        reached one may be pushed, :meth:`_push`). The goal's yaw faces ``facing`` (the frontier
-        cell a viewpoint looks at) when that is not the goal itself, else the goal from the
-        robot."""
+        """Step 7: send ``goal_xy`` unless the robot pursues a goal within the tolerance. A
+        *viewpoint* goal (``facing``, the frontier cell it looks at, is not the goal itself)
+        faces that cell and may be pushed (:meth:`_push`); any other goal faces the goal from
+        the robot."""
         state = self._robots[robot]
-        if facing is not None and float(np.hypot(*(facing - goal_xy))) > 1e-6:
+        viewpoint = facing is not None and float(np.hypot(*(facing - goal_xy))) > 1e-6
+        if viewpoint:
             yaw = math.atan2(facing[1] - goal_xy[1], facing[0] - goal_xy[0])
         else:
             yaw = 0.0 if robot_xy is None else math.atan2(goal_xy[1] - robot_xy[1],
                                                           goal_xy[0] - robot_xy[0])
         if state.goal is not None and \
                 float(np.hypot(*(goal_xy - state.goal.xy))) <= self.rules.goal_change_tolerance:
-            pushed = None if state.goal.pending else self._push(goal_xy, robot_xy)
+            pushed = None if state.goal.pending or not viewpoint else self._push(goal_xy, robot_xy)
             if pushed is None:
                 return
             goal_xy = pushed
-        elif robot_xy is not None and self.rules.arrival_tolerance > 0 and \
+        elif viewpoint and robot_xy is not None and self.rules.arrival_tolerance > 0 and \
                 float(np.hypot(*(goal_xy - robot_xy))) <= self.rules.arrival_tolerance:
-            goal_xy = self._push(goal_xy, robot_xy) if self._push(goal_xy, robot_xy) is not None \
-                else goal_xy   # it would stop where it stands
+            pushed = self._push(goal_xy, robot_xy)   # else it would stop where it stands
+            goal_xy = goal_xy if pushed is None else pushed
         goal_id = state.next_id + 1
         if not self.port.send_goal(robot, goal_id, float(goal_xy[0]), float(goal_xy[1]), yaw):
             return
