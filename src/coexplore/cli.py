@@ -177,6 +177,7 @@ COMMANDS = {
     "bench": _evaluation("bench"),
     "report": _evaluation("report"),
     "bound": _evaluation("bound"),
+    "rank": _evaluation("rank"),
     "worlds": _worlds,
 }
 
@@ -187,6 +188,7 @@ commands:
   strategies  list the allocation strategies
   bench       run a sweep of episodes (coexplore bench SWEEP.yaml)
   report      tables and plots from sweep results
+  rank        strategies ranked over many worlds (bootstrap CIs, win rates, map features)
   bound       lower bound t_lb and full-knowledge reference t_ref of a configuration (JSON)
   worlds      import world sources (HouseExpo .json, Stage .world) as map_server YAML + PNG
 

@@ -13,7 +13,8 @@ import sys
 from pathlib import Path
 from typing import List, Optional, Sequence
 
-__all__ = ["bench_main", "report_main", "bound_main", "bench_parser", "report_parser", "main"]
+__all__ = ["bench_main", "report_main", "bound_main", "rank_main", "bench_parser", "report_parser",
+           "rank_parser", "main"]
 
 from coexplore.evaluation.bound_cli import bound_main  # noqa: E402 - re-exported for coexplore bound
 
@@ -60,6 +61,39 @@ def report_parser() -> argparse.ArgumentParser:
     parser.add_argument("--baseline", default="nextfrontier",
                         help="strategy the %% differences are against (default: %(default)s)")
     parser.add_argument("--sweep", default=None, help="only runs of this sweep name")
+    parser.add_argument("--plugin", action="append", default=[], metavar="FILE_OR_MODULE",
+                        help="Python file or module to import first (registers metrics)")
+    parser.add_argument("--no-plots", action="store_true", help="write the tables only")
+    return parser
+
+
+def rank_parser() -> argparse.ArgumentParser:
+    """The ``coexplore rank`` argument parser."""
+    parser = argparse.ArgumentParser(
+        prog="coexplore rank",
+        description="Rank the strategies of a sweep over many worlds: mean rank with bootstrap "
+                    "intervals over buildings, pairwise win rates, the ranking by map features "
+                    "(area, rooms, corridor share, loops). For bench/floorplans.yaml.")
+    parser.add_argument("--db", default="results.sqlite",
+                        help="results database (default: %(default)s)")
+    parser.add_argument("--out", required=True, help="output directory (README.md index)")
+    parser.add_argument("--metric", default="T_complete",
+                        help="T_complete (default), T_90, T_95, T_99, or any registered metric")
+    parser.add_argument("--baseline", default="nextfrontier",
+                        help="strategy the %% differences are against (default: %(default)s)")
+    parser.add_argument("--sweep", default=None, help="only runs of this sweep name")
+    parser.add_argument("--worlds-dir", default=None, metavar="DIR",
+                        help="where <world>.yaml is when a run's world file is not readable "
+                             "here (map features need the world)")
+    parser.add_argument("--manifest", default=None, metavar="CSV",
+                        help="tools/floorplans.py's manifest.csv: the sources and licences go "
+                             "into the index")
+    parser.add_argument("--notes", default=None, metavar="MD",
+                        help="markdown file included in the index (e.g. wall time, commands)")
+    parser.add_argument("--bootstrap", type=int, default=2000, metavar="N",
+                        help="bootstrap resamples of the buildings (default: %(default)s)")
+    parser.add_argument("--seed", type=int, default=0,
+                        help="seed of the bootstrap (default: %(default)s)")
     parser.add_argument("--plugin", action="append", default=[], metavar="FILE_OR_MODULE",
                         help="Python file or module to import first (registers metrics)")
     parser.add_argument("--no-plots", action="store_true", help="write the tables only")
@@ -190,12 +224,45 @@ def report_main(argv: Optional[Sequence[str]] = None) -> int:
     return 0
 
 
+def rank_main(argv: Optional[Sequence[str]] = None) -> int:
+    """``coexplore rank --db F --out DIR [--worlds-dir D] [--manifest CSV] ...``."""
+    from coexplore.evaluation.metrics import load_plugin
+    from coexplore.evaluation.rank_report import RankReportError, write_rank_report
+
+    prog = "coexplore rank"
+    args, code = _parse(rank_parser(), argv)
+    if args is None:
+        return code
+    if args.bootstrap < 100:
+        return _error(prog, f"--bootstrap must be at least 100, got {args.bootstrap}")
+    command = " ".join(["coexplore rank"] + [str(a) for a in (argv if argv is not None
+                                                              else sys.argv[1:])])
+    try:
+        for plugin in args.plugin:
+            load_plugin(plugin)
+        files = write_rank_report(args.db, args.out, metric=args.metric,
+                                  baseline=args.baseline, sweep=args.sweep,
+                                  worlds_dir=args.worlds_dir, manifest=args.manifest,
+                                  notes=args.notes, n_boot=args.bootstrap, seed=args.seed,
+                                  plots=not args.no_plots, command=command)
+    except (RankReportError, ValueError) as exc:
+        return _error(prog, str(exc))
+    except sqlite3.Error as exc:
+        return _error(prog, f"--db {args.db}: not a usable results database: {exc}")
+    except OSError as exc:
+        return _error(prog, f"cannot write the report to --out {args.out}: "
+                            f"{exc.strerror or exc}")
+    print(f"{prog}: wrote {len(files)} files; index: {files[0]}", file=sys.stderr)
+    return 0
+
+
 def main(argv: Optional[List[str]] = None) -> int:
-    """``python3 -m coexplore.evaluation.cli bench|report ...``."""
+    """``python3 -m coexplore.evaluation.cli bench|report|rank ...``."""
     argv = list(sys.argv[1:] if argv is None else argv)
-    commands = {"bench": bench_main, "report": report_main}
+    commands = {"bench": bench_main, "report": report_main, "rank": rank_main}
     if not argv or argv[0] not in commands:
-        print("usage: python3 -m coexplore.evaluation.cli {bench,report} ...", file=sys.stderr)
+        print("usage: python3 -m coexplore.evaluation.cli {bench,report,rank} ...",
+              file=sys.stderr)
         return 2
     return commands[argv[0]](argv[1:])
 
