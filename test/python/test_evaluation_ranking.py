@@ -1,7 +1,6 @@
 """Ranking over buildings (coexplore.evaluation.ranking): ranks, bootstrap intervals, win rates,
 % vs the baseline and feature groups, against direct computations."""
 import itertools
-import math
 
 import numpy as np
 import pytest

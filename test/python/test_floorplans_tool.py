@@ -149,7 +149,8 @@ def test_fixtures_are_loadable_worlds_with_provenance():
         assert hashlib.sha256((FIXTURES / f"{row['name']}.png").read_bytes()).hexdigest() == \
             row["png_sha256"]
         world = load_world(path)
-        assert world.free_mask.sum() * 0.05 ** 2 == pytest.approx(float(row["free_area_m2"]), abs=0.01)
+        area = world.free_mask.sum() * 0.05 ** 2
+        assert area == pytest.approx(float(row["free_area_m2"]), abs=0.01)
 
 
 @pytest.mark.skipif(not HOUSEEXPO_MIRROR.is_dir(), reason="no HouseExpo mirror on this machine")

@@ -47,12 +47,8 @@ def bench_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def report_parser() -> argparse.ArgumentParser:
-    """The ``coexplore report`` argument parser."""
-    parser = argparse.ArgumentParser(
-        prog="coexplore report",
-        description="Plots and tables (mean ± std, coverage bands, distances, % vs the "
-                    "baseline with Mann-Whitney U p-values) from a results database.")
+def _report_arguments(parser: argparse.ArgumentParser) -> None:
+    """The arguments ``coexplore report`` and ``coexplore rank`` share: input and metric."""
     parser.add_argument("--db", default="results.sqlite",
                         help="results database (default: %(default)s)")
     parser.add_argument("--out", required=True, help="output directory (README.md index)")
@@ -61,10 +57,24 @@ def report_parser() -> argparse.ArgumentParser:
     parser.add_argument("--baseline", default="nextfrontier",
                         help="strategy the %% differences are against (default: %(default)s)")
     parser.add_argument("--sweep", default=None, help="only runs of this sweep name")
+
+
+def _output_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """The arguments ``coexplore report`` and ``coexplore rank`` share: plugins and plots."""
     parser.add_argument("--plugin", action="append", default=[], metavar="FILE_OR_MODULE",
                         help="Python file or module to import first (registers metrics)")
     parser.add_argument("--no-plots", action="store_true", help="write the tables only")
     return parser
+
+
+def report_parser() -> argparse.ArgumentParser:
+    """The ``coexplore report`` argument parser."""
+    parser = argparse.ArgumentParser(
+        prog="coexplore report",
+        description="Plots and tables (mean ± std, coverage bands, distances, % vs the "
+                    "baseline with Mann-Whitney U p-values) from a results database.")
+    _report_arguments(parser)
+    return _output_arguments(parser)
 
 
 def rank_parser() -> argparse.ArgumentParser:
@@ -74,14 +84,7 @@ def rank_parser() -> argparse.ArgumentParser:
         description="Rank the strategies of a sweep over many worlds: mean rank with bootstrap "
                     "intervals over buildings, pairwise win rates, the ranking by map features "
                     "(area, rooms, corridor share, loops). For bench/floorplans.yaml.")
-    parser.add_argument("--db", default="results.sqlite",
-                        help="results database (default: %(default)s)")
-    parser.add_argument("--out", required=True, help="output directory (README.md index)")
-    parser.add_argument("--metric", default="T_complete",
-                        help="T_complete (default), T_90, T_95, T_99, or any registered metric")
-    parser.add_argument("--baseline", default="nextfrontier",
-                        help="strategy the %% differences are against (default: %(default)s)")
-    parser.add_argument("--sweep", default=None, help="only runs of this sweep name")
+    _report_arguments(parser)
     parser.add_argument("--worlds-dir", default=None, metavar="DIR",
                         help="where <world>.yaml is when a run's world file is not readable "
                              "here (map features need the world)")
@@ -94,10 +97,7 @@ def rank_parser() -> argparse.ArgumentParser:
                         help="bootstrap resamples of the buildings (default: %(default)s)")
     parser.add_argument("--seed", type=int, default=0,
                         help="seed of the bootstrap (default: %(default)s)")
-    parser.add_argument("--plugin", action="append", default=[], metavar="FILE_OR_MODULE",
-                        help="Python file or module to import first (registers metrics)")
-    parser.add_argument("--no-plots", action="store_true", help="write the tables only")
-    return parser
+    return _output_arguments(parser)
 
 
 def _parse(parser: argparse.ArgumentParser, argv: Optional[Sequence[str]]):

@@ -32,9 +32,9 @@ import numpy as np
 
 from coexplore.evaluation.features import FEATURE_LABELS, MapFeatures, map_features
 from coexplore.evaluation.metrics import Metric, get_metric
-from coexplore.evaluation.ranking import (CONFIDENCE, DEFAULT_BOOTSTRAP, Instance,
-                                          RankedStrategy, bootstrap_ranking, group_worlds,
-                                          percent_vs_baseline, win_rates, world_rank_matrix)
+from coexplore.evaluation.ranking import (DEFAULT_BOOTSTRAP, Instance, bootstrap_ranking,
+                                          group_worlds, percent_vs_baseline, win_rates,
+                                          world_rank_matrix)
 from coexplore.evaluation.store import STATUS_FAILED, STATUS_OK, ResultStore
 
 __all__ = ["write_rank_report", "RankReportError", "load_instances"]
@@ -355,10 +355,10 @@ def _md_by_feature(rows, spearman, strategies) -> List[str]:
              "(*Map features*).", ""]
     for feature in OrderedDict.fromkeys(r["feature"] for r in rows):
         groups = list(OrderedDict.fromkeys(r["group"] for r in rows if r["feature"] == feature))
+        sizes = {r["group"]: r["worlds"] for r in rows if r["feature"] == feature}
         lines += [f"## {FEATURE_LABELS.get(feature, feature)}", "",
-                  "| strategy | " + " | ".join(
-                      f"{g} ({next(r['worlds'] for r in rows if r['feature'] == feature and r['group'] == g)} buildings)"
-                      for g in groups) + " |",
+                  "| strategy | " + " | ".join(f"{g} ({sizes[g]} buildings)" for g in groups)
+                  + " |",
                   "|---|" + "---|" * len(groups)]
         best = {g: min((r for r in rows if r["feature"] == feature and r["group"] == g),
                        key=lambda r: r["mean_rank"])["strategy"] for g in groups}
