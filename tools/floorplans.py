@@ -14,8 +14,8 @@ Source (see SOURCES below and docs/results/floorplans/README.md, *Sources and li
   renderings of the 100 plans of HouseExpo/map_id_100.txt by HouseExpo's own
   pseudoslam/viz/vis_maps.py: the plan polygon filled white on black, 100 px per metre
   (``meter2pixel = 100``), a 25 px black border, PNG (lossless, two grey levels). Those PNGs are
-  what this script converts; with the JSON archive at hand the importer of ``coexplore worlds
-  import`` gives the same layouts.
+  what this script converts. With the JSON archive at hand, ``coexplore worlds import`` reads
+  the same plans from their polygons (its own rasterisation, walls of a chosen thickness).
 
 Conversion (``convert_plan``): pixels > 127 are free; the image is reduced to the suite's
 resolution (0.05 m: blocks of 5 x 5 px) with a block free only when all its pixels are free
