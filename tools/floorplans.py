@@ -6,7 +6,7 @@ from their public sources, pinned by git commit, and writes for every plan a map
 (``<name>.yaml`` + ``<name>.png``, no ``starts``: the engine picks them by seed) and one row of
 ``manifest.csv`` (source repository, commit, path, blob id, licence, scale, the output's sha256).
 
-Source (see SOURCES below and docs/results/floorplans/README.md, *Sources and licences*):
+Source (SOURCES below; docs/results/floorplans/README.md lists it with its licence):
 
 - **HouseExpo** (Li et al., IROS 2020; 35,126 2D house layouts derived from SUNCG). Its JSON
   archive (TeaganLi/HouseExpo, HouseExpo/json.tar.gz) is not reachable from this project's

@@ -3,7 +3,7 @@
 All features are computed from the ground-truth grid alone (``World.free_mask``), on the largest
 4-connected free component (the part robots started in can reach), with scipy's exact Euclidean
 distance transform; lengths are in metres, so they do not depend on the grid's resolution beyond
-one cell. Definitions (docs/results/floorplans/README.md repeats them):
+one cell. Definitions (docs/evaluation.md, *Ranking over many buildings*, repeats them):
 
 - ``area_m2``: free area of that component.
 - ``rooms``: a morphological room segmentation (as in Bormann et al., "Room segmentation: survey,

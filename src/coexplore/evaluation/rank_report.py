@@ -351,8 +351,8 @@ def _md_by_feature(rows, spearman, strategies) -> List[str]:
     lines = ["# The ranking by map features", "",
              "Buildings split into terciles of each feature (equal values stay together); in "
              "each group the mean rank with its 95 % bootstrap interval over the group's "
-             "buildings, best in bold. Features: docs/results/floorplans/README.md "
-             "(*Map features*).", ""]
+             "buildings, best in bold. Features: docs/evaluation.md, "
+             "*Ranking over many buildings*.", ""]
     for feature in OrderedDict.fromkeys(r["feature"] for r in rows):
         groups = list(OrderedDict.fromkeys(r["group"] for r in rows if r["feature"] == feature))
         sizes = {r["group"]: r["worlds"] for r in rows if r["feature"] == feature}

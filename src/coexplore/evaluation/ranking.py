@@ -1,7 +1,8 @@
 """Ranking strategies over many buildings, with confidence intervals (issue 15).
 
 The unit of evidence is the *building*: runs of one world share its layout, so they are not
-independent samples of "buildings in general". Conventions (docs/results/floorplans/README.md):
+independent samples of "buildings in general". Conventions (docs/evaluation.md,
+*Ranking over many buildings*):
 
 - An *instance* is one (world, robots, seed): every strategy ran from the same start poses (the
   seed chooses them). In an instance the strategies are ranked by the metric (rank 1 = best,
