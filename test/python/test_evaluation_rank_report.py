@@ -83,6 +83,8 @@ def test_report_ranks_and_tables(tmp_path):
     assert "diesistdername/HouseExpo" in readme and "MIT" in readme
     assert "| 1 | fast | 1.00 [1.00, 1.00] | 1.00 |" in readme
     assert "loops (cycle rank) = 0" in readme       # HouseExpo plans have no loops
+    for figure in ("ranking_by_feature.png", "best_by_world.png", "win_rates.png"):
+        assert f"({figure})" in readme
     by_feature = read_csv(tmp_path / "out" / "by_feature.csv")
     assert {r["feature"] for r in by_feature} == {"area_m2", "rooms", "corridor_share"}
 
@@ -98,10 +100,25 @@ def test_incomplete_instances_and_failures(tmp_path):
     assert not any(p.suffix == ".png" for p in files)
     readme = (tmp_path / "out" / "README.md").read_text()
     assert "1 incomplete ones left out" in readme and "(4 failed)" in readme
+    # (3 robots, seed 1) is now incomplete in one world: left out in the others too
+    assert "2 left out because their (robots, seed) is not complete" in readme
+    assert "(robots, seed) used: (2, 0), (2, 1), (3, 0)" in readme
+    assert ".png" not in readme                     # no plots, no links to them
     ranking = {r["strategy"]: r for r in read_csv(tmp_path / "out" / "ranking.csv")
                if r["group"] == "all"}
     assert float(ranking["fast"]["mean_rank"]) == pytest.approx((1 + 1 + 3) / 3)
-    assert int(ranking["fast"]["instances"]) == 3 * 4 - 1
+    assert int(ranking["fast"]["instances"]) == 3 * 3
+
+
+def test_nothing_balanced(tmp_path):
+    # every world misses a different (robots, seed): no pair is complete everywhere
+    missing = [{(2, 0), (2, 1)}, {(3, 0)}, {(3, 1)}]
+    db = build_db(tmp_path / "r.sqlite", strategies=("fast", "slow"),
+                  skip=lambda r: (r.n_robots, r.seed) in missing[WORLDS.index(r.world)]
+                  and r.strategy == "slow")
+    assert len(missing) == len(WORLDS)
+    with pytest.raises(RankReportError, match="in every one of the 3 worlds"):
+        write_rank_report(db, tmp_path / "out", n_boot=200, plots=False)
 
 
 def test_worlds_dir_when_the_world_files_moved(tmp_path):

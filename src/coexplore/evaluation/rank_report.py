@@ -59,8 +59,9 @@ def load_instances(db: Union[str, os.PathLike], metric: Metric, sweep: Optional[
 
     ``table[(world, robots, seed)][strategy]`` is the metric's value (``None`` for a run without
     it or a failed run). Only instances in which every strategy of the database has a run (ok or
-    failed) are kept, so an interrupted sweep gives no partial comparisons; ``info`` counts what
-    was dropped and holds the runs' wall-time figures.
+    failed) are kept, and of those only the (robots, seed) pairs complete in every world (a
+    balanced design), so an interrupted sweep gives no partial comparisons; ``info`` counts what
+    was left out and holds the runs' wall-time figures.
     """
     db = Path(db)
     if not db.is_file():
@@ -87,10 +88,19 @@ def load_instances(db: Union[str, os.PathLike], metric: Metric, sweep: Optional[
             if value is not None and not math.isfinite(value):
                 value = None
         raw.setdefault(inst, {})[run["strategy"]] = value
-    table = {inst: vals for inst, vals in raw.items() if len(vals) == len(strategies)}
+    complete = {inst: vals for inst, vals in raw.items() if len(vals) == len(strategies)}
+    # Balanced design: a (robots, seed) pair counts only when every world has it complete, so
+    # that a partly run sweep does not mix robot counts differently in different buildings.
+    worlds = {inst[0] for inst in raw}
+    present: Dict[Tuple[int, int], set] = {}
+    for world, n, seed in complete:
+        present.setdefault((n, seed), set()).add(world)
+    balanced = sorted(pair for pair, have in present.items() if have == worlds)
+    table = {inst: vals for inst, vals in complete.items() if inst[1:] in set(balanced)}
     finished = sorted(r["finished_at"] for r in runs if r.get("finished_at"))
     info = {
-        "runs": len(runs), "failed": failed, "dropped_instances": len(raw) - len(table),
+        "runs": len(runs), "failed": failed, "dropped_instances": len(raw) - len(complete),
+        "unbalanced_instances": len(complete) - len(table), "pairs": balanced,
         "instances": len(table),
         "run_wall_time_sum": float(sum(r.get("run_wall_time") or 0.0 for r in runs)),
         "first_finished": finished[0] if finished else None,
@@ -101,9 +111,12 @@ def load_instances(db: Union[str, os.PathLike], metric: Metric, sweep: Optional[
         "missing_values": {s: sum(1 for v in table.values() if v[s] is None)
                            for s in strategies},
     }
-    if not table:
+    if not complete:
         raise RankReportError(f"{db}: no instance (world, robots, seed) has a run of every "
                               f"strategy ({', '.join(strategies)})")
+    if not table:
+        raise RankReportError(f"{db}: no (robots, seed) has a run of every strategy in every "
+                              f"one of the {len(worlds)} worlds (an interrupted sweep: run it on)")
     return table, strategies, refs, info
 
 
@@ -537,6 +550,9 @@ def _write_index(out, db, metric, baseline, overall, per_robots, order, wins, sp
               f"every strategy"
               + (f", {info['dropped_instances']} incomplete ones left out" if
                  info['dropped_instances'] else "")
+              + (f", {info['unbalanced_instances']} left out because their (robots, seed) is "
+                 "not complete in every world" if info['unbalanced_instances'] else "")
+              + "; (robots, seed) used: " + ", ".join(f"({n}, {s})" for n, s in info["pairs"])
               + f". Metric: {metric.label}" + (f" [{metric.unit}]" if metric.unit else "")
               + f"; simulator fidelity: {', '.join(info['fidelity']) or '—'}; sweep "
               f"parameters: `{info['params']}`.", ""]
@@ -567,19 +583,25 @@ def _write_index(out, db, metric, baseline, overall, per_robots, order, wins, sp
         for n, rows in per_robots.items()) + " — all in [ranking.md](ranking.md).", ""]
     lines += ["## Pairwise win rates", "",
               "Row beats column in this share of instances (95 % bootstrap interval over "
-              "buildings); [win_rates.png](win_rates.png), [win_rates.csv](win_rates.csv).", ""]
+              "buildings); " + ("[win_rates.png](win_rates.png), " if any(
+                  p.name == "win_rates.png" for p in files) else "")
+              + "[win_rates.csv](win_rates.csv).", ""]
     lines += _md_win_matrix(order, wins)
     lines += ["", "## How the ranking depends on the building", ""]
+    plotted = {p.name for p in files}
     if features:
-        lines += ["![mean rank per strategy within terciles of each map feature and per robot "
-                  "count](ranking_by_feature.png)", "",
-                  "*Mean rank (1 = best) with 95 % bootstrap intervals within groups of "
-                  "buildings: terciles of each feature (numbers of buildings in brackets) and "
-                  "per robot count. Find the group your building falls in; the highest line "
-                  "there ranks best.* Tables and Spearman's rho per feature: "
-                  "[by_feature.md](by_feature.md); per building: [features.csv](features.csv).",
-                  "", "![best strategy per building by area and corridor share]"
-                  "(best_by_world.png)", ""]
+        if "ranking_by_feature.png" in plotted:
+            lines += ["![mean rank per strategy within terciles of each map feature and per "
+                      "robot count](ranking_by_feature.png)", "",
+                      "*Mean rank (1 = best) with 95 % bootstrap intervals within groups of "
+                      "buildings: terciles of each feature (numbers of buildings in brackets) "
+                      "and per robot count. Find the group your building falls in; the highest "
+                      "line there ranks best.*", ""]
+        lines += ["Tables and Spearman's rho per feature: [by_feature.md](by_feature.md); per "
+                  "building: [features.csv](features.csv).", ""]
+        if "best_by_world.png" in plotted:
+            lines += ["![best strategy per building by area and corridor share]"
+                      "(best_by_world.png)", ""]
         lines += _feature_summary(features)
         constant = [f for f in SPLIT_FEATURES if f not in spearman]
         if constant:
