@@ -11,6 +11,9 @@ do not match, ...). Then every
 node must have its original pid, sim time must still advance and the pipeline must still produce
 maps and frontiers, and a Ctrl-C still writes the summary.
 
+rviz_node runs too, as sim.launch runs it with a display (``~relay_goals``; without rviz), so its
+``robot_i/move_base_simple/goal`` relay is fuzzed as well.
+
 Also (issue 11, round three): every service of every node is called in hostile patterns (the
 allocator's start/pause/stop Trigger services in bursts from three threads at once, every node's
 ``~get_loggers`` / ``~set_logger_level`` with bad logger names and levels, ``robot_1/kill`` twice);
@@ -24,6 +27,7 @@ import math
 import os
 import random
 import signal
+import subprocess
 import sys
 import threading
 import time
@@ -34,7 +38,7 @@ import rosgraph
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalID, GoalStatusArray
-from geometry_msgs.msg import Twist
+from geometry_msgs.msg import PoseStamped, Twist
 from map_msgs.msg import OccupancyGridUpdate
 from move_base_msgs.msg import (MoveBaseActionFeedback, MoveBaseActionGoal,
                                 MoveBaseActionResult)
@@ -51,7 +55,8 @@ from sim_launch_harness import LaunchRun, SimClock, results_dir  # noqa: E402
 from test_fault_respawn import node_pid, wall_wait  # noqa: E402
 
 ROBOTS = 2
-NODES = ("sim_node", "map_merge_node", "frontier_node", "allocator_node", "recorder_node")
+NODES = ("sim_node", "map_merge_node", "frontier_node", "allocator_node", "recorder_node",
+         "rviz_node")
 KILLED = "map_merge_node"          # SIGKILLed mid-fuzz (respawned by roslaunch)
 RANDOM_PER_TOPIC = 25
 ALLOCATOR_SERVICES = ("coexplore/start_exploration", "coexplore/pause_exploration",
@@ -151,6 +156,12 @@ def hostile_messages():
         out.append((f"{r}/map", grid(460, 380, [0] * (460 * 380), x=nan)))
         out.append((f"{r}/map", grid(460, 380, [0] * (460 * 380), resolution=1e308, x=1e308)))
         out.append((f"{r}/map", grid(460, 380, [0] * (460 * 380), frame="elsewhere")))
+        for x, qz, qw in [(1e308, 0.0, 1.0), (nan, 0.0, 1.0), (5.0, nan, nan), (5.0, 1e308, 1e308)]:
+            goal = PoseStamped()
+            goal.header.frame_id = "map"
+            goal.pose.position.x, goal.pose.position.y = x, 5.0
+            goal.pose.orientation.z, goal.pose.orientation.w = qz, qw
+            out.append((f"{r}/move_base_simple/goal", goal))    # rviz_node's 2D Nav Goal relay
         t = Twist()
         t.linear.x, t.angular.z = nan, inf
         out.append((f"{r}/cmd_vel", t))
@@ -226,6 +237,7 @@ def topics():
     for i in range(ROBOTS):
         r = f"robot_{i}"
         out += [(f"{r}/map", OccupancyGrid), (f"{r}/cmd_vel", Twist),
+                (f"{r}/move_base_simple/goal", PoseStamped),
                 (f"{r}/base_pose_ground_truth", Odometry),
                 (f"{r}/move_base/goal", MoveBaseActionGoal), (f"{r}/move_base/cancel", GoalID),
                 (f"{r}/move_base/status", GoalStatusArray),
@@ -257,6 +269,11 @@ class FuzzInputsTest(unittest.TestCase):
                                lockstep="false", realtime_factor=2, max_time=1800,
                                respawn_map_merge="true", respawn_frontier="false",
                                respawn_allocator="false")
+        # rviz_node as sim.launch runs it with a display (2D Nav Goals relayed), without rviz
+        cls.rviz = subprocess.Popen(
+            ["rosrun", "coexplore", "rviz_node", "__name:=rviz_node", f"_robots:={ROBOTS}",
+             "_world:=office", "_relay_goals:=true", "_start_rviz:=false"],
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         cls.started = cls.clock.wait_until(8.0, timeout=90)
         cls.pids = {name: wall_wait(lambda n=name: node_pid(n), 20) for name in NODES}
         cls.publishers = {}
@@ -276,6 +293,12 @@ class FuzzInputsTest(unittest.TestCase):
         cls.end_sim = cls.clock.now
         os.killpg(cls.launch.proc.pid, signal.SIGINT)
         cls.launch.wait(timeout=40)
+        cls.rviz.send_signal(signal.SIGINT)
+        try:
+            cls.rviz_log = cls.rviz.communicate(timeout=20)[0]
+        except subprocess.TimeoutExpired:
+            cls.rviz.kill()
+            cls.rviz_log = cls.rviz.communicate()[0]
 
     @classmethod
     def on_frontiers(cls, msg):
@@ -417,6 +440,7 @@ class FuzzInputsTest(unittest.TestCase):
         self.assertNotEqual(self.pids_after[KILLED], self.killed_pid)
         self.assertTrue(self.alive, self.launch.log_tail(80))
         self.assertNotIn("Traceback", self.launch.log)
+        self.assertNotIn("Traceback", self.rviz_log)
 
     def test_2_the_run_goes_on(self):
         wall, sim = self.after_fuzz
@@ -452,7 +476,7 @@ class FuzzInputsTest(unittest.TestCase):
 
     def test_3_every_service_call_was_answered(self):
         self.assertEqual(self.calls["failed"], [])
-        self.assertEqual(self.calls["answered"], 3 * 25 + 3 * 8 + 7 + 2)
+        self.assertEqual(self.calls["answered"], 3 * 25 + 4 * 8 + 7 + 2)
         self.assertGreater(self.clocks_sent, 500)
 
 
