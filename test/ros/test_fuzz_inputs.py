@@ -441,6 +441,7 @@ class FuzzInputsTest(unittest.TestCase):
         self.assertTrue(self.alive, self.launch.log_tail(80))
         self.assertNotIn("Traceback", self.launch.log)
         self.assertNotIn("Traceback", self.rviz_log)
+        self.assertGreaterEqual(self.rviz_log.count("2D Nav Goal for"), 8)   # the relay was fuzzed
 
     def test_2_the_run_goes_on(self):
         wall, sim = self.after_fuzz
