@@ -139,7 +139,8 @@ def main() -> None:
     jobs = [(str(m), s, args.robots, args.seed, args.max_time) for m in maps
             for s in args.strategies]
     started = time.perf_counter()
-    with multiprocessing.get_context("spawn").Pool(args.jobs) as pool:
+    # fork: the children inherit the parent's import path (catkin's devel space before src)
+    with multiprocessing.get_context("fork").Pool(args.jobs, maxtasksperchild=1) as pool:
         rows = []
         for summary in pool.imap(run_one, jobs):
             rows.append(summary)
