@@ -1,36 +1,65 @@
-#!/usr/bin/env python3
-"""The paper protocol's stored v1 runs against the bracket [T_LB, T_ref] (issue 14, item 5).
+#!/usr/bin/python3
+"""The paper protocol's stored runs against the bracket [T_LB, T_ref] (issue 14, item 5), both
+fidelity profiles, in one command.
 
-Reads docs/results/runs.csv (the v1 sweep of bench/paper.yaml, fidelity ``ideal``), loads it
-into a results database, computes ``coexplore bound`` for every (world, robots, seed) of the
-chosen seeds with the sweep's parameters plus V1_BEHAVIOUR (bounds are cached, so a rerun only
-reports), stores them next to the runs and writes the report's bracket files into --out:
-bounds_tables.md, bounds.csv, bounds_ratio.png and bounds_configs.csv (one row per
-configuration).
+Profiles (each: stored runs -> the parameters its bounds are computed with -> output folder):
 
-    nice python3 bench/bound_paper.py --seeds 0,1,2 --out docs/results
+- ``ideal``: v1's sweep of bench/paper.yaml (docs/results/runs.csv, engine 5e553cb, recorded
+  before the fidelity parameter existed); bounds with the runs' overrides plus
+  ``coexplore.sim.params.V1_BEHAVIOUR`` (the values under which the engine reproduces v1 bit for
+  bit); written to docs/results.
+- ``stage``: the stage rerun (docs/results/stage/runs.csv, or a results database such as
+  results/paper_stage.sqlite: then each configuration's bounds use the full ``params`` its runs
+  recorded); written to docs/results/stage.
 
-docs/results was made with the bounds of ``coexplore bound --sweep`` (the paper sweep's params
-plus ``fidelity: ideal``, seeds 0-2) stored in a database and passed with --bounds-from.
+T_ref is driven under the profile's own fidelity (stage: robots are bodies that block and avoid
+each other), since it is meant as a time the *same* simulated team achieves; T_LB does not depend
+on fidelity (``LOWER_BOUND_PARAMS``) and is computed once per configuration for both. For every
+(world, robots, seed) of the chosen seeds it computes ``coexplore bound`` (cached, see
+``coexplore.evaluation.bracket``), stores the bounds next to the runs in a results database and
+writes the report's bracket files: bounds_tables.md, bounds.csv, bounds_ratio.png and
+bounds_configs.csv (one row per configuration, with the property check: how many runs it
+bounds, the smallest run time over its bound, violations). It checks T_LB <= every run's
+t_complete (at the run's final coverage), t_90/t_95/t_99 >= T_LB,90/95/99 and T_LB <= T_ref, and
+exits 1 if any check fails.
+
+    nice -n 10 /usr/bin/python3 bench/bound_paper.py --jobs 2                  # both profiles
+    nice -n 10 /usr/bin/python3 bench/bound_paper.py --profile stage \\
+        --stage-runs /tmp/paper_stage.sqlite --fresh-reference                   # after a rerun
 """
 from __future__ import annotations
 
 import argparse
 import csv
+import dataclasses
+import math
+import multiprocessing
 import shutil
+import sqlite3
 import sys
 import tempfile
+import time
 from pathlib import Path
+from typing import Any, Dict, List, Optional, Tuple
 
+from coexplore.evaluation.bounds import bound_at
 from coexplore.evaluation.bracket import configuration_bounds
 from coexplore.evaluation.report import write_report
-from coexplore.evaluation.store import ResultStore
+from coexplore.evaluation.store import ResultStore, bound_key_of_row
 from coexplore.evaluation.sweep import RunSpec
-from coexplore.sim.params import V1_BEHAVIOUR
+from coexplore.sim.params import V1_BEHAVIOUR, SimParams
 
 ROOT = Path(__file__).resolve().parents[1]
-REAL = ("t_90", "t_95", "t_99", "t_complete", "final_coverage", "distance_total", "sim_time",
-        "wall_time", "cycle_ms_p50", "cycle_ms_p95")
+REAL = ("t_90", "t_95", "t_99", "t_complete", "final_coverage", "achievable_coverage",
+        "distance_total", "sim_time", "wall_time", "cycle_ms_p50", "cycle_ms_p95",
+        "proximity_fraction", "robot_blocks")
+PROFILES = {"ideal": (ROOT / "docs/results/runs.csv", ROOT / "docs/results"),
+            "stage": (ROOT / "docs/results/stage/runs.csv", ROOT / "docs/results/stage")}
+FIELDS = {f.name for f in dataclasses.fields(SimParams)}
+Config = Tuple[str, int, int]           # world, robots, seed
+CONFIG_COLUMNS = ("world", "n_robots", "seed", "t_lb", "t_lb_90", "t_lb_95", "t_lb_99", "t_ref",
+                  "t_ref_90", "t_ref_95", "t_ref_99", "ref_coverage", "ref_viewpoints",
+                  "lb_wall_time", "ref_wall_time")
 
 
 def _value(text: str):
@@ -43,65 +72,176 @@ def _value(text: str):
     return int(number) if number.is_integer() and "." not in text and "e" not in text else number
 
 
-def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--runs", default=str(ROOT / "docs/results/runs.csv"))
-    parser.add_argument("--seeds", default="0,1,2", help="comma-separated seeds to bound")
-    parser.add_argument("--out", default=str(ROOT / "docs/results"))
-    parser.add_argument("--db", default=None, help="database to build (default: a temporary one)")
-    parser.add_argument("--bounds-from", default=None, metavar="DB",
-                        help="take the bounds from this database (written by 'coexplore bound "
-                             "--sweep ... --db DB') instead of computing them")
-    args = parser.parse_args()
-    seeds = [int(s) for s in args.seeds.split(",") if s.strip()]
-    work = Path(tempfile.mkdtemp(prefix="bound_paper_"))
-    db = Path(args.db) if args.db else work / "paper.sqlite"
-    configs = {}
-    with ResultStore(db) as store, open(args.runs, newline="") as handle:
+def load_runs(profile: str, source: Path, db: Path) -> Dict[Config, Dict[str, Any]]:
+    """Puts the profile's stored runs into the results database ``db`` (from a runs.csv or a
+    copy of a results database) and returns {configuration: {"overrides", "params"}}: the
+    parameters its bounds are computed with."""
+    configs: Dict[Config, Dict[str, Any]] = {}
+    if source.suffix in (".sqlite", ".db"):
+        shutil.copy(source, db)
+        with ResultStore(db) as store:
+            for row in store.runs():
+                config = (row["world_ref"], int(row["n_robots"]), int(row["seed"]))
+                recorded = {k: v for k, v in (row.get("params") or {}).items() if k in FIELDS}
+                params = {**recorded, **row["overrides"]}
+                if profile == "ideal" and "fidelity" not in row["overrides"]:
+                    params.update(V1_BEHAVIOUR)
+                entry = configs.setdefault(config, {"overrides": row["overrides"], "params": params})
+                if entry["overrides"] != row["overrides"] or entry["params"] != params:
+                    raise SystemExit(f"{source}: runs of {config} differ in their parameters; "
+                                     "bound one sweep at a time")
+        return configs
+    with ResultStore(db) as store, source.open(newline="") as handle:
         stored = store.keys()
         for row in csv.DictReader(handle):
-            if row["status"] != "ok" or int(row["seed"]) not in seeds:
+            if row["status"] != "ok":
                 continue
             overrides = {k: _value(v) for k, v in
                          (item.split("=", 1) for item in row["overrides"].split(";") if item)}
             spec = RunSpec(world=row["world"], world_ref=row["world"], strategy=row["strategy"],
                            strategy_spec=row["strategy"], n_robots=int(row["n_robots"]),
                            seed=int(row["seed"]), params=overrides, sweep=row["sweep"])
-            configs[(row["world"], int(row["n_robots"]), int(row["seed"]))] = overrides
+            params = dict(overrides)
+            if profile == "ideal" and "fidelity" not in overrides:
+                params.update(V1_BEHAVIOUR)     # v1's runs predate the fidelity parameter
+            configs[(row["world"], int(row["n_robots"]), int(row["seed"]))] = {
+                "overrides": overrides, "params": params}
             if spec.key() in stored:
                 continue
-            summary = {k: (None if row[k] == "" else float(row[k])) for k in REAL}
+            summary = {k: _value(row[k]) if row.get(k, "") != "" else None for k in REAL}
+            summary = {k: (None if v is None else float(v)) for k, v in summary.items()}
             summary["completed"] = row["completed"] == "1"
+            if row.get("fidelity"):
+                summary["params"] = {"fidelity": row["fidelity"]}
             store.record(spec, summary)
-        given = {}
-        if args.bounds_from:
-            with ResultStore(args.bounds_from, readonly=True) as source:
-                given = {(ref, n, seed): data for (ref, n, seed, _), data in source.bounds().items()}
+    return configs
+
+
+def _bound_unit(unit):
+    """One (world, robots, seed): the bounds of each profile (worker process)."""
+    out = []
+    for profile, (world, n, seed), params, fresh in unit:
+        begin = time.perf_counter()
+        result = configuration_bounds(world, n, seed, params, cached_reference=not fresh)
+        out.append((profile, (world, n, seed), result, time.perf_counter() - begin))
+    return out
+
+
+def check(run: Dict[str, Any], bounds: Dict[str, Any]) -> List[str]:
+    """The property T_LB <= the run's times (a violation means a bug in the bound)."""
+    problems = []
+    eps = 1e-9
+    final = bound_at(bounds.get("lb_curve") or [], run.get("final_coverage") or 0.0)
+    if run.get("t_complete") is not None and final is not None and run["t_complete"] < final - eps:
+        problems.append(f"t_complete {run['t_complete']} < T_LB(final coverage "
+                        f"{run['final_coverage']}) {final:.3f}")
+    for level in ("90", "95", "99"):
+        t, lb = run.get(f"t_{level}"), bounds.get(f"t_lb_{level}")
+        if t is not None and lb is not None and t < lb - eps:
+            problems.append(f"t_{level} {t} < T_LB,{level} {lb:.3f}")
+    return problems
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--profile", default="ideal,stage", help="ideal, stage or both (default)")
+    parser.add_argument("--ideal-runs", default=str(PROFILES["ideal"][0]),
+                        help="runs.csv or results database of the ideal profile")
+    parser.add_argument("--stage-runs", default=str(PROFILES["stage"][0]),
+                        help="runs.csv or results database of the stage profile")
+    parser.add_argument("--seeds", default=None, help="comma-separated seeds (default: all)")
+    parser.add_argument("--jobs", type=int, default=1, help="worker processes")
+    parser.add_argument("--fresh-reference", action="store_true",
+                        help="drive every reference again (after an engine change); lower "
+                             "bounds still come from the cache")
+    parser.add_argument("--out-ideal", default=str(PROFILES["ideal"][1]))
+    parser.add_argument("--out-stage", default=str(PROFILES["stage"][1]))
+    parser.add_argument("--work", default=None, help="keep the databases here (default: temporary)")
+    parser.add_argument("--no-plots", action="store_true")
+    args = parser.parse_args()
+    begin = time.perf_counter()
+    profiles = [p.strip() for p in args.profile.split(",") if p.strip()]
+    for profile in profiles:
+        if profile not in PROFILES:
+            parser.error(f"--profile: unknown profile {profile!r} (ideal, stage)")
+    seeds = None if args.seeds is None else {int(s) for s in args.seeds.split(",") if s.strip()}
+    work = Path(args.work) if args.work else Path(tempfile.mkdtemp(prefix="bound_paper_"))
+    work.mkdir(parents=True, exist_ok=True)
+    sources = {"ideal": Path(args.ideal_runs), "stage": Path(args.stage_runs)}
+    outs = {"ideal": Path(args.out_ideal), "stage": Path(args.out_stage)}
+    configs: Dict[str, Dict[Config, Dict[str, Any]]] = {}
+    for profile in profiles:
+        db = work / f"{profile}.sqlite"
+        if db.exists():
+            db.unlink()
+        configs[profile] = {c: v for c, v in load_runs(profile, sources[profile], db).items()
+                            if seeds is None or c[2] in seeds}
+    # one unit per configuration, both profiles in the same worker (they share the reference's
+    # viewpoint planning in-process and the lower bound through the cache); seeds first, so an
+    # interrupted pass leaves whole seeds
+    keys = sorted({c for p in profiles for c in configs[p]}, key=lambda c: (c[2], c[0], c[1]))
+    units = [[(p, c, configs[p][c]["params"], args.fresh_reference) for p in profiles
+              if c in configs[p]] for c in keys]
+    results: Dict[str, Dict[Config, Dict[str, Any]]] = {p: {} for p in profiles}
+    with multiprocessing.Pool(max(1, args.jobs)) as pool:
+        for done, unit in enumerate(pool.imap(_bound_unit, units), 1):
+            for profile, config, result, seconds in unit:
+                results[profile][config] = result
+                print(f"[{done}/{len(units)} {time.perf_counter() - begin:7.0f} s] {profile} "
+                      f"{config[0]} {config[1]} robots seed {config[2]}: t_lb {result['t_lb']:.1f} s,"
+                      f" t_ref {result['t_ref']} s ({seconds:.0f} s)", file=sys.stderr, flush=True)
+    failures = 0
+    for profile in profiles:
+        db = work / f"{profile}.sqlite"
         rows = []
-        for (world, n, seed), overrides in sorted(configs.items()):
-            result = given.get((world, n, seed)) or \
-                configuration_bounds(world, n, seed, {**overrides, **V1_BEHAVIOUR})
-            store.record_bounds(world, n, seed, overrides, result)
-            rows.append({k: result.get(k) for k in (
-                "world", "n_robots", "seed", "t_lb", "t_lb_90", "t_lb_95", "t_lb_99", "t_ref",
-                "t_ref_90", "t_ref_95", "t_ref_99", "ref_coverage", "ref_viewpoints",
-                "lb_wall_time", "ref_wall_time")})
-            print(f"{world} {n} robots seed {seed}: t_lb {result['t_lb']:.1f} s, t_ref "
-                  f"{result['t_ref']} s", file=sys.stderr, flush=True)
-    report = work / "report"
-    write_report(db, report, plots=True)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    shutil.copy(report / "bounds.md", out / "bounds_tables.md")
-    for name in ("bounds.csv", "bounds_ratio.png"):
-        shutil.copy(report / name, out / name)
-    with (out / "bounds_configs.csv").open("w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
-    print(f"wrote {out}/bounds_tables.md, bounds.csv, bounds_ratio.png, bounds_configs.csv "
-          f"({len(rows)} configurations)", file=sys.stderr)
-    return 0
+        with ResultStore(db) as store:
+            for config, result in sorted(results[profile].items()):
+                store.record_bounds(*config, configs[profile][config]["overrides"], result)
+            runs = store.runs()
+            by_config: Dict[Config, List[Dict[str, Any]]] = {}
+            for run in runs:
+                by_config.setdefault((run["world_ref"], int(run["n_robots"]), int(run["seed"])),
+                                     []).append(run)
+            stored = store.bounds()
+            for config, result in sorted(results[profile].items()):
+                checked, problems, lowest = 0, [], math.inf
+                for run in by_config.get(config, []):
+                    bounds = stored.get(bound_key_of_row(run))
+                    if bounds is None:
+                        continue
+                    checked += 1
+                    problems += [f"{run['strategy']}: {p}" for p in check(run, bounds)]
+                    final = bound_at(bounds.get("lb_curve") or [], run.get("final_coverage") or 0.0)
+                    if run.get("t_complete") is not None and final:
+                        lowest = min(lowest, run["t_complete"] / final)
+                if result.get("t_ref") is not None and result["t_lb"] > result["t_ref"] + 1e-9:
+                    problems.append(f"T_LB {result['t_lb']:.3f} > T_ref {result['t_ref']}")
+                for problem in problems:
+                    print(f"VIOLATION {profile} {config}: {problem}", file=sys.stderr)
+                failures += len(problems)
+                row = {k: result.get(k) for k in CONFIG_COLUMNS}
+                row.update({"runs_checked": checked, "min_t_over_lb": lowest if checked else None,
+                            "violations": len(problems)})
+                rows.append(row)
+        print(f"{profile}: {len(rows)} configurations, {sum(r['runs_checked'] for r in rows)} runs "
+              f"checked against T_LB, {sum(r['violations'] for r in rows)} violations; smallest "
+              f"T/T_LB {min((r['min_t_over_lb'] for r in rows if r['min_t_over_lb']), default=None)}",
+              file=sys.stderr)
+        report = work / f"report_{profile}"
+        write_report(db, report, plots=not args.no_plots)
+        out = outs[profile]
+        out.mkdir(parents=True, exist_ok=True)
+        shutil.copy(report / "bounds.md", out / "bounds_tables.md")
+        for name in ("bounds.csv",) + (() if args.no_plots else ("bounds_ratio.png",)):
+            shutil.copy(report / name, out / name)
+        with (out / "bounds_configs.csv").open("w", newline="") as handle:
+            writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
+            writer.writeheader()
+            writer.writerows(rows)
+        print(f"wrote {out}/bounds_tables.md, bounds.csv, bounds_ratio.png, bounds_configs.csv",
+              file=sys.stderr)
+    print(f"done in {time.perf_counter() - begin:.0f} s wall; work files in {work}", file=sys.stderr)
+    return 1 if failures else 0
 
 
 if __name__ == "__main__":

@@ -14,11 +14,11 @@ import numpy as np
 import pytest
 
 from coexplore import _core
-from coexplore.evaluation.bounds import bound_at, lower_bound, robot_region
-from coexplore.evaluation.bracket import configuration_bounds
+from coexplore.evaluation.bounds import bound_at, lower_bound, lower_bound_params, robot_region
+from coexplore.evaluation.bracket import cache_key, configuration_bounds, lower_bound_key
 from coexplore.evaluation.reference import greedy_cover, plan_routes, route_costs
 from coexplore.sim.engine import Episode
-from coexplore.sim.params import SimParams
+from coexplore.sim.params import V1_BEHAVIOUR, SimParams
 
 from sim_fixtures import make_world, room
 
@@ -237,11 +237,11 @@ def two_rooms_world():
     return make_world(two_rooms(), name="two_rooms")
 
 
-@pytest.mark.parametrize("n_robots", [1, 2])
-def test_lower_bound_below_reference_and_every_run(two_rooms_world, n_robots, tmp_path,
+@pytest.mark.parametrize("n_robots,fidelity", [(1, "ideal"), (2, "ideal"), (2, "stage")])
+def test_lower_bound_below_reference_and_every_run(two_rooms_world, n_robots, fidelity, tmp_path,
                                                    monkeypatch):
     monkeypatch.setenv("COEXPLORE_CACHE_DIR", str(tmp_path))
-    params = {"lidar_range_max": 3.0, "max_time": 300.0, "fidelity": "ideal"}
+    params = {"lidar_range_max": 3.0, "max_time": 300.0, "fidelity": fidelity}
     starts = [(1.0, 1.0, 0.0), (1.0, 2.0, 0.0)][:n_robots]
     p = SimParams.from_overrides(params)
     from coexplore.evaluation.reference import reference
@@ -270,6 +270,64 @@ def test_configuration_bounds_are_cached(tmp_path, monkeypatch, two_rooms_world)
     assert second == json.loads(json.dumps(first))
     assert configuration_bounds(two_rooms_world, 1, 0, {**params, "max_speed": 0.9},
                                 with_reference=False)["t_lb"] < first["t_lb"]
+
+
+def test_lower_bound_depends_only_on_its_parameters(two_rooms_world):
+    """Fidelity and the planner switches cannot change t_lb (LOWER_BOUND_PARAMS), so both
+    profiles share one lower bound; a motion or lidar parameter does change it."""
+    starts = [(1.0, 1.0, 0.0), (1.0, 2.0, 0.0)]
+    base = {"lidar_range_max": 3.0, "range_noise": 0.01}
+    ideal = SimParams.from_overrides({**base, **V1_BEHAVIOUR})
+    stage = SimParams.from_overrides({**base, "fidelity": "stage", "max_time": 50.0})
+    assert lower_bound_params(ideal) == lower_bound_params(stage)
+    a, b = lower_bound(two_rooms_world, starts, ideal), lower_bound(two_rooms_world, starts, stage)
+    assert a.summary()["lb_curve"] == b.summary()["lb_curve"] and a.t_lb == b.t_lb
+    assert lower_bound_key(two_rooms_world, starts, ideal) == lower_bound_key(two_rooms_world, starts, stage)
+    assert cache_key(two_rooms_world, starts, ideal, 0, True) != cache_key(two_rooms_world, starts, stage, 0, True)
+    faster = ideal.replace(max_speed=0.9)
+    assert lower_bound_key(two_rooms_world, starts, faster) != lower_bound_key(two_rooms_world, starts, ideal)
+    assert lower_bound(two_rooms_world, starts, faster).t_lb < a.t_lb
+
+
+def test_fresh_reference_reuses_the_cached_lower_bound(tmp_path, monkeypatch, two_rooms_world):
+    import coexplore.evaluation.bracket as bracket
+    monkeypatch.setenv("COEXPLORE_CACHE_DIR", str(tmp_path))
+    calls = {"lb": 0, "ref": 0}
+    real_lb, real_ref = bracket.lower_bound, bracket.reference
+
+    def counting_lb(*args, **kwargs):
+        calls["lb"] += 1
+        return real_lb(*args, **kwargs)
+
+    def counting_ref(*args, **kwargs):
+        calls["ref"] += 1
+        return real_ref(*args, **kwargs)
+
+    monkeypatch.setattr(bracket, "lower_bound", counting_lb)
+    monkeypatch.setattr(bracket, "reference", counting_ref)
+    params = {"lidar_range_max": 3.0, "max_time": 200.0, "fidelity": "stage"}
+    first = configuration_bounds(two_rooms_world, 1, 0, params)
+    assert calls == {"lb": 1, "ref": 1}
+    assert configuration_bounds(two_rooms_world, 1, 0, params) == json.loads(json.dumps(first))
+    assert calls == {"lb": 1, "ref": 1}                      # all from the cache
+    again = configuration_bounds(two_rooms_world, 1, 0, params, cached_reference=False)
+    assert calls == {"lb": 1, "ref": 2}                      # reference driven again
+    assert again["t_ref"] == first["t_ref"]                  # and deterministic
+    configuration_bounds(two_rooms_world, 1, 0, {**params, "fidelity": "ideal"})
+    assert calls == {"lb": 1, "ref": 3}                      # the other profile: same t_lb
+
+
+def test_route_improvement_is_deterministic_and_never_worse():
+    rng = np.random.default_rng(5)
+    pts = rng.uniform(0, 20, size=(14, 2))
+    starts = rng.uniform(0, 2, size=(3, 2))
+    cost = np.hypot(*(pts[:, None, :] - pts[None, :, :]).transpose(2, 0, 1))
+    start = np.hypot(*(starts[:, None, :] - pts[None, :, :]).transpose(2, 0, 1))
+    inserted = plan_routes(start, cost, max_passes=0)
+    improved = plan_routes(start, cost)
+    assert plan_routes(start, cost) == improved
+    assert sorted(v for r in improved for v in r) == list(range(14))
+    assert max(route_costs(improved, start, cost)) <= max(route_costs(inserted, start, cost)) + 1e-12
 
 
 def test_robot_region_keeps_every_collision_free_centre():

@@ -80,10 +80,18 @@ from coexplore.sim.frame import GridFrame
 from coexplore.sim.params import SimParams
 
 __all__ = ["LowerBound", "lower_bound", "bound_at", "robot_region", "speed_limit",
-           "footprint_slack", "NOISE_SIGMAS", "BLOCK_SIZE", "SIGHT_SPACING", "CURVE_LEVELS", "BOUND_VERSION"]
+           "footprint_slack", "lower_bound_params", "NOISE_SIGMAS", "BLOCK_SIZE", "SIGHT_SPACING",
+           "CURVE_LEVELS", "BOUND_VERSION", "LOWER_BOUND_PARAMS"]
 
-#: Bumped whenever a result could change: part of every cache key.
-BOUND_VERSION = 1
+#: Bumped whenever a result could change: part of every cache key. 2: the reference's routes no
+#: longer depend on the wall clock, its coverage map follows the runs' map_mode and fidelity.
+BOUND_VERSION = 2
+#: The only parameters the lower bound depends on (motion, footprint, lidar range, noise): it
+#: reads them from :func:`lower_bound_params`, so every other parameter (``fidelity``, the
+#: planner and allocator switches, ``max_time``) provably leaves it unchanged and the two fidelity
+#: profiles share one lower bound per configuration (bodies only slow robots down: relaxation 3).
+LOWER_BOUND_PARAMS: Tuple[str, ...] = ("robot_radius", "max_speed", "actuation_noise", "time_step",
+                                       "range_noise", "lidar_range_max")
 #: Noise draws beyond this many standard deviations are assumed not to happen (relaxation 6).
 NOISE_SIGMAS = 8.0
 #: Block size S of the path-length bound (cells).
@@ -96,6 +104,12 @@ SIGHT_REFINE = 12
 CURVE_LEVELS: Tuple[float, ...] = tuple(
     [round(0.01 * k, 4) for k in range(1, 100)] + [round(0.99 + 0.001 * k, 4) for k in range(1, 10)]
     + [round(0.999 + 0.0001 * k, 5) for k in range(0, 11)])
+
+
+def lower_bound_params(params: SimParams) -> SimParams:
+    """``params`` with every field but :data:`LOWER_BOUND_PARAMS` at its default: what
+    :func:`lower_bound` computes with (and what its cache key holds)."""
+    return SimParams().replace(**{name: getattr(params, name) for name in LOWER_BOUND_PARAMS})
 
 
 def speed_limit(params: SimParams) -> float:
@@ -189,7 +203,7 @@ def lower_bound(world, starts: Sequence[Sequence[float]], params: Optional[SimPa
     """The lower bound for ``world`` (a World, a shipped name or a file), map-frame ``starts``
     and ``params`` (see the module docstring for what it bounds and every relaxation)."""
     begin = time.perf_counter()
-    p = params or SimParams()
+    p = lower_bound_params(params or SimParams())
     world = with_message_resolution(resolve_world(world))
     res = world.resolution
     explorable, n_explorable = explorable_area(world, starts)

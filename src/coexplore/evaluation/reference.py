@@ -9,11 +9,16 @@ knows the map, so that a strategy's time can be read against an *achievable* one
 2. *Routes*: wavefront path lengths between starts and viewpoints; a min-max multi-robot routing
    heuristic: cheapest insertion by makespan (each robot's open path from its start), then 2-opt
    inside routes and or-opt moves of 1-3 consecutive viewpoints between and within routes while
-   the longest route (then the total) shrinks.
+   the longest route (then the total) shrinks, for at most ``ROUTE_PASSES`` passes (a count, not
+   a time limit: the routes, hence ``t_ref``, must not depend on the machine's load).
 3. *Driving*: the real :class:`~coexplore.sim.simulator.Simulator` and navigation with the ground
    truth preloaded into the team map (``TeamMap.preload``: planning knows every wall), each robot
    sent to its viewpoints in order. Coverage is measured from the scans only (a second map fed the
-   very scans the simulator integrates), with the engine's explorable area and coverage period.
+   very scans the simulator integrates, kept with the runs' own ``fidelity`` and ``map_mode``,
+   so a cell counts when it would count in a run), with the engine's explorable area and coverage
+   period. The drive runs under the configuration's ``fidelity``: under ``stage`` the robots are
+   bodies that block and avoid each other, as in the runs the reference is compared with (a
+   reference driven with ghosts could be a time no bodily team achieves).
    What the 240-degree lidar missed is covered in up to ``repair_rounds`` more rounds (cover and
    routes for the cells still unseen, from where the robots stand). Each viewpoint's goal yaw
    faces the centroid of the cells it was chosen for.
@@ -23,6 +28,7 @@ with full knowledge (the heuristic is not optimal), hence the name reference, no
 """
 from __future__ import annotations
 
+import hashlib
 import heapq
 import math
 import time
@@ -41,29 +47,52 @@ from coexplore.sim.navigation import GoalStatus
 from coexplore.sim.params import SimParams
 from coexplore.sim.simulator import Simulator
 
-__all__ = ["reference", "plan_routes", "route_costs", "greedy_cover"]
+__all__ = ["reference", "plan_routes", "route_costs", "greedy_cover", "pack_sets"]
 
 #: Lattice spacing of candidate viewpoints (m).
 VIEWPOINT_SPACING = 0.5
 #: Beams of the 360-degree scans that decide what a viewpoint sees.
 COVER_BEAMS = 1440
 REPAIR_ROUNDS = 3
+#: Improvement passes (2-opt + or-opt) of the routes at most.
+ROUTE_PASSES = 50
 #: At most this many candidates are added for cells no lattice point sees.
 MAX_EXTRA_VIEWPOINTS = 400
 
 
+#: Set bits per byte value (popcount of packed bit sets).
+_POPCOUNT = np.array([bin(i).count("1") for i in range(256)], dtype=np.uint16)
+
+
+def pack_sets(seen: Sequence[np.ndarray], size: int) -> np.ndarray:
+    """(len(seen), ceil(size / 8)) uint8: each set (flat cell indices < size) as packed bits."""
+    out = np.zeros((len(seen), (size + 7) // 8), dtype=np.uint8)
+    row = np.zeros(size, dtype=bool)
+    for i, cells in enumerate(seen):
+        row[cells] = True
+        out[i] = np.packbits(row)
+        row[cells] = False
+    return out
+
+
 def greedy_cover(seen: Sequence[np.ndarray], wanted: np.ndarray,
-                 gains: Optional[List[np.ndarray]] = None) -> List[int]:
+                 gains: Optional[List[np.ndarray]] = None,
+                 packed: Optional[np.ndarray] = None) -> List[int]:
     """Lazy greedy set cover: indices of sets (flat cell index arrays) covering every wanted cell
-    any set contains, largest gain first. ``gains``, when given, receives the cells each chosen
-    set newly covered."""
+    any set contains, largest gain first (ties: lowest index). ``gains``, when given, receives
+    the cells each chosen set newly covered. ``packed``: the sets as :func:`pack_sets` gives
+    them (computed when not given); gains are counted on the bits."""
+    if packed is None:
+        packed = pack_sets(seen, wanted.size)
     covered = ~wanted.copy()
-    heap = [(-int(np.count_nonzero(wanted[s])), i) for i, s in enumerate(seen)]
+    left = np.packbits(wanted)               # wanted and not yet covered, as bits
+    initial = _POPCOUNT[packed & left].sum(axis=1, dtype=np.int64)
+    heap = [(-int(g), i) for i, g in enumerate(initial) if g > 0]   # no wanted cell: never chosen
     heapq.heapify(heap)
     chosen: List[int] = []
     while heap:
         neg, i = heapq.heappop(heap)
-        gain = int(np.count_nonzero(~covered[seen[i]]))
+        gain = int(_POPCOUNT[packed[i] & left].sum(dtype=np.int64))
         if gain == 0:
             continue
         if heap and gain < -heap[0][0]:
@@ -73,6 +102,7 @@ def greedy_cover(seen: Sequence[np.ndarray], wanted: np.ndarray,
         if gains is not None:
             gains.append(seen[i][~covered[seen[i]]])
         covered[seen[i]] = True
+        left &= ~packed[i]
     return chosen
 
 
@@ -95,9 +125,11 @@ def _key(routes, start_cost, cost) -> Tuple[float, float]:
     return (max(c), sum(c))
 
 
-def plan_routes(start_cost: np.ndarray, cost: np.ndarray, time_limit: float = 5.0) -> List[List[int]]:
+def plan_routes(start_cost: np.ndarray, cost: np.ndarray,
+                max_passes: int = ROUTE_PASSES) -> List[List[int]]:
     """Min-max routes for K robots over M viewpoints: ``start_cost`` (K, M) and ``cost`` (M, M)
-    path lengths. Cheapest insertion by makespan, then 2-opt and or-opt improvement."""
+    path lengths. Cheapest insertion by makespan, then up to ``max_passes`` passes of 2-opt and
+    or-opt improvement (deterministic)."""
     k, m = start_cost.shape
     routes: List[List[int]] = [[] for _ in range(k)]
     lengths = [0.0] * k
@@ -125,10 +157,11 @@ def plan_routes(start_cost: np.ndarray, cost: np.ndarray, time_limit: float = 5.
         routes[r].insert(pos, v)
         lengths[r] += delta
         left.remove(v)
-    deadline = time.perf_counter() + time_limit
     current = _key(routes, start_cost, cost)
     improved = True
-    while improved and time.perf_counter() < deadline:
+    passes = 0
+    while improved and passes < max_passes:
+        passes += 1
         improved = False
         # 2-opt inside each route (open path: reverse a segment)
         for r in range(k):
@@ -165,8 +198,6 @@ def plan_routes(start_cost: np.ndarray, cost: np.ndarray, time_limit: float = 5.
                                 break
                         if done:
                             break
-                    if time.perf_counter() > deadline:
-                        break
                     i += 1
     return routes
 
@@ -236,6 +267,7 @@ class _Planner:
                 self.seen.append(idx)
                 covered[idx] = True
             self.cells = np.array(extra, dtype=np.int64).reshape(-1, 2)
+        self.packed = pack_sets(self.seen, flat_explorable.size)
 
     def point(self, cell) -> Tuple[float, float]:
         return self.world.point_of(int(cell[0]), int(cell[1]))
@@ -260,8 +292,27 @@ def _nav_cell(planner: _Planner, cell) -> np.ndarray:
     return np.array([rows[k], cols[k]])
 
 
+def _planner(world, params: SimParams, starts, explorable: np.ndarray) -> _Planner:
+    """The planner of a configuration; the last one is kept, since what it computes (candidates
+    and what each sees) does not depend on fidelity: the two profiles of one configuration
+    share it."""
+    key = (hashlib.sha256(np.ascontiguousarray(world.grid).tobytes()).hexdigest(),
+           world.grid.shape, world.resolution, tuple(world.origin),
+           tuple(tuple(map(float, s)) for s in starts), params.robot_radius,
+           params.inflation_radius, params.lidar_range_min, params.lidar_range_max,
+           hashlib.sha256(explorable.tobytes()).hexdigest())
+    if _LAST_PLANNER and _LAST_PLANNER[0] == key:
+        return _LAST_PLANNER[1]
+    planner = _Planner(world, params, starts, explorable)
+    _LAST_PLANNER[:] = [key, planner]
+    return planner
+
+
+_LAST_PLANNER: List[Any] = []
+
+
 def reference(world, starts: Sequence[Sequence[float]], params: Optional[SimParams] = None,
-              seed: int = 0, route_time_limit: float = 5.0) -> Dict[str, Any]:
+              seed: int = 0, route_passes: int = ROUTE_PASSES) -> Dict[str, Any]:
     """Drives the team with the map known (module docstring); returns ``t_ref`` (time the
     reference reached its final coverage), ``t_ref_90``/``_95``/``_99``, ``ref_coverage``,
     ``ref_viewpoints``, ``ref_distance`` and ``ref_wall_time``. Times are None when not reached
@@ -270,11 +321,10 @@ def reference(world, starts: Sequence[Sequence[float]], params: Optional[SimPara
     p = params or SimParams()
     world = with_message_resolution(resolve_world(world))
     explorable, n_explorable = explorable_area(world, starts)
-    planner = _Planner(world, p, starts, explorable)
+    planner = _planner(world, p, starts, explorable)
     sim = Simulator(world, starts, p, noise_seed=seed)
     sim.team_map.preload(planner.full)
-    seen = TeamMap(world.grid.shape, world.resolution, len(starts),
-                   p.replace(map_mode="shared") if p.map_mode != "shared" else p)
+    seen = TeamMap(world.grid.shape, world.resolution, len(starts), p)
     integrated = [0] * sim.n_robots
 
     def absorb() -> None:
@@ -292,11 +342,12 @@ def reference(world, starts: Sequence[Sequence[float]], params: Optional[SimPara
     flat_explorable = explorable.reshape(-1)
     viewpoints_used = 0
     for _round in range(1 + REPAIR_ROUNDS):
-        unseen = flat_explorable & (seen.merged.reshape(-1) < 0)
+        known = seen.ever_known if seen.ever_known is not None else seen.merged >= 0
+        unseen = flat_explorable & ~known.reshape(-1)
         if not unseen.any():
             break
         gains: List[np.ndarray] = []
-        chosen = greedy_cover(planner.seen, unseen, gains)
+        chosen = greedy_cover(planner.seen, unseen, gains, planner.packed)
         if not chosen:
             break
         targets = planner.cells[chosen]
@@ -309,7 +360,7 @@ def reference(world, starts: Sequence[Sequence[float]], params: Optional[SimPara
                         + world.origin[2])
         robot_cells = np.array([_nav_cell(planner, sim.robot_cell(i)) for i in range(sim.n_robots)])
         routes = plan_routes(planner.distances(robot_cells, targets),
-                             planner.distances(targets, targets), route_time_limit)
+                             planner.distances(targets, targets), route_passes)
         viewpoints_used += len(chosen)
         queues = [[planner.point(targets[v]) + (yaws[v],) for v in route] for route in routes]
         while sim.step_count < max_steps:
