@@ -227,6 +227,9 @@ def main() -> int:
                         help="both profiles side by side (from the files in --out-ideal/--out-stage)")
     parser.add_argument("--work", default=None, help="keep the databases here (default: temporary)")
     parser.add_argument("--no-plots", action="store_true")
+    parser.add_argument("--descending", action="store_true",
+                        help="last seed first (a second process filling the same cache from the "
+                             "other end; each configuration is looked up when its turn comes)")
     args = parser.parse_args()
     begin = time.perf_counter()
     profiles = [p.strip() for p in args.profile.split(",") if p.strip()]
@@ -248,7 +251,8 @@ def main() -> int:
     # one unit per configuration, both profiles in the same worker (they share the reference's
     # viewpoint planning in-process and the lower bound through the cache); seeds first, so an
     # interrupted pass leaves whole seeds
-    keys = sorted({c for p in profiles for c in configs[p]}, key=lambda c: (c[2], c[0], c[1]))
+    keys = sorted({c for p in profiles for c in configs[p]}, key=lambda c: (c[2], c[0], c[1]),
+                  reverse=args.descending)
     units = [[(p, c, configs[p][c]["params"], args.fresh_reference) for p in profiles
               if c in configs[p]] for c in keys]
     results: Dict[str, Dict[Config, Dict[str, Any]]] = {p: {} for p in profiles}

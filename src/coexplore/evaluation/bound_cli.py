@@ -1,6 +1,6 @@
 """``coexplore bound``: the bracket [t_lb, t_ref] of run configurations (issue 14).
 
-    coexplore bound --world maze --robots 3 --seed 0 [--param k=v ...] [--db F]
+    coexplore bound --world maze --robots 3 --seed 0 [--param k=v ...] [--db F] [--team]
     coexplore bound --sweep bench/paper.yaml --db F [--seeds 0,1,2] [--robots 2,3]
 
 prints one JSON line per configuration (``t_lb``, ``t_lb_90``, ``t_lb_95``, ``t_lb_99``, ``t_ref``,
@@ -41,6 +41,9 @@ def bound_parser() -> argparse.ArgumentParser:
     parser.add_argument("--no-reference", action="store_true",
                         help="lower bound only (t_ref is not computed)")
     parser.add_argument("--no-cache", action="store_true", help="recompute, do not cache")
+    parser.add_argument("--team", action="store_true",
+                        help="also the multi-robot bound t_lb_team (coexplore.evaluation.team_bound); "
+                             "t_lb becomes the larger of the two")
     return parser
 
 
@@ -118,7 +121,7 @@ def bound_main(argv: Optional[Sequence[str]] = None) -> int:
             try:
                 result = configuration_bounds(ref, n, seed, params,
                                               with_reference=not args.no_reference,
-                                              use_cache=not args.no_cache)
+                                              use_cache=not args.no_cache, team=args.team)
             except ValueError as exc:
                 return error(f"{label}, {n} robots, seed {seed}: {exc}")
             if store is not None:

@@ -80,7 +80,7 @@ from coexplore.sim.frame import GridFrame
 from coexplore.sim.params import SimParams
 
 __all__ = ["LowerBound", "lower_bound", "bound_at", "robot_region", "speed_limit",
-           "footprint_slack", "lower_bound_params", "NOISE_SIGMAS", "BLOCK_SIZE", "SIGHT_SPACING",
+           "footprint_slack", "lower_bound_params", "segment_clearance", "shifted", "NOISE_SIGMAS", "BLOCK_SIZE", "SIGHT_SPACING",
            "CURVE_LEVELS", "BOUND_VERSION", "LOWER_BOUND_PARAMS"]
 
 #: Bumped whenever a result could change: part of every cache key. 2: the reference's routes no
@@ -267,6 +267,66 @@ def lower_bound(world, starts: Sequence[Sequence[float]], params: Optional[SimPa
     return LowerBound(t_lb=float(times[-1]), levels=levels, curve=curve, cell_times=cell_times,
                       n_explorable=int(n_explorable), wall_time=time.perf_counter() - begin,
                       details=details)
+
+
+def segment_clearance(world, a: Sequence[float], b: Sequence[float]) -> float:
+    """Exact distance (m) from the segment a-b (map-frame points) to the nearest solid cell
+    square (not free in the world) or the map edge; 0 when the segment touches one."""
+    frame = GridFrame(world.resolution, world.origin)
+    res = world.resolution
+    ax, ay = (v / res for v in frame.to_grid(float(a[0]), float(a[1])))
+    bx, by = (v / res for v in frame.to_grid(float(b[0]), float(b[1])))
+    h, w = world.free_mask.shape
+    edge = min(ax, ay, bx, by, w - ax, w - bx, h - ay, h - by)  # convex outer boundary: endpoints
+    reach = int(math.ceil(max(edge, 0.0))) + 2
+    r0, r1 = max(0, int(math.floor(min(ay, by))) - reach), min(h, int(math.floor(max(ay, by))) + reach + 1)
+    c0, c1 = max(0, int(math.floor(min(ax, bx))) - reach), min(w, int(math.floor(max(ax, bx))) + reach + 1)
+    rows, cols = np.nonzero(~world.free_mask[r0:r1, c0:c1])
+    if not len(rows):
+        return max(edge, 0.0) * res
+    x0, y0 = (cols + c0).astype(float), (rows + r0).astype(float)
+    x1, y1 = x0 + 1.0, y0 + 1.0
+
+    def point_box(px, py):
+        return np.hypot(np.maximum(np.maximum(x0 - px, px - x1), 0.0),
+                        np.maximum(np.maximum(y0 - py, py - y1), 0.0))
+
+    def point_segment(px, py):
+        dx, dy = bx - ax, by - ay
+        length2 = dx * dx + dy * dy
+        t = np.clip(((px - ax) * dx + (py - ay) * dy) / length2, 0.0, 1.0) if length2 > 0 else 0.0
+        return np.hypot(px - (ax + t * dx), py - (ay + t * dy))
+
+    # disjoint convex sets: the closest pair has an endpoint of the segment or a box corner
+    d = np.minimum(point_box(ax, ay), point_box(bx, by))
+    for cx, cy in ((x0, y0), (x0, y1), (x1, y0), (x1, y1)):
+        d = np.minimum(d, point_segment(cx, cy))
+    # ... unless they intersect (slab test)
+    tmin, tmax = np.zeros_like(x0), np.ones_like(x0)
+    for p0, dp, lo, hi in ((ax, bx - ax, x0, x1), (ay, by - ay, y0, y1)):
+        if abs(dp) < 1e-15:
+            outside = (p0 < lo) | (p0 > hi)
+            tmin = np.where(outside, 2.0, tmin)
+        else:
+            t1, t2 = (lo - p0) / dp, (hi - p0) / dp
+            tmin = np.maximum(tmin, np.minimum(t1, t2))
+            tmax = np.minimum(tmax, np.maximum(t1, t2))
+    d = np.where(tmin <= tmax, 0.0, d)
+    return float(min(float(d.min()), max(edge, 0.0))) * res
+
+
+def shifted(summary: Mapping[str, Any], seconds: float) -> Dict[str, Any]:
+    """A lower-bound summary with every time lowered by ``seconds`` (clamped at 0): the bound
+    for starts that are each within ``seconds * speed`` of the summary's starts by a straight
+    collision-free move (a robot can drive there first, so no path from them is shorter by more)."""
+    out = dict(summary)
+    for key, value in summary.items():
+        if (key == "t_lb" or key.startswith("t_lb_")) and isinstance(value, (int, float)):
+            out[key] = max(0.0, float(value) - seconds)
+    out["lb_curve"] = [[level, None if t is None else max(0.0, float(t) - seconds)]
+                       for level, t in summary.get("lb_curve") or []]
+    out["lb_start_shift_s"] = float(seconds)
+    return out
 
 
 def bound_at(curve: Sequence[Sequence[Optional[float]]], coverage: float) -> Optional[float]:

@@ -205,7 +205,8 @@ def plan_routes(start_cost: np.ndarray, cost: np.ndarray,
 class _Planner:
     """Candidate viewpoints, what each sees, and path lengths between positions."""
 
-    def __init__(self, world, params: SimParams, starts, explorable: np.ndarray) -> None:
+    def __init__(self, world, params: SimParams, starts, explorable: np.ndarray,
+                 candidates: bool = True) -> None:
         self.world = world
         self.params = params
         res = world.resolution
@@ -222,6 +223,8 @@ class _Planner:
         start_cells = np.array([world.cell_of(s[0], s[1]) for s in starts], dtype=np.int64)
         reach = distance_field(self.nav_grid, start_cells)
         self.reachable = np.isfinite(reach)
+        if not candidates:
+            return      # only the navigable cells (the memo's key)
         step = max(1, int(round(VIEWPOINT_SPACING / res)))
         rows, cols = np.nonzero(self.reachable)
         keep = (rows % step == step // 2) & (cols % step == step // 2)
@@ -294,13 +297,15 @@ def _nav_cell(planner: _Planner, cell) -> np.ndarray:
 
 def _planner(world, params: SimParams, starts, explorable: np.ndarray) -> _Planner:
     """The planner of a configuration; the last one is kept, since what it computes (candidates
-    and what each sees) does not depend on fidelity: the two profiles of one configuration
-    share it."""
+    and what each sees) depends on the starts only through the navigable cells they reach and
+    the explorable area, and not on fidelity: the two profiles of one configuration, and the
+    robot counts of one seed, share it."""
+    planner = _Planner(world, params, starts, explorable, candidates=False)
     key = (hashlib.sha256(np.ascontiguousarray(world.grid).tobytes()).hexdigest(),
-           world.grid.shape, world.resolution, tuple(world.origin),
-           tuple(tuple(map(float, s)) for s in starts), params.robot_radius,
+           world.grid.shape, world.resolution, tuple(world.origin), params.robot_radius,
            params.inflation_radius, params.lidar_range_min, params.lidar_range_max,
-           hashlib.sha256(explorable.tobytes()).hexdigest())
+           hashlib.sha256(np.packbits(explorable)).hexdigest(),
+           hashlib.sha256(np.packbits(planner.reachable)).hexdigest())
     if _LAST_PLANNER and _LAST_PLANNER[0] == key:
         return _LAST_PLANNER[1]
     planner = _Planner(world, params, starts, explorable)
