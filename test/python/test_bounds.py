@@ -14,7 +14,8 @@ import numpy as np
 import pytest
 
 from coexplore import _core
-from coexplore.evaluation.bounds import bound_at, lower_bound, lower_bound_params, robot_region
+from coexplore.evaluation.bounds import (bound_at, lower_bound, lower_bound_params, robot_region,
+                                         segment_clearance)
 from coexplore.evaluation.bracket import cache_key, configuration_bounds, lower_bound_key
 from coexplore.evaluation.reference import greedy_cover, plan_routes, route_costs
 from coexplore.sim.engine import Episode
@@ -340,3 +341,46 @@ def test_robot_region_keeps_every_collision_free_centre():
     for x, y in rng.uniform(0, 40 * RES, size=(400, 2)):
         if not checker.collides(x, y, 0.18):
             assert region[int(y / RES), int(x / RES)]
+
+
+def test_segment_clearance_is_the_exact_distance_to_solid_squares():
+    rng = np.random.default_rng(11)
+    g = room(40, 50, wall=2)
+    g[rng.uniform(size=g.shape) > 0.93] = 100
+    world = make_world(g)
+    solid = np.argwhere(~world.free_mask)
+    for _ in range(40):
+        a, b = rng.uniform((0.1, 0.1), (2.4, 1.9)), rng.uniform((0.1, 0.1), (2.4, 1.9))
+        b = a + (b - a) * rng.uniform(0, 0.4)
+        exact = segment_clearance(world, a, b)
+        ts = np.linspace(0.0, 1.0, 400)
+        pts = a[None, :] + ts[:, None] * (b - a)[None, :]
+        gx = np.maximum(np.maximum(solid[None, :, 1] * RES - pts[:, None, 0],
+                                   pts[:, None, 0] - (solid[None, :, 1] + 1) * RES), 0.0)
+        gy = np.maximum(np.maximum(solid[None, :, 0] * RES - pts[:, None, 1],
+                                   pts[:, None, 1] - (solid[None, :, 0] + 1) * RES), 0.0)
+        sampled = np.hypot(gx, gy).min()
+        step = np.hypot(*(b - a)) / 399
+        assert sampled - step / 2 - 1e-9 <= exact <= sampled + 1e-9
+
+
+def test_nominal_start_bound_holds_for_every_jittered_seed(tmp_path, monkeypatch):
+    """With start jitter, t_lb comes from the unjittered starts lowered by the move: below the
+    runs of every seed, and within the move (plus a cell) of the bound of the jittered starts."""
+    monkeypatch.setenv("COEXPLORE_CACHE_DIR", str(tmp_path))
+    world = make_world(two_rooms(), starts=[(1.65, 1.65, 0.0), (1.65, 2.25, 0.0)], name="two_rooms")
+    params = {"lidar_range_max": 3.0, "max_time": 300.0, "fidelity": "ideal", "start_jitter": 0.3}
+    p = SimParams.from_overrides(params)
+    for seed in range(3):
+        bounds = configuration_bounds(world, 2, seed, params, with_reference=False)
+        assert bounds["lb_starts"] == [[1.65, 1.65, 0.0], [1.65, 2.25, 0.0]]
+        move = max(math.hypot(a[0] - b[0], a[1] - b[1])
+                   for a, b in zip(bounds["lb_starts"], bounds["starts"]))
+        assert 0 < move <= 0.3 and bounds["lb_start_shift_s"] == pytest.approx(move / 0.45)
+        direct = lower_bound(world, bounds["starts"], p)
+        assert bounds["t_lb"] <= direct.t_lb + move / 0.45 + 1e-9
+        assert bounds["t_lb"] >= direct.t_lb - move / 0.45 - 2 * RES / 0.45
+        s = Episode(world, "nearest", 2, seed, **params).run().summary()
+        assert bound_at(bounds["lb_curve"], s["final_coverage"]) <= s["t_complete"]
+        for level in ("90", "99"):
+            assert s[f"t_{level}"] is None or bounds[f"t_lb_{level}"] <= s[f"t_{level}"]

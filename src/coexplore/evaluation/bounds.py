@@ -55,6 +55,13 @@ a bound):
 7. *Time*: continuous; the engine evaluates coverage every ``coverage_period`` and ends at a tick,
    which can only make a run's times later.
 
+8. *Start jitter* (:func:`coexplore.evaluation.bracket.configuration_bounds`): the bound is
+   computed once from the unjittered starts and lowered by the largest start move over the speed
+   limit (:func:`shifted`), valid for every seed whose jittered starts are reached from the
+   unjittered ones by a straight move the disc clears (:func:`segment_clearance`) and keep the
+   same explorable area: a robot could drive that move first, so no path from a jittered start
+   is shorter by more than the move. (0.3 m of jitter: at most 0.67 s.)
+
 A run's ``t_complete`` is the first tick without reachable frontiers; it may end with a few
 cells never seen (``final_coverage`` < 1), so it is compared with the bound at that coverage
 (:func:`bound_at`), which :attr:`LowerBound.curve` tabulates.
