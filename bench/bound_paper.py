@@ -120,10 +120,12 @@ def load_runs(profile: str, source: Path, db: Path) -> Dict[Config, Dict[str, An
 def _bound_unit(unit):
     """One (world, robots, seed): the bounds of each profile (worker process)."""
     out = []
-    for profile, (world, n, seed), params, fresh in unit:
+    for profile, (world, n, seed), params, fresh, only_cached in unit:
         begin = time.perf_counter()
-        result = configuration_bounds(world, n, seed, params, cached_reference=not fresh)
-        out.append((profile, (world, n, seed), result, time.perf_counter() - begin))
+        result = configuration_bounds(world, n, seed, params, cached_reference=not fresh,
+                                      only_cached=only_cached)
+        if result is not None:
+            out.append((profile, (world, n, seed), result, time.perf_counter() - begin))
     return out
 
 
@@ -227,6 +229,8 @@ def main() -> int:
                         help="both profiles side by side (from the files in --out-ideal/--out-stage)")
     parser.add_argument("--work", default=None, help="keep the databases here (default: temporary)")
     parser.add_argument("--no-plots", action="store_true")
+    parser.add_argument("--only-cached", action="store_true",
+                        help="report the configurations whose reference is cached, drive none")
     parser.add_argument("--descending", action="store_true",
                         help="last seed first (a second process filling the same cache from the "
                              "other end; each configuration is looked up when its turn comes)")
@@ -253,8 +257,8 @@ def main() -> int:
     # interrupted pass leaves whole seeds
     keys = sorted({c for p in profiles for c in configs[p]}, key=lambda c: (c[2], c[0], c[1]),
                   reverse=args.descending)
-    units = [[(p, c, configs[p][c]["params"], args.fresh_reference) for p in profiles
-              if c in configs[p]] for c in keys]
+    units = [[(p, c, configs[p][c]["params"], args.fresh_reference, args.only_cached)
+              for p in profiles if c in configs[p]] for c in keys]
     results: Dict[str, Dict[Config, Dict[str, Any]]] = {p: {} for p in profiles}
     with multiprocessing.Pool(max(1, args.jobs)) as pool:
         for done, unit in enumerate(pool.imap(_bound_unit, units), 1):

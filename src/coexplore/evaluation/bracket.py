@@ -120,7 +120,8 @@ def _lower_bound(w, n_robots: int, seed: int, params: SimParams, starts, team: b
 def configuration_bounds(world, n_robots: int, seed: int,
                          overrides: Optional[Mapping[str, Any]] = None, *,
                          with_reference: bool = True, use_cache: bool = True,
-                         cached_reference: bool = True, team: bool = False) -> Dict[str, Any]:
+                         cached_reference: bool = True, team: bool = False,
+                         only_cached: bool = False) -> Optional[Dict[str, Any]]:
     """``{world, n_robots, seed, params, starts, t_lb, t_lb_90, t_lb_95, t_lb_99, lb_curve,
     t_ref, t_ref_90, t_ref_95, t_ref_99, ref_coverage, ...}`` (seconds; None = never) for the
     configuration; from the cache when it holds it. ``cached_reference=False`` drives the
@@ -128,7 +129,8 @@ def configuration_bounds(world, n_robots: int, seed: int,
     the world, starts and :data:`~coexplore.evaluation.bounds.LOWER_BOUND_PARAMS` only.
     ``team=True`` adds the multi-robot bound (:mod:`coexplore.evaluation.team_bound`:
     ``t_lb_team``; ``t_lb`` and the full-coverage curve entry become the larger of the two,
-    ``t_lb_single`` keeps the single-cell value)."""
+    ``t_lb_single`` keeps the single-cell value). ``only_cached``: None unless the cache holds
+    the reference (nothing is driven)."""
     params = SimParams.from_overrides(dict(overrides or {}))
     w = with_message_resolution(resolve_world(world))
     starts = start_poses(w, int(n_robots), int(seed), params)
@@ -138,6 +140,8 @@ def configuration_bounds(world, n_robots: int, seed: int,
     if cached is not None and cached.get("lb_method") == LB_METHOD:
         return cached
     reused = cached      # an entry of an older lower-bound method: its reference still holds
+    if only_cached and with_reference and reused is None:
+        return None
     begin = time.perf_counter()
     out: Dict[str, Any] = {"world": w.name, "n_robots": int(n_robots), "seed": int(seed),
                            "overrides": dict(overrides or {}),
