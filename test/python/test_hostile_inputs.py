@@ -121,7 +121,9 @@ def test_yaml_limits(text, message):
     start = time.perf_counter()
     with pytest.raises(safe_yaml.YAMLLimitError, match=message):
         safe_yaml.load(text)
-    assert time.perf_counter() - start < 5.0
+    # Not a speed test: an expanded bomb (10**9 nodes) would take hours; 60 s only catches that
+    # and stays clear of a loaded CI machine (8 s seen at load average 25).
+    assert time.perf_counter() - start < 60.0
 
 
 def test_yaml_within_limits_is_plain_safe_load():
