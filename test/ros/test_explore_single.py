@@ -70,8 +70,10 @@ class ExploreSingleRobotTest(unittest.TestCase):
         self.assertEqual(goal.header.frame_id, "map")
         with self.lock:
             f = [f for f in self.frontiers if f.frontiers][-1]
-        self.assertTrue(any(math.isclose(goal.pose.position.x, g.goal.x, abs_tol=1e-6) and
-                            math.isclose(goal.pose.position.y, g.goal.y, abs_tol=1e-6)
+        # at a frontier's goal, or (a viewpoint goal the robot already stands within
+        # ~arrival_tolerance = 0.3 m of) pushed up to 0.29 m beyond it
+        self.assertTrue(any(math.hypot(goal.pose.position.x - g.goal.x,
+                                       goal.pose.position.y - g.goal.y) <= 0.29 + 1e-6
                             for g in f.frontiers))
         self.assertTrue(self.wait(lambda: self.assignments))
         self.assertEqual(list(self.assignments[-1].robot_names), [""])
