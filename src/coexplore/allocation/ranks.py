@@ -7,7 +7,6 @@ for a frontier is the number of robots closer to it.
 from __future__ import annotations
 
 import numpy as np
-from scipy.stats import rankdata
 
 
 def min_rank(values: np.ndarray, axis: int = 0) -> np.ndarray:
@@ -18,8 +17,26 @@ def min_rank(values: np.ndarray, axis: int = 0) -> np.ndarray:
     NaN is not a valid input (the cost functions reject it first, ``validation.py``).
     """
     values = np.asarray(values, dtype=np.float64)
-    # scipy's "min" method is exactly competition ranking, 1-based
-    return rankdata(values, method="min", axis=axis).astype(np.int64) - 1
+    if values.ndim == 0:
+        raise ValueError("min_rank needs an array of at least one dimension")
+    # One sort for the whole array (scipy's rankdata(method="min", axis=...) ranks column by
+    # column in Python: 2-3 s per 300 ticks on a big building). In sorted order an entry's rank is
+    # the position of the first entry of its run of equal values.
+    v = np.moveaxis(values, axis, 0)
+    n = v.shape[0]
+    if n == 0 or v.size == 0:
+        return np.zeros(values.shape, dtype=np.int64)
+    order = np.argsort(v, axis=0, kind="stable")
+    ordered = np.take_along_axis(v, order, axis=0)
+    starts = np.empty(v.shape, dtype=bool)
+    starts[0] = True
+    np.not_equal(ordered[1:], ordered[:-1], out=starts[1:])
+    positions = np.arange(n, dtype=np.int64).reshape((n,) + (1,) * (v.ndim - 1))
+    first = np.where(starts, positions, 0)
+    np.maximum.accumulate(first, axis=0, out=first)
+    ranks = np.empty(v.shape, dtype=np.int64)
+    np.put_along_axis(ranks, order, first, axis=0)
+    return np.moveaxis(ranks, 0, axis)
 
 
 def robot_ranks(distances: np.ndarray) -> np.ndarray:
