@@ -207,7 +207,22 @@ void bindFrontiers(py::module_& m)
            py::arg("min_size"), py::arg("occupied_threshold") = kDefaultOccupiedThreshold, py::arg("downsample") = 1,
            py::arg("footprint_radius") = 0.0, py::arg("view_distance") = 40.0)
       .def("run", &runCycle, py::arg("grid"), py::arg("robot_cells"), py::arg("inflation") = py::none(),
-           "(frontiers, D) as frontiers_with_distances, with this cycle's options and buffers.");
+           "(frontiers, D) as frontiers_with_distances, with this cycle's options and buffers.")
+      .def(
+          "timings",
+          [](const FrontierCycle& c) {
+            const FrontierCycleTimings& t = c.timings();
+            py::dict d;
+            d["frontiers"] = t.frontiers;
+            d["cspace"] = t.cspace;
+            d["viewpoints"] = t.viewpoints;
+            d["distances"] = t.distances;
+            d["rest"] = t.rest;
+            d["runs"] = t.runs;
+            return d;
+          },
+          "Cumulative CPU seconds per phase of run() (frontiers, cspace, viewpoints, distances, rest) and "
+          "the number of runs: for benchmarks.");
 
   m.def(
       "configuration_space",

@@ -23,6 +23,7 @@
 
 #include "coexplore/grid.h"
 #include "coexplore/path_planner.h"
+#include "coexplore/wavefront.h"
 
 namespace coexplore
 {
@@ -70,6 +71,14 @@ public:
    * diagonal step past an occupied or inscribed corner: the Wavefront's graph on view()). */
   void flood(const std::vector<Cell>& seeds);
 
+  /**
+   * @brief flood() with the component of @p seeds[0] taken from @p wave, a complete wave
+   * (Wavefront::completeFrom) from seeds[0] on view(): the same graph, so the same cells; only
+   * seeds it did not reach are flooded. Saves a pass over the reachable area when the first
+   * robot's complete wave is needed anyway (FrontierCycle).
+   */
+  void flood(const std::vector<Cell>& seeds, const Wavefront& wave);
+
   /** @brief True when the last flood() reached the cell with flat index @p index. */
   bool reachable(std::size_t index) const
   {
@@ -107,6 +116,11 @@ private:
   /** seesPast() from @p from and from each of its reachable 8-neighbours (a robot stops within
    * about a cell of its goal). */
   bool seesPastAround(const GridView& grid, const Cell& from, const Cell& target, double view_distance) const;
+  /** The flood's state of every cell from view() (open, occupied, closed); the border occupied;
+   * with @p wave, the cells it reached marked reached. */
+  void initialiseState(const Wavefront* wave);
+  /** Breadth-first flood of the open cells from @p seeds (the state already initialised). */
+  void floodOpen(const std::vector<Cell>& seeds);
   /** True when ray @p j's continuation beyond @p target meets an unknown cell before a wall. */
   bool usefulRay(const GridView& grid, const Cell& target, std::size_t j, int steps) const;
 

@@ -48,6 +48,18 @@ struct FrontierCycleResult
   std::vector<double> distances;
 };
 
+/** @brief Cumulative CPU seconds (of the calling thread) per phase of FrontierCycle::run, for
+ * benchmarks. */
+struct FrontierCycleTimings
+{
+  double frontiers = 0.0;   ///< frontier extraction
+  double cspace = 0.0;      ///< configuration-space grid and reachability flood
+  double viewpoints = 0.0;  ///< goal placement
+  double distances = 0.0;   ///< wavefronts
+  double rest = 0.0;        ///< dropping unreachable frontiers, copying results
+  std::size_t runs = 0;
+};
+
 /**
  * @brief Runs frontier extraction and distances with reusable buffers.
  *
@@ -78,6 +90,9 @@ public:
 
   const FrontierCycleOptions& options() const { return options_; }
 
+  /** @brief CPU time spent per phase over all runs so far. */
+  const FrontierCycleTimings& timings() const { return timings_; }
+
 private:
   /** Moves @p f's goal to a viewpoint (see the file comment); false when there is none. */
   bool placeViewpoint(const GridView& grid, GridFrontier& f);
@@ -89,6 +104,8 @@ private:
   ConfigurationSpace cspace_;
   std::vector<Cell> targets_;
   std::vector<double> row_;
+  bool complete_wave_ = false;  ///< this run's wavefront_ holds the first robot's complete wave
+  FrontierCycleTimings timings_;
 };
 
 /**

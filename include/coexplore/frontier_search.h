@@ -64,6 +64,7 @@ private:
   int occupied_threshold_;
   std::vector<uint8_t> mask_;       ///< 0 = not frontier, 1 = frontier, 2 = already grouped
   std::vector<std::size_t> stack_;  ///< flood-fill work list
+  std::vector<int8_t> border_;      ///< a known row: the neighbours beyond the first and last rows
 };
 
 /** @brief Fills centroid and goal of @p f from its cells (cells must be non-empty). */

@@ -70,6 +70,36 @@ public:
    */
   void field(const GridView& grid, const std::vector<Cell>& sources, std::vector<float>& out);
 
+  /**
+   * @brief The complete wave from @p source (not stopped early), kept for distanceTo(),
+   * reached() and further searches with distancesKept().
+   * @throws std::out_of_range when @p source lies outside the grid
+   */
+  void completeFrom(const GridView& grid, const Cell& source);
+
+  /** @brief After completeFrom(): the distance to @p c in cells (+infinity when unreached), the
+   * value distancesFrom() gives for target @p c. @p c must lie inside the grid. */
+  double distanceTo(const Cell& c) const
+  {
+    const uint32_t d = dist_[padded(c)];
+    return d != kInfinity && d >= kOrigin ? (d - kOrigin) * (1.0 / kStraightCost)
+                                          : std::numeric_limits<double>::infinity();
+  }
+
+  /** @brief After completeFrom(): true when the wave reached the cell with padded index @p p
+   * (the layout of paddedIndex()). */
+  bool reached(std::size_t p) const { return dist_[p] != kInfinity && dist_[p] >= kOrigin; }
+
+  /** @brief Padded index of (row, col): the layout reached() and ConfigurationSpace share. */
+  std::size_t paddedIndex(int row, int col) const { return padded(Cell{ row, col }); }
+
+  /**
+   * @brief distances() on the grid of the last completeFrom() (its template is reused: the grid
+   * must not have changed since).
+   */
+  void distancesKept(const GridView& grid, const std::vector<Cell>& sources, const std::vector<Cell>& targets,
+                     std::vector<double>& out);
+
   const TraversalOptions& options() const { return options_; }
 
   /** @brief Number of cells settled by the last propagation (for benchmarks). */

@@ -182,3 +182,8 @@ class FrontierCycle:
         """Frontiers and the ``(N, M)`` distances in cells, as :func:`frontiers_with_distances`."""
         raw, dist = self._cycle.run(_as_grid(grid), _as_cells(robot_cells, "robot_cells"), inflation)
         return [_frontier(f) for f in raw], dist
+
+    def timings(self) -> dict:
+        """CPU seconds spent per phase of :meth:`run` so far (``frontiers``, ``cspace``,
+        ``viewpoints``, ``distances``, ``rest``) and the number of ``runs``: for benchmarks."""
+        return self._cycle.timings()

@@ -50,8 +50,13 @@ void ConfigurationSpace::applyLevels(const GridView& grid, const uint8_t* levels
   width_ = grid.width;
   const std::size_t n = grid.size();
   cells_.resize(n);
+  // Branch-free over raw pointers, so that it vectorises (2.5 M cells per planning tick on a
+  // big building).
+  const uint8_t* __restrict in_levels = levels;
+  const int8_t* __restrict in = grid.data;
+  int8_t* __restrict out = cells_.data();
   for (std::size_t i = 0; i < n; ++i)
-    cells_[i] = levels[i] == kLevelInscribed ? kConfigurationBlocked : grid.data[i];
+    out[i] = in_levels[i] == kLevelInscribed ? kConfigurationBlocked : in[i];
   if (radius != radius_ || escape_.empty())
   {
     radius_ = radius;
@@ -87,20 +92,68 @@ bool ConfigurationSpace::seed(const Cell& robot, Cell& out) const
 
 void ConfigurationSpace::flood(const std::vector<Cell>& seeds)
 {
+  initialiseState(nullptr);
+  floodOpen(seeds);
+}
+
+void ConfigurationSpace::flood(const std::vector<Cell>& seeds, const Wavefront& wave)
+{
+  const GridView g = view();
+  // The wave must come from an enterable seeds[0] (its component is then the flood's) on this
+  // grid's shape; otherwise flood as usual.
+  if (seeds.empty() || !g.contains(seeds[0]) || !enterable(g.index(seeds[0].row, seeds[0].col)) ||
+      wave.paddedIndex(1, 0) != 2 * (static_cast<std::size_t>(width_) + 2) + 1 ||
+      !wave.reached(wave.paddedIndex(seeds[0].row, seeds[0].col)))
+  {
+    flood(seeds);
+    return;
+  }
+  initialiseState(&wave);
+  floodOpen(seeds);
+}
+
+void ConfigurationSpace::initialiseState(const Wavefront* wave)
+{
   const GridView g = view();
   // One padded byte array: no bounds checks in the loop (the border is occupied).
   padded_width_ = static_cast<std::size_t>(width_) + 2;
-  state_.assign(padded_width_ * (static_cast<std::size_t>(height_) + 2), kStateOccupied);
+  const std::size_t padded_size = padded_width_ * (static_cast<std::size_t>(height_) + 2);
+  if (state_.size() != padded_size)
+    state_.assign(padded_size, kStateOccupied);
+  // The border stays occupied; every inner cell is rewritten (branch-free: it vectorises).
+  std::fill(state_.begin(), state_.begin() + static_cast<std::ptrdiff_t>(padded_width_), kStateOccupied);
+  std::fill(state_.end() - static_cast<std::ptrdiff_t>(padded_width_), state_.end(), kStateOccupied);
+  // isFree / isOccupied with the threshold clamped to int8's range (same results, and the
+  // comparisons stay on bytes).
+  const int8_t occ = static_cast<int8_t>(std::max(-128, std::min(occupied_threshold_, 127)));
+  const bool above = occupied_threshold_ > 127;  // nothing is occupied
   for (int r = 0; r < height_; ++r)
   {
-    const int8_t* row = g.data + g.index(r, 0);
-    uint8_t* out = state_.data() + padded(r, 0);
+    const int8_t* __restrict row = g.data + g.index(r, 0);
+    uint8_t* __restrict out = state_.data() + padded(r, 0);
+    out[-1] = kStateOccupied;
+    out[width_] = kStateOccupied;
     for (int c = 0; c < width_; ++c)
     {
       const int8_t v = row[c];
-      out[c] = isFree(v, occupied_threshold_) ? kStateOpen : (isOccupied(v, occupied_threshold_) ? kStateOccupied : kStateClosed);
+      const bool occupied = !above && v >= occ;
+      const bool free = v >= 0 && (above || v < occ);
+      out[c] = free ? kStateOpen : (occupied ? kStateOccupied : kStateClosed);
+    }
+    if (wave)
+    {
+      // The wave's padded layout is the state's: same index.
+      const std::size_t p0 = padded(r, 0);
+      for (int c = 0; c < width_; ++c)
+        if (out[c] == kStateOpen && wave->reached(p0 + static_cast<std::size_t>(c)))
+          out[c] = kStateReached;
     }
   }
+}
+
+void ConfigurationSpace::floodOpen(const std::vector<Cell>& seeds)
+{
+  const GridView g = view();
   queue_.clear();
   for (const Cell& s : seeds)
   {

@@ -1,11 +1,32 @@
 #include "coexplore/frontier_cycle.h"
 
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <stdexcept>
 
 namespace coexplore
 {
+
+namespace
+{
+/** CPU seconds of the calling thread (the machine may be shared: wall time is not ours). */
+double threadSeconds()
+{
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/** Thread CPU seconds since @p since, and restarts it. */
+double lap(double& since)
+{
+  const double now = threadSeconds();
+  const double s = now - since;
+  since = now;
+  return s;
+}
+}  // namespace
 
 FrontierCycle::FrontierCycle(FrontierCycleOptions options)
   : options_(options)
@@ -70,7 +91,10 @@ void FrontierCycle::run(const GridView& grid, const std::vector<Cell>& robot_cel
                         const InflationLayer* layer)
 {
   const double inf = std::numeric_limits<double>::infinity();
+  double clock = threadSeconds();
+  ++timings_.runs;
   std::vector<GridFrontier> all = search_.find(grid, options_.min_size);
+  timings_.frontiers += lap(clock);
   const std::size_t n = robot_cells.size();
   std::vector<Cell> usable_cells;
   std::vector<std::size_t> usable_rows;
@@ -95,7 +119,20 @@ void FrontierCycle::run(const GridView& grid, const std::vector<Cell>& robot_cel
         usable_rows.push_back(i);
       }
     }
-    cspace_.flood(usable_cells);
+    // At full resolution the first robot's wave runs to the end of its component before the
+    // goals are known: it gives the flood that component (the same graph) and, once the goals
+    // are placed, that robot's distances, so the reachable area is not walked twice.
+    complete_wave_ = options_.distance_downsample <= 1 && !usable_cells.empty() && !all.empty();
+    if (complete_wave_)
+    {
+      timings_.cspace += lap(clock);
+      wavefront_.completeFrom(cspace_.view(), usable_cells[0]);
+      timings_.distances += lap(clock);
+      cspace_.flood(usable_cells, wavefront_);
+    }
+    else
+      cspace_.flood(usable_cells);
+    timings_.cspace += lap(clock);
     if (!usable_cells.empty())
     {
       // Goals become viewpoints; a frontier no reachable cell sees is dropped.
@@ -106,9 +143,11 @@ void FrontierCycle::run(const GridView& grid, const std::vector<Cell>& robot_cel
           seen.push_back(std::move(f));
       all.swap(seen);
     }
+    timings_.viewpoints += lap(clock);
   }
   else
   {
+    complete_wave_ = false;
     for (std::size_t i = 0; i < n; ++i)
       if (usableRobotCell(grid, robot_cells[i]))
       {
@@ -125,12 +164,23 @@ void FrontierCycle::run(const GridView& grid, const std::vector<Cell>& robot_cel
   {
     if (options_.distance_downsample > 1)
       coarseDistances(wave_grid, usable_cells, targets_, options_.distance_downsample, coarse_, wavefront_, row_);
+    else if (complete_wave_)
+    {
+      // Row 0 from the complete wave, the others searched on its template (same grid).
+      std::vector<double> first(m);
+      for (std::size_t j = 0; j < m; ++j)
+        first[j] = wavefront_.distanceTo(targets_[j]);
+      const std::vector<Cell> others(usable_cells.begin() + 1, usable_cells.end());
+      wavefront_.distancesKept(wave_grid, others, targets_, row_);
+      row_.insert(row_.begin(), first.begin(), first.end());
+    }
     else
       wavefront_.distances(wave_grid, usable_cells, targets_, row_);
     for (std::size_t k = 0; k < usable_rows.size(); ++k)
       std::copy(row_.begin() + static_cast<std::ptrdiff_t>(k * m), row_.begin() + static_cast<std::ptrdiff_t>((k + 1) * m),
                 dist.begin() + static_cast<std::ptrdiff_t>(usable_rows[k] * m));
   }
+  timings_.distances += lap(clock);
   // Keep a frontier when some robot reaches it (or when no robot could be placed at all).
   std::vector<std::size_t> keep;
   for (std::size_t j = 0; j < m; ++j)
@@ -149,6 +199,7 @@ void FrontierCycle::run(const GridView& grid, const std::vector<Cell>& robot_cel
     for (std::size_t i = 0; i < n; ++i)
       result.distances[i * keep.size() + k] = dist[i * m + keep[k]];
   }
+  timings_.rest += lap(clock);
 }
 
 }  // namespace coexplore

@@ -1,6 +1,7 @@
 #include "coexplore/frontier_search.h"
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 
 namespace coexplore
@@ -20,25 +21,34 @@ void FrontierSearch::markFrontierCells(const GridView& grid)
 {
   const int h = grid.height;
   const int w = grid.width;
-  mask_.assign(grid.size(), 0);
-  const int8_t* d = grid.data;
-  const int occ = occupied_threshold_;
+  mask_.resize(grid.size());
+  if (w == 0)
+    return;
+  // A known row standing in for the missing neighbours of the first and last rows.
+  border_.assign(static_cast<std::size_t>(w), 0);
+  const uint8_t occ = static_cast<uint8_t>(occupied_threshold_);
   for (int r = 0; r < h; ++r)
   {
-    const int8_t* row = d + grid.index(r, 0);
-    const int8_t* up = r > 0 ? row - w : nullptr;
-    const int8_t* down = r + 1 < h ? row + w : nullptr;
-    uint8_t* out = mask_.data() + grid.index(r, 0);
-    for (int c = 0; c < w; ++c)
+    const int8_t* __restrict row = grid.data + grid.index(r, 0);
+    const int8_t* __restrict up = r > 0 ? row - w : border_.data();
+    const int8_t* __restrict down = r + 1 < h ? row + w : border_.data();
+    uint8_t* __restrict out = mask_.data() + grid.index(r, 0);
+    // Free: 0 <= v < occ, i.e. v < occ as an unsigned byte (unknown values are negative). Unknown
+    // neighbours: the sign bit of the OR of the four. Branch-free, so the loop vectorises.
+    auto cell = [&](int c, int8_t left, int8_t right) -> uint8_t {
+      const uint8_t free = static_cast<uint8_t>(row[c]) < occ;
+      const uint8_t unknown = static_cast<int8_t>(up[c] | down[c] | left | right) < 0;
+      return static_cast<uint8_t>(free & unknown);
+    };
+    if (w == 1)
     {
-      const int8_t v = row[c];
-      if (v < 0 || v >= occ)
-        continue;
-      // Unknown values are negative: the sign bit tells it without a branch per neighbour.
-      const bool unknown_neighbour = (up && up[c] < 0) || (down && down[c] < 0) || (c > 0 && row[c - 1] < 0) ||
-                                     (c + 1 < w && row[c + 1] < 0);
-      out[c] = unknown_neighbour ? 1 : 0;
+      out[0] = cell(0, 0, 0);
+      continue;
     }
+    out[0] = cell(0, 0, row[1]);
+    for (int c = 1; c + 1 < w; ++c)
+      out[c] = cell(c, row[c - 1], row[c + 1]);
+    out[w - 1] = cell(w - 1, row[w - 2], 0);
   }
 }
 
@@ -83,8 +93,11 @@ std::vector<GridFrontier> FrontierSearch::find(const GridView& grid, std::size_t
   const std::size_t n = grid.size();
   for (std::size_t start = 0; start < n; ++start)
   {
-    if (mask_[start] != 1)
-      continue;
+    // Frontier cells are rare: jump to the next ungrouped one (memchr scans words at a time).
+    const void* next = std::memchr(mask_.data() + start, 1, n - start);
+    if (!next)
+      break;
+    start = static_cast<std::size_t>(static_cast<const uint8_t*>(next) - mask_.data());
     GridFrontier f;
     mask_[start] = 2;
     stack_.clear();

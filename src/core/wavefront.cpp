@@ -26,14 +26,30 @@ Wavefront::Wavefront(TraversalOptions options) : options_(options), buckets_(kBu
 void Wavefront::buildTemplate(const GridView& grid)
 {
   padded_width_ = static_cast<std::size_t>(grid.width) + 2;
-  template_.assign(padded_width_ * (static_cast<std::size_t>(grid.height) + 2), kOccupied);
+  const std::size_t padded_size = padded_width_ * (static_cast<std::size_t>(grid.height) + 2);
+  if (template_.size() != padded_size)
+    template_.assign(padded_size, kOccupied);
+  std::fill(template_.begin(), template_.begin() + static_cast<std::ptrdiff_t>(padded_width_), kOccupied);
+  std::fill(template_.end() - static_cast<std::ptrdiff_t>(padded_width_), template_.end(), kOccupied);
+  // traversable() and isOccupied() with the threshold clamped to int8's range (same results):
+  // branch-free byte comparisons, so the loop vectorises.
+  const int threshold = options_.occupied_threshold;
+  const int8_t occ = static_cast<int8_t>(std::max(-128, std::min(threshold, 127)));
+  const bool above = threshold > 127;  // nothing is occupied
+  const bool unknown_ok = options_.unknown_is_traversable;
   for (int r = 0; r < grid.height; ++r)
   {
-    const int8_t* row = grid.data + grid.index(r, 0);
-    uint32_t* out = template_.data() + padded(Cell{ r, 0 });
+    const int8_t* __restrict row = grid.data + grid.index(r, 0);
+    uint32_t* __restrict out = template_.data() + padded(Cell{ r, 0 });
+    out[-1] = kOccupied;
+    out[grid.width] = kOccupied;
     for (int c = 0; c < grid.width; ++c)
-      out[c] = traversable(row[c]) ? kInfinity
-                                   : (isOccupied(row[c], options_.occupied_threshold) ? kOccupied : kClosed);
+    {
+      const int8_t v = row[c];
+      const bool occupied = !above && v >= occ;
+      const bool traversable = (v >= 0 && (above || v < occ)) || (unknown_ok && v < 0);
+      out[c] = traversable ? kInfinity : (occupied ? kOccupied : kClosed);
+    }
   }
 }
 
@@ -173,6 +189,37 @@ void Wavefront::distances(const GridView& grid, const std::vector<Cell>& sources
   if (sources.empty() || targets.empty())
     return;
   buildTemplate(grid);
+  std::vector<double> row;
+  for (std::size_t s = 0; s < sources.size(); ++s)
+  {
+    searchFrom(grid, sources[s], targets, row);
+    std::copy(row.begin(), row.end(), out.begin() + static_cast<std::ptrdiff_t>(s * targets.size()));
+  }
+}
+
+void Wavefront::completeFrom(const GridView& grid, const Cell& source)
+{
+  requireInside(grid, source, "source");
+  buildTemplate(grid);
+  dist_ = template_;
+  pending_targets_.clear();  // no targets: the wave runs until the queue is empty
+  seed(grid, source);
+  propagate();
+}
+
+void Wavefront::distancesKept(const GridView& grid, const std::vector<Cell>& sources,
+                              const std::vector<Cell>& targets, std::vector<double>& out)
+{
+  if (template_.size() != (static_cast<std::size_t>(grid.width) + 2) * (static_cast<std::size_t>(grid.height) + 2) ||
+      padded_width_ != static_cast<std::size_t>(grid.width) + 2)
+    throw std::logic_error("Wavefront::distancesKept needs completeFrom() on a grid of this shape first");
+  for (const Cell& s : sources)
+    requireInside(grid, s, "source");
+  for (const Cell& t : targets)
+    requireInside(grid, t, "target");
+  out.assign(sources.size() * targets.size(), std::numeric_limits<double>::infinity());
+  if (sources.empty() || targets.empty())
+    return;
   std::vector<double> row;
   for (std::size_t s = 0; s < sources.size(); ++s)
   {
