@@ -15,6 +15,55 @@ constexpr double kTwoPi = 6.283185307179586;
 constexpr std::size_t kMaxRays = 720;
 constexpr int kDr[8] = { -1, 1, 0, 0, -1, -1, 1, 1 };
 constexpr int kDc[8] = { 0, 0, -1, 1, -1, 1, -1, 1 };
+
+/** One sample of a ray from a cell's centre: the cell it falls in, relative to the start cell. */
+struct RayStep
+{
+  int dr, dc;     ///< offset of the cell (when exact)
+  bool exact;     ///< false: too near a cell edge to tell without the start (x_r, x_c given)
+  double x_r, x_c;  ///< the sample's offset from the centre, as the plain loop computes it
+};
+
+/** Distance from a cell edge beyond which floor(row + 0.5 + x) == row + floor(0.5 + x) for every
+ * row of a grid (the rounding of the sum is far below this for coordinates up to 2^24). */
+constexpr double kEdgeMargin = 1e-6;
+
+/**
+ * The samples of each ray (s = 1..max_steps at kViewRayStep) as cell offsets, independent of the
+ * start cell: the start cell itself and repeats of the previous cell dropped (the loop would
+ * skip or re-mark them), samples within kEdgeMargin of a cell edge kept for exact evaluation.
+ */
+std::vector<std::vector<RayStep>> rayTables(const std::vector<double>& ray_dr, const std::vector<double>& ray_dc,
+                                            int max_steps)
+{
+  std::vector<std::vector<RayStep>> rays(ray_dr.size());
+  for (std::size_t j = 0; j < ray_dr.size(); ++j)
+  {
+    bool have_last = false;
+    int last_dr = 0, last_dc = 0;
+    for (int s = 1; s <= max_steps; ++s)
+    {
+      const double d = s * kViewRayStep;
+      const double xr = d * ray_dr[j], xc = d * ray_dc[j];
+      const double tr = 0.5 + xr, tc = 0.5 + xc;
+      const bool exact = std::abs(tr - std::round(tr)) > kEdgeMargin && std::abs(tc - std::round(tc)) > kEdgeMargin;
+      if (!exact)
+      {
+        rays[j].push_back(RayStep{ 0, 0, false, xr, xc });
+        have_last = false;
+        continue;
+      }
+      const int dr = static_cast<int>(std::floor(tr)), dc = static_cast<int>(std::floor(tc));
+      if ((dr == 0 && dc == 0) || (have_last && dr == last_dr && dc == last_dc))
+        continue;
+      rays[j].push_back(RayStep{ dr, dc, true, xr, xc });
+      have_last = true;
+      last_dr = dr;
+      last_dc = dc;
+    }
+  }
+  return rays;
+}
 }  // namespace
 
 std::size_t visibleFromReachable(const GridView& truth, const std::vector<Cell>& starts, double radius, double range,
@@ -54,11 +103,12 @@ std::size_t visibleFromReachable(const GridView& truth, const std::vector<Cell>&
     ray_dc[k] = std::cos(kTwoPi * static_cast<double>(k) / static_cast<double>(n_rays));
   }
   const int max_steps = static_cast<int>(std::floor(range / kViewRayStep + 1e-9));
+  const std::vector<std::vector<RayStep>> rays = rayTables(ray_dr, ray_dc, max_steps);
   for (int r = 0; r < h; ++r)
     for (int c = 0; c < w; ++c)
     {
       const std::size_t i = truth.index(r, c);
-      if (!cspace.reachable(i))
+      if (!cspace.reachableCell(r, c))
         continue;
       out[i] = 1;
       // A line from a reachable cell to a cell outside the reachable set leaves that set for the
@@ -68,23 +118,33 @@ std::size_t visibleFromReachable(const GridView& truth, const std::vector<Cell>&
       for (int k = 0; k < 8 && !boundary; ++k)
       {
         const int rr = r + kDr[k], cc = c + kDc[k];
-        boundary = truth.contains(rr, cc) && !cspace.reachable(truth.index(rr, cc)) && !solid_grid[truth.index(rr, cc)];
+        boundary = truth.contains(rr, cc) && !cspace.reachableCell(rr, cc) && !solid_grid[truth.index(rr, cc)];
       }
       if (!boundary)
         continue;
       const double r0 = r + 0.5, c0 = c + 0.5;
-      for (std::size_t j = 0; j < n_rays; ++j)
-        for (int s = 1; s <= max_steps; ++s)
+      for (const std::vector<RayStep>& ray : rays)
+        for (const RayStep& step : ray)
         {
-          const double d = s * kViewRayStep;
-          const int rr = static_cast<int>(std::floor(r0 + d * ray_dr[j]));
-          const int cc = static_cast<int>(std::floor(c0 + d * ray_dc[j]));
-          if (rr == r && cc == c)
-            continue;
+          int rr, cc;
+          if (step.exact)
+          {
+            rr = r + step.dr;
+            cc = c + step.dc;
+          }
+          else
+          {
+            // Near a cell edge the rounding of r0 + x depends on r0: computed as the plain loop
+            // computes it.
+            rr = static_cast<int>(std::floor(r0 + step.x_r));
+            cc = static_cast<int>(std::floor(c0 + step.x_c));
+            if (rr == r && cc == c)
+              continue;
+          }
           if (!truth.contains(rr, cc))
             break;
           const std::size_t k = truth.index(rr, cc);
-          if (solid_grid[k] || cspace.reachable(k))
+          if (solid_grid[k] || cspace.reachableCell(rr, cc))
             break;
           out[k] = 1;
         }

@@ -188,3 +188,151 @@ TEST(Achievable, RoomBehindANarrowGapIsSeenNotEntered)
   visibleFromReachable(grid, { Cell{ 10, 8 } }, 2.0, 8.0, cand, out);
   EXPECT_FALSE(out[grid.index(10, 35)]);
 }
+
+namespace
+{
+/** visibleFromReachable as first written (plain per-sample loop), the reference for the
+ * table-driven one. */
+std::vector<uint8_t> visibleReference(const GridView& truth, const std::vector<Cell>& starts, double radius,
+                                      double range, const std::vector<uint8_t>& candidates)
+{
+  const std::size_t n = truth.size();
+  const int h = truth.height, w = truth.width;
+  std::vector<int8_t> solid(n);
+  for (std::size_t i = 0; i < n; ++i)
+    solid[i] = isFree(truth.data[i], kDefaultOccupiedThreshold) ? 0 : kConfigurationBlocked;
+  const GridView sg(solid.data(), h, w);
+  ConfigurationSpace cs;
+  cs.build(sg, radius);
+  std::vector<Cell> seeds;
+  for (const Cell& s : starts)
+  {
+    Cell c;
+    if (cs.seed(s, c))
+      seeds.push_back(c);
+  }
+  cs.flood(seeds);
+  std::vector<uint8_t> out(n, 0);
+  const std::size_t n_rays =
+      std::min<std::size_t>(720, std::max<std::size_t>(16, static_cast<std::size_t>(std::ceil(6.283185307179586 * range))));
+  const int max_steps = static_cast<int>(std::floor(range / kViewRayStep + 1e-9));
+  const int dr8[8] = { -1, 1, 0, 0, -1, -1, 1, 1 }, dc8[8] = { 0, 0, -1, 1, -1, 1, -1, 1 };
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c)
+    {
+      const std::size_t i = truth.index(r, c);
+      if (!cs.reachable(i))
+        continue;
+      out[i] = 1;
+      bool boundary = false;
+      for (int k = 0; k < 8; ++k)
+        boundary = boundary || (truth.contains(r + dr8[k], c + dc8[k]) && !cs.reachable(truth.index(r + dr8[k], c + dc8[k])) &&
+                                !solid[truth.index(r + dr8[k], c + dc8[k])]);
+      if (!boundary)
+        continue;
+      for (std::size_t j = 0; j < n_rays; ++j)
+      {
+        const double a = 6.283185307179586 * static_cast<double>(j) / static_cast<double>(n_rays);
+        const double sr = std::sin(a), sc = std::cos(a);
+        for (int s = 1; s <= max_steps; ++s)
+        {
+          const double d = s * kViewRayStep;
+          const int rr = static_cast<int>(std::floor(r + 0.5 + d * sr));
+          const int cc = static_cast<int>(std::floor(c + 0.5 + d * sc));
+          if (rr == r && cc == c)
+            continue;
+          if (!truth.contains(rr, cc))
+            break;
+          const std::size_t k = truth.index(rr, cc);
+          if (solid[k] || cs.reachable(k))
+            break;
+          out[k] = 1;
+        }
+      }
+    }
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = out[i] && candidates[i];
+  return out;
+}
+}  // namespace
+
+// The table-driven casting (samples as cell offsets, exact near cell edges) marks exactly the
+// cells the plain loop marks, on random maps, ranges (ray counts below and at the cap) and radii.
+TEST(Achievable, MatchesThePlainLoopOnRandomMaps)
+{
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 24; ++trial)
+  {
+    const int h = 30 + static_cast<int>(rng() % 50), w = 30 + static_cast<int>(rng() % 50);
+    std::vector<int8_t> g = randomMap(rng, h, w, 10 + static_cast<int>(rng() % 40));
+    const GridView grid(g.data(), h, w);
+    std::vector<uint8_t> cand(grid.size());
+    for (std::size_t i = 0; i < cand.size(); ++i)
+      cand[i] = g[i] == 0 && rng() % 8 != 0;
+    std::vector<Cell> starts;
+    for (int k = 0; k < 1 + trial % 3; ++k)
+      starts.push_back(Cell{ static_cast<int>(rng() % h), static_cast<int>(rng() % w) });
+    const double radius = 0.5 + (trial % 4) * 1.1;
+    const double range = trial % 2 ? 3.0 + trial : 130.0;  // 130 cells: the 720-ray cap
+    std::vector<uint8_t> out;
+    const std::size_t count = visibleFromReachable(grid, starts, radius, range, cand, out);
+    const std::vector<uint8_t> expected = visibleReference(grid, starts, radius, range, cand);
+    ASSERT_EQ(out, expected) << "trial " << trial;
+    EXPECT_EQ(count, static_cast<std::size_t>(std::count(expected.begin(), expected.end(), 1)));
+  }
+}
+
+// A cycle whose first robot's complete wave stands in for the reachability flood gives the
+// reachable set of a plain flood and the distances of plain wavefronts on the configuration space.
+TEST(FrontierCycle, CompleteWaveMatchesPlainFloodAndWavefronts)
+{
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 30; ++trial)
+  {
+    const int h = 40 + static_cast<int>(rng() % 40), w = 40 + static_cast<int>(rng() % 40);
+    std::vector<int8_t> g = randomMap(rng, h, w, 20 + static_cast<int>(rng() % 40));
+    // An unknown half-plane in some trials, so that frontiers exist.
+    const int cut = static_cast<int>(rng() % w);
+    for (int r = 0; r < h; ++r)
+      for (int c = cut; c < w; ++c)
+        if (rng() % 3 != 0)
+          g[static_cast<std::size_t>(r * w + c)] = -1;
+    const GridView grid(g.data(), h, w);
+    FrontierCycleOptions o;
+    o.min_size = 1;
+    o.footprint_radius = 0.5 + (trial % 3) * 0.9;
+    o.view_distance = 12.0;
+    FrontierCycle cycle(o);
+    std::vector<Cell> robots;
+    for (int k = 0; k < 1 + trial % 4; ++k)
+      robots.push_back(Cell{ static_cast<int>(rng() % h), static_cast<int>(rng() % w) });
+    FrontierCycleResult res;
+    cycle.run(grid, robots, res);
+    ConfigurationSpace cs;
+    cs.build(grid, o.footprint_radius);
+    std::vector<Cell> seeds;
+    std::vector<std::size_t> rows;
+    for (std::size_t i = 0; i < robots.size(); ++i)
+    {
+      Cell s;
+      if (cs.seed(robots[i], s))
+      {
+        seeds.push_back(s);
+        rows.push_back(i);
+      }
+    }
+    cs.flood(seeds);
+    for (std::size_t i = 0; i < grid.size(); ++i)
+      ASSERT_EQ(cycle.configurationSpace().reachable(i), cs.reachable(i)) << "trial " << trial << " cell " << i;
+    std::vector<Cell> goals;
+    for (const GridFrontier& f : res.frontiers)
+      goals.push_back(f.goal);
+    Wavefront wave;
+    std::vector<double> d;
+    wave.distances(cs.view(), seeds, goals, d);
+    const std::size_t m = goals.size();
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      for (std::size_t j = 0; j < m; ++j)
+        ASSERT_EQ(res.distances[rows[k] * m + j], d[k * m + j]) << "trial " << trial;
+  }
+}

@@ -289,3 +289,29 @@ TEST(FrontierCycle, DropsUnreachableFrontiersAndGivesBadRobotsInfiniteRows)
   for (double d : result.distances)
     EXPECT_TRUE(std::isinf(d));
 }
+
+// A complete wave gives every target the value of an early-stopping search, and searches on its
+// kept template match fresh ones (FrontierCycle relies on both).
+TEST(Wavefront, CompleteWaveAndKeptTemplateMatchEarlyStoppingSearches)
+{
+  std::mt19937 rng(23);
+  Wavefront wave, fresh;
+  std::vector<double> expected, kept;
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    const int h = 1 + static_cast<int>(rng() % 40), w = 1 + static_cast<int>(rng() % 40);
+    auto g = coexplore::reference::randomGrid(rng, h, w);
+    const GridView grid(g.data(), h, w);
+    std::vector<Cell> sources, targets;
+    for (int k = 0; k < 1 + static_cast<int>(rng() % 3); ++k)
+      sources.push_back(Cell{ static_cast<int>(rng() % h), static_cast<int>(rng() % w) });
+    for (int k = 0; k < static_cast<int>(rng() % 15); ++k)
+      targets.push_back(Cell{ static_cast<int>(rng() % h), static_cast<int>(rng() % w) });
+    fresh.distances(grid, sources, targets, expected);
+    wave.completeFrom(grid, sources[0]);
+    for (std::size_t t = 0; t < targets.size(); ++t)
+      ASSERT_EQ(wave.distanceTo(targets[t]), expected[t]) << "trial " << trial;
+    wave.distancesKept(grid, sources, targets, kept);
+    ASSERT_EQ(kept, expected) << "trial " << trial;
+  }
+}
