@@ -25,7 +25,9 @@
    coexplore.sim.procedural.office_grid), 3 robots, a ``--building-time`` s episode (3600 by
    default) with the default parameters and with ``distance_downsample=4``, in child processes;
    sim time over wall time and over the child's CPU time (on a shared machine the CPU figure is
-   the one to compare), and where the time goes (cProfile, top entries).
+   the one to compare), the frontier cycle's CPU per phase, with ``--building-profile`` where the
+   time goes (cProfile, top entries), with ``--reference DIR`` the same runs on an older build
+   (alternating) and the CPU ratio old / new.
                                                                          target >= 50x real time
 
 Run: source <ws>/devel/setup.bash && /usr/bin/python3 bench/sim_bench.py [--quick] [--skip-big]
@@ -35,11 +37,13 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import resource
 import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import Any, Dict, List
 
 import numpy as np
 
@@ -269,54 +273,95 @@ def bench_big(sim_time: float) -> None:
           f"{'ok' if r['peak_mb'] <= 1536 else 'MISSED'})")
 
 
-def building_child(sim_time: float, overrides: str) -> None:
-    """Runs in a child process: the big-building case, printing one JSON line."""
+def building_world():
+    """The big building: office_grid(1400, 1800, 0) at 0.05 m (90 x 70 m, 2.5 M cells)."""
+    from coexplore.sim.procedural import office_grid
+    from coexplore.sim.world import World
+    return World(name="building90x70", path=Path("<office_grid(1400, 1800, 0)>"),
+                 grid=office_grid(1400, 1800, 0), resolution=0.05)
+
+
+def building_child(sim_time: float, overrides: str, profile: bool) -> None:
+    """Runs in a child process: the big-building case, printing one JSON line. Written against
+    the engine API that old builds have too (``--reference`` runs it on one)."""
     import cProfile
     import io
     import pstats
     from coexplore.sim.params import parse_param_overrides
-    from coexplore.sim.procedural import office_grid
-    from coexplore.sim.world import World
     params = parse_param_overrides([o for o in overrides.split(",") if o])
-    grid = office_grid(1400, 1800, 0)
-    world = World(name="building90x70", path=Path("<office_grid(1400, 1800, 0)>"), grid=grid,
-                  resolution=0.05)
-    episode = Episode(world, "coexplore", 3, 0, max_time=sim_time, **params)
-    profile = cProfile.Profile()
+    episode = Episode(building_world(), "coexplore", 3, 0, max_time=sim_time, **params)
+    profiler = cProfile.Profile() if profile else None
     cpu0 = time.process_time()
-    profile.enable()
+    if profiler:
+        profiler.enable()
     s = episode.run().summary()
-    profile.disable()
+    if profiler:
+        profiler.disable()
     cpu = time.process_time() - cpu0
-    out = io.StringIO()
-    pstats.Stats(profile, stream=out).sort_stats("tottime").print_stats(8)
-    top = [line.strip() for line in out.getvalue().splitlines()
-           if line.strip() and line.strip()[0].isdigit()][:8]
+    top = []
+    if profiler:
+        out = io.StringIO()
+        pstats.Stats(profiler, stream=out).sort_stats("tottime").print_stats(10)
+        top = [line.strip() for line in out.getvalue().splitlines()
+               if line.strip() and line.strip()[0].isdigit()][:10]
+    cycle = getattr(episode, "_cycle", None)
+    phases = cycle.timings() if cycle is not None and hasattr(cycle, "timings") else {}
     print(json.dumps({"params": params, "sim_time": s["sim_time"], "wall_time": s["wall_time"],
                       "cpu_time": cpu, "completed": s["completed"],
                       "coverage": s["final_coverage"], "achievable": s["achievable_coverage"],
                       "cycle_ms_p50": s["cycle_ms_p50"], "cycle_ms_p95": s["cycle_ms_p95"],
-                      "goals_aborted": s["goals_aborted"], "top": top}))
+                      "goals_sent": s["goals_sent"], "distance_total": s["distance_total"],
+                      "phases": phases, "top": top}))
 
 
-def bench_building(sim_time: float) -> None:
+def bench_building(sim_time: float, reference: str = "", repeats: int = 1,
+                   profile: bool = False, variants=("", "distance_downsample=4")) -> None:
+    """Big building (5.): each variant in a child process, ``repeats`` times; with ``reference``
+    (a directory whose ``coexplore`` package is an older build) the same runs of the old code
+    alternate with the new ones, and the ratio of their CPU times is printed. The two must make
+    the same run (coverage, goals, distance are compared)."""
     print(f"== big building: 90 x 70 m at 0.05 m (1400 x 1800 cells), 3 robots, {sim_time:.0f} s "
-          "sim (cProfile on: a few % slower) ==")
-    for overrides in ("", "distance_downsample=4"):
-        proc = subprocess.run([sys.executable, __file__, "--building-child", str(sim_time),
-                               "--building-params", overrides], capture_output=True, text=True)
-        if proc.returncode != 0:
-            print("building run failed:\n" + proc.stderr[-2000:])
-            continue
-        r = json.loads(proc.stdout.strip().splitlines()[-1])
-        wall, cpu = r["sim_time"] / r["wall_time"], r["sim_time"] / r["cpu_time"]
-        print(f"[{overrides or 'defaults'}] {r['sim_time']:.0f} s sim in {r['wall_time']:.0f} s wall "
-              f"= {wall:.1f}x, {r['cpu_time']:.0f} s CPU = {cpu:.1f}x real time (target >= 50x: "
-              f"{'ok' if cpu >= 50 else 'MISSED'}); completed {r['completed']}, coverage "
-              f"{r['coverage']:.3f} of achievable {r['achievable']:.3f}; planning cycle p50 "
-              f"{r['cycle_ms_p50']:.0f} ms, p95 {r['cycle_ms_p95']:.0f} ms")
-        for line in r["top"]:
-            print("    " + line)
+          f"sim{' (cProfile on: slower)' if profile else ''}; load average "
+          f"{'/'.join(f'{x:.1f}' for x in os.getloadavg())} ==")
+    codes = [("new", None)] + ([("old", reference)] if reference else [])
+    for overrides in variants:
+        cpu: Dict[str, List[float]] = {name: [] for name, _ in codes}
+        runs: Dict[str, Dict[str, Any]] = {}
+        for k in range(repeats):
+            for name, path in (codes if k % 2 == 0 else codes[::-1]):
+                env = dict(os.environ)
+                if path:
+                    env["PYTHONPATH"] = path + os.pathsep + env.get("PYTHONPATH", "")
+                argv = [sys.executable, __file__, "--building-child", str(sim_time),
+                        "--building-params", overrides] + (["--building-profile"] if profile else [])
+                proc = subprocess.run(argv, capture_output=True, text=True, env=env)
+                if proc.returncode != 0:
+                    print(f"[{name}] building run failed:\n" + proc.stderr[-2000:])
+                    continue
+                r = json.loads(proc.stdout.strip().splitlines()[-1])
+                runs[name] = r
+                cpu[name].append(r["cpu_time"])
+                wall, per_cpu = r["sim_time"] / r["wall_time"], r["sim_time"] / r["cpu_time"]
+                print(f"[{overrides or 'defaults'}, {name} code] {r['sim_time']:.0f} s sim in "
+                      f"{r['wall_time']:.0f} s wall = {wall:.1f}x, {r['cpu_time']:.1f} s CPU = "
+                      f"{per_cpu:.1f}x real time (target >= 50x: "
+                      f"{'ok' if per_cpu >= 50 else 'MISSED'}); completed {r['completed']}, "
+                      f"coverage {r['coverage']:.3f} of achievable {r['achievable']:.3f}; "
+                      f"planning cycle p50 {r['cycle_ms_p50']:.0f} ms, p95 {r['cycle_ms_p95']:.0f} ms",
+                      flush=True)
+                if r.get("phases"):
+                    ph = r["phases"]
+                    print("    frontier cycle CPU s: " + ", ".join(
+                        f"{key} {ph[key]:.2f}" for key in ("frontiers", "cspace", "viewpoints",
+                                                           "distances", "rest")))
+                for line in r["top"]:
+                    print("    " + line)
+        if reference and cpu["new"] and cpu["old"]:
+            same = all(runs["new"][key] == runs["old"][key]
+                       for key in ("sim_time", "coverage", "goals_sent", "distance_total"))
+            print(f"[{overrides or 'defaults'}] old / new CPU: best {min(cpu['old']):.1f} / "
+                  f"{min(cpu['new']):.1f} s = {min(cpu['old']) / min(cpu['new']):.2f}x faster; "
+                  f"same run (coverage, goals, distance): {same}", flush=True)
 
 
 def main() -> None:
@@ -334,15 +379,26 @@ def main() -> None:
     parser.add_argument("--building-only", action="store_true", help="run only the building case")
     parser.add_argument("--building-child", type=float, default=None, help=argparse.SUPPRESS)
     parser.add_argument("--building-params", default="", help=argparse.SUPPRESS)
+    parser.add_argument("--building-profile", action="store_true",
+                        help="run the building under cProfile and print the top entries")
+    parser.add_argument("--building-repeats", type=int, default=1,
+                        help="runs of each building variant (alternating with --reference)")
+    parser.add_argument("--building-defaults-only", action="store_true",
+                        help="only the default parameters (not distance_downsample=4)")
+    parser.add_argument("--reference", default="",
+                        help="directory whose coexplore package is an older build: its building "
+                             "runs alternate with this code's and the CPU ratio is printed")
     args = parser.parse_args()
     if args.big_child is not None:
         big_child(args.big_child)
         return
     if args.building_child is not None:
-        building_child(args.building_child, args.building_params)
+        building_child(args.building_child, args.building_params, args.building_profile)
         return
+    variants = ("",) if args.building_defaults_only else ("", "distance_downsample=4")
     if args.building_only:
-        bench_building(args.building_time)
+        bench_building(args.building_time, args.reference, args.building_repeats,
+                       args.building_profile, variants)
         return
     if args.only_fidelity:
         bench_fidelity(2 if args.quick else 3, 1 if args.quick else 2)
@@ -354,7 +410,8 @@ def main() -> None:
     if not args.skip_big:
         bench_big(args.big_time or (60.0 if args.quick else 300.0))
     if not args.skip_building:
-        bench_building(300.0 if args.quick else args.building_time)
+        bench_building(300.0 if args.quick else args.building_time, args.reference,
+                       args.building_repeats, args.building_profile, variants)
 
 
 if __name__ == "__main__":

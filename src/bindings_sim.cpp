@@ -227,11 +227,65 @@ void applyLogOddsChanges(PyScanIntegrator& self, const LogOddsTargets& t)
     markKnown(*team, t.known);
 }
 
+/** A C-contiguous 2-D array of @p dtype_name's bytes, or ValueError naming @p name. */
+const uint8_t* byteGrid(const py::array& a, const char* name, bool allow_int8, bool allow_bool)
+{
+  const bool is_int8 = a.dtype().is(py::dtype::of<int8_t>()), is_bool = a.dtype().is(py::dtype::of<bool>());
+  if (a.ndim() != 2 || !((allow_int8 && is_int8) || (allow_bool && is_bool)))
+    throw py::value_error(std::string(name) + " must be a 2-D " +
+                          (allow_int8 && allow_bool ? "int8 or bool" : (allow_bool ? "bool" : "int8")) +
+                          " array, got " + std::to_string(a.ndim()) + " dimensions of " + std::string(py::str(a.dtype())));
+  if (!(a.flags() & py::array::c_style))
+    throw py::value_error(std::string(name) + " must be C-contiguous (use numpy.ascontiguousarray)");
+  return static_cast<const uint8_t*>(a.data());
+}
+
+/** Cells of @p values (int8: known, >= 0; bool: true) where @p mask is true (all without one). */
+std::size_t countKnown(const py::array& values, const py::object& mask_obj)
+{
+  const uint8_t* v = byteGrid(values, "values", true, true);
+  const bool is_int8 = values.dtype().is(py::dtype::of<int8_t>());
+  const std::size_t n = static_cast<std::size_t>(values.size());
+  const uint8_t* m = nullptr;
+  py::array mask;
+  if (!mask_obj.is_none())
+  {
+    mask = mask_obj.cast<py::array>();
+    m = byteGrid(mask, "mask", false, true);
+    if (mask.shape(0) != values.shape(0) || mask.shape(1) != values.shape(1))
+      throw py::value_error("mask of shape (" + std::to_string(mask.shape(0)) + ", " + std::to_string(mask.shape(1)) +
+                            ") does not match values of shape (" + std::to_string(values.shape(0)) + ", " +
+                            std::to_string(values.shape(1)) + ")");
+  }
+  py::gil_scoped_release release;
+  // Branch-free byte loops (they vectorise): int8 known = sign bit clear (bytes read unsigned);
+  // bool = 0 / 1.
+  std::size_t count = 0;
+  if (is_int8 && m)
+    for (std::size_t i = 0; i < n; ++i)
+      count += static_cast<uint8_t>((v[i] >> 7) ^ 1) & m[i];
+  else if (is_int8)
+    for (std::size_t i = 0; i < n; ++i)
+      count += static_cast<uint8_t>((v[i] >> 7) ^ 1);
+  else if (m)
+    for (std::size_t i = 0; i < n; ++i)
+      count += v[i] & m[i];
+  else
+    for (std::size_t i = 0; i < n; ++i)
+      count += v[i];
+  return count;
+}
+
 }  // namespace
 
 void bindSimulation(py::module_& m)
 {
   m.attr("LOG_ODDS_SCALE") = kLogOddsScale;
+
+  m.def("count_known", &countKnown, py::arg("values"), py::arg("mask") = py::none(),
+        "Number of cells of a 2-D int8 grid that are known (>= 0), or of a 2-D bool array that are true, "
+        "within the bool mask of the same shape (every cell without one): coverage counting without "
+        "temporary arrays.");
 
   py::class_<LogOddsModel>(m, "LogOddsModel",
                            "Log-odds sensor model of the probabilistic mapping (values in log-odds, stored as int16 in "

@@ -148,3 +148,26 @@ def test_map_origin_offset_and_rotation(origin):
     assert math.hypot(px - gx, py - gy) <= 0.3 + 1e-9
     row, col = placed_world.cell_of(px, py)
     assert placed.robot_cell(0) == (row, col)
+
+
+def test_count_known_matches_numpy_on_random_grids():
+    """``_core.count_known`` (coverage counting without temporaries) against numpy, and
+    ``known_count`` / ``TeamMap.known_count`` taking the same numbers on every input kind."""
+    from coexplore import _core
+    from coexplore.sim.mapping import known_count
+    rng = np.random.default_rng(3)
+    for trial in range(40):
+        h, w = int(rng.integers(1, 70)), int(rng.integers(1, 70))
+        grid = rng.choice(np.array([-1, 0, 37, 100, -128, 127], dtype=np.int8), size=(h, w))
+        mask = rng.random((h, w)) < rng.random()
+        assert _core.count_known(grid) == int(np.count_nonzero(grid >= 0))
+        assert _core.count_known(grid, mask) == int(np.count_nonzero((grid >= 0) & mask))
+        assert _core.count_known(mask) == int(np.count_nonzero(mask))
+        assert _core.count_known(mask, ~mask) == 0
+        expected = int(np.count_nonzero((grid >= 0) & mask))
+        assert known_count(grid, mask) == expected
+        assert known_count(grid[:, ::-1], mask[:, ::-1]) == expected      # numpy fallback
+    with pytest.raises(ValueError, match="mask"):
+        _core.count_known(np.zeros((3, 3), np.int8), np.zeros((3, 4), bool))
+    with pytest.raises(ValueError, match="values"):
+        _core.count_known(np.zeros((3, 3), np.int16))

@@ -14,6 +14,8 @@ and exits 1 if anything differs (floats compared exactly, as ``repr``).
     nice /usr/bin/python3 test/slow/engine_identity.py --record /tmp/before.json
     # on the new code:
     nice /usr/bin/python3 test/slow/engine_identity.py --compare /tmp/before.json
+    # or record both side by side (PYTHONPATH=<old build's dist-packages> for the old one), then
+    /usr/bin/python3 test/slow/engine_identity.py --diff /tmp/before.json /tmp/after.json
 
 ``--only SUBSTRING`` restricts both to matching configuration names; ``--list`` prints them.
 The whole set takes ~10 min of CPU on the development VM (the building runs dominate);
@@ -146,6 +148,8 @@ def main() -> int:
     mode = parser.add_mutually_exclusive_group(required=True)
     mode.add_argument("--record", type=Path, help="write the records to this JSON file")
     mode.add_argument("--compare", type=Path, help="compare against this JSON file")
+    mode.add_argument("--diff", type=Path, nargs=2, metavar=("OLD", "NEW"),
+                      help="compare two record files (old and new code recorded side by side)")
     mode.add_argument("--list", action="store_true", help="print the configuration names")
     parser.add_argument("--only", default="", help="only configurations whose name contains this")
     parser.add_argument("--quick", action="store_true", help="skip the building configurations")
@@ -156,6 +160,20 @@ def main() -> int:
         for c in configs:
             print(c[0])
         return 0
+    if args.diff:
+        old_records, new_records = (json.loads(p.read_text()) for p in args.diff)
+        failures = 0
+        for name in sorted(set(old_records) | set(new_records)):
+            if name not in old_records or name not in new_records:
+                print(f"{name}: only in {'old' if name in old_records else 'new'}")
+                failures += 1
+                continue
+            diff = _first_difference(old_records[name], new_records[name])
+            failures += bool(diff)
+            print(f"{name}: {'DIFFERS: ' + diff if diff else 'identical'}")
+        print(f"{len(set(old_records) | set(new_records)) - failures} of "
+              f"{len(set(old_records) | set(new_records))} configurations identical")
+        return 1 if failures else 0
     reference = json.loads(args.compare.read_text()) if args.compare else None
     if reference is not None:
         configs = [c for c in configs if c[0] in reference]

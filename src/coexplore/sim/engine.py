@@ -384,7 +384,7 @@ class Episode:
         gx, gy = world.point_of(goal_cells[:, 0], goal_cells[:, 1])
         frontier_xy = np.column_stack([np.asarray(gx, dtype=float).reshape(-1),
                                        np.asarray(gy, dtype=float).reshape(-1)])
-        known_area = float(np.count_nonzero(sim.merged_map >= 0)) * res * res
+        known_area = float(_core.count_known(sim.merged_map)) * res * res
         targets = None
         if p.footprint_reachability:   # the frontier cells the viewpoints look at (goal yaw)
             target_cells = np.array([f.target for f in frontiers], dtype=np.int64).reshape(-1, 2)

@@ -187,12 +187,21 @@ class TeamMap:
     def known_count(self, mask: np.ndarray) -> int:
         """How many cells of the boolean ``mask`` (the team map's shape) are known (free or
         occupied) in the team map; under ``stage``: have ever been known (coverage)."""
+        values = self.ever_known if self.ever_known is not None else self.merged
+        if _countable(mask, values.shape):
+            return int(_core.count_known(values, mask))   # one pass, no temporaries
         if self._count_buffer is None:
             self._count_buffer = np.empty(self.shape, dtype=bool)
         if self.ever_known is not None:
             np.logical_and(self.ever_known, mask, out=self._count_buffer)
             return int(np.count_nonzero(self._count_buffer))
         return known_count(self.merged, mask, self._count_buffer)
+
+
+def _countable(mask, shape) -> bool:
+    """``mask`` can go to ``_core.count_known`` as is (C-contiguous bool of ``shape``)."""
+    return isinstance(mask, np.ndarray) and mask.dtype == np.bool_ and mask.shape == shape \
+        and mask.flags.c_contiguous
 
 
 def classify(log_odds: np.ndarray, model) -> np.ndarray:
@@ -205,6 +214,9 @@ def classify(log_odds: np.ndarray, model) -> np.ndarray:
 def known_count(grid: np.ndarray, mask: np.ndarray, buffer: Optional[np.ndarray] = None) -> int:
     """How many cells of the boolean ``mask`` are known (free or occupied) in ``grid``; ``buffer``
     (bool, the grid's shape) saves an allocation. Also used by recorder_node on ROS maps."""
+    if isinstance(grid, np.ndarray) and grid.dtype == np.int8 and grid.ndim == 2 \
+            and grid.flags.c_contiguous and _countable(mask, grid.shape):
+        return int(_core.count_known(grid, mask))
     buf = np.empty(grid.shape, dtype=bool) if buffer is None else buffer
     np.greater_equal(grid, 0, out=buf)
     np.logical_and(buf, mask, out=buf)
