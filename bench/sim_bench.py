@@ -314,6 +314,60 @@ def building_child(sim_time: float, overrides: str, profile: bool) -> None:
                       "phases": phases, "top": top}))
 
 
+def reference_env(reference: str) -> Dict[str, str]:
+    """The environment of a child that runs the older build at ``reference`` (its
+    ``dist-packages`` directory): that first on PYTHONPATH, and its workspace's ``lib`` (where its
+    libcoexplore_core.so is) first on LD_LIBRARY_PATH, which the loader searches before the
+    module's own RUNPATH: with this build's library the old module would crash."""
+    env = dict(os.environ)
+    env["PYTHONPATH"] = reference + os.pathsep + env.get("PYTHONPATH", "")
+    lib = Path(reference).resolve().parents[1]
+    if (lib / "libcoexplore_core.so").exists():
+        env["LD_LIBRARY_PATH"] = str(lib) + os.pathsep + env.get("LD_LIBRARY_PATH", "")
+    return env
+
+
+def office_child(seeds: int, fidelity: str) -> None:
+    """Runs in a child process: office, 5 robots, coexplore, start jitter 0.3, seeds 0..seeds-1
+    (one warm-up run first, outside the timing); prints sim and CPU seconds as one JSON line."""
+    Episode("office", "coexplore", 5, 0, start_jitter=0.3, fidelity=fidelity).run()
+    sim, cpu = 0.0, 0.0
+    for seed in range(seeds):
+        t0 = time.process_time()
+        s = Episode("office", "coexplore", 5, seed, start_jitter=0.3, fidelity=fidelity).run().summary()
+        cpu += time.process_time() - t0
+        sim += s["sim_time"]
+    print(json.dumps({"sim_time": sim, "cpu_time": cpu}))
+
+
+def bench_office_reference(reference: str, repeats: int, seeds: int = 3) -> None:
+    """The engine row (2.) per CPU second under both fidelities, this code against the older
+    build at ``reference``, alternating child processes; the best of ``repeats`` each."""
+    print(f"== engine on office, 5 robots, coexplore, seeds 0-{seeds - 1}, per CPU second, new vs "
+          f"old code; load average {'/'.join(f'{x:.1f}' for x in os.getloadavg())} ==")
+    for fidelity in ("stage", "ideal"):
+        best: Dict[str, float] = {}
+        for k in range(repeats):
+            for name, path in ([("new", ""), ("old", reference)] if k % 2 == 0
+                               else [("old", reference), ("new", "")]):
+                env = reference_env(path) if path else dict(os.environ)
+                proc = subprocess.run([sys.executable, __file__, "--office-child", str(seeds),
+                                       "--office-fidelity", fidelity],
+                                      capture_output=True, text=True, env=env)
+                if proc.returncode != 0:
+                    print(f"[{name}] office run failed:\n" + proc.stderr[-2000:])
+                    continue
+                r = json.loads(proc.stdout.strip().splitlines()[-1])
+                factor = r["sim_time"] / r["cpu_time"]
+                best[name] = max(best.get(name, 0.0), factor)
+                print(f"[{fidelity}, {name} code] {r['sim_time']:.0f} s sim in {r['cpu_time']:.2f} s "
+                      f"CPU = {factor:.0f}x real time", flush=True)
+        if "new" in best and "old" in best:
+            print(f"[{fidelity}] best new {best['new']:.0f}x, old {best['old']:.0f}x: "
+                  f"{best['new'] / best['old']:.2f}x (target >= 100x: "
+                  f"{'ok' if best['new'] >= 100 else 'MISSED'})", flush=True)
+
+
 def bench_building(sim_time: float, reference: str = "", repeats: int = 1,
                    profile: bool = False, variants=("", "distance_downsample=4")) -> None:
     """Big building (5.): each variant in a child process, ``repeats`` times; with ``reference``
@@ -329,9 +383,7 @@ def bench_building(sim_time: float, reference: str = "", repeats: int = 1,
         runs: Dict[str, Dict[str, Any]] = {}
         for k in range(repeats):
             for name, path in (codes if k % 2 == 0 else codes[::-1]):
-                env = dict(os.environ)
-                if path:
-                    env["PYTHONPATH"] = path + os.pathsep + env.get("PYTHONPATH", "")
+                env = reference_env(path) if path else dict(os.environ)
                 argv = [sys.executable, __file__, "--building-child", str(sim_time),
                         "--building-params", overrides] + (["--building-profile"] if profile else [])
                 proc = subprocess.run(argv, capture_output=True, text=True, env=env)
@@ -385,6 +437,10 @@ def main() -> None:
                         help="runs of each building variant (alternating with --reference)")
     parser.add_argument("--building-defaults-only", action="store_true",
                         help="only the default parameters (not distance_downsample=4)")
+    parser.add_argument("--office-reference-only", action="store_true",
+                        help="only office / 5 robots per CPU second, new against --reference")
+    parser.add_argument("--office-child", type=int, default=None, help=argparse.SUPPRESS)
+    parser.add_argument("--office-fidelity", default="stage", help=argparse.SUPPRESS)
     parser.add_argument("--reference", default="",
                         help="directory whose coexplore package is an older build: its building "
                              "runs alternate with this code's and the CPU ratio is printed")
@@ -394,6 +450,14 @@ def main() -> None:
         return
     if args.building_child is not None:
         building_child(args.building_child, args.building_params, args.building_profile)
+        return
+    if args.office_child is not None:
+        office_child(args.office_child, args.office_fidelity)
+        return
+    if args.office_reference_only:
+        if not args.reference:
+            parser.error("--office-reference-only needs --reference DIR")
+        bench_office_reference(args.reference, args.building_repeats)
         return
     variants = ("",) if args.building_defaults_only else ("", "distance_downsample=4")
     if args.building_only:
