@@ -114,6 +114,8 @@ def run_config(world, strategy: str, robots: int, seed: int, params: Dict[str, A
     summary = result.summary()
     for key in TIMING_KEYS:
         summary.pop(key, None)
+    # Where the checkout lies is not part of the run.
+    summary["world_file"] = Path(str(summary.get("world_file", ""))).name
     return _exact({
         "summary": summary, "series": result.series, "goals": goals,
         "merged_map": _digest(result.merged_map),
@@ -162,6 +164,9 @@ def main() -> int:
         return 0
     if args.diff:
         old_records, new_records = (json.loads(p.read_text()) for p in args.diff)
+        for records in (old_records, new_records):   # records written before the basename rule
+            for record in records.values():
+                record["summary"]["world_file"] = Path(record["summary"]["world_file"]).name
         failures = 0
         for name in sorted(set(old_records) | set(new_records)):
             if name not in old_records or name not in new_records:
