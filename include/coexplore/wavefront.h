@@ -131,6 +131,9 @@ private:
   void propagate();
   /** Starts the wave at @p source (on any non-occupied cell, enterable or not). */
   void seed(const GridView& grid, const Cell& source);
+  /** distances(), building the template first only when @p build (else the kept one). */
+  void searchAll(const GridView& grid, const std::vector<Cell>& sources, const std::vector<Cell>& targets,
+                 std::vector<double>& out, bool build);
   /** One early-stopping search; template_ must already describe @p grid. */
   void searchFrom(const GridView& grid, const Cell& source, const std::vector<Cell>& targets,
                   std::vector<double>& out);

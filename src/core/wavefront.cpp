@@ -181,6 +181,12 @@ void Wavefront::searchFrom(const GridView& grid, const Cell& source, const std::
 void Wavefront::distances(const GridView& grid, const std::vector<Cell>& sources, const std::vector<Cell>& targets,
                           std::vector<double>& out)
 {
+  searchAll(grid, sources, targets, out, true);
+}
+
+void Wavefront::searchAll(const GridView& grid, const std::vector<Cell>& sources, const std::vector<Cell>& targets,
+                          std::vector<double>& out, bool build)
+{
   for (const Cell& s : sources)
     requireInside(grid, s, "source");
   for (const Cell& t : targets)
@@ -188,7 +194,8 @@ void Wavefront::distances(const GridView& grid, const std::vector<Cell>& sources
   out.assign(sources.size() * targets.size(), std::numeric_limits<double>::infinity());
   if (sources.empty() || targets.empty())
     return;
-  buildTemplate(grid);
+  if (build)
+    buildTemplate(grid);
   std::vector<double> row;
   for (std::size_t s = 0; s < sources.size(); ++s)
   {
@@ -213,19 +220,7 @@ void Wavefront::distancesKept(const GridView& grid, const std::vector<Cell>& sou
   if (template_.size() != (static_cast<std::size_t>(grid.width) + 2) * (static_cast<std::size_t>(grid.height) + 2) ||
       padded_width_ != static_cast<std::size_t>(grid.width) + 2)
     throw std::logic_error("Wavefront::distancesKept needs completeFrom() on a grid of this shape first");
-  for (const Cell& s : sources)
-    requireInside(grid, s, "source");
-  for (const Cell& t : targets)
-    requireInside(grid, t, "target");
-  out.assign(sources.size() * targets.size(), std::numeric_limits<double>::infinity());
-  if (sources.empty() || targets.empty())
-    return;
-  std::vector<double> row;
-  for (std::size_t s = 0; s < sources.size(); ++s)
-  {
-    searchFrom(grid, sources[s], targets, row);
-    std::copy(row.begin(), row.end(), out.begin() + static_cast<std::ptrdiff_t>(s * targets.size()));
-  }
+  searchAll(grid, sources, targets, out, false);
 }
 
 void Wavefront::field(const GridView& grid, const std::vector<Cell>& sources, std::vector<float>& out)
