@@ -119,13 +119,17 @@ class MapMerger:
         seen): not silent and not gone (behind the team's newest map by ``robot_timeout`` of sim
         time *and* unheard of for ``wait_timeout`` of wall time)."""
         wall = self.wall if wall is None else wall
-        team_newest = max(self.newest.values()) if self.newest else 0
-
-        def gone(n: str) -> bool:
-            return self.newest[n] < team_newest - self.robot_timeout_ns and \
-                wall - self.heard[n] >= self.wait_timeout
         return [n for n in self.names if n not in self.silent and
-                (n not in self.newest or not gone(n))]
+                (n not in self.newest or not self.gone(n, wall))]
+
+    def gone(self, name: str, wall: Optional[float] = None) -> bool:
+        """Whether robot ``name`` (one that sent a map) is gone at wall time ``wall`` (default
+        the latest seen): behind the team's newest map by ``robot_timeout`` of sim time *and*
+        unheard of for ``wait_timeout`` of wall time."""
+        wall = self.wall if wall is None else wall
+        team_newest = max(self.newest.values()) if self.newest else 0
+        return self.newest[name] < team_newest - self.robot_timeout_ns and \
+            wall - self.heard[name] >= self.wait_timeout
 
     def missing(self, stamp: int, wall: Optional[float] = None) -> List[str]:
         """Awaited robots without a map stamped at or after ``stamp``."""

@@ -78,9 +78,11 @@ ALLOCATOR_KEYS = SHARED_RULES
 FRONTIER_KEYS = ("min_frontier_size", "distance_downsample")
 #: How long (wall s) after exploration_done to wait for the assignment of the deciding tick.
 DONE_GRACE = 2.0
-#: Wall seconds a done claim waits for the merge of its tick's robot maps before it is checked
-#: against the data (the newest merge there is, then).
-DONE_MAPS_GRACE = 10.0
+#: A done claim is checked against the merge of its own tick's robot maps: it waits until every
+#: robot that is not gone (map_merge_node's rule) has sent a map stamped at or after the tick,
+#: however long a loaded machine takes. Only a robot that died within ``robot_timeout`` of the
+#: tick (it never sends that map, and is not gone yet) is waited for this long (wall s) at most.
+DONE_MAPS_WAIT = 60.0
 #: A robot without ground truth for this long (wall s) is not waited for at the end (killed).
 QUIET = 0.5
 #: At most this long (wall s) the end waits for the robots' poses up to the end time.
@@ -208,6 +210,16 @@ class RobotTrack:
         return bool(stamps) and stamps[-1] >= stamp_ns or wall - self.last_wall > QUIET
 
 
+def frontier_length(name: str, default: float) -> float:
+    """A frontier_node length parameter (m) read as frontier_node reads it: an invalid value
+    (not a non-negative finite number) is warned about and replaced by the default."""
+    try:
+        return read_number(name, default, minimum=0.0)
+    except ValueError as exc:
+        rospy.logwarn(f"recorder_node: {exc}; using {default} as frontier_node does")
+        return default
+
+
 class RecorderNode:
     """See the module docstring."""
 
@@ -229,6 +241,11 @@ class RecorderNode:
         ep = self.episode
         self.params = ep.params
         self.world = ep.world
+        #: frontier_node's configuration space (its parameters and defaults): the done check
+        #: decides reachability as frontier_node does (robot disc, viewpoint rule), so a frontier
+        #: the robots' disc cannot reach does not contradict a legitimate done
+        self.footprint_radius = frontier_length(f"{frontier_ns}/footprint_radius", 0.18)
+        self.view_distance = frontier_length(f"{frontier_ns}/view_distance", 2.0)
         self.lockstep = read_bool(f"{sim_ns}/lockstep", False)  # as sim_node reads it
         self.realtime_factor = float(rospy.get_param(f"{sim_ns}/realtime_factor", 1.0))
         self.strategy_name = ep.strategy.name or str(ep.strategy.to_spec().get("name", ""))
@@ -483,10 +500,12 @@ class RecorderNode:
                 break
         if stamp is None and wall - self.done_wall > DONE_GRACE:
             stamp = self.frontiers.stamps[-1] if self.frontiers.stamps else ns(self.sim_clock.now())
-        if stamp is not None and wall - self.done_wall <= DONE_MAPS_GRACE and \
-                (not self.coverage.stamps or self.coverage.stamps[-1] < stamp):
-            # The merge of the done tick's robot maps is not in yet: checking the claim against an
-            # older merge would find the frontiers that tick's scans closed (a loaded machine).
+        if stamp is not None and wall - self.done_wall <= DONE_MAPS_WAIT and \
+                self.maps_missing(stamp, wall):
+            # The done tick's robot maps are not all in yet: checking the claim against an older
+            # map of a robot would find the frontiers that tick's scans closed (a loaded machine;
+            # the merger's own merge of the stamp may have left a late robot out after its
+            # wait_timeout of 1 wall s).
             return None
         if stamp is not None:
             problem = self.done_contradicted(stamp)
@@ -501,6 +520,15 @@ class RecorderNode:
                 self.done_wall = None
                 return None
         return stamp
+
+    def maps_missing(self, stamp: int, wall: float) -> List[str]:
+        """Robots whose map of the done tick ``stamp`` has not come yet, and that are not gone:
+        behind the team's newest map by ``robot_timeout`` of sim time and unheard of for
+        ``wait_timeout`` of wall time (a killed robot). A robot merely late under load is
+        waited for (the merger's ``silent`` does not count here)."""
+        m = self.merger
+        return [n for n in m.names   # (one that never sent a map will not send this one)
+                if n in m.newest and m.newest[n] < stamp and not m.gone(n, wall)]
 
     def done_contradicted(self, stamp: int) -> Optional[str]:
         """Completion is decided from the data, not from the message alone (issue 11): the
@@ -517,10 +545,18 @@ class RecorderNode:
         res = self.world.resolution
         cells = [self.world.cell_of(t.pose[0], t.pose[1]) for t in self.tracks]
         try:
+            # each robot's newest map at or before the tick: the /map the tick's frontiers came
+            # from (not the merger's last merge, which may lack a robot whose map came late)
+            try:
+                grid = self.merger.merged(stamp)
+            except ValueError:   # no robot map at or before the tick left (pruned): the last
+                grid = self.last_grid
             _, distances = frontiers_with_distances(
-                self.last_grid, np.array(cells, dtype=np.int64).reshape(-1, 2),
+                grid, np.array(cells, dtype=np.int64).reshape(-1, 2),
                 min_size=min_size_cells(self.params.min_frontier_size, res),
-                downsample=self.params.distance_downsample)
+                downsample=self.params.distance_downsample,
+                footprint_radius=self.footprint_radius / res,
+                view_distance=self.view_distance / res)
         except ValueError as exc:   # e.g. a robot pose outside the grid: cannot tell
             rospy.logwarn_throttle_identical(30.0, f"recorder_node: cannot check completion: {exc}")
             return None
