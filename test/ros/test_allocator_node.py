@@ -143,7 +143,8 @@ class AllocatorNodeTest(unittest.TestCase):
         # the known area stays at 20 m²: after gain_timeout (3 s) the team gives up
         self.assertTrue(h.wait_for(lambda: "gave_up: no coverage gain for 3 s" in statuses, 15),
                         statuses)
-        self.assertTrue(h.done[-1])
+        # exploration_done and exploration_status are separate topics: wait, do not race them
+        self.assertTrue(h.wait_for(lambda: h.done and h.done[-1], 5), h.done)
         grid.data = [0] * 4000 + [-1] * 6000            # 40 m²: it grows again
         map_pub.publish(grid)
         self.assertTrue(h.wait_for(lambda: statuses[-1] == "exploring" and not h.done[-1], 10),
