@@ -545,10 +545,12 @@ class RecorderNode:
         res = self.world.resolution
         cells = [self.world.cell_of(t.pose[0], t.pose[1]) for t in self.tracks]
         try:
-            # each robot's newest map at or before the tick: the /map the tick's frontiers came
-            # from (not the merger's last merge, which may lack a robot whose map came late)
+            # Lockstep: each robot's newest map at or before the tick is the /map the tick's
+            # frontiers came from (not the merger's last merge, which may lack a robot whose map
+            # came late). Free-running: frontier_node may have used a newer /map than the tick's
+            # stamp, so only each robot's newest map can contradict the claim.
             try:
-                grid = self.merger.merged(stamp)
+                grid = self.merger.merged(stamp if self.lockstep else None)
             except ValueError:   # no robot map at or before the tick left (pruned): the last
                 grid = self.last_grid
             _, distances = frontiers_with_distances(
