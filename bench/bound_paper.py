@@ -244,7 +244,7 @@ def main() -> int:
     work = Path(args.work) if args.work else Path(tempfile.mkdtemp(prefix="bound_paper_"))
     work.mkdir(parents=True, exist_ok=True)
     sources = {"ideal": Path(args.ideal_runs), "stage": Path(args.stage_runs)}
-    outs = {"ideal": Path(args.out_ideal), "stage": Path(args.out_stage)}
+    outs = {"ideal": Path(args.out_ideal).resolve(), "stage": Path(args.out_stage).resolve()}
     configs: Dict[str, Dict[Config, Dict[str, Any]]] = {}
     for profile in profiles:
         db = work / f"{profile}.sqlite"
