@@ -89,6 +89,20 @@ def test_report_ranks_and_tables(tmp_path):
     assert {r["feature"] for r in by_feature} == {"area_m2", "rooms", "corridor_share"}
 
 
+def test_a_tied_building_has_no_best(tmp_path):
+    # "twin" takes exactly fast's times: both share rank 1.5 in every instance, so no
+    # building has a single best strategy (the first of the tied ones used to be credited)
+    FACTOR["twin"] = FACTOR["fast"]
+    try:
+        db = build_db(tmp_path / "r.sqlite", strategies=("twin", "fast", "slow"))
+    finally:
+        del FACTOR["twin"]
+    write_rank_report(db, tmp_path / "out", baseline="slow", n_boot=100)
+    features = read_csv(tmp_path / "out" / "features.csv")
+    assert {r["best"] for r in features} == {"tie"}
+    assert all(float(r["rank_twin"]) == float(r["rank_fast"]) == 1.5 for r in features)
+
+
 def test_incomplete_instances_and_failures(tmp_path):
     # the last strategy of one instance missing (an interrupted sweep): that instance is left
     # out; a failed run ranks last

@@ -41,6 +41,8 @@ __all__ = ["write_rank_report", "RankReportError", "load_instances"]
 
 #: Features the ranking is split by (in this order), when they take more than one value.
 SPLIT_FEATURES = ("area_m2", "rooms", "corridor_share", "loops")
+#: features.csv's ``best`` of a building where several strategies share the lowest mean rank.
+TIE = "tie"
 
 
 class RankReportError(ValueError):
@@ -280,7 +282,10 @@ def write_rank_report(db: Union[str, os.PathLike], out_dir: Union[str, os.PathLi
             row.update(features[world].as_dict())
         for s, name in enumerate(strategies):
             row[f"rank_{name}"] = float(matrix[w, s])
-        row["best"] = strategies[int(np.argmin(matrix[w]))]
+        # A building where several strategies share the lowest mean rank has no single best:
+        # crediting the first of them would count every all-tied small plan for it.
+        lowest = np.flatnonzero(np.isclose(matrix[w], matrix[w].min(), rtol=0.0, atol=1e-9))
+        row["best"] = strategies[int(lowest[0])] if len(lowest) == 1 else TIE
         feature_rows.append(row)
     feature_fields = ["world", "instances"] + list(MapFeatures.__dataclass_fields__) + \
         [f"rank_{s}" for s in strategies] + ["best"]
@@ -498,6 +503,12 @@ def _plot_best_by_world(out: Path, feature_rows, features, strategies) -> Path:
             xs, ys = zip(*pts)
             ax.scatter(xs, ys, color=colours[s], marker=markers[k % len(markers)], s=36,
                        label=f"{s} ({len(pts)})", alpha=0.85, edgecolors="k", linewidths=0.3)
+    ties = [(r["area_m2"], r["corridor_share"]) for r in feature_rows
+            if r["best"] == TIE and r["world"] in features]
+    if ties:
+        xs, ys = zip(*ties)
+        ax.scatter(xs, ys, color="0.75", marker=".", s=36, label=f"tie ({len(ties)})",
+                   edgecolors="k", linewidths=0.3)
     ax.set_xscale("log")
     ax.set_xlabel("free area (m²)")
     ax.set_ylabel("corridor share (width < 1.5 m)")
