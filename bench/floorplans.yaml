@@ -3,8 +3,8 @@
 #   nice -n 10 coexplore bench bench/floorplans.yaml --db results/floorplans.sqlite --workers 2
 #   coexplore rank --db results/floorplans.sqlite --out docs/results/floorplans \
 #       --worlds-dir build/floorplans --manifest build/floorplans/manifest.csv
-# 100 plans x 6 strategies x 2-5 robots x 2 seeds = 4800 runs; on 2 idle cores about
-# 20 min (docs/results/floorplans/README.md has the measured wall time and load).
+# 100 plans x 6 strategies x 2-5 robots x 2 seeds = 4800 runs: 13 min on 2 cores at a load
+# average of 2-3 (docs/results/floorplans/README.md has the measured wall time and load).
 # The plans have no starts: each seed places the team at another point of the plan
 # (World.starts_for), so seeds differ without start jitter or sensor noise. Engine defaults
 # (fidelity stage) otherwise; max_time caps a run that never completes.
