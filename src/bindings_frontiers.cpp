@@ -5,6 +5,7 @@
 
 #include "bindings_common.h"
 #include "coexplore/achievable.h"
+#include "coexplore/block_graph.h"
 #include "coexplore/configuration_space.h"
 #include "coexplore/frontier_cycle.h"
 #include "coexplore/frontier_search.h"
@@ -152,8 +153,9 @@ void bindFrontiers(py::module_& m)
           Wavefront wave(TraversalOptions{ occupied_threshold, unknown_is_traversable });
           if (downsample > 1)
           {
-            CoarseGrid coarse;
-            coarseDistances(g, s, t, downsample, coarse, wave, out);
+            BlockGraph graph(TraversalOptions{ occupied_threshold, unknown_is_traversable });
+            graph.update(g, downsample);
+            graph.distances(s, t, out);
           }
           else
             wave.distances(g, s, t, out);
@@ -215,13 +217,14 @@ void bindFrontiers(py::module_& m)
             py::dict d;
             d["frontiers"] = t.frontiers;
             d["cspace"] = t.cspace;
+            d["coarse"] = t.coarse;
             d["viewpoints"] = t.viewpoints;
             d["distances"] = t.distances;
             d["rest"] = t.rest;
             d["runs"] = t.runs;
             return d;
           },
-          "Cumulative CPU seconds per phase of run() (frontiers, cspace, viewpoints, distances, rest) and "
+          "Cumulative CPU seconds per phase of run() (frontiers, cspace, coarse, viewpoints, distances, rest) and "
           "the number of runs: for benchmarks.");
 
   m.def(

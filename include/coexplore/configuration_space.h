@@ -21,6 +21,7 @@
 #include <memory>
 #include <vector>
 
+#include "coexplore/block_graph.h"
 #include "coexplore/grid.h"
 #include "coexplore/path_planner.h"
 #include "coexplore/wavefront.h"
@@ -79,6 +80,13 @@ public:
    */
   void flood(const std::vector<Cell>& seeds, const Wavefront& wave);
 
+  /**
+   * @brief flood() answered by @p graph, a BlockGraph updated on view() and flooded from the
+   * same seeds (BlockGraph::flood): the same cells by construction, without a pass over the
+   * grid. reachable() reads the graph until the next build() or flood(); it must outlive that.
+   */
+  void floodFrom(const BlockGraph& graph);
+
   /** @brief True when the last flood() reached the cell with flat index @p index. */
   bool reachable(std::size_t index) const
   {
@@ -86,7 +94,10 @@ public:
                          static_cast<int>(index % static_cast<std::size_t>(width_)));
   }
   /** @brief True when the last flood() reached cell (row, col) (inside the grid). */
-  bool reachableCell(int row, int col) const { return state_[padded(row, col)] == kStateReached; }
+  bool reachableCell(int row, int col) const
+  {
+    return graph_ ? graph_->reached(row, col) : state_[padded(row, col)] == kStateReached;
+  }
 
   /**
    * @brief A reachable cell from which a beam through frontier cell @p target reveals unknown
@@ -139,6 +150,8 @@ private:
   }
   std::size_t padded_width_ = 0;
   std::vector<uint8_t> state_;  ///< padded (one-cell occupied border) flood state
+  const BlockGraph* graph_ = nullptr;  ///< floodFrom()'s graph, else null
+  bool flooded_ = false;               ///< flood() or floodFrom() ran since build()
   std::vector<uint32_t> queue_;
   std::unique_ptr<InflationLayer> layer_;
   struct Offset

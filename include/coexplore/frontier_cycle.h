@@ -17,7 +17,7 @@
 
 #include <vector>
 
-#include "coexplore/coarse_grid.h"
+#include "coexplore/block_graph.h"
 #include "coexplore/configuration_space.h"
 #include "coexplore/frontier_search.h"
 #include "coexplore/wavefront.h"
@@ -30,7 +30,7 @@ struct FrontierCycleOptions
 {
   std::size_t min_size = 10;                           ///< frontiers with fewer cells are dropped
   int occupied_threshold = kDefaultOccupiedThreshold;  ///< values >= this are occupied
-  int distance_downsample = 1;                         ///< 1 = full resolution (see coarse_grid.h)
+  int distance_downsample = 1;                         ///< 1 = full resolution, k > 1: block_graph.h
   double footprint_radius = 0.0;  ///< cells; 0 = v1 (no configuration space, goal = frontier cell)
   double view_distance = 40.0;    ///< cells: farthest a viewpoint may be from what it sees
   /** Other frontier cells tried (evenly spread over the frontier) when the one nearest the
@@ -54,6 +54,7 @@ struct FrontierCycleTimings
 {
   double frontiers = 0.0;   ///< frontier extraction
   double cspace = 0.0;      ///< configuration-space grid and reachability flood
+  double coarse = 0.0;      ///< block graph update (distance_downsample > 1)
   double viewpoints = 0.0;  ///< goal placement
   double distances = 0.0;   ///< wavefronts
   double rest = 0.0;        ///< dropping unreachable frontiers, copying results
@@ -100,20 +101,13 @@ private:
   FrontierCycleOptions options_;
   FrontierSearch search_;
   Wavefront wavefront_;
-  CoarseGrid coarse_;
+  BlockGraph graph_;  ///< distance_downsample > 1: reachability and distances
   ConfigurationSpace cspace_;
   std::vector<Cell> targets_;
   std::vector<double> row_;
   bool complete_wave_ = false;  ///< this run's wavefront_ holds the first robot's complete wave
   FrontierCycleTimings timings_;
 };
-
-/**
- * @brief Distances from sources to targets on a grid downsampled by @p factor, in fine cells.
- * Uses @p coarse and @p wavefront as reusable buffers.
- */
-void coarseDistances(const GridView& grid, const std::vector<Cell>& sources, const std::vector<Cell>& targets,
-                     int factor, CoarseGrid& coarse, Wavefront& wavefront, std::vector<double>& out);
 
 }  // namespace coexplore
 

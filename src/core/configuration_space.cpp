@@ -46,6 +46,8 @@ void ConfigurationSpace::build(const GridView& grid, const InflationLayer& layer
 
 void ConfigurationSpace::applyLevels(const GridView& grid, const uint8_t* levels, double radius)
 {
+  graph_ = nullptr;
+  flooded_ = false;
   height_ = grid.height;
   width_ = grid.width;
   const std::size_t n = grid.size();
@@ -92,8 +94,20 @@ bool ConfigurationSpace::seed(const Cell& robot, Cell& out) const
 
 void ConfigurationSpace::flood(const std::vector<Cell>& seeds)
 {
+  graph_ = nullptr;
   initialiseState(nullptr);
   floodOpen(seeds);
+  flooded_ = true;
+}
+
+void ConfigurationSpace::floodFrom(const BlockGraph& graph)
+{
+  if (graph.height() != height_ || graph.width() != width_)
+    throw std::invalid_argument("the block graph's grid (" + std::to_string(graph.height()) + "x" +
+                                std::to_string(graph.width()) + ") is not this configuration space's (" +
+                                std::to_string(height_) + "x" + std::to_string(width_) + ")");
+  graph_ = &graph;
+  flooded_ = true;
 }
 
 void ConfigurationSpace::flood(const std::vector<Cell>& seeds, const Wavefront& wave)
@@ -108,8 +122,10 @@ void ConfigurationSpace::flood(const std::vector<Cell>& seeds, const Wavefront& 
     flood(seeds);
     return;
   }
+  graph_ = nullptr;
   initialiseState(&wave);
   floodOpen(seeds);
+  flooded_ = true;
 }
 
 void ConfigurationSpace::initialiseState(const Wavefront* wave)
@@ -276,7 +292,7 @@ bool ConfigurationSpace::seesPastAround(const GridView& grid, const Cell& from, 
 
 bool ConfigurationSpace::viewpoint(const GridView& grid, const Cell& target, double view_distance, Cell& out)
 {
-  if (state_.empty() || grid.height != height_ || grid.width != width_)
+  if (!flooded_ || grid.height != height_ || grid.width != width_)
     throw std::logic_error("ConfigurationSpace::viewpoint needs build() and flood() on this grid first");
   if (!grid.contains(target))
     return false;

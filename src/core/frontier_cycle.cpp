@@ -4,6 +4,7 @@
 #include <ctime>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace coexplore
 {
@@ -32,12 +33,15 @@ FrontierCycle::FrontierCycle(FrontierCycleOptions options)
   : options_(options)
   , search_(options.occupied_threshold)
   , wavefront_(TraversalOptions{ options.occupied_threshold, false })
+  , graph_(TraversalOptions{ options.occupied_threshold, false })
   , cspace_(options.occupied_threshold)
 {
   if (!(options.footprint_radius >= 0.0) || !std::isfinite(options.footprint_radius))
     throw std::invalid_argument("footprint_radius must be a finite number of cells >= 0");
   if (!(options.view_distance >= 0.0) || !std::isfinite(options.view_distance))
     throw std::invalid_argument("view_distance must be a finite number of cells >= 0");
+  if (options.distance_downsample < 1)
+    throw std::invalid_argument("distance_downsample must be >= 1, got " + std::to_string(options.distance_downsample));
 }
 
 bool FrontierCycle::usableRobotCell(const GridView& grid, const Cell& cell) const
@@ -69,22 +73,6 @@ bool FrontierCycle::placeViewpoint(const GridView& grid, GridFrontier& f)
     }
   }
   return false;
-}
-
-void coarseDistances(const GridView& grid, const std::vector<Cell>& sources, const std::vector<Cell>& targets,
-                     int factor, CoarseGrid& coarse, Wavefront& wavefront, std::vector<double>& out)
-{
-  coarse.build(grid, factor, wavefront.options().occupied_threshold);
-  std::vector<Cell> cs, ct;
-  cs.reserve(sources.size());
-  ct.reserve(targets.size());
-  for (const Cell& s : sources)
-    cs.push_back(coarse.toCoarse(s, wavefront.options().occupied_threshold));
-  for (const Cell& t : targets)
-    ct.push_back(coarse.toCoarse(t, wavefront.options().occupied_threshold));
-  wavefront.distances(coarse.view(), cs, ct, out);
-  for (double& d : out)
-    d *= factor;
 }
 
 void FrontierCycle::run(const GridView& grid, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,
@@ -123,7 +111,16 @@ void FrontierCycle::run(const GridView& grid, const std::vector<Cell>& robot_cel
     // goals are known: it gives the flood that component (the same graph) and, once the goals
     // are placed, that robot's distances, so the reachable area is not walked twice.
     complete_wave_ = options_.distance_downsample <= 1 && !usable_cells.empty() && !all.empty();
-    if (complete_wave_)
+    if (options_.distance_downsample > 1)
+    {
+      // The coarse layer's components give the flood (the same cells), without a fine pass.
+      timings_.cspace += lap(clock);
+      graph_.update(cspace_.view(), options_.distance_downsample);
+      timings_.coarse += lap(clock);
+      graph_.flood(usable_cells);
+      cspace_.floodFrom(graph_);
+    }
+    else if (complete_wave_)
     {
       timings_.cspace += lap(clock);
       wavefront_.completeFrom(cspace_.view(), usable_cells[0]);
@@ -154,6 +151,12 @@ void FrontierCycle::run(const GridView& grid, const std::vector<Cell>& robot_cel
         usable_cells.push_back(robot_cells[i]);
         usable_rows.push_back(i);
       }
+    if (options_.distance_downsample > 1 && !usable_cells.empty() && !all.empty())
+    {
+      timings_.frontiers += lap(clock);
+      graph_.update(grid, options_.distance_downsample);
+      timings_.coarse += lap(clock);
+    }
   }
   targets_.clear();
   for (const GridFrontier& f : all)
@@ -163,7 +166,7 @@ void FrontierCycle::run(const GridView& grid, const std::vector<Cell>& robot_cel
   if (!usable_cells.empty() && m > 0)
   {
     if (options_.distance_downsample > 1)
-      coarseDistances(wave_grid, usable_cells, targets_, options_.distance_downsample, coarse_, wavefront_, row_);
+      graph_.distances(usable_cells, targets_, row_);
     else if (complete_wave_)
     {
       // Row 0 from the complete wave, the others searched on its template (same grid).

@@ -6,7 +6,6 @@
 #include <random>
 #include <vector>
 
-#include "coexplore/coarse_grid.h"
 #include "coexplore/frontier_cycle.h"
 #include "coexplore/wavefront.h"
 #include "reference.h"
@@ -182,85 +181,6 @@ TEST(Wavefront, EarlyStopSettlesFewerCells)
   EXPECT_LT(wave.lastSettledCount(), 100u);
   wave.distances(grid, { Cell{ 100, 100 } }, { Cell{ 0, 0 } }, out);
   EXPECT_GT(wave.lastSettledCount(), 10000u);
-}
-
-namespace
-{
-/** Rooms-and-doors map: walls every 20 cells with 8-cell doors; used for downsampling accuracy. */
-std::vector<int8_t> officeGrid(int n, std::mt19937& rng)
-{
-  std::vector<int8_t> g(static_cast<std::size_t>(n * n), 0);
-  for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c)
-      if (r < 2 || c < 2 || r >= n - 2 || c >= n - 2 || (r % 20 < 2) || (c % 20 < 2))
-        g[static_cast<std::size_t>(r * n + c)] = 100;
-  for (int r = 0; r + 20 < n; r += 20)
-    for (int c = 0; c + 20 < n; c += 20)
-    {
-      const int dr = 5 + static_cast<int>(rng() % 7), dc = 5 + static_cast<int>(rng() % 7);
-      for (int k = 0; k < 8; ++k)
-      {
-        if (c + 20 < n - 2)
-          for (int t = 0; t < 2; ++t)
-            g[static_cast<std::size_t>((r + dr + k) * n + c + 20 + t)] = 0;  // door east
-        if (r + 20 < n - 2)
-          for (int t = 0; t < 2; ++t)
-            g[static_cast<std::size_t>((r + 20 + t) * n + c + dc + k)] = 0;  // door south
-      }
-    }
-  return g;
-}
-}  // namespace
-
-TEST(CoarseGrid, WallsNeverLeakAndDistancesStayClose)
-{
-  std::mt19937 rng(3);
-  const int n = 162;
-  auto g = officeGrid(n, rng);
-  GridView grid(g.data(), n, n);
-  std::vector<Cell> sources = { Cell{ 10, 10 }, Cell{ 90, 130 } };
-  std::vector<Cell> targets;
-  for (int k = 0; k < 60; ++k)
-  {
-    Cell c{ static_cast<int>(rng() % n), static_cast<int>(rng() % n) };
-    if (g[static_cast<std::size_t>(c.row * n + c.col)] == 0)
-      targets.push_back(c);
-  }
-  Wavefront wave;
-  std::vector<double> fine, coarse_out;
-  wave.distances(grid, sources, targets, fine);
-  for (int factor : { 2, 4 })
-  {
-    coexplore::CoarseGrid coarse;
-    coexplore::coarseDistances(grid, sources, targets, factor, coarse, wave, coarse_out);
-    double sum_rel = 0;
-    int n_finite = 0;
-    for (std::size_t k = 0; k < fine.size(); ++k)
-    {
-      ASSERT_TRUE(std::isfinite(fine[k]));
-      ASSERT_TRUE(std::isfinite(coarse_out[k])) << "factor " << factor << " closed a door";
-      if (fine[k] > 20)
-      {
-        sum_rel += std::abs(coarse_out[k] - fine[k]) / fine[k];
-        ++n_finite;
-      }
-    }
-    ASSERT_GT(n_finite, 10);
-    // Measured: 0.03 at factor 2 and 0.11 at factor 4 on this map (bench/frontier_bench.py reports
-    // the same on office-like maps); a wrong scale or mapping would be off by 50 % or more.
-    const double bound = factor == 2 ? 0.06 : 0.16;
-    std::printf("coarse factor %d: mean relative error %.3f over %d pairs\n", factor, sum_rel / n_finite, n_finite);
-    EXPECT_LT(sum_rel / n_finite, bound) << "mean relative error at factor " << factor;
-  }
-  // A one-cell wall with a free cell behind it never leaks at any factor.
-  std::vector<int8_t> wall(8 * 8, 0);
-  for (int r = 0; r < 8; ++r)
-    wall[static_cast<std::size_t>(r * 8 + 3)] = 100;
-  coexplore::CoarseGrid coarse;
-  coexplore::coarseDistances(GridView(wall.data(), 8, 8), { Cell{ 0, 0 } }, { Cell{ 7, 7 } }, 2, coarse, wave,
-                             coarse_out);
-  EXPECT_TRUE(std::isinf(coarse_out[0]));
-  EXPECT_THROW(coarse.build(GridView(wall.data(), 8, 8), 0), std::invalid_argument);
 }
 
 TEST(FrontierCycle, DropsUnreachableFrontiersAndGivesBadRobotsInfiniteRows)
