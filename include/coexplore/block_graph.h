@@ -146,18 +146,14 @@ private:
   std::vector<uint32_t> owner_local_;  ///< per pool slot: its component index in the block
   std::vector<uint32_t> free_;   ///< pool slots not in use
   std::vector<uint32_t> rep_;    ///< per slot: padded index of the representative
-  /** An edge of a block's first component, kept inline in block order (the search reads them
-   * in the order it sweeps the map). */
-  struct Link
-  {
-    uint32_t to;
-    uint32_t weight;
-  };
-  static constexpr uint32_t kInlineLinks = 8;
-  static constexpr uint8_t kMoreEdges = 0x80;  ///< link count flag: edges_ holds more of component 0
-  std::vector<Link> links_;         ///< per block, kInlineLinks: component 0's first edges
-  std::vector<uint8_t> link_count_;  ///< per block: inline links, | kMoreEdges
-  std::vector<std::vector<Edge>> edges_;  ///< per block: the other edges (further components, overflow)
+  /** The edges between first components of neighbouring blocks (nearly all edges) are kept
+   * as 8 weights per block, the neighbour implied by the direction: 16 bytes per block, in
+   * block order, so the search's memory traffic stays small. 0 = no such edge. */
+  static constexpr uint32_t kNearLimit = 0xFFFF;
+  std::vector<uint16_t> near_;  ///< per block, 8 directions (kBlockDr / kBlockDc order)
+  std::vector<uint8_t> more_;   ///< per block: 1 when edges_ holds edges of component 0
+  std::ptrdiff_t near_offset_[8] = {};  ///< block index offset per direction
+  std::vector<std::vector<Edge>> edges_;  ///< per block: the other edges (other components, heavy)
   std::vector<uint8_t> row_buffer_;
   std::vector<uint32_t> block_mark_;  ///< per block: stamp of the last update that listed it
   uint32_t mark_stamp_ = 0;

@@ -14,6 +14,9 @@ constexpr std::size_t kWindowBuckets = kDiagonalCost + 1;
 // Directions as in the Wavefront: 4 straight, then 4 diagonal.
 constexpr int kDr[8] = { -1, 1, 0, 0, -1, -1, 1, 1 };
 constexpr int kDc[8] = { 0, 0, -1, 1, -1, 1, -1, 1 };
+// The 8 neighbouring blocks.
+constexpr int kBlockDr[8] = { -1, -1, -1, 0, 0, 1, 1, 1 };
+constexpr int kBlockDc[8] = { -1, 0, 1, -1, 1, -1, 0, 1 };
 
 void requireInside(int height, int width, const Cell& c, const char* what)
 {
@@ -76,8 +79,10 @@ void BlockGraph::update(const GridView& grid, int factor)
     free_.clear();
     rep_.assign(blocks, 0);
     edges_.assign(blocks, std::vector<Edge>());
-    links_.assign(blocks * kInlineLinks, Link{ 0, 0 });
-    link_count_.assign(blocks, 0);
+    near_.assign(blocks * 8, 0);
+    more_.assign(blocks, 0);
+    for (int d = 0; d < 8; ++d)
+      near_offset_[d] = static_cast<std::ptrdiff_t>(kBlockDr[d]) * block_cols_ + kBlockDc[d];
     block_mark_.assign(blocks, 0);
     mark_stamp_ = 0;
     node_.assign(blocks, NodeState{ 0, 0 });
@@ -353,8 +358,8 @@ void BlockGraph::rebuildEdges(std::size_t b)
   const int bc = static_cast<int>(b % static_cast<std::size_t>(block_cols_));
   std::vector<Edge>& edges = edges_[b];
   edges.clear();
-  uint8_t links = 0;
-  Link* inline_links = links_.data() + b * kInlineLinks;
+  uint16_t* near = near_.data() + b * 8;
+  std::fill(near, near + 8, uint16_t(0));
   for (uint32_t a = 0; a < count_[b]; ++a)
   {
     const uint32_t slot = slotOf(b, a);
@@ -363,14 +368,21 @@ void BlockGraph::rebuildEdges(std::size_t b)
     for (const Seed& s : seeds_)
       if (s.slot != slot)
       {
-        if (a == 0 && links < kInlineLinks)
-          inline_links[links++] = Link{ s.slot, s.cost };
+        int direction = -1;
+        if (a == 0 && s.slot < count_.size() && s.slot != b && s.cost <= kNearLimit)
+          for (int d = 0; d < 8; ++d)
+            if (static_cast<std::ptrdiff_t>(b) + near_offset_[d] == static_cast<std::ptrdiff_t>(s.slot))
+              direction = d;
+        if (direction >= 0)
+          near[direction] = static_cast<uint16_t>(s.cost);
         else
           edges.push_back(Edge{ a, s.slot, s.cost });
         growBuckets(s.cost);
       }
   }
-  link_count_[b] = static_cast<uint8_t>(links | (edges.empty() || count_[b] == 0 ? 0 : kMoreEdges));
+  more_[b] = 0;
+  for (const Edge& e : edges)
+    more_[b] |= e.from == 0;
 }
 
 void BlockGraph::searchGraph(std::vector<Seed>& seeds, std::size_t wanted)
@@ -444,11 +456,11 @@ void BlockGraph::searchGraph(std::vector<Seed>& seeds, std::size_t wanted)
       }
       if (i < blocks)
       {
-        const uint8_t count = link_count_[i];
-        const Link* links = links_.data() + static_cast<std::size_t>(i) * kInlineLinks;
-        for (uint32_t l = 0; l < (count & ~kMoreEdges); ++l)
-          relax(links[l].to, current + links[l].weight, links[l].weight);
-        if (count & kMoreEdges)
+        const uint16_t* near = near_.data() + static_cast<std::size_t>(i) * 8;
+        for (int d = 0; d < 8; ++d)
+          if (near[d])
+            relax(static_cast<uint32_t>(static_cast<std::ptrdiff_t>(i) + near_offset_[d]), current + near[d], near[d]);
+        if (more_[i])
           for (const Edge& e : edges_[i])
             if (e.from == 0)
               relax(e.to, current + e.weight, e.weight);
@@ -579,10 +591,11 @@ void BlockGraph::flood(const std::vector<Cell>& seeds)
     const uint32_t a = i < blocks ? 0 : owner_local_[i - blocks];
     if (a == 0)
     {
-      const Link* links = links_.data() + blk * kInlineLinks;
-      for (uint32_t l = 0; l < (link_count_[blk] & ~kMoreEdges); ++l)
-        visit(links[l].to);
-      if (!(link_count_[blk] & kMoreEdges))
+      const uint16_t* near = near_.data() + blk * 8;
+      for (int d = 0; d < 8; ++d)
+        if (near[d])
+          visit(static_cast<uint32_t>(static_cast<std::ptrdiff_t>(blk) + near_offset_[d]));
+      if (!more_[blk])
         continue;
     }
     for (const Edge& e : edges_[blk])
