@@ -9,7 +9,9 @@ image exists; two YAML files naming the same image bytes are one map (the first 
 
 Prints a Markdown table (and writes it with ``--out``; ``--json`` keeps every summary): map,
 size (m) and resolution, how the run ended (completed, outcome, end_reason), coverage, achievable
-coverage and their ratio, sim time, wall time and sim/wall. A run that ends at ``max_time``
+coverage and their ratio, sim time, wall time and sim/wall, the run's CPU seconds and sim/CPU.
+``--param KEY=VALUE`` (repeatable) overrides a SimParams field in every run, e.g.
+``--param distance_downsample=4`` (docs/results/real_maps_downsample4.md). A run that ends at ``max_time``
 while the team still gains is fine; one that sits there without gaining is a fault (the
 ``gain_timeout`` fail-safe should have ended it).
 
@@ -53,14 +55,18 @@ def find_maps(folder: Path) -> List[Path]:
     return sorted(seen.values())
 
 
-def run_one(job: Tuple[str, str, int, int, float]) -> Dict[str, Any]:
-    """One episode in this (child) process; its summary plus the map's geometry."""
-    world_file, strategy, robots, seed, max_time = job
+def run_one(job: Tuple[str, str, int, int, float, Tuple[str, ...]]) -> Dict[str, Any]:
+    """One episode in this (child) process; its summary plus the map's geometry and its CPU
+    seconds (``cpu_time``: the machine is shared, wall time is not the run's own)."""
+    world_file, strategy, robots, seed, max_time, overrides = job
     from coexplore.sim import Episode, load_world
+    from coexplore.sim.params import parse_param_overrides
     world = load_world(world_file)
-    start = time.perf_counter()
-    summary = Episode(world, strategy, robots, seed, max_time=max_time).run().summary()
+    start, cpu = time.perf_counter(), time.process_time()
+    summary = Episode(world, strategy, robots, seed, max_time=max_time,
+                      **parse_param_overrides(list(overrides))).run().summary()
     summary["wall_time_total"] = time.perf_counter() - start
+    summary["cpu_time"] = time.process_time() - cpu
     h, w = world.grid.shape
     summary["map_file"] = Path(world_file).stem
     summary["size_m"] = (w * world.resolution, h * world.resolution)
@@ -72,8 +78,8 @@ def run_one(job: Tuple[str, str, int, int, float]) -> Dict[str, Any]:
 def table(rows: List[Dict[str, Any]]) -> str:
     lines = ["| map | size (m), resolution | strategy | completed / outcome / end_reason | "
              "coverage | achievable | coverage / achievable | sim time (s) | wall time (s) | "
-             "sim/wall |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "sim/wall | CPU (s) | sim/CPU |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for s in rows:
         w, h = s["size_m"]
         cov, ach = s["final_coverage"], s["achievable_coverage"]
@@ -82,7 +88,8 @@ def table(rows: List[Dict[str, Any]]) -> str:
             f"{s['resolution']:g} m | {s['strategy']} | {str(s['completed']).lower()} / "
             f"{s['outcome']} / {s['end_reason']} | {cov:.4f} | {ach:.4f} | "
             f"{cov / ach if ach else float('nan'):.4f} | {s['sim_time']:.0f} | "
-            f"{s['wall_time']:.1f} | {s['sim_time'] / s['wall_time']:.1f} |")
+            f"{s['wall_time']:.1f} | {s['sim_time'] / s['wall_time']:.1f} | "
+            f"{s['cpu_time']:.1f} | {s['sim_time'] / s['cpu_time']:.1f} |")
     return "\n".join(lines) + "\n"
 
 
@@ -107,7 +114,8 @@ def document(text: str, rows: List[Dict[str, Any]], args, wall: float) -> str:
         "# Real SLAM maps (issue 16)\n\n"
         f"Every map of `{args.maps}` (one per distinct image) x {', '.join(args.strategies)} x "
         f"{args.robots} robots, seed {args.seed}, `max_time` {args.max_time:g} s, default "
-        "parameters (fidelity `stage`, the issue-16 planner rules on), engine "
+        "parameters (fidelity `stage`, the issue-16 planner rules on)"
+        + (f" with {', '.join(f'`{p}`' for p in args.param)}" if args.param else "") + ", engine "
         f"{engine_commit()}. {ended} of {len(rows)} runs ended by themselves; "
         f"{len(rows)} runs took {wall:.0f} s wall on a shared 2-core machine (sim/wall is "
         "wall-clock, not CPU: it reflects the load of the other sessions).\n\n"
@@ -115,7 +123,8 @@ def document(text: str, rows: List[Dict[str, Any]], args, wall: float) -> str:
         "tb3_world are in `test/data/real/`):\n\n"
         "```bash\nsource build/ws/devel/setup.bash\n"
         f"nice -n 10 /usr/bin/python3 bench/real_maps.py --maps {args.maps} --jobs {args.jobs} "
-        "--out docs/results/real_maps.md --json /tmp/real_maps.json\n```\n\n"
+        + "".join(f"--param {p} " for p in args.param)
+        + f"--out {args.out} --json /tmp/real_maps.json\n```\n\n"
         "Columns: coverage = known explorable cells / explorable cells (ground-truth free cells "
         "8-connected to the starts); achievable = explorable cells visible from a pose the robot "
         "can reach (docs/evaluation.md); coverage / achievable = the share of what this robot "
@@ -132,11 +141,16 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--out", type=Path, help="write the Markdown table here")
     parser.add_argument("--json", type=Path, help="write every summary here (JSON lines)")
+    parser.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
+                        help="a SimParams override for every run (repeatable), e.g. "
+                             "distance_downsample=4")
     args = parser.parse_args()
     maps = find_maps(args.maps)
     if not maps:
         sys.exit(f"no map_server YAML map with its image in {args.maps}")
-    jobs = [(str(m), s, args.robots, args.seed, args.max_time) for m in maps
+    from coexplore.sim.params import parse_param_overrides
+    parse_param_overrides(args.param)   # a bad override fails here, not in every child
+    jobs = [(str(m), s, args.robots, args.seed, args.max_time, tuple(args.param)) for m in maps
             for s in args.strategies]
     started = time.perf_counter()
     # fork: the children inherit the parent's import path (catkin's devel space before src)
@@ -147,7 +161,8 @@ def main() -> None:
             print(f"{summary['map_file']} {summary['strategy']}: {summary['outcome']} "
                   f"({summary['end_reason']}), coverage {summary['final_coverage']:.4f} of "
                   f"achievable {summary['achievable_coverage']:.4f}, sim {summary['sim_time']:.0f}"
-                  f" s, wall {summary['wall_time']:.1f} s", flush=True)
+                  f" s, wall {summary['wall_time']:.1f} s, CPU {summary['cpu_time']:.1f} s",
+                  flush=True)
     text = table(rows)
     print(text)
     print(f"{len(rows)} runs in {time.perf_counter() - started:.0f} s wall")

@@ -155,6 +155,7 @@ private:
   std::ptrdiff_t near_offset_[8] = {};  ///< block index offset per direction
   std::vector<std::vector<Edge>> edges_;  ///< per block: the other edges (other components, heavy)
   std::vector<uint8_t> row_buffer_;
+  std::vector<int8_t> raw_;  ///< the last update's grid values (rows that did not change are skipped)
   std::vector<uint32_t> block_mark_;  ///< per block: stamp of the last update that listed it
   uint32_t mark_stamp_ = 0;
   std::vector<std::size_t> dirty_, around_;

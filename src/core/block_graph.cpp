@@ -91,6 +91,7 @@ void BlockGraph::update(const GridView& grid, int factor)
     search_stamp_ = 0;
     flood_stamp_ = 1;
     row_buffer_.resize(static_cast<std::size_t>(width_));
+    raw_.assign(grid.size(), 0);
   }
   if (mark_stamp_ >= std::numeric_limits<uint32_t>::max() - 2)
   {
@@ -102,6 +103,12 @@ void BlockGraph::update(const GridView& grid, int factor)
   const int k = factor_;
   for (int r = 0; r < height_; ++r)
   {
+    // Rows whose values did not change keep their classes (one memcmp instead of a pass).
+    int8_t* raw = raw_.data() + grid.index(r, 0);
+    const int8_t* values = grid.data + grid.index(r, 0);
+    if (!fresh && std::memcmp(raw, values, static_cast<std::size_t>(width_)) == 0)
+      continue;
+    std::memcpy(raw, values, static_cast<std::size_t>(width_));
     uint8_t* row = row_buffer_.data();
     classifyRow(grid, r, row);
     uint8_t* old = class_.data() + padded(r, 0);
