@@ -16,12 +16,18 @@
  * Exactness: every fine step between components of neighbouring blocks lies inside both their
  * 3 x 3 windows, so the graph connects exactly the components the fine wave connects, and a
  * target gets a finite distance exactly when Wavefront::distances() does (same rule for
- * sources on unknown or occupied cells). Every term is the length of a real fine path, so a
- * coarse distance is never shorter than the fine wave's. Only the length is approximate:
- * measured against the fine wave (test/gtest/test_block_graph.cpp, bench/frontier_bench.py) the
- * coarse distance exceeds it by at most 6 % + 2 k cells on random maps and
- * 2.5 % + 1.5 k cells on office floors (k = 2..8); on the 90 x 70 m building at k = 4 the
- * mean excess is 0.1 % and the worst 1.3 %.
+ * sources on unknown or occupied cells); flood() reaches exactly the cells of the fine flood
+ * (ConfigurationSpace::flood). Every term is the length of a real fine path, so a coarse
+ * distance is never shorter than the fine wave's. Only the length is approximate. Measured
+ * excess over the fine wave (test/gtest/test_block_graph.cpp asserts these bounds):
+ *  - random maps (blobs, unknown patches, speckle; k = 2..8): coarse - fine <= 6 % of fine +
+ *    1.0 k cells (mean excess 1.3 %);
+ *  - office floors (20-cell rooms, 8-cell doors, furniture): <= 2.5 % + 1.4 k cells; mean
+ *    excess 0.4 %, 1.2 %, 2.8 % at k = 2, 4, 8;
+ *  - the 90 x 70 m building at 0.05 m (bench/sim_bench.py), 3 robots x 14 frontiers on the
+ *    explored map: mean 0.19 %, worst 0.44 % (4.7 cells) at k = 4; mean 0.5 %, worst 1.2 % at k = 8.
+ * Use it when the full-resolution waves dominate a planning tick (maps of millions of cells):
+ * on that building a search at k = 4 costs about 1/8 of a fine wave.
  *
  * update() rebuilds only the blocks whose cells changed class (enterable / unknown / occupied)
  * since the last update, and the edges of their 3 x 3 neighbourhood: a planning tick pays for

@@ -216,3 +216,36 @@ def test_empty_inputs():
     g = np.zeros((3, 3), dtype=np.int8)
     assert wavefront_distances(g, [], [[0, 0]]).shape == (0, 1)
     assert wavefront_distances(g, [[0, 0]], []).shape == (1, 0)
+
+
+def test_downsampled_distances_on_the_big_building():
+    """distance_downsample k > 1 (include/coexplore/block_graph.h) on bench/sim_bench.py's
+    90 x 70 m building at 0.05 m, explored around its centre: the frontiers and goals of full
+    resolution (exact reachability), every distance at least the fine one and within the
+    header's measured bound (k = 4: mean 0.2 %, worst 2.3 % / 5.1 cells on this map)."""
+    from scipy import ndimage
+    from coexplore.sim.procedural import office_grid
+    truth = office_grid(1400, 1800, 0)
+    free = np.argwhere(truth == 0)
+    centre = free[np.argmin(((free - [700, 900]) ** 2).sum(axis=1))]
+    field = distance_field(truth, [centre])
+    known = ndimage.binary_dilation(field < 700, structure=np.ones((3, 3)))
+    grid = np.where(known, truth, np.int8(-1)).astype(np.int8)
+    inside = np.argwhere(field < 700)
+    rng = np.random.default_rng(0)
+    robots = inside[rng.integers(len(inside), size=3)]
+    kwargs = dict(min_size=10, footprint_radius=3.6, view_distance=40.0)
+    fine_fs, fine = frontiers_with_distances(grid, robots, **kwargs)
+    assert len(fine_fs) > 50 and np.isfinite(fine).sum() > 100
+    for k, mean_bound in ((4, 0.005), (8, 0.01)):
+        fs, coarse = frontiers_with_distances(grid, robots, downsample=k, **kwargs)
+        assert [tuple(f.goal) for f in fs] == [tuple(f.goal) for f in fine_fs]
+        assert (np.isfinite(coarse) == np.isfinite(fine)).all()
+        m = np.isfinite(fine)
+        excess = coarse[m] - fine[m]
+        assert excess.min() >= -1e-9
+        relative = excess / np.maximum(fine[m], 1.0)
+        print(f"k = {k}: mean excess {relative.mean():.4f}, worst {relative.max():.4f} / "
+              f"{excess.max():.1f} cells over {m.sum()} pairs")
+        assert relative.mean() <= mean_bound
+        assert (excess <= 0.025 * fine[m] + 1.5 * k).all()
