@@ -7,7 +7,7 @@ Office-like maps of 400^2, 2000^2 and 4000^2 cells (fixed seed), explored up to 
   - wavefront distances robot -> frontier goals for 1, 5 and 50 robots vs scikit-image's
     graph.MCP_Geometric (what the authors' code used), the reference timed on fewer robots,
   - one full frontier-node cycle (frontiers + distances for 5 robots) on 400^2,
-  - the accuracy of distance_downsample 2 and 4 against full resolution.
+  - the accuracy of distance_downsample 2, 4 and 8 against full resolution (--downsample-only).
 Run: source build/ws/devel/setup.bash && /usr/bin/python3 bench/frontier_bench.py [--quick]
 """
 from __future__ import annotations
@@ -66,8 +66,17 @@ def mcp_distances(grid: np.ndarray, sources, targets) -> np.ndarray:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="only 400^2 and 2000^2")
+    parser.add_argument("--downsample-only", action="store_true",
+                        help="only the distance_downsample accuracy rows")
     args = parser.parse_args()
     sizes = [400, 2000] if args.quick else [400, 2000, 4000]
+    if args.downsample_only:
+        for n in sizes:
+            grid = explored_map(n)
+            targets = np.array([f.goal for f in find_frontiers(grid, min_size=10)])
+            robots = free_cells_near(np.where(grid == 0, 0, 100).astype(np.int8), 50, SEED)[:5]
+            downsample_accuracy(n, grid, robots, targets)
+        return
     warm = explored_map(100)
     mcp_distances(warm, np.argwhere(warm == 0)[:1], np.argwhere(warm == 0)[-2:])  # import and warm up skimage
     print(f"{'map':>10} {'what':<34} {'time':>11} {'rate':>16} {'reference':>11} {'ratio':>7}")
@@ -102,15 +111,25 @@ def main() -> None:
             robots = robots_all[:5]
             t_cycle = best_of(lambda: frontiers_with_distances(grid, robots, min_size=10), 20)
             print(f"{n:>5}^2    {'full cycle, 5 robots':<34} {t_cycle * 1e3:>8.2f} ms")
-        full = wavefront_distances(grid, robots_all[:5], targets)
-        for factor in (2, 4):
-            t = best_of(lambda: wavefront_distances(grid, robots_all[:5], targets, downsample=factor), 1)
-            coarse = wavefront_distances(grid, robots_all[:5], targets, downsample=factor)
-            both = np.isfinite(full) & np.isfinite(coarse) & (full > 20)
-            rel = np.abs(coarse[both] - full[both]) / full[both]
-            lost = int((np.isfinite(full) & ~np.isfinite(coarse)).sum())
-            print(f"{n:>5}^2    {f'downsample {factor}, 5 robots':<34} {t * 1e3:>8.2f} ms"
-                  f"   rel. error mean {rel.mean():.3f} p95 {np.percentile(rel, 95):.3f}, lost {lost}/{full.size}")
+        downsample_accuracy(n, grid, robots_all[:5], targets)
+
+
+def downsample_accuracy(n: int, grid: np.ndarray, robots, targets) -> None:
+    """distance_downsample 2, 4, 8 (include/coexplore/block_graph.h) against full resolution:
+    the time of one call (the block graph built from scratch, then 5 searches), the excess over
+    the fine distances (never negative: the layer's distances are real path lengths) and any
+    pair whose reachability differs (must be 0)."""
+    full = wavefront_distances(grid, robots, targets)
+    for factor in (2, 4, 8):
+        t = best_of(lambda: wavefront_distances(grid, robots, targets, downsample=factor), 1)
+        coarse = wavefront_distances(grid, robots, targets, downsample=factor)
+        differ = int((np.isfinite(full) != np.isfinite(coarse)).sum())
+        both = np.isfinite(full) & np.isfinite(coarse) & (full > 20)
+        excess = coarse[both] - full[both]
+        rel = excess / full[both]
+        print(f"{n:>5}^2    {f'downsample {factor}, 5 robots':<34} {t * 1e3:>8.2f} ms"
+              f"   excess mean {rel.mean():.4f} p95 {np.percentile(rel, 95):.4f} max {rel.max():.4f}"
+              f" ({excess.max():.1f} cells), min {excess.min():.2f}; reachability differs {differ}/{full.size}")
 
 
 if __name__ == "__main__":

@@ -12,7 +12,7 @@
    (``ideal``), the same scans in the same process (whole runs under both profiles: 4.)
 3. Scale: a generated 4000 x 4000-cell office (coexplore.sim.procedural.office_grid, 200 x 200 m)
    with 50 robots scattered over it, ``map_mode=shared`` (one team map instead of 50 copies) and
-   ``distance_downsample=4`` (wavefront distances on a 4x coarser grid), run for ``--big-time``
+   ``distance_downsample=4`` (distances on a 4x coarser layer), run for ``--big-time``
    sim seconds in a child process whose peak RSS is read from getrusage.
                                                       target >= 1x real time, peak <= 1.5 GB
    The scale run uses the default profile, fidelity=stage (robots are solid discs).
@@ -23,7 +23,8 @@
    sees 5 / 50 robots' discs against one that sees the grid only.       target stage <= 1.5x ideal
 5. Big building (issue 16): a generated 90 x 70 m office (1400 x 1800 cells at 0.05 m,
    coexplore.sim.procedural.office_grid), 3 robots, a ``--building-time`` s episode (3600 by
-   default) with the default parameters and with ``distance_downsample=4``, in child processes;
+   default) with the default parameters and with ``distance_downsample=4`` (``--building-downsample
+   K ...`` for others), in child processes;
    sim time over wall time and over the child's CPU time (on a shared machine the CPU figure is
    the one to compare), the frontier cycle's CPU per phase, with ``--building-profile`` where the
    time goes (cProfile, top entries), with ``--reference DIR`` the same runs on an older build
@@ -404,8 +405,9 @@ def bench_building(sim_time: float, reference: str = "", repeats: int = 1,
                 if r.get("phases"):
                     ph = r["phases"]
                     print("    frontier cycle CPU s: " + ", ".join(
-                        f"{key} {ph[key]:.2f}" for key in ("frontiers", "cspace", "viewpoints",
-                                                           "distances", "rest")))
+                        f"{key} {ph[key]:.2f}" for key in ("frontiers", "cspace", "coarse",
+                                                           "viewpoints", "distances", "rest")
+                        if key in ph))
                 for line in r["top"]:
                     print("    " + line)
         if reference and cpu["new"] and cpu["old"]:
@@ -437,6 +439,8 @@ def main() -> None:
                         help="runs of each building variant (alternating with --reference)")
     parser.add_argument("--building-defaults-only", action="store_true",
                         help="only the default parameters (not distance_downsample=4)")
+    parser.add_argument("--building-downsample", type=int, nargs="+", default=[4], metavar="K",
+                        help="the distance_downsample variants run next to the defaults (default 4)")
     parser.add_argument("--office-reference-only", action="store_true",
                         help="only office / 5 robots per CPU second, new against --reference")
     parser.add_argument("--office-child", type=int, default=None, help=argparse.SUPPRESS)
@@ -459,7 +463,8 @@ def main() -> None:
             parser.error("--office-reference-only needs --reference DIR")
         bench_office_reference(args.reference, args.building_repeats)
         return
-    variants = ("",) if args.building_defaults_only else ("", "distance_downsample=4")
+    variants = ("",) + (() if args.building_defaults_only else
+                        tuple(f"distance_downsample={k}" for k in args.building_downsample))
     if args.building_only:
         bench_building(args.building_time, args.reference, args.building_repeats,
                        args.building_profile, variants)

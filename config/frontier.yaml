@@ -6,7 +6,7 @@ publish_markers: true      # publish coexplore/frontier_markers (only when someo
 footprint_radius: 0.18     # m: the robot's (move_base: its inscribed radius); reachability, distances and
                            # goals in the cells where that disc fits; 0 = v1 (free cells, goal = frontier cell)
 view_distance: 2.0         # m: farthest a frontier's goal (viewpoint) may be from the unknown cell it looks at
-distance_downsample: 1     # >1 computes distances on a k-times coarser grid (very large maps)
+distance_downsample: 1     # >1: distances on a k-times coarser layer (very large maps; reachability stays exact)
 robot_base_frame: base_link   # robots are looked up as <robot>/<robot_base_frame> (<robot_base_frame> for robot ''), or a pattern with {robot}
 # robot_base_frames: [tb3_0/base_footprint, tb3_1/base_footprint]   # full frame per robot (wins)
 transform_timeout: 0.2     # s to wait for a robot's transform

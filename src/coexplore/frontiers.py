@@ -123,8 +123,9 @@ def wavefront_distances(grid: np.ndarray, sources, targets, *,
     8-connected through free cells, cost 1 straight and sqrt(2) diagonal (to within
     ``WAVEFRONT_RELATIVE_ERROR``), no cutting of occupied corners (unknown side cells do not block
     a diagonal step), ``inf`` when unreachable. A
-    source on an occupied cell reaches nothing. ``downsample`` > 1 computes on a coarser grid
-    (see ``include/coexplore/coarse_grid.h``).
+    source on an occupied cell reaches nothing. ``downsample`` > 1 computes on a k-times coarser
+    layer (``include/coexplore/block_graph.h``; built from scratch per call): the same ``inf``
+    pattern, distances never shorter and slightly longer.
     """
     return _core.wavefront_distances(_as_grid(grid), _as_cells(sources, "sources"),
                                      _as_cells(targets, "targets"),

@@ -164,7 +164,7 @@ class SimParams:
     yield_timeout: float = 10.0
     # -- frontiers and allocation ----------------------------------------------------------------
     min_frontier_size: float = 0.5     #: frontiers shorter than this many metres of cells dropped
-    distance_downsample: int = 1       #: wavefront on a grid coarsened by this factor (big maps)
+    distance_downsample: int = 1       #: distances on a k-times coarser layer, exact reachability (big maps)
     #: Frontier reachability, distances and goals in the robot's configuration space (the cells
     #: where its disc fits, as the navigation plans): goals are viewpoints. False: v1 (free cells,
     #: goal = the frontier cell). frontier_node's ~footprint_radius (0 = off).
