@@ -283,7 +283,8 @@ void BlockGraph::searchWindow(std::size_t start, int br, int bc)
   dist[s] = kWinOrigin;
   win_buckets_[kWinOrigin % kWindowBuckets].push_back(s);
   std::size_t pending = 1;
-  // Wavefront::propagate without targets: the same steps and costs.
+  // Wavefront::propagate without targets: the same steps and costs. (A copy on purpose: the
+  // exact path's hot loop stays as it was; test_block_graph proves the two walk the same graph.)
   for (uint32_t current = kWinOrigin; pending > 0; ++current)
   {
     std::vector<uint32_t>& bucket = win_buckets_[current % kWindowBuckets];
