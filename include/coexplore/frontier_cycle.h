@@ -10,7 +10,10 @@
  * unknown space, within view_distance), the
  * distances are wavefront lengths to the viewpoints through the configuration space, and a
  * frontier without a viewpoint is dropped. With radius 0 (v1) the goal is the frontier cell
- * nearest the centroid and the wave runs through every free cell.
+ * nearest the centroid and the wave runs through every free cell. With distance_downsample
+ * k > 1 the reachability flood and the distances come from a BlockGraph of the same grid
+ * (block_graph.h), kept across runs and updated where the grid changed: the same reachable
+ * cells, so the same frontiers and goals as k = 1; only the distances are approximate.
  */
 #ifndef COEXPLORE_FRONTIER_CYCLE_H
 #define COEXPLORE_FRONTIER_CYCLE_H
