@@ -27,7 +27,7 @@
  *  - the 90 x 70 m building at 0.05 m (bench/sim_bench.py), 3 robots x 14 frontiers on the
  *    explored map: mean 0.19 %, worst 0.44 % (4.7 cells) at k = 4; mean 0.5 %, worst 1.2 % at k = 8.
  * Use it when the full-resolution waves dominate a planning tick (maps of millions of cells):
- * on that building a search at k = 4 costs about 1/8 of a fine wave.
+ * on that building a graph search costs 1/6-1/8 of a fine wave at k = 4, 1/12-1/18 at k = 8.
  *
  * update() rebuilds only the blocks whose cells changed class (enterable / unknown / occupied)
  * since the last update, and the edges of their 3 x 3 neighbourhood: a planning tick pays for
