@@ -16,11 +16,11 @@ while the team still gains is fine; one that sits there without gaining is a fau
 ``gain_timeout`` fail-safe should have ended it).
 
 Reproduce docs/results/real_maps.md:
+  /usr/bin/python3 tools/real_maps.py --out build/real_maps     # the 6 maps, pinned; SOURCES.md
   source build/ws/devel/setup.bash
-  nice -n 10 /usr/bin/python3 bench/real_maps.py --maps /work/wt/reach_maps \\
+  nice -n 10 /usr/bin/python3 bench/real_maps.py --maps build/real_maps \\
       --out docs/results/real_maps.md --json /tmp/real_maps.json
-(the maps' sources: /work/wt/reach_maps/SOURCES.md; two are committed with their licences in
-test/data/real/SOURCES.md.)
+(two of the maps are committed with their licences in test/data/real/SOURCES.md.)
 """
 from __future__ import annotations
 
@@ -119,9 +119,11 @@ def document(text: str, rows: List[Dict[str, Any]], args, wall: float) -> str:
         f"{engine_commit()}. {ended} of {len(rows)} runs ended by themselves; "
         f"{len(rows)} runs took {wall:.0f} s wall on a shared 2-core machine (sim/wall is "
         "wall-clock, not CPU: it reflects the load of the other sessions).\n\n"
-        "Reproduce (maps and licences: `/work/wt/reach_maps/SOURCES.md`; lse_arena and "
-        "tb3_world are in `test/data/real/`):\n\n"
-        "```bash\nsource build/ws/devel/setup.bash\n"
+        "Reproduce (`tools/real_maps.py` fetches the maps at pinned commits, checks their "
+        "sha256 and writes their sources and licences to SOURCES.md; lse_arena and tb3_world "
+        "are also in `test/data/real/`):\n\n"
+        "```bash\n/usr/bin/python3 tools/real_maps.py --out build/real_maps\n"
+        "source build/ws/devel/setup.bash\n"
         f"nice -n 10 /usr/bin/python3 bench/real_maps.py --maps {args.maps} --jobs {args.jobs} "
         + "".join(f"--param {p} " for p in args.param)
         + f"--out {args.out} --json /tmp/real_maps.json\n```\n\n"
