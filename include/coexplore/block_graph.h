@@ -185,12 +185,7 @@ private:
   uint32_t allocateSlot(std::size_t block, uint32_t local);
 
   // Graph search.
-  struct NodeState
-  {
-    uint32_t dist;
-    uint32_t stamp;  ///< search that set dist
-  };
-  std::vector<NodeState> node_;
+  std::vector<uint32_t> dist_;  ///< per slot: the search's cost (filled with kInfinity per search)
   std::vector<uint32_t> want_, reached_;
   uint32_t search_stamp_ = 0;
   uint32_t flood_stamp_ = 0;

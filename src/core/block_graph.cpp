@@ -85,7 +85,7 @@ void BlockGraph::update(const GridView& grid, int factor)
       near_offset_[d] = static_cast<std::ptrdiff_t>(kBlockDr[d]) * block_cols_ + kBlockDc[d];
     block_mark_.assign(blocks, 0);
     mark_stamp_ = 0;
-    node_.assign(blocks, NodeState{ 0, 0 });
+    dist_.assign(blocks, kInfinity);
     want_.assign(blocks, 0);
     reached_.assign(blocks, 0);
     search_stamp_ = 0;
@@ -168,7 +168,7 @@ uint32_t BlockGraph::allocateSlot(std::size_t block, uint32_t local)
   {
     slot = static_cast<uint32_t>(rep_.size());
     rep_.push_back(0);
-    node_.push_back(NodeState{ 0, 0 });
+    dist_.push_back(kInfinity);
     want_.push_back(0);
     reached_.push_back(0);
     owner_.push_back(0);
@@ -399,7 +399,10 @@ void BlockGraph::searchGraph(std::vector<Seed>& seeds, std::size_t wanted)
   if (seeds.empty() || wanted == 0)
     return;
   growBuckets(0);
-  NodeState* node = node_.data();
+  // One 4-byte cost per node, reset per search (a few hundred kB: cheaper than a stamp test
+  // on every relaxation).
+  std::fill(dist_.begin(), dist_.end(), kInfinity);
+  uint32_t* dist = dist_.data();
   uint32_t* want = want_.data();
   const uint32_t id = search_stamp_;
   const uint32_t ring = bucket_mask_ + 1;
@@ -411,11 +414,9 @@ void BlockGraph::searchGraph(std::vector<Seed>& seeds, std::size_t wanted)
   std::size_t pending = 0, remaining = wanted;
   const std::size_t blocks = count_.size();
   auto relax = [&](uint32_t j, uint32_t nd, uint32_t step) {
-    NodeState& n = node[j];
-    if (n.stamp != id || nd < n.dist)
+    if (nd < dist[j])
     {
-      n.stamp = id;
-      n.dist = nd;
+      dist[j] = nd;
       if (step < ring)
       {
         buckets_[nd & bucket_mask_].push_back(j);
@@ -438,11 +439,9 @@ void BlockGraph::searchGraph(std::vector<Seed>& seeds, std::size_t wanted)
       const Seed s = far_.front();
       std::pop_heap(far_.begin(), far_.end(), later);
       far_.pop_back();
-      NodeState& n = node[s.slot];
-      if (n.stamp != id || current <= n.dist)
+      if (current <= dist[s.slot])  // equal: a heavy edge's own entry
       {
-        n.stamp = id;
-        n.dist = current;
+        dist[s.slot] = current;
         buckets_[current & bucket_mask_].push_back(s.slot);
         ++pending;
       }
@@ -454,7 +453,7 @@ void BlockGraph::searchGraph(std::vector<Seed>& seeds, std::size_t wanted)
     for (std::size_t q = 0; q < bucket.size() && remaining > 0; ++q)
     {
       const uint32_t i = bucket[q];
-      if (node[i].dist != current || node[i].stamp != id)
+      if (dist[i] != current)
         continue;  // stale: settled earlier at a smaller cost
       ++settled_;
       if (want[i] == id)
@@ -532,8 +531,6 @@ void BlockGraph::distances(const std::vector<Cell>& sources, const std::vector<C
       local[j] = windowCost(targets[j].row, targets[j].col);
     if (search_stamp_ >= std::numeric_limits<uint32_t>::max() - 1)
     {
-      for (NodeState& n : node_)
-        n.stamp = 0;
       std::fill(want_.begin(), want_.end(), 0);
       search_stamp_ = 0;
     }
@@ -553,8 +550,8 @@ void BlockGraph::distances(const std::vector<Cell>& sources, const std::vector<C
       for (uint32_t q = target_begin_[j]; q < target_begin_[j + 1]; ++q)
       {
         const Seed& n = target_nodes_[q];
-        if (node_[n.slot].stamp == search_stamp_ && want_[n.slot] != search_stamp_)  // settled
-          best = std::min(best, node_[n.slot].dist + n.cost);
+        if (dist_[n.slot] != kInfinity && want_[n.slot] != search_stamp_)  // settled
+          best = std::min(best, dist_[n.slot] + n.cost);
       }
       if (best != kInfinity)
         out[i * targets.size() + j] = best * scale;
