@@ -119,8 +119,9 @@ private:
   /** Recomputes the edges of block @p b (its components' window searches). */
   void rebuildEdges(std::size_t b);
   /** Fine wave from padded cell @p start inside the 3 x 3 blocks around block (br, bc); the
-   * costs (kInfinity when unreached) are read with windowCost(). */
-  void searchWindow(std::size_t start, int br, int bc);
+   * costs (kInfinity when unreached) are read with windowCost(). With @p reps_only it stops
+   * once every representative in the window is settled (only theirs may be read then). */
+  void searchWindow(std::size_t start, int br, int bc, bool reps_only);
   uint32_t windowCost(int row, int col) const
   {
     if (row < win_r0_ || row >= win_r1_ || col < win_c0_ || col >= win_c1_)
@@ -175,6 +176,7 @@ private:
   int win_r0_ = 0, win_r1_ = 0, win_c0_ = 0, win_c1_ = 0;
   std::size_t win_pw_ = 0;
   std::vector<uint32_t> win_dist_;
+  std::vector<uint8_t> win_goal_;  ///< reps_only: 1 on representatives not settled yet
   std::vector<std::vector<uint32_t>> win_buckets_;
 
   uint32_t slotOf(std::size_t block, uint32_t local) const

@@ -253,7 +253,7 @@ void BlockGraph::rebuildComponents(std::size_t b)
   count_[b] = count;
 }
 
-void BlockGraph::searchWindow(std::size_t start, int br, int bc)
+void BlockGraph::searchWindow(std::size_t start, int br, int bc, bool reps_only)
 {
   const int k = factor_;
   win_r0_ = std::max(0, (br - 1) * k);
@@ -283,9 +283,30 @@ void BlockGraph::searchWindow(std::size_t start, int br, int bc)
   dist[s] = kWinOrigin;
   win_buckets_[kWinOrigin % kWindowBuckets].push_back(s);
   std::size_t pending = 1;
+  std::size_t goals = 0;
+  if (reps_only)
+  {
+    win_goal_.assign(win_dist_.size(), 0);
+    for (int nr = std::max(0, br - 1); nr <= std::min(block_rows_ - 1, br + 1); ++nr)
+      for (int nc = std::max(0, bc - 1); nc <= std::min(block_cols_ - 1, bc + 1); ++nc)
+      {
+        const std::size_t n =
+            static_cast<std::size_t>(nr) * static_cast<std::size_t>(block_cols_) + static_cast<std::size_t>(nc);
+        for (uint32_t a = 0; a < count_[n]; ++a)
+        {
+          const std::size_t p = rep_[slotOf(n, a)];
+          const std::size_t local = (p / padded_width_ - static_cast<std::size_t>(win_r0_)) * win_pw_ +
+                                    (p % padded_width_ - static_cast<std::size_t>(win_c0_));
+          goals += !win_goal_[local];
+          win_goal_[local] = 1;
+        }
+      }
+  }
+  const uint8_t* goal = reps_only ? win_goal_.data() : nullptr;
   // Wavefront::propagate without targets: the same steps and costs. (A copy on purpose: the
   // exact path's hot loop stays as it was; test_block_graph proves the two walk the same graph.)
-  for (uint32_t current = kWinOrigin; pending > 0; ++current)
+  bool done = false;
+  for (uint32_t current = kWinOrigin; pending > 0 && !done; ++current)
   {
     std::vector<uint32_t>& bucket = win_buckets_[current % kWindowBuckets];
     if (bucket.empty())
@@ -300,6 +321,11 @@ void BlockGraph::searchWindow(std::size_t start, int br, int bc)
       const uint32_t i = bucket[q];
       if (dist[i] != current)
         continue;
+      if (goal && goal[i] && --goals == 0)
+      {
+        done = true;  // every representative is settled: only theirs are read
+        break;
+      }
       const bool pu = dist[i - w] != kWinOccupied, pd = dist[i + w] != kWinOccupied;
       const bool pl = dist[i - 1] != kWinOccupied, pr = dist[i + 1] != kWinOccupied;
       auto relax = [&](std::vector<uint32_t>& into, uint32_t j, uint32_t nd) {
@@ -325,6 +351,9 @@ void BlockGraph::searchWindow(std::size_t start, int br, int bc)
     }
     bucket.clear();
   }
+  if (done)
+    for (auto& bucket : win_buckets_)
+      bucket.clear();
 }
 
 void BlockGraph::windowNodes(int br, int bc, std::vector<Seed>& out) const
@@ -371,7 +400,7 @@ void BlockGraph::rebuildEdges(std::size_t b)
   for (uint32_t a = 0; a < count_[b]; ++a)
   {
     const uint32_t slot = slotOf(b, a);
-    searchWindow(rep_[slot], br, bc);
+    searchWindow(rep_[slot], br, bc, true);
     windowNodes(br, bc, seeds_);
     for (const Seed& s : seeds_)
       if (s.slot != slot)
@@ -510,7 +539,7 @@ void BlockGraph::distances(const std::vector<Cell>& sources, const std::vector<C
     const std::size_t p = padded(t.row, t.col);
     if (class_[p] != kClassEnterable)
       continue;  // only the source itself may stand on a cell the wave cannot enter
-    searchWindow(p, t.row / k, t.col / k);
+    searchWindow(p, t.row / k, t.col / k, true);
     windowNodes(t.row / k, t.col / k, seeds_);
     target_nodes_.insert(target_nodes_.end(), seeds_.begin(), seeds_.end());
   }
@@ -525,7 +554,7 @@ void BlockGraph::distances(const std::vector<Cell>& sources, const std::vector<C
     if (class_[p] == kClassOccupied)
       continue;
     const int br = s.row / k, bc = s.col / k;
-    searchWindow(p, br, bc);
+    searchWindow(p, br, bc, false);
     windowNodes(br, bc, seeds_);
     for (std::size_t j = 0; j < targets.size(); ++j)
       local[j] = windowCost(targets[j].row, targets[j].col);
