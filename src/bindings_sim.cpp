@@ -1,5 +1,6 @@
 // Simulator hot loops for Python (coexplore._core): lidar ray casting, scan integration,
 // footprint collision, robot bodies, costmaps and A* planning. Thin: checks arguments, converts arrays.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -241,6 +242,23 @@ const uint8_t* byteGrid(const py::array& a, const char* name, bool allow_int8, b
 }
 
 /** Cells of @p values (int8: known, >= 0; bool: true) where @p mask is true (all without one). */
+/** Sum of @p bit(i) (0 or 1) over i < n, in blocks whose 16-bit partial sums cannot overflow. */
+template <class Bit>
+std::size_t blockSum(std::size_t n, Bit bit)
+{
+  constexpr std::size_t kBlock = 65535;
+  std::size_t count = 0;
+  for (std::size_t begin = 0; begin < n; begin += kBlock)
+  {
+    const std::size_t end = std::min(n, begin + kBlock);
+    uint16_t partial = 0;
+    for (std::size_t i = begin; i < end; ++i)
+      partial = static_cast<uint16_t>(partial + bit(i));
+    count += partial;
+  }
+  return count;
+}
+
 std::size_t countKnown(const py::array& values, const py::object& mask_obj)
 {
   const uint8_t* v = byteGrid(values, "values", true, true);
@@ -258,22 +276,16 @@ std::size_t countKnown(const py::array& values, const py::object& mask_obj)
                             std::to_string(values.shape(1)) + ")");
   }
   py::gil_scoped_release release;
-  // Branch-free byte loops (they vectorise): int8 known = sign bit clear (bytes read unsigned);
-  // bool = 0 / 1.
-  std::size_t count = 0;
+  // Branch-free byte loops that vectorise: int8 known = sign bit clear (bytes read unsigned);
+  // bool = 0 / 1. Each block of at most 65535 cells sums into 16 bits: a 64-bit sum per byte
+  // would widen every lane eight times (twice as slow on the 2.5 M-cell building).
   if (is_int8 && m)
-    for (std::size_t i = 0; i < n; ++i)
-      count += static_cast<uint8_t>((v[i] >> 7) ^ 1) & m[i];
-  else if (is_int8)
-    for (std::size_t i = 0; i < n; ++i)
-      count += static_cast<uint8_t>((v[i] >> 7) ^ 1);
-  else if (m)
-    for (std::size_t i = 0; i < n; ++i)
-      count += v[i] & m[i];
-  else
-    for (std::size_t i = 0; i < n; ++i)
-      count += v[i];
-  return count;
+    return blockSum(n, [v, m](std::size_t i) { return static_cast<uint8_t>(((v[i] >> 7) ^ 1) & m[i]); });
+  if (is_int8)
+    return blockSum(n, [v](std::size_t i) { return static_cast<uint8_t>((v[i] >> 7) ^ 1); });
+  if (m)
+    return blockSum(n, [v, m](std::size_t i) { return static_cast<uint8_t>(v[i] & m[i]); });
+  return blockSum(n, [v](std::size_t i) { return v[i]; });
 }
 
 }  // namespace
@@ -364,6 +376,7 @@ void bindSimulation(py::module_& m)
              return new PyRayCaster{ RayCaster(g, geometryOf(resolution, origin_x, origin_y), occupied_threshold,
                                                edge_is_wall),
                                      lidarOf(beam_count, fov, range_min, range_max),
+                                     {},
                                      {} };
            }),
            py::arg("grid"), py::arg("resolution"), py::arg("origin_x") = 0.0, py::arg("origin_y") = 0.0,

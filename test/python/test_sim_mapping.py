@@ -167,6 +167,16 @@ def test_count_known_matches_numpy_on_random_grids():
         expected = int(np.count_nonzero((grid >= 0) & mask))
         assert known_count(grid, mask) == expected
         assert known_count(grid[:, ::-1], mask[:, ::-1]) == expected      # numpy fallback
+    # grids beyond one 65535-cell summing block, all known / all masked in (the partial sums'
+    # largest values) and random
+    for h, w in ((256, 256), (255, 257), (700, 301)):
+        full = np.zeros((h, w), np.int8)
+        ones = np.ones((h, w), bool)
+        assert _core.count_known(full) == _core.count_known(full, ones) == _core.count_known(ones) == h * w
+        grid = rng.choice(np.array([-1, 0, 100], dtype=np.int8), size=(h, w))
+        mask = rng.random((h, w)) < 0.6
+        assert _core.count_known(grid, mask) == int(np.count_nonzero((grid >= 0) & mask))
+        assert _core.count_known(mask) == int(np.count_nonzero(mask))
     with pytest.raises(ValueError, match="mask"):
         _core.count_known(np.zeros((3, 3), np.int8), np.zeros((3, 4), bool))
     with pytest.raises(ValueError, match="values"):
