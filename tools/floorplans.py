@@ -275,18 +275,23 @@ def write_manifest(rows: Sequence[Dict[str, object]], path: Path) -> None:
             writer.writerow({k: row.get(k, "") for k in MANIFEST_FIELDS})
 
 
+def add_source_arguments(parser: argparse.ArgumentParser, cache_name: str) -> None:
+    """``--mirror-root`` and ``--cache``: where a tool's pinned sources are read from."""
+    parser.add_argument("--mirror-root", default="/work/.mirror",
+                        help="directory of bare mirrors owner+name/repo (default: %(default)s; "
+                             "used when present)")
+    parser.add_argument("--cache", default=os.path.expanduser(f"~/.cache/coexplore/{cache_name}"),
+                        help="where sources are cloned when no mirror has them "
+                             "(default: %(default)s)")
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--out", default="build/floorplans",
                         help="output directory of the worlds and manifest.csv "
                              "(default: %(default)s)")
-    parser.add_argument("--mirror-root", default="/work/.mirror",
-                        help="directory of bare mirrors owner+name/repo (default: %(default)s; "
-                             "used when present)")
-    parser.add_argument("--cache", default=os.path.expanduser("~/.cache/coexplore/floorplans"),
-                        help="where sources are cloned when no mirror has them "
-                             "(default: %(default)s)")
+    add_source_arguments(parser, "floorplans")
     parser.add_argument("--resolution", type=float, default=RESOLUTION,
                         help="m per cell of the worlds (default: %(default)s)")
     parser.add_argument("--limit", type=int, default=None, help="plans per source (default: all)")

@@ -31,14 +31,13 @@ from __future__ import annotations
 import argparse
 import csv
 import hashlib
-import os
 import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Dict, List, Optional, Sequence
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from floorplans import GitSource, SourceError  # noqa: E402  (the same pinned-commit git access)
+from floorplans import GitSource, SourceError, add_source_arguments  # noqa: E402  (shared git access)
 
 
 @dataclass(frozen=True)
@@ -150,12 +149,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--out", default="build/real_maps",
                         help="output directory (default: %(default)s)")
-    parser.add_argument("--mirror-root", default="/work/.mirror",
-                        help="directory of bare mirrors owner+name/repo (default: %(default)s; "
-                             "used when present)")
-    parser.add_argument("--cache", default=os.path.expanduser("~/.cache/coexplore/real_maps"),
-                        help="where sources are cloned when no mirror has them "
-                             "(default: %(default)s)")
+    add_source_arguments(parser, "real_maps")
     args = parser.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

@@ -4,7 +4,6 @@ import csv
 import hashlib
 import importlib.util
 import io
-import subprocess
 import sys
 from dataclasses import replace
 from pathlib import Path
@@ -14,6 +13,7 @@ import pytest
 from PIL import Image
 
 from coexplore.sim.world import load_world
+from git_fixtures import bare_mirror
 
 ROOT = Path(__file__).resolve().parents[2]
 FIXTURES = ROOT / "test" / "data" / "floorplans"
@@ -73,10 +73,6 @@ def test_convert_plan_errors():
         fp.convert_plan(np.full((3, 3), 255, dtype=np.uint8), 0.01)
 
 
-def _git(repo, *args):
-    subprocess.run(["git", "-C", str(repo), *args], check=True, capture_output=True)
-
-
 def make_source_repo(tmp_path):
     """A bare repository owner+name/repo under tmp_path with two plans, an empty image and the
     ids file (also naming a plan without an image)."""
@@ -86,15 +82,7 @@ def make_source_repo(tmp_path):
                       ("cccc3333", np.zeros((60, 60), dtype=np.uint8))):
         Image.fromarray(img).save(work / "png" / f"{name}.png")
     (work / "ids.txt").write_text("aaaa1111\nbbbb2222\ncccc3333\ndddd4444\n")
-    _git(work, "init", "-q")
-    _git(work, "add", ".")
-    _git(work, "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "-m", "plans")
-    commit = subprocess.run(["git", "-C", str(work), "rev-parse", "HEAD"], check=True,
-                            capture_output=True, text=True).stdout.strip()
-    mirror = tmp_path / "mirror"
-    subprocess.run(["git", "clone", "-q", "--bare", str(work), str(mirror / "someone+plans" /
-                                                                    "repo")], check=True)
-    return mirror, commit
+    return bare_mirror(work, tmp_path / "mirror", "someone+plans")
 
 
 def test_fetch_convert_and_manifest(tmp_path, monkeypatch):

@@ -4,7 +4,6 @@ digest or an unreadable source fails with exit code 2 and a message naming the m
 import csv
 import hashlib
 import importlib.util
-import subprocess
 import sys
 from dataclasses import replace
 from pathlib import Path
@@ -14,6 +13,7 @@ import pytest
 from PIL import Image
 
 from coexplore.sim.world import load_world
+from git_fixtures import bare_mirror
 
 ROOT = Path(__file__).resolve().parents[2]
 MIRRORS = Path("/work/.mirror")
@@ -31,10 +31,6 @@ def _load_tool():
 rm = _load_tool()
 
 
-def _git(cwd, *args):
-    subprocess.run(["git", "-C", str(cwd), *args], check=True, capture_output=True)
-
-
 def make_map_repo(tmp_path):
     """A bare repository someone+maps/repo with a 20 x 30 room map and its YAML."""
     work = tmp_path / "work"
@@ -45,14 +41,7 @@ def make_map_repo(tmp_path):
     (work / "maps" / "room.yaml").write_text(
         "image: room.pgm\nresolution: 0.1\norigin: [-1.0, -1.0, 0.0]\nnegate: 0\n"
         "occupied_thresh: 0.65\nfree_thresh: 0.196\n")
-    _git(work, "init", "-q")
-    _git(work, "add", ".")
-    _git(work, "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "-m", "maps")
-    commit = subprocess.run(["git", "-C", str(work), "rev-parse", "HEAD"], check=True,
-                            capture_output=True, text=True).stdout.strip()
-    mirror = tmp_path / "mirror"
-    subprocess.run(["git", "clone", "-q", "--bare", str(work), str(mirror / "someone+maps" / "repo")],
-                   check=True)
+    mirror, commit = bare_mirror(work, tmp_path / "mirror", "someone+maps")
     digest = hashlib.sha256((work / "maps" / "room.pgm").read_bytes()).hexdigest()
     return mirror, commit, digest
 
