@@ -70,6 +70,15 @@ public:
    * ConfigurationSpace::flood): by component, the same cells as a fine flood. */
   void flood(const std::vector<Cell>& seeds);
 
+  /**
+   * @brief flood() by a complete graph search from @p seeds[0] (the other seeds' components are
+   * flooded as by flood()). The search's costs are kept: a distances() call whose first source
+   * is @p seeds[0], before the next update() or search, reads that source's row from them instead
+   * of searching again (the same values: an early-stopped search settles the same costs). When
+   * seeds[0] is not enterable this is flood().
+   */
+  void floodSearching(const std::vector<Cell>& seeds);
+
   /** @brief True when the last flood() reached cell (row, col) (inside the grid). */
   bool reached(int row, int col) const
   {
@@ -197,6 +206,13 @@ private:
   std::vector<Seed> far_;  ///< min-heap: seeds and edges heavier than the ring, by cost
   std::size_t settled_ = 0;
   std::vector<Seed> seeds_;
+  /** floodSearching()'s complete search is in dist_ (for this source, at search_stamp_). */
+  bool kept_ = false;
+  Cell kept_source_{ -1, -1 };
+  /** Marks the components of @p seeds not reached yet under stamp @p id (flood()'s walk). */
+  void floodFrom(const std::vector<Cell>& seeds, uint32_t id);
+  /** A new flood stamp (reached_ reset when the stamps run out). */
+  uint32_t nextFloodStamp();
   std::vector<uint32_t> target_begin_;
   std::vector<Seed> target_nodes_;
 };

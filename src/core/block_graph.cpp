@@ -59,6 +59,7 @@ void BlockGraph::update(const GridView& grid, int factor)
 {
   if (factor < 1)
     throw std::invalid_argument("distance_downsample must be >= 1, got " + std::to_string(factor));
+  kept_ = false;  // the graph changes: floodSearching()'s costs no longer hold
   const bool fresh = factor != factor_ || grid.height != height_ || grid.width != width_;
   if (fresh)
   {
@@ -558,21 +559,28 @@ void BlockGraph::distances(const std::vector<Cell>& sources, const std::vector<C
     windowNodes(br, bc, seeds_);
     for (std::size_t j = 0; j < targets.size(); ++j)
       local[j] = windowCost(targets[j].row, targets[j].col);
-    if (search_stamp_ >= std::numeric_limits<uint32_t>::max() - 1)
+    // floodSearching()'s complete search from this source: its costs are final for every node
+    // and no node is wanted at its stamp, so the reading below takes them as they are.
+    const bool kept = i == 0 && kept_ && s == kept_source_;
+    if (!kept)
     {
-      std::fill(want_.begin(), want_.end(), 0);
-      search_stamp_ = 0;
-    }
-    ++search_stamp_;
-    std::size_t wanted = 0;
-    for (const Seed& n : target_nodes_)
-      if (want_[n.slot] != search_stamp_)
+      if (search_stamp_ >= std::numeric_limits<uint32_t>::max() - 1)
       {
-        want_[n.slot] = search_stamp_;
-        ++wanted;
+        std::fill(want_.begin(), want_.end(), 0);
+        search_stamp_ = 0;
       }
-    searchGraph(seeds_, wanted);
-    settled += settled_;
+      ++search_stamp_;
+      std::size_t wanted = 0;
+      for (const Seed& n : target_nodes_)
+        if (want_[n.slot] != search_stamp_)
+        {
+          want_[n.slot] = search_stamp_;
+          ++wanted;
+        }
+      kept_ = false;
+      searchGraph(seeds_, wanted);
+      settled += settled_;
+    }
     for (std::size_t j = 0; j < targets.size(); ++j)
     {
       uint32_t best = local[j];
@@ -589,19 +597,59 @@ void BlockGraph::distances(const std::vector<Cell>& sources, const std::vector<C
   settled_ = settled;
 }
 
-void BlockGraph::flood(const std::vector<Cell>& seeds)
+uint32_t BlockGraph::nextFloodStamp()
 {
   if (flood_stamp_ >= std::numeric_limits<uint32_t>::max() - 2)
   {
     std::fill(reached_.begin(), reached_.end(), 0);
     flood_stamp_ = 1;
   }
-  ++flood_stamp_;
-  const uint32_t id = flood_stamp_;
+  return ++flood_stamp_;
+}
+
+void BlockGraph::flood(const std::vector<Cell>& seeds)
+{
+  for (const Cell& s : seeds)
+    requireInside(height_, width_, s, "flood seed");
+  floodFrom(seeds, nextFloodStamp());
+}
+
+void BlockGraph::floodSearching(const std::vector<Cell>& seeds)
+{
+  for (const Cell& s : seeds)
+    requireInside(height_, width_, s, "flood seed");
+  kept_ = false;
+  if (seeds.empty() || class_[padded(seeds[0].row, seeds[0].col)] != kClassEnterable)
+  {
+    floodFrom(seeds, nextFloodStamp());
+    return;
+  }
+  const Cell& s = seeds[0];
+  searchWindow(padded(s.row, s.col), s.row / factor_, s.col / factor_, false);
+  windowNodes(s.row / factor_, s.col / factor_, seeds_);
+  if (search_stamp_ >= std::numeric_limits<uint32_t>::max() - 1)
+  {
+    std::fill(want_.begin(), want_.end(), 0);
+    search_stamp_ = 0;
+  }
+  ++search_stamp_;  // no node is wanted at this stamp: the search runs to the end
+  searchGraph(seeds_, std::numeric_limits<std::size_t>::max());
+  // Settled = reached: the search's component is seeds[0]'s (its window's representatives all
+  // lie in it, its own component's among them).
+  const uint32_t id = nextFloodStamp();
+  for (std::size_t slot = 0; slot < dist_.size(); ++slot)
+    if (dist_[slot] != kInfinity)
+      reached_[slot] = id;
+  floodFrom(seeds, id);
+  kept_ = true;
+  kept_source_ = s;
+}
+
+void BlockGraph::floodFrom(const std::vector<Cell>& seeds, uint32_t id)
+{
   stack_.clear();
   for (const Cell& s : seeds)
   {
-    requireInside(height_, width_, s, "flood seed");
     const uint32_t slot = label_[padded(s.row, s.col)];
     if (slot != kNone && reached_[slot] != id)
     {

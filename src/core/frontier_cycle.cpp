@@ -117,7 +117,12 @@ void FrontierCycle::run(const GridView& grid, const std::vector<Cell>& robot_cel
       timings_.cspace += lap(clock);
       graph_.update(cspace_.view(), options_.distance_downsample);
       timings_.coarse += lap(clock);
-      graph_.flood(usable_cells);
+      // As at full resolution: when distances follow, the first robot's complete search is the
+      // flood of its component, and its row of the distances is read off it afterwards.
+      if (!usable_cells.empty() && !all.empty())
+        graph_.floodSearching(usable_cells);
+      else
+        graph_.flood(usable_cells);
       cspace_.floodFrom(graph_);
     }
     else if (complete_wave_)

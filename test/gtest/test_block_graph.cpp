@@ -199,6 +199,65 @@ TEST(BlockGraph, FloodMatchesTheConfigurationSpaceFlood)
   }
 }
 
+// floodSearching() (the first seed's complete search as the flood, its costs kept for the next
+// distances()) reaches exactly flood()'s cells, and the distances read off it equal a fresh
+// search's bit for bit; a graph update in between drops the kept search.
+TEST(BlockGraph, FloodBySearchEqualsFloodAndKeepsTheFirstRow)
+{
+  std::mt19937 rng(17);
+  for (int trial = 0; trial < 60; ++trial)
+  {
+    const int h = 30 + static_cast<int>(rng() % 50), w = 30 + static_cast<int>(rng() % 50);
+    std::vector<int8_t> g = randomMap(rng, h, w);
+    const GridView grid(g.data(), h, w);
+    ConfigurationSpace space;
+    space.build(grid, (rng() % 20) / 10.0);
+    std::vector<Cell> seeds, targets;
+    for (int s = 0; s < 4; ++s)
+    {
+      Cell start;
+      if (space.seed(Cell{ static_cast<int>(rng() % h), static_cast<int>(rng() % w) }, start))
+        seeds.push_back(start);
+    }
+    if (seeds.empty())
+      continue;
+    for (int t = 0; t < 25; ++t)
+      targets.push_back(Cell{ static_cast<int>(rng() % h), static_cast<int>(rng() % w) });
+    const int factor = 2 + trial % 6;
+    BlockGraph plain, searching;
+    plain.update(space.view(), factor);
+    searching.update(space.view(), factor);
+    plain.flood(seeds);
+    searching.floodSearching(seeds);
+    for (int r = 0; r < h; ++r)
+      for (int c = 0; c < w; ++c)
+        ASSERT_EQ(plain.reached(r, c), searching.reached(r, c)) << "trial " << trial << " (" << r << ", " << c << ")";
+    std::vector<double> expected, got;
+    plain.distances(seeds, targets, expected);
+    searching.distances(seeds, targets, got);
+    ASSERT_EQ(expected.size(), got.size());
+    for (std::size_t q = 0; q < got.size(); ++q)
+      ASSERT_EQ(expected[q], got[q]) << "trial " << trial << " pair " << q;
+    // Another first source, or an update, must not read the kept costs.
+    std::vector<Cell> others(seeds.rbegin(), seeds.rend());
+    searching.floodSearching(seeds);
+    plain.distances(others, targets, expected);
+    searching.distances(others, targets, got);
+    for (std::size_t q = 0; q < got.size(); ++q)
+      ASSERT_EQ(expected[q], got[q]) << "trial " << trial << " reversed pair " << q;
+    searching.floodSearching(seeds);
+    for (int e = 0; e < 30; ++e)
+      g[rng() % g.size()] = static_cast<int8_t>(rng() % 3 == 0 ? 100 : 0);
+    space.build(grid, 0.0);
+    plain.update(space.view(), factor);
+    searching.update(space.view(), factor);
+    plain.distances(seeds, targets, expected);
+    searching.distances(seeds, targets, got);
+    for (std::size_t q = 0; q < got.size(); ++q)
+      ASSERT_EQ(expected[q], got[q]) << "trial " << trial << " after the update, pair " << q;
+  }
+}
+
 // update() rebuilds only the blocks that changed (and their neighbours' edges): after any
 // sequence of edits the graph gives exactly what a graph built from scratch gives.
 TEST(BlockGraph, IncrementalUpdatesEqualAFreshBuild)
