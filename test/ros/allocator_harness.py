@@ -51,12 +51,19 @@ class AllocatorHarness:
         self.markers = []
         self.done = []
         self.published_stamps = []
+        #: what the allocator publishes: a message sent before its connection is up is lost
+        self.subscribers = []
         for r in robots:
-            rospy.Subscriber(f"{r}/move_base/goal", MoveBaseActionGoal, self._on_goal, r)
-            rospy.Subscriber(f"{r}/move_base/cancel", GoalID, self._on_cancel, r)
-        rospy.Subscriber("coexplore/assignment", Assignment, self._on_assignment)
-        rospy.Subscriber("coexplore/assignment_markers", MarkerArray, self._on_markers)
-        rospy.Subscriber("coexplore/exploration_done", Bool, self._on_done)
+            self.subscribers.append(rospy.Subscriber(f"{r}/move_base/goal", MoveBaseActionGoal,
+                                                     self._on_goal, r))
+            self.subscribers.append(rospy.Subscriber(f"{r}/move_base/cancel", GoalID,
+                                                     self._on_cancel, r))
+        self.subscribers.append(rospy.Subscriber("coexplore/assignment", Assignment,
+                                                 self._on_assignment))
+        self.subscribers.append(rospy.Subscriber("coexplore/assignment_markers", MarkerArray,
+                                                 self._on_markers))
+        self.subscribers.append(rospy.Subscriber("coexplore/exploration_done", Bool,
+                                                 self._on_done))
         self.frontier_pub = rospy.Publisher("coexplore/frontiers", FrontierArray, queue_size=10)
         self.tf = tf2_ros.TransformBroadcaster()
         self._stop = threading.Event()
@@ -132,6 +139,12 @@ class AllocatorHarness:
             self.tf_enabled[robot] = enabled
 
     # ---- queries ---------------------------------------------------------------------------
+    def wait_connected(self, timeout=20.0) -> bool:
+        """Until every recorder above is connected to the allocator (a goal the allocator sends
+        once, before the connection is up, would never be seen: a race under load)."""
+        return self.wait_for(lambda: all(sub.get_num_connections() > 0
+                                         for sub in self.subscribers), timeout)
+
     def wait_for(self, predicate, timeout):
         deadline = time.time() + timeout
         while time.time() < deadline and not rospy.is_shutdown():

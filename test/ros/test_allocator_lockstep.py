@@ -37,6 +37,7 @@ class AllocatorLockstepTest(unittest.TestCase):
         deadline = time.time() + 20
         while cls.h.frontier_pub.get_num_connections() == 0 and time.time() < deadline:
             time.sleep(0.1)
+        cls.h.wait_connected()
         time.sleep(1.0)  # let the allocator's actionlib client connect to fake_move_base
 
     def test_one_assignment_per_frontier_array_and_progress_blacklist(self):

@@ -42,6 +42,7 @@ class AllocatorNodeTest(unittest.TestCase):
         deadline = time.time() + 20
         while cls.h.frontier_pub.get_num_connections() == 0 and time.time() < deadline:
             time.sleep(0.1)
+        cls.h.wait_connected()
 
     def test_a_goals_reach_the_right_robots(self):
         h = self.h

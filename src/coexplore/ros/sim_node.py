@@ -41,7 +41,7 @@ from coexplore.msg import Assignment, SimStats
 from coexplore.ros.conversions import (assignment_goals, laser_scan, numpy_grid_class,
                                        numpy_scan_class, occupancy_grid, odometry, path_message,
                                        pose_stamped, transform_stamped, yaw_of)
-from coexplore.ros.node import read_bool, read_int, read_number, run_node, steady_timer
+from coexplore.ros.node import guarded, read_bool, read_int, read_number, run_node, steady_timer
 from coexplore.ros.run_setup import episode_from_params
 from coexplore.ros.message_checks import pose_problem
 from coexplore.ros.senders import accept_from, resolve_node_name
@@ -58,11 +58,17 @@ CANCELLABLE = (ActionStatus.PENDING, ActionStatus.ACTIVE, ActionStatus.PREEMPTIN
                ActionStatus.RECALLING)
 
 
-def restart_on_time_jumps(server: actionlib.ActionServer) -> None:
-    """actionlib's ActionServer publishes its goal status from a ``rospy.Timer`` without
-    ``reset``: ROS time going backwards (a foreign ``/clock``, a sim restarted) ends that thread,
-    and ``move_base/status`` with it (found by the fuzz rostest). Replace it by a
-    :func:`~coexplore.ros.node.steady_timer`."""
+def harden_action_server(server: actionlib.ActionServer) -> None:
+    """Two faults of actionlib's ActionServer under a hostile ``/clock`` (found by the fuzz
+    rostest): it publishes its goal status from a ``rospy.Timer`` without ``reset``, so ROS time
+    going backwards (a foreign ``/clock``, a sim restarted) ends that thread and
+    ``move_base/status`` with it: replaced by a :func:`~coexplore.ros.node.steady_timer`. And its
+    result, feedback and status messages are stamped ``rospy.Time.now()``, which does not
+    serialise past 2**32 s: the publish raised inside actionlib's own goal callback (a goal
+    cancelled on arrival), a traceback in the log; now a throttled warning, and the goal's
+    state is kept as actionlib set it."""
+    for name in ("publish_result", "publish_feedback", "publish_status"):
+        setattr(server, name, guarded(getattr(server, name), f"sim_node: {server.ns}/{name}"))
     timer = getattr(server, "status_timer", None)
     if timer is None:
         return
@@ -107,7 +113,7 @@ class RobotIO:
             goal_cb=lambda gh: node.request("goal", index, gh),
             cancel_cb=lambda gh: node.request("cancel", index, gh), auto_start=False)
         self.server.start()
-        restart_on_time_jumps(self.server)
+        harden_action_server(self.server)
         self.cmd_sub = rospy.Subscriber(f"{self.name}/cmd_vel", Twist, self.on_cmd_vel,
                                         queue_size=1)
         self.kill_srv = rospy.Service(f"{self.name}/kill", Trigger,
