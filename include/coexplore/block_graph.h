@@ -213,6 +213,8 @@ private:
   void floodFrom(const std::vector<Cell>& seeds, uint32_t id);
   /** A new flood stamp (reached_ reset when the stamps run out). */
   uint32_t nextFloodStamp();
+  /** A new search stamp, under which no node is wanted yet (want_ reset when they run out). */
+  void nextSearchStamp();
   std::vector<uint32_t> target_begin_;
   std::vector<Seed> target_nodes_;
 };

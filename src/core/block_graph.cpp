@@ -564,12 +564,7 @@ void BlockGraph::distances(const std::vector<Cell>& sources, const std::vector<C
     const bool kept = i == 0 && kept_ && s == kept_source_;
     if (!kept)
     {
-      if (search_stamp_ >= std::numeric_limits<uint32_t>::max() - 1)
-      {
-        std::fill(want_.begin(), want_.end(), 0);
-        search_stamp_ = 0;
-      }
-      ++search_stamp_;
+      nextSearchStamp();
       std::size_t wanted = 0;
       for (const Seed& n : target_nodes_)
         if (want_[n.slot] != search_stamp_)
@@ -595,6 +590,16 @@ void BlockGraph::distances(const std::vector<Cell>& sources, const std::vector<C
     }
   }
   settled_ = settled;
+}
+
+void BlockGraph::nextSearchStamp()
+{
+  if (search_stamp_ >= std::numeric_limits<uint32_t>::max() - 1)
+  {
+    std::fill(want_.begin(), want_.end(), 0);
+    search_stamp_ = 0;
+  }
+  ++search_stamp_;
 }
 
 uint32_t BlockGraph::nextFloodStamp()
@@ -627,12 +632,7 @@ void BlockGraph::floodSearching(const std::vector<Cell>& seeds)
   const Cell& s = seeds[0];
   searchWindow(padded(s.row, s.col), s.row / factor_, s.col / factor_, false);
   windowNodes(s.row / factor_, s.col / factor_, seeds_);
-  if (search_stamp_ >= std::numeric_limits<uint32_t>::max() - 1)
-  {
-    std::fill(want_.begin(), want_.end(), 0);
-    search_stamp_ = 0;
-  }
-  ++search_stamp_;  // no node is wanted at this stamp: the search runs to the end
+  nextSearchStamp();  // no node is wanted at this stamp: the search runs to the end
   searchGraph(seeds_, std::numeric_limits<std::size_t>::max());
   // Settled = reached: the search's component is seeds[0]'s (its window's representatives all
   // lie in it, its own component's among them).
