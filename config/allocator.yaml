@@ -1,4 +1,4 @@
-# allocator_node defaults (load into the node's private namespace; README.md, ROS API: allocator_node)
+# allocator_node defaults (load into the node's private namespace; docs/ros_api.md: allocator_node)
 strategy: coexplore        # coexplore | co122 | co122_repo | nearest | minpos | nextfrontier | burgard | greedy, or a YAML file path
 strategy_spec: ""          # optional: a spec mapping ({name, weights, assignment, distance} or {name, base, params}) or a YAML file path; wins over strategy
 seed: 0                    # seeds the random fallback (robots beyond the frontiers); one generator for the node's lifetime

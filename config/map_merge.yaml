@@ -1,4 +1,4 @@
-# map_merge_node defaults (README.md, ROS API: map_merge_node)
+# map_merge_node defaults (docs/ros_api.md: map_merge_node)
 robots: 3                  # robot count (robot_0 ... robot_{N-1}) or a list of names; subscribes <robot>/map
 global_frame: ""           # frame_id of /map; empty: that of the robot maps
 robot_timeout: 3.0         # s (sim): a robot whose newest map is this much older than the team's newest, and that sent nothing for wait_timeout (wall), is not waited for

@@ -1,4 +1,4 @@
-# recorder_node defaults (README.md, ROS API: recorder_node)
+# recorder_node defaults (docs/ros_api.md: recorder_node)
 results_dir: ""            # where summary.json, series.csv, goals.csv, map.png go; empty: $ROS_HOME/coexplore_results/<world>_<strategy>_<N>robots_seed<seed>
 max_time: 1800.0           # s (sim): the run ends here when exploration is not done before
 sim_node: sim_node         # node whose private parameters describe the run (world, robots, seed, engine parameters)

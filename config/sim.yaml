@@ -1,4 +1,4 @@
-# sim_node defaults (loaded into the node's private namespace by launch/sim.launch; README.md, ROS API: sim_node)
+# sim_node defaults (loaded into the node's private namespace by launch/sim.launch; docs/ros_api.md: sim_node)
 world: office              # shipped world name (maze, office, open) or a map_server world YAML path
 robots: 3                  # robots robot_0 ... robot_{N-1}
 seed: 0                    # start poses/jitter and noise (the allocator's ~seed seeds the allocation)

@@ -1,4 +1,4 @@
-<!-- A real two-robot team, wired end to end (README.md, "A real-robot team"): per robot, in its
+<!-- A real two-robot team, wired end to end (docs/real_robots.md): per robot, in its
      namespace, slam_toolbox (map in <ns>/map, tf <ns>/map -> <ns>/odom) and move_base (goals in
      any frame tf reaches); multirobot_map_merge with known initial poses (the per-robot maps
      merged into /map in `world`); world_frames (the static tf world -> <ns>/map from the same
@@ -7,7 +7,7 @@
      roslaunch cannot loop: copy a robot's block for more robots.
 
      slam_toolbox, move_base and multirobot_map_merge are not in Debian 12 (build them from
-     source, README). slam:=false move_base:=false map_merge:=coexplore swaps in nothing for
+     source, docs/real_robots.md). slam:=false move_base:=false map_merge:=coexplore swaps in nothing for
      SLAM and move_base (something else provides maps and move_base actions, e.g. sim_node) and
      coexplore's map_merge_node for the merge: test/ros/real_team_standin.test runs this file so. -->
 <launch>

@@ -2,7 +2,7 @@
      drivers, SLAM, map merge (publishing map_topic in the frame of the robots' tf) and one
      move_base per robot. The defaults are explore_lite's: one robot without namespace, tf frame
      base_link, the move_base action, the map on /map. A team: robots:="[tb3_0, tb3_1]" gives
-     tb3_i/base_link and the tb3_i/move_base actions (README.md, "Using it on real robots"). -->
+     tb3_i/base_link and the tb3_i/move_base actions (docs/real_robots.md). -->
 <launch>
   <arg name="robots" default="['']"
        doc="YAML list of robot namespaces (or a count N: robot_0 ...); [''] = one robot without namespace"/>

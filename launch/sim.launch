@@ -4,7 +4,7 @@
      itself under the relative names robot_0/... robot_{N-1}/... (topics, tf frames, the
      robot_i/move_base actions and robot_i/kill services), for any robots:=N.
      headless:=true runs without rviz, in lockstep and as fast as possible; the recorder writes
-     the results and ends the launch (README.md, "ROS API"). map_merge_node, frontier_node and
+     the results and ends the launch (docs/ros_api.md). map_merge_node, frontier_node and
      allocator_node are restarted by roslaunch when they die (respawn_map_merge,
      respawn_frontier, respawn_allocator). -->
 <launch>

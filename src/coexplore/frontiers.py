@@ -1,4 +1,4 @@
-"""Frontier extraction and wavefront distances (thin wrappers over the C++ core, README: The frontier core).
+"""Frontier extraction and wavefront distances (thin wrappers over the C++ core, docs/frontiers.md).
 
 Grids are ``int8`` arrays of shape ``(H, W)`` laid out like ``nav_msgs/OccupancyGrid``: ``-1``
 unknown, ``0..100`` occupancy, occupied when ``>= occupied_threshold`` (65). Cells are

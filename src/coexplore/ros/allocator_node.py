@@ -4,7 +4,7 @@ Thin: reads parameters, converts ``coexplore/frontiers`` to arrays, hands them t
 :class:`coexplore.allocation.TeamPlanner` (which makes every decision: blacklist, progress,
 done rule, goals) as its port (tf poses, actionlib goals and outcomes, log lines), and turns
 its decisions into an ``coexplore/assignment`` message, markers and
-``coexplore/exploration_done``. The ROS API is documented in the README.
+``coexplore/exploration_done``. The ROS API is documented in docs/ros_api.md.
 """
 from __future__ import annotations
 

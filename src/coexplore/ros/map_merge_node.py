@@ -1,4 +1,4 @@
-"""map_merge_node: ``/map`` as the cell-wise maximum of the robots' ``robot_i/map`` (README: ROS API).
+"""map_merge_node: ``/map`` as the cell-wise maximum of the robots' ``robot_i/map`` (docs/ros_api.md).
 
 With known initial poses every robot map shares one grid (size, resolution, origin), so the merge
 is ``numpy.maximum`` over the robots' maps: occupied (100) > free (0) > unknown (-1). The first
@@ -29,7 +29,7 @@ costs O(changed cells x robots), not O(cells x robots) per merge.)
 So with the simulator, which publishes all robot maps with one stamp, ``/map`` is exactly the
 cell-wise max of the robot maps of each stamp (in lockstep, with ``~publish_period`` = the
 planning period: one per planning tick, stamped with the tick), and a late or killed robot costs
-at most one ``~wait_timeout``. The ROS API is documented in the README ("ROS API").
+at most one ``~wait_timeout``. The ROS API is documented in docs/ros_api.md.
 """
 from __future__ import annotations
 

@@ -26,7 +26,7 @@ On ``coexplore/exploration_done`` (the run completes at the planning tick that d
 ``series.csv`` (the 5 s samples; the formats of ``coexplore run``), ``goals.csv`` and ``map.png``
 into ``~results_dir`` (each written to a temporary file and renamed), prints the summary as one
 JSON line, publishes ``coexplore/metrics`` one last time and exits; it is ``required`` in
-``launch/sim.launch``, so the launch ends with it. ROS API: the README ("ROS API").
+``launch/sim.launch``, so the launch ends with it. ROS API: docs/ros_api.md.
 
 A run survives its nodes (issue 11): ``goals.csv`` and ``series.csv`` grow while the run goes
 (each goal as it is sent, each 5 s sample once its data is in), so a crash loses nothing recorded;

@@ -1,4 +1,4 @@
-"""rviz_node: rviz for the run's team (``rosrun coexplore rviz_node``; README.md, ROS API).
+"""rviz_node: rviz for the run's team (``rosrun coexplore rviz_node``; docs/ros_api.md).
 
 Writes the rviz config for ``~robots`` (:mod:`coexplore.ros.rviz_config`: one display group and
 one "2D Nav Goal" per robot, relative topics, the view fitted to the world), publishes the colour

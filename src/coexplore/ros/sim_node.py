@@ -1,4 +1,4 @@
-"""sim_node: the stage-like simulator of :mod:`coexplore.sim` on ROS (README: ROS API).
+"""sim_node: the stage-like simulator of :mod:`coexplore.sim` on ROS (docs/ros_api.md).
 
 Thin: one :class:`coexplore.sim.simulator.Simulator` (built exactly as ``coexplore run`` builds
 it, see :mod:`coexplore.ros.run_setup`) is stepped by the node's main thread in fixed steps of
@@ -15,7 +15,7 @@ for that instant (maps also come every ``~map_update_interval`` in between; map_
 ``coexplore/assignment`` with that stamp has arrived and every goal it implies has reached its
 robot's action server (topics are not ordered with respect to each other). The goals then take effect before the next step, as in
 the engine, so a lockstep ROS run makes the decisions of ``coexplore run``. A wall-clock
-``~lockstep_timeout`` logs and continues. The ROS API is documented in the README ("ROS API").
+``~lockstep_timeout`` logs and continues. The ROS API is documented in docs/ros_api.md.
 """
 from __future__ import annotations
 

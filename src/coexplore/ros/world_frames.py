@@ -1,5 +1,5 @@
 """world_frames: the static tf ``<world_frame> -> <robot>/map`` of each robot, from the robots'
-known initial poses (``rosrun coexplore world_frames``; README.md, "A real-robot team").
+known initial poses (``rosrun coexplore world_frames``; docs/real_robots.md).
 
 Per-robot SLAM (slam_toolbox) puts each robot's map in its own frame ``<robot>/map``;
 multirobot_map_merge with known initial poses merges the maps into ``/map`` in ``world`` but

@@ -1,7 +1,7 @@
 """The in-process engine: one exploration episode, deterministic and far faster than real time.
 
 ``Episode(world, strategy, n_robots, seed, **params).run()`` composes the same core functions
-the ROS graph uses (README: Architecture):
+the ROS graph uses (README.md: Architecture):
 
 - every ``time_step`` (0.1 s) the :class:`~coexplore.sim.simulator.Simulator` moves the robots,
   casts their scans and integrates them into the maps;

@@ -1,4 +1,4 @@
-"""Worlds: ground-truth occupancy grids (README: World files, World sources).
+"""Worlds: ground-truth occupancy grids (docs/simulation.md: World files; docs/worlds.md).
 
 A world file is a map_server map YAML (``image`` PGM/PNG/..., ``resolution``, ``origin``,
 ``negate``, ``occupied_thresh``, ``free_thresh``, optional ``mode``) plus an optional
@@ -28,7 +28,7 @@ __all__ = ["World", "WorldError", "load_world", "load_map_server", "shipped_worl
            "OCCUPIED_THRESHOLD", "START_SPACING", "START_CLEARANCE"]
 
 UNKNOWN, FREE, OCCUPIED = -1, 0, 100
-OCCUPIED_THRESHOLD = 65          # grid value from which a cell is occupied (README: The frontier core)
+OCCUPIED_THRESHOLD = 65          # grid value from which a cell is occupied (docs/frontiers.md)
 START_SPACING = 1.0              # metres between generated start poses
 START_CLEARANCE = 0.5            # metres from any solid cell to the generated group's centre
 ROBOT_START_CLEARANCE = 0.3      # metres from any solid cell to each generated start
@@ -313,7 +313,7 @@ def _resolve(name_or_path: Union[str, os.PathLike]) -> Path:
 def load_world(name_or_path: Union[str, os.PathLike], *, resolution: Optional[float] = None,
                wall_thickness: Optional[float] = None) -> World:
     """Load a shipped world by name (``maze``, ``office``, ``open``) or a world file of any
-    supported format: map_server YAML, HouseExpo JSON, Stage ``.world`` (README: World sources;
+    supported format: map_server YAML, HouseExpo JSON, Stage ``.world`` (docs/worlds.md;
     the format is told by the extension, else by the content, see
     :func:`coexplore.sim.importers.detect_format`).
 

@@ -1,4 +1,4 @@
-"""World importers: every world file format ``load_world`` reads (README: World sources).
+"""World importers: every world file format ``load_world`` reads (docs/worlds.md).
 
 One module per format:
 

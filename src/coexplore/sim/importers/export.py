@@ -86,7 +86,7 @@ def export_world(world: World, out_dir: Union[str, os.PathLike], name: Optional[
         Image.fromarray(world_image(world), mode="L").save(image_path, optimize=True)
         text = yaml.safe_dump(doc, sort_keys=False, default_flow_style=None)
         yaml_path.write_text(f"# {stem}: imported by 'coexplore worlds import' "
-                             "(README: World sources)\n" + text)
+                             "(docs/worlds.md)\n" + text)
     except OSError as exc:
         raise WorldError(f"{out}: cannot write the world: {exc.strerror or exc}") from None
     return yaml_path

@@ -9,7 +9,7 @@ HouseExpo (Li et al. 2019, github.com/TeaganLi/HouseExpo, MIT) stores each house
 
 ``verts`` is one closed outline of the free space. It walks both faces of every inner wall, so an
 inner wall is a thin slit of outside space (about 0.1 m in the real plans) cut into the polygon,
-and a door is a gap in such a slit. Conversion (README: World sources):
+and a door is a gap in such a slit. Conversion (docs/worlds.md):
 
 - a cell is free when its centre is inside the outline (even-odd rule) and farther than half the
   wall thickness from it (a centre at exactly that distance stays free on the inside of the

@@ -1,4 +1,4 @@
-"""map_server map YAML -> World: the native world format (README: World files, World sources).
+"""map_server map YAML -> World: the native world format (docs/simulation.md: World files; docs/worlds.md).
 
 A world file is a map_server map YAML (``image`` PGM/PNG/..., ``resolution``, ``origin``,
 ``negate``, ``occupied_thresh``, ``free_thresh``, optional ``mode``) plus optional

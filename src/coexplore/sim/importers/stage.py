@@ -1,5 +1,5 @@
 """Stage worlds (``.world``) -> World, with Stage's own geometry rules (libstage model.cc,
-blockgroup.cc, stage.cc; README: World sources):
+blockgroup.cc, stage.cc; docs/worlds.md):
 
 - every ``model``-based entity that is solid (``obstacle_return`` not 0 or ``ranger_return``
   >= 0; zones, with both off, are skipped) is drawn into the grid: its ``bitmap`` (a pixel is
