@@ -4,3 +4,4 @@ global_frame: ""           # frame_id of /map; empty: that of the robot maps
 robot_timeout: 3.0         # s (sim): a robot whose newest map is this much older than the team's newest, and that sent nothing for wait_timeout (wall), is not waited for
 wait_timeout: 1.0          # s (wall): publish without robots whose map did not come within this
 publish_period: 0.0         # s (sim): skip merges stamped sooner than this after the last published one (0: publish every merge)
+republish_period: 5.0       # s (ROS): publish the current merge again, stamped now, when no /map was sent for this long (SLAM maps come only after motion; 0: off)

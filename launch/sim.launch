@@ -55,6 +55,8 @@
     <param name="robots" value="$(arg robots)"/>
     <!-- lockstep: one /map (so one FrontierArray and one plan) per 2 s planning tick -->
     <param if="$(arg lockstep)" name="publish_period" value="2.0"/>
+    <!-- lockstep: every /map is a planning tick; nothing but the ticks' merges -->
+    <param if="$(arg lockstep)" name="republish_period" value="0.0"/>
   </node>
 
   <node pkg="coexplore" type="frontier_node" name="frontier_node" output="screen"

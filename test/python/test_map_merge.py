@@ -204,3 +204,47 @@ def test_incremental_merge_equals_the_reference_merge():
     due = m.feed("robot_1", grid(-1), S, GEOMETRY, 0.0)      # robot_1 forgot it
     np.testing.assert_array_equal(due[0][1], m.merged(S))
     assert due[0][1][0, 0] == 0
+
+
+def test_republish_period_sends_the_current_merge_again_after_silence():
+    """SLAM publishes robot maps only after motion: without ~republish_period a team standing
+    still had one /map for good (issue 21's deadlock). The period counts from the sending (ROS
+    time), whatever the maps' stamps."""
+    m = MapMerger(NAMES[:2], robot_timeout=3.0, wait_timeout=1.0, republish_period=5.0)
+    assert m.republish(10 * S) is None                 # nothing merged yet: nothing to resend
+    m.feed("robot_0", grid(0, (0, 0)), 1 * S, GEOMETRY, 0.0)
+    due = m.feed("robot_1", grid(100, (1, 1)), 1 * S, GEOMETRY, 0.0)
+    assert stamps(due) == [1]
+    m.sent(100 * S)                                    # sent at ROS time 100
+    assert m.republish(104 * S) is None
+    again = m.republish(105 * S)
+    assert again is not None and again[0] == 105 * S
+    np.testing.assert_array_equal(again[1], due[0][1])
+    m.sent(105 * S)
+    assert m.republish(109 * S) is None                # 4 s since the republication
+    assert m.republish(110 * S)[0] == 110 * S
+    m.sent(110 * S)
+    # a new merge goes out with its own stamp; the republication is a copy of the current merge
+    m.feed("robot_0", grid(0, (0, 2)), 12 * S, GEOMETRY, 0.0)
+    due = m.feed("robot_1", grid(100, (1, 1)), 12 * S, GEOMETRY, 0.0)
+    assert stamps(due) == [12]
+    m.sent(111 * S)
+    assert m.republish(115 * S) is None
+    again = m.republish(116 * S)
+    np.testing.assert_array_equal(again[1], m.merged())
+    assert again[1][0, 2] == 0
+    again[1][:] = 5
+    np.testing.assert_array_equal(m.republish(116 * S)[1], m.merged())
+
+
+def test_republish_is_off_by_default_and_restarts_when_time_goes_back():
+    m = MapMerger(NAMES[:1], robot_timeout=3.0, wait_timeout=1.0)
+    m.feed("robot_0", grid(0), 100 * S, GEOMETRY, 0.0)
+    m.sent(100 * S)
+    assert m.republish(1000 * S) is None               # republish_period 0: off
+    m = MapMerger(NAMES[:1], robot_timeout=3.0, wait_timeout=1.0, republish_period=5.0)
+    m.feed("robot_0", grid(0), 100 * S, GEOMETRY, 0.0)
+    m.sent(100 * S)
+    assert m.republish(2 * S) is None                  # the clock restarted: period restarts
+    assert m.republish(6 * S) is None
+    assert m.republish(7 * S)[0] == 7 * S

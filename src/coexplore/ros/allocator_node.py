@@ -238,8 +238,6 @@ class AllocatorNode:
         # (robot, goal id, status) from actionlib threads; handed to the planner at its ticks
         self._goal_queue: Deque[Tuple[str, int, int]] = collections.deque()
         self.latest: Optional[FrontierArrayData] = None
-        self.latest_serial = 0
-        self.planned_serial = 0
         self._data: Optional[FrontierArrayData] = None   # the message being planned on
         self.known_area: Optional[float] = None   # m² known in the latest ~map_topic grid
         self.planner = self.new_planner()
@@ -298,7 +296,6 @@ class AllocatorNode:
             if self.state == "running":
                 return TriggerResponse(success=False, message="exploration is already running")
             was, self.state = self.state, "running"
-            self.planned_serial = -1   # plan on the latest FrontierArray at the next tick
         rospy.loginfo("allocator_node: exploration %s", "resumed" if was == "paused" else "started")
         return TriggerResponse(success=True, message=f"exploration started (was {was})")
 
@@ -360,9 +357,7 @@ class AllocatorNode:
             return
         with self.lock:
             self.latest = data
-            self.latest_serial += 1
             if self.params.lockstep:
-                self.planned_serial = self.latest_serial
                 if self.state == "running":
                     self.publish(self.plan_safely(data))
                 else:   # the simulator still waits for one assignment per FrontierArray
@@ -370,16 +365,13 @@ class AllocatorNode:
                                                     np.zeros((0, 2)), []))
 
     def on_timer(self, _event) -> None:
+        """A planning tick on the latest FrontierArray, new or not. On the real stack frontier
+        data can stop coming for long (SLAM publishes maps only after motion, so a team standing
+        still gets one map): a goal that could not be sent then (move_base not up yet) or a
+        robot that joined later would otherwise wait for a map that never comes."""
         with self.lock:
             if self.latest is None or self.state != "running":
                 return
-            if self.latest_serial == self.planned_serial:
-                # nothing new to plan on: the planner still watches goals and progress
-                self._data = self.latest
-                if not self.planner.poll(self.robot_names(self.latest),
-                                         self.frontier_set(self.latest), self.now()):
-                    return
-            self.planned_serial = self.latest_serial
             self.publish(self.plan_safely(self.latest))
 
     def on_map(self, msg) -> None:

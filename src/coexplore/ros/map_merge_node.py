@@ -19,6 +19,16 @@ sends a map. A robot that never sent a map is awaited until it makes a merge wai
 ``~wait_timeout``. ``~publish_period`` (sim s, 0 = off) skips merges stamped sooner than that
 after the last published one.
 
+``~republish_period`` (ROS s, 0 = off): when nothing was published for that long, the current
+merge goes out again, stamped with the current time (the period counts from when the last
+``/map`` was sent, not from its stamp, which is the robot maps' and may lie anywhere). A SLAM node publishes a robot's map only
+after the robot moved (slam_toolbox's ``minimum_travel_distance``, gmapping's
+``linearUpdate``), and frontier_node computes frontiers and distances only when a map comes: a
+team standing still at the start had one ``/map`` and nothing after it, so a plan that could not
+be sent then (move_base not up yet, a robot not in tf yet) was never made again. The stamp is
+the time of sending (frontier_node looks the robots up in tf at it); a robot map that arrives
+later with an older stamp is still merged and published under its own stamp.
+
 Robot maps may clear (sim_node under fidelity ``stage``, or any probabilistic SLAM: a cell goes
 back from occupied to free or unknown), so a merge is not accumulated but kept equal to the
 cell-wise max of the robots' current maps, incrementally: when a robot's contribution changes,
@@ -42,7 +52,7 @@ import rospy
 
 from coexplore.ros.conversions import (GridGeometry, grid_geometry, grid_of, numpy_grid_class,
                                        occupancy_grid)
-from coexplore.ros.node import read_number, run_node
+from coexplore.ros.node import guarded, read_number, run_node
 
 __all__ = ["MapMerger", "MapMergeNode", "main"]
 
@@ -71,11 +81,14 @@ class MapMerger:
     """
 
     def __init__(self, names: List[str], robot_timeout: float, wait_timeout: float,
-                 publish_period: float = 0.0) -> None:
+                 publish_period: float = 0.0, republish_period: float = 0.0) -> None:
         self.names = list(names)
         self.robot_timeout_ns = int(round(float(robot_timeout) * 1e9))
         self.wait_timeout = float(wait_timeout)
         self.publish_period_ns = int(round(float(publish_period) * 1e9))
+        self.republish_period_ns = int(round(float(republish_period) * 1e9))
+        #: ROS time (ns) the latest ``/map`` was sent at, merge or republication (:meth:`sent`)
+        self.last_sent: Optional[int] = None
         self.geometry: Optional[GridGeometry] = None
         self.maps: Dict[str, Dict[int, np.ndarray]] = {n: {} for n in self.names}
         self.newest: Dict[str, int] = {}
@@ -158,6 +171,24 @@ class MapMerger:
         self.prune()
         return out
 
+    def sent(self, now: int) -> None:
+        """A ``/map`` went out at ROS time ``now`` (ns): the ``republish_period`` restarts."""
+        self.last_sent = now
+
+    def republish(self, now: int) -> Optional[Tuple[int, np.ndarray]]:
+        """``(now, merge)`` when ``republish_period`` > 0 and no ``/map`` was :meth:`sent` in the
+        ``republish_period`` before ``now`` (ROS time, ns), else ``None``: the current merge
+        again, to be stamped ``now`` (and :meth:`sent`). ROS time going back (a restarted
+        simulator) restarts the period."""
+        if self.republish_period_ns <= 0 or self.merged_grid is None or self.last_sent is None:
+            return None
+        if now < self.last_sent:
+            self.last_sent = now
+            return None
+        if now - self.last_sent < self.republish_period_ns:
+            return None
+        return now, self.merged_grid.copy()
+
     def merge_at(self, stamp: int) -> np.ndarray:
         """The merge of ``stamp`` (a fresh array equal to :meth:`merged`), updated incrementally
         from the last one. Merges go in stamp order, so each robot's newest map at or before the
@@ -231,7 +262,8 @@ class MapMergeNode:
         self.merger = MapMerger(self.names,
                                 read_number("~robot_timeout", 3.0, positive=True),
                                 read_number("~wait_timeout", 1.0, positive=True),
-                                read_number("~publish_period", 0.0, minimum=0.0))
+                                read_number("~publish_period", 0.0, minimum=0.0),
+                                read_number("~republish_period", 0.0, minimum=0.0))
         self.lock = threading.Lock()
         self.grid_class = numpy_grid_class()
         self.frame = self.frame_id or "map"
@@ -266,10 +298,20 @@ class MapMergeNode:
             self.publish(due)
 
     def watch_timeouts(self) -> None:
+        # guarded: under a hostile /clock (past 2**32 s) a republication fails to serialise,
+        # and the thread, which also publishes the merges that waited too long, must go on
+        step = guarded(self.publish_waiting, "map_merge_node: timeouts and republication")
         while not rospy.is_shutdown():
             time.sleep(0.05)
-            with self.lock:
-                self.publish(self.merger.due(time.monotonic()))
+            step()
+
+    def publish_waiting(self) -> None:
+        """The merges that waited ``~wait_timeout``, and the ``~republish_period``'s."""
+        with self.lock:
+            self.publish(self.merger.due(time.monotonic()))
+            again = self.merger.republish(rospy.Time.now().to_nsec())
+            if again is not None:
+                self.publish([again])
 
     def publish(self, due) -> None:
         for name in self.merger.newly_silent:
@@ -281,6 +323,8 @@ class MapMergeNode:
             stamp = rospy.Time(stamp_ns // 1_000_000_000, stamp_ns % 1_000_000_000)
             self.pub.publish(occupancy_grid(grid, g.resolution, g.origin, self.frame, stamp,
                                             self.grid_class))
+        if due:
+            self.merger.sent(rospy.Time.now().to_nsec())
 
 
 def main() -> int:
