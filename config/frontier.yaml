@@ -5,6 +5,8 @@ publish_cells: false       # include every frontier cell in coexplore/frontiers
 publish_markers: true      # publish coexplore/frontier_markers (only when someone subscribes)
 footprint_radius: 0.18     # m: the robot's (move_base: its inscribed radius); reachability, distances and
                            # goals in the cells where that disc fits; 0 = v1 (free cells, goal = frontier cell)
+robot_clear_radius: 0.25   # m: occupied cells this near a robot's tf pose are free for planning (SLAM maps the
+                           # teammates as obstacles); below sqrt(2) x footprint_radius; 0 = off (sim.launch: its maps have no robots)
 view_distance: 2.0         # m: farthest a frontier's goal (viewpoint) may be from the unknown cell it looks at
 distance_downsample: 1     # >1: distances on a k-times coarser layer (very large maps; reachability stays exact)
 robot_base_frame: base_link   # robots are looked up as <robot>/<robot_base_frame> (<robot_base_frame> for robot ''), or a pattern with {robot}

@@ -63,6 +63,8 @@
         respawn="$(arg respawn_frontier)" respawn_delay="$(arg respawn_delay)">
     <rosparam command="load" file="$(find coexplore)/config/frontier.yaml"/>
     <param name="robots" value="$(arg robots)"/>
+    <!-- sim_node's maps hold no robots (its robot filter), as the engine's: nothing to clear -->
+    <param name="robot_clear_radius" value="0.0"/>
   </node>
 
   <node pkg="coexplore" type="allocator_node" name="allocator_node" output="screen"

@@ -234,6 +234,18 @@ FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     ROS_WARN("~view_distance must be a non-negative length in metres, got %f; using 2.0", view_distance_m_);
     view_distance_m_ = 2.0;
   }
+  robot_clear_radius_m_ = readParam(pnh, "robot_clear_radius", 0.0, "a length in metres");
+  if (!(robot_clear_radius_m_ >= 0.0) || !std::isfinite(robot_clear_radius_m_))
+  {
+    ROS_WARN("~robot_clear_radius must be a non-negative length in metres, got %f; using 0 (off)",
+             robot_clear_radius_m_);
+    robot_clear_radius_m_ = 0.0;
+  }
+  if (robot_clear_radius_m_ > 0.0 && footprint_radius_m_ > 0.0 &&
+      robot_clear_radius_m_ >= std::sqrt(2.0) * footprint_radius_m_)
+    ROS_WARN("~robot_clear_radius %g m is not below sqrt(2) x ~footprint_radius (%g m): a robot touching a wall "
+             "may clear a gap in it wide enough for its disc",
+             robot_clear_radius_m_, std::sqrt(2.0) * footprint_radius_m_);
   transform_timeout_ = readParam(pnh, "transform_timeout", 0.2, "a time in seconds");
   if (!(transform_timeout_ >= 0.0) || !std::isfinite(transform_timeout_))
   {
@@ -253,8 +265,9 @@ FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   for (std::size_t i = 0; i < robots_.size(); ++i)
     names += (i ? ", " : "") + (robots_[i].empty() ? std::string("''") : robots_[i]) + " (" + robot_frames_[i] + ")";
   ROS_INFO("frontier_node: robots [%s], min_frontier_size %g m, distance_downsample %d, footprint_radius %g m, "
-           "view_distance %g m",
-           names.c_str(), min_frontier_size_m_, options_.distance_downsample, footprint_radius_m_, view_distance_m_);
+           "view_distance %g m, robot_clear_radius %g m",
+           names.c_str(), min_frontier_size_m_, options_.distance_downsample, footprint_radius_m_, view_distance_m_,
+           robot_clear_radius_m_);
 }
 
 namespace
@@ -366,6 +379,8 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
   // lockstep run is bit-identical.
   options_.footprint_radius = footprint_radius_m_ / res;
   options_.view_distance = view_distance_m_ / res;
+  // v1 (no configuration space) passes any gap: a robot at a wall would clear a way through it
+  options_.robot_clear_radius = footprint_radius_m_ > 0.0 ? robot_clear_radius_m_ / res : 0.0;
   cycle_ = FrontierCycle(options_);
 
   coexplore::FrontierArray out;

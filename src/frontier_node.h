@@ -68,6 +68,7 @@ private:
   double min_frontier_size_m_;
   double footprint_radius_m_;  ///< ~footprint_radius (m); 0 = v1 (no configuration space)
   double view_distance_m_;     ///< ~view_distance (m)
+  double robot_clear_radius_m_;  ///< ~robot_clear_radius (m): robots' mapped bodies freed; 0 = off
   double transform_timeout_;
   bool publish_cells_;
   bool publish_markers_;

@@ -39,6 +39,16 @@ struct FrontierCycleOptions
   /** Other frontier cells tried (evenly spread over the frontier) when the one nearest the
    * centroid has no viewpoint. */
   std::size_t extra_view_targets = 16;
+  /**
+   * Cells; 0 = off. A robot's body as a map may hold it: occupied cells whose centre lies within
+   * this of a robot's cell centre are free for the robots' starts, the configuration space, the
+   * distances and the viewpoints (frontier extraction still sees the map as it is). A SLAM map
+   * holds the teammates its lidar saw as obstacles, which the simulator's robot filter keeps
+   * out (filter_teammates): a robot standing in its own or a teammate's mapped disc had no cell
+   * where its disc fits. Keep it below sqrt(2) x footprint_radius: a robot touching a wall then
+   * clears a stretch of it narrower than its own disc, which stays closed to it.
+   */
+  double robot_clear_radius = 0.0;
 };
 
 /** @brief Result of a frontier cycle. */
@@ -81,7 +91,8 @@ public:
    * @brief Computes frontiers and distances for robots at @p robot_cells.
    * @param layer optional inflation layer of @p grid whose inscribed cells define the
    *        configuration space (its inscribed radius must be footprint_radius); without it one
-   *        is built from the grid. Ignored when footprint_radius is 0.
+   *        is built from the grid. Ignored when footprint_radius is 0, and when
+   *        robot_clear_radius frees cells (the layer is of the grid before that).
    */
   void run(const GridView& grid, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,
            const InflationLayer* layer = nullptr);
@@ -97,6 +108,12 @@ public:
   /** @brief CPU time spent per phase over all runs so far. */
   const FrontierCycleTimings& timings() const { return timings_; }
 
+  /**
+   * @brief @p grid with the occupied cells within robot_clear_radius of @p robot_cells freed (a
+   * view of a reused buffer), or @p grid itself when that clears nothing. What run() plans on.
+   */
+  GridView clearRobots(const GridView& grid, const std::vector<Cell>& robot_cells);
+
 private:
   /** Moves @p f's goal to a viewpoint (see the file comment); false when there is none. */
   bool placeViewpoint(const GridView& grid, GridFrontier& f);
@@ -108,6 +125,8 @@ private:
   ConfigurationSpace cspace_;
   std::vector<Cell> targets_;
   std::vector<double> row_;
+  std::vector<int8_t> cleared_;  ///< clearRobots()' copy of the grid
+  std::vector<Cell> clear_offsets_;  ///< cell offsets within robot_clear_radius
   bool complete_wave_ = false;  ///< this run's wavefront_ holds the first robot's complete wave
   FrontierCycleTimings timings_;
 };

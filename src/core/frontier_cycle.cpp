@@ -42,6 +42,37 @@ FrontierCycle::FrontierCycle(FrontierCycleOptions options)
     throw std::invalid_argument("view_distance must be a finite number of cells >= 0");
   if (options.distance_downsample < 1)
     throw std::invalid_argument("distance_downsample must be >= 1, got " + std::to_string(options.distance_downsample));
+  if (!(options.robot_clear_radius >= 0.0) || !std::isfinite(options.robot_clear_radius))
+    throw std::invalid_argument("robot_clear_radius must be a finite number of cells >= 0");
+  const int reach = static_cast<int>(std::floor(options.robot_clear_radius));
+  for (int dr = -reach; dr <= reach; ++dr)
+    for (int dc = -reach; dc <= reach; ++dc)
+      if (options.robot_clear_radius > 0.0 &&
+          static_cast<double>(dr * dr + dc * dc) <= options.robot_clear_radius * options.robot_clear_radius)
+        clear_offsets_.push_back(Cell{ dr, dc });
+}
+
+GridView FrontierCycle::clearRobots(const GridView& grid, const std::vector<Cell>& robot_cells)
+{
+  bool copied = false;
+  for (const Cell& robot : robot_cells)
+  {
+    if (!grid.contains(robot))
+      continue;
+    for (const Cell& d : clear_offsets_)
+    {
+      const int r = robot.row + d.row, c = robot.col + d.col;
+      if (!grid.contains(r, c) || !isOccupied(grid.at(r, c), options_.occupied_threshold))
+        continue;
+      if (!copied)
+      {
+        cleared_.assign(grid.data, grid.data + grid.size());
+        copied = true;
+      }
+      cleared_[grid.index(r, c)] = 0;
+    }
+  }
+  return copied ? GridView(cleared_.data(), grid.height, grid.width) : grid;
 }
 
 bool FrontierCycle::usableRobotCell(const GridView& grid, const Cell& cell) const
@@ -75,13 +106,17 @@ bool FrontierCycle::placeViewpoint(const GridView& grid, GridFrontier& f)
   return false;
 }
 
-void FrontierCycle::run(const GridView& grid, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,
+void FrontierCycle::run(const GridView& map, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,
                         const InflationLayer* layer)
 {
   const double inf = std::numeric_limits<double>::infinity();
   double clock = threadSeconds();
   ++timings_.runs;
-  std::vector<GridFrontier> all = search_.find(grid, options_.min_size);
+  std::vector<GridFrontier> all = search_.find(map, options_.min_size);
+  // Everything after the extraction plans on the map without the robots' mapped bodies.
+  const GridView grid = clearRobots(map, robot_cells);
+  if (grid.data != map.data)
+    layer = nullptr;
   timings_.frontiers += lap(clock);
   const std::size_t n = robot_cells.size();
   std::vector<Cell> usable_cells;
