@@ -18,6 +18,7 @@ global_frame: ""           # frame of goals and tf lookups; empty: the FrontierA
 switch_cost: 2.0           # m: a robot pursuing a goal pays this much more for every other frontier (hysteresis; 0: off, v1)
 progress_across_goals: true  # the progress watch survives reassignments: a robot switching goals without getting closer to any is caught (false: v1)
 drop_after: 3              # the k-th blacklisting of the same place drops it for good (0: never, v1)
+failures_per_robot: true   # a failed goal counts against its robot; a frontier is the team's (blacklisted, dropped) only once 2 robots failed it; a robot failing drop_after goals in a row is the problem, not the frontiers (false: every failure is the team's, v1)
 gain_timeout: 300.0        # s without >= 1 m² newly known in map_topic: exploration done as gave_up (<= 0: off, v1)
 arrival_tolerance: 0.3     # m: move_base's xy_goal_tolerance; a robot that reached a viewpoint goal whose frontier stays is sent on to the point (0: off; set 0 with frontier_node ~footprint_radius 0, v1)
 map_topic: map             # the team map whose known area gain_timeout watches (empty: no fail-safe)

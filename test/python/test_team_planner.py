@@ -580,3 +580,131 @@ def test_a_viewpoint_goal_faces_its_target():
     data.targets = np.array([[2.0, 0.0]])           # goal = target (v1): the bearing from the robot
     p2.tick(["a"], data, 0.0)
     assert port2.sent[-1][4] == pytest.approx(0.0)
+
+
+# -- whose failure (failures_per_robot, issue 21) ------------------------------------------------
+
+def stuck_robot_run(failures_per_robot, ticks=120):
+    """Robot b is stuck in recovery: every goal it gets comes back ABORTED at the next tick.
+    Robot a drives to its goal and reaches it at t = 100 s, after which only the frontier b
+    kept failing is left. Returns the planner, the port and the last decision."""
+    robots = {"a": (0.0, 0.0), "b": (10.0, 0.0)}
+    port = ScriptedPort(robots)
+    p = planner(port, drop_after=3, blacklist_timeout=20.0, progress_timeout=0.0,
+                gain_timeout=0.0, switch_cost=0.0, failures_per_robot=failures_per_robot)
+    near_a, near_b = (2.0, 0.0), (8.0, 0.0)
+    d = None
+    for k in range(ticks):
+        t = 2.0 * k
+        port.keep_fresh(t)
+        if p.pending_goal_id("b") is not None:
+            port.finish("b", GoalOutcome.FAILED, "ABORTED")
+        if t == 100.0 and p.pending_goal_id("a") is not None:
+            port.finish("a", GoalOutcome.SUCCEEDED)
+        goals = [near_a, near_b] if t <= 100.0 else [near_b]
+        d = p.tick(["a", "b"], frontiers(goals, robots), t)
+        if d.done:
+            break
+    return p, port, d
+
+
+def test_one_stuck_robot_does_not_end_the_run_for_the_others():
+    p, port, d = stuck_robot_run(failures_per_robot=True)
+    assert not d.done, d.reason
+    assert p.blacklist.dropped == 0                 # nothing dropped for the team
+    assert p.is_failing("b") and not p.is_failing("a")
+    assert any("the problem is b" in m for _, m in port.reports)
+    # a, free again, gets the frontier b failed over and over
+    assert port.last_goal("a")[2:4] == (8.0, 0.0)
+    assert list(d.frontier_indices) == [0, -1]      # b has it dropped for itself
+
+
+def test_before_issue_21_one_stuck_robot_ended_the_run():
+    p, port, d = stuck_robot_run(failures_per_robot=False)
+    assert d.done and d.outcome == "gave_up" and "dropped for good" in d.reason
+    assert p.blacklist.dropped >= 1
+    assert not any(m.startswith("a's goal") for _, m in port.reports)   # only b ever failed
+
+
+def test_a_place_is_the_teams_only_once_distinct_robots_failed_it():
+    robots = {"a": (0.0, 0.0), "b": (0.0, 1.0)}
+    port = ScriptedPort(robots)
+    p = planner(port, drop_after=3, blacklist_timeout=100.0, progress_timeout=0.0,
+                gain_timeout=0.0, switch_cost=0.0)
+    bad, far = (3.0, 0.0), (30.0, 0.0)
+    goals = [bad, far]
+    p.tick(["a", "b"], frontiers(goals, robots), 0.0)
+    assert p.goal_of("a").tolist() == list(bad)     # a nearer to bad, b takes far
+    port.finish("a", GoalOutcome.FAILED, "ABORTED")
+    port.keep_fresh(2.0)
+    d = p.tick(["a", "b"], frontiers(goals, robots), 2.0)
+    assert list(d.frontier_indices) == [1, 0]       # bad is a's only: b may take it
+    assert p.blacklist.mask([bad], 2.0).tolist() == [False]
+    assert p.blacklist.mask([bad], 2.0, for_robot="a").tolist() == [True]
+    port.finish("b", GoalOutcome.FAILED, "ABORTED")  # b fails it too: now the team's
+    port.keep_fresh(4.0)
+    d = p.tick(["a", "b"], frontiers(goals, robots), 4.0)
+    assert p.blacklist.mask([bad], 4.0).tolist() == [True]
+    assert 0 not in list(d.frontier_indices)
+    assert p.blacklist.dropped == 0                 # two failures: not dropped yet
+    p.blacklist.add(bad, 5.0, "a", need=2)          # a third counting failure: dropped
+    assert p.blacklist.dropped == 1
+
+
+def test_a_failing_robot_counts_for_the_team_again_once_it_reaches_a_goal():
+    robots = {"a": (0.0, 0.0), "b": (10.0, 0.0)}
+    port = ScriptedPort(robots)
+    p = planner(port, drop_after=2, blacklist_timeout=1.0, progress_timeout=0.0,
+                gain_timeout=0.0, switch_cost=0.0)
+    goals = [(2.0, 0.0), (8.0, 0.0), (12.0, 0.0)]
+    p.tick(["a", "b"], frontiers(goals, robots), 0.0)
+    for k in range(1, 3):
+        port.finish("b", GoalOutcome.FAILED, "ABORTED")
+        port.keep_fresh(2.0 * k)
+        p.tick(["a", "b"], frontiers(goals, robots), 2.0 * k)
+    assert p.is_failing("b")
+    port.finish("b", GoalOutcome.SUCCEEDED)
+    port.keep_fresh(6.0)
+    p.tick(["a", "b"], frontiers(goals, robots), 6.0)
+    assert not p.is_failing("b")
+    assert any("b reached a goal again" in m for _, m in port.reports)
+
+
+def test_alone_a_robot_s_failures_are_the_team_s_as_before():
+    """One robot (or one live robot): nobody to compare with, so the rule changes nothing."""
+    for per_robot in (True, False):
+        robots = {"a": (0.0, 0.0)}
+        port = ScriptedPort(robots)
+        p = planner(port, drop_after=3, blacklist_timeout=10.0, failures_per_robot=per_robot)
+        goal = [(3.0, 1.0)]
+        outcomes = []
+        for k in range(40):
+            t = 2.0 * k
+            port.keep_fresh(t)
+            if p.pending_goal_id("a") is not None:
+                port.finish("a", GoalOutcome.FAILED, "ABORTED")
+            d = p.tick(["a"], frontiers(goal, robots), t)
+            if d.done:
+                outcomes.append((t, d.outcome, p.blacklist.dropped, len(port.sent)))
+                break
+        assert not p.is_failing("a")
+        assert outcomes and outcomes[0][1:] == ("gave_up", 1, 3), outcomes
+
+
+def test_blacklist_per_robot_entries():
+    from coexplore.allocation.blacklist import Blacklist
+    b = Blacklist(radius=0.5, timeout=10.0, drop_after=2)
+    assert not b.add((0.0, 0.0), 0.0, "a", need=2)
+    assert b.mask([(0.1, 0.0)], 1.0).tolist() == [False]            # not the team's
+    assert b.mask([(0.1, 0.0)], 1.0, for_robot="a").tolist() == [True]
+    assert b.mask([(0.1, 0.0)], 1.0, for_robot="b").tolist() == [False]
+    assert not b.add((0.2, 0.0), 1.0, "a", need=2)                  # a's own drop only
+    assert b.mask([(0.0, 0.0)], 1e6, for_robot="a").tolist() == [True]
+    assert b.mask([(0.0, 0.0)], 1e6, permanent_only=True, for_robot="a").tolist() == [True]
+    assert b.mask([(0.0, 0.0)], 1e6).tolist() == [False] and b.dropped == 0
+    assert not b.add((0.0, 0.1), 2.0, "c", need=2, counts=False)   # does not count
+    assert b.mask([(0.0, 0.0)], 3.0).tolist() == [False]
+    assert b.add((0.0, 0.1), 3.0, "b", need=2)                      # distinct robots: dropped
+    assert b.mask([(0.0, 0.0)], 1e6, permanent_only=True).tolist() == [True]
+    assert b.mask([(0.0, 0.0)], 1e6, for_robot="c").tolist() == [True]
+    assert b.dropped == 1

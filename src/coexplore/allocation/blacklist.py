@@ -5,15 +5,44 @@ Time is passed in explicitly (seconds, any clock: sim time in ROS, the engine's 
 from __future__ import annotations
 
 import math
-from typing import List, Tuple
+from dataclasses import dataclass, field
+from typing import Dict, Hashable, List, Set
 
 import numpy as np
 
 from coexplore.allocation.validation import check_positive
 
+#: ``for_robot`` of :meth:`Blacklist.mask` when the team's view is asked for (any robot key,
+#: ``None`` included, is a robot).
+TEAM: Hashable = object()
+
+
+@dataclass
+class _Place:
+    """Where failures happened: the first failed point, and who failed there how often."""
+
+    x: float
+    y: float
+    count: int = 0                     #: failures that count for the team
+    robots: Set[Hashable] = field(default_factory=set)   #: distinct robots among those
+    per_robot: Dict[Hashable, int] = field(default_factory=dict)   #: every failure, per robot
+    team: bool = False                 #: failed by enough distinct robots: blacklisted for all
+    dropped: bool = False              #: dropped for good for the team
+
+
+@dataclass
+class _Entry:
+    x: float
+    y: float
+    added: float
+    robot: Hashable
+    place: _Place
+    permanent: bool         #: for the team (its place dropped for good)
+    permanent_own: bool     #: for its robot (the robot failed there ``drop_after`` times)
+
 
 class Blacklist:
-    """Points (x, y in metres) with the time they were added.
+    """Points (x, y in metres) with the time they were added and the robot that failed there.
 
     A frontier goal is blacklisted while it lies within ``radius`` of an entry; entries expire
     ``timeout`` seconds after they were added (``timeout <= 0``: never).
@@ -22,6 +51,12 @@ class Blacklist:
     place is the first blacklisted point within ``radius`` of the new one); the k-th blacklisting
     of the same place makes its entry permanent, so a frontier that keeps failing is not recycled
     for ever. ``drop_after = 0``: entries always expire (v1).
+
+    Whose failure (:meth:`add`'s ``robot``, ``need`` and ``counts``): an entry blacklists its
+    place for its own robot at once, and for the whole team once ``need`` distinct robots failed
+    there (``need = 1``, the default: every failure is the team's, as before issue 21). Only
+    failures with ``counts`` make a place the team's and count towards dropping it for the team;
+    a robot's own ``drop_after`` failures of a place drop it for good for that robot only.
     """
 
     def __init__(self, radius: float, timeout: float, drop_after: int = 0) -> None:
@@ -33,60 +68,80 @@ class Blacklist:
             raise ValueError(f"drop_after must be an integer >= 0 (0: never), got {drop_after!r}")
         self.timeout = float(timeout)
         self.drop_after = int(drop_after)
-        self._points: List[Tuple[float, float, float, bool]] = []   # x, y, added, permanent
-        self._places: List[List[float]] = []                        # x, y, times blacklisted
+        self._points: List[_Entry] = []
+        self._places: List[_Place] = []
 
-    def add(self, xy, now: float) -> bool:
-        """Blacklist the point ``xy`` from time ``now`` on; ``True`` when this made its place
-        dropped for good (its ``drop_after``-th blacklisting)."""
+    def add(self, xy, now: float, robot: Hashable = None, need: int = 1,
+            counts: bool = True) -> bool:
+        """Blacklist the point ``xy`` from time ``now`` on, a failure of ``robot``; the place
+        becomes the team's once ``need`` distinct robots failed it with ``counts``. ``True`` when
+        this dropped its place for good for the team (its ``drop_after``-th counting failure, the
+        place being the team's)."""
         x, y = float(xy[0]), float(xy[1])
         if not (np.isfinite(x) and np.isfinite(y)):
             raise ValueError(f"blacklist point must be finite, got {xy!r}")
-        count = self._count_place(x, y)
-        dropped = self.drop_after > 0 and count == self.drop_after
-        self._points.append((x, y, float(now), self.drop_after > 0 and count >= self.drop_after))
-        return dropped
+        place = self._place(x, y)
+        place.per_robot[robot] = place.per_robot.get(robot, 0) + 1
+        if counts:
+            place.count += 1
+            place.robots.add(robot)
+            place.team = place.team or len(place.robots) >= need
+        dropping = self.drop_after > 0
+        permanent = dropping and place.team and place.count >= self.drop_after
+        newly_dropped = permanent and not place.dropped
+        place.dropped = place.dropped or permanent
+        self._points.append(_Entry(x, y, float(now), robot, place, permanent,
+                                   dropping and place.per_robot[robot] >= self.drop_after))
+        return newly_dropped
 
-    def _count_place(self, x: float, y: float) -> int:
+    def _place(self, x: float, y: float) -> _Place:
         for place in self._places:
-            if math.hypot(place[0] - x, place[1] - y) <= self.radius:
-                place[2] += 1
-                return int(place[2])
-        self._places.append([x, y, 1])
-        return 1
+            if math.hypot(place.x - x, place.y - y) <= self.radius:
+                return place
+        self._places.append(_Place(x, y))
+        return self._places[-1]
 
     def prune(self, now: float) -> None:
         """Drop entries older than the timeout (permanent ones stay)."""
         if self.timeout > 0:
-            self._points = [p for p in self._points if p[3] or now - p[2] < self.timeout]
+            self._points = [p for p in self._points if p.permanent or p.permanent_own or
+                            now - p.added < self.timeout]
 
-    def entries(self, now: float, permanent_only: bool = False) -> np.ndarray:
+    def entries(self, now: float, permanent_only: bool = False,
+                for_robot: Hashable = TEAM) -> np.ndarray:
         """The live entries (or only the permanent ones: all when entries never expire) as an
-        (K, 2) array."""
+        (K, 2) array: the team's (its places' entries), or, ``for_robot``, the team's and that
+        robot's own."""
         self.prune(now)
         keep_all = not permanent_only or self.timeout <= 0
-        return np.array([(p[0], p[1]) for p in self._points if p[3] or keep_all],
+
+        def applies(p: _Entry) -> bool:
+            if p.place.team and (p.permanent or keep_all):
+                return True
+            return for_robot is not TEAM and p.robot == for_robot and (p.permanent_own or keep_all)
+
+        return np.array([(p.x, p.y) for p in self._points if applies(p)],
                         dtype=np.float64).reshape(-1, 2)
 
-    def mask(self, points, now: float, permanent_only: bool = False) -> np.ndarray:
+    def mask(self, points, now: float, permanent_only: bool = False,
+             for_robot: Hashable = TEAM) -> np.ndarray:
         """(M,) bool: ``True`` for each of ``points`` (M, 2) that is blacklisted at ``now`` (by
-        a permanent entry, with ``permanent_only``)."""
+        a permanent entry, with ``permanent_only``) for the team, or ``for_robot``."""
         P = np.asarray(points, dtype=np.float64).reshape(-1, 2)
-        live = self.entries(now, permanent_only)
+        live = self.entries(now, permanent_only, for_robot)
         if live.shape[0] == 0 or P.shape[0] == 0:
             return np.zeros(P.shape[0], dtype=bool)
         gap = np.hypot(P[:, None, 0] - live[None, :, 0], P[:, None, 1] - live[None, :, 1])
         return (gap <= self.radius).any(axis=1)
 
-    def contains(self, xy, now: float) -> bool:
+    def contains(self, xy, now: float, for_robot: Hashable = TEAM) -> bool:
         """Whether the single point ``xy`` is blacklisted at ``now``."""
-        return bool(self.mask([xy], now)[0])
+        return bool(self.mask([xy], now, for_robot=for_robot)[0])
 
     @property
     def dropped(self) -> int:
-        """How many places were dropped for good."""
-        return sum(1 for place in self._places if self.drop_after > 0 and
-                   place[2] >= self.drop_after)
+        """How many places were dropped for good for the team."""
+        return sum(1 for place in self._places if place.dropped)
 
     def __len__(self) -> int:
         return len(self._points)

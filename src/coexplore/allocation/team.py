@@ -23,10 +23,18 @@ through a :class:`TeamPort`. One :meth:`TeamPlanner.tick`:
    blacklist entry (entries expire after ``blacklist_timeout``, <= 0: never). The
    ``drop_after``-th blacklisting of the same place (within ``blacklist_radius`` of where it was
    first blacklisted) drops it for good: its entry never expires (0: never dropped, v1).
-5. **done / resume**: no open frontier while a robot is live means exploration is done (once
+   Whose failure it is (``failures_per_robot``, issue 21): a failure blacklists the place for
+   the robot that failed only; the place is blacklisted (and dropped) for the whole team once
+   ``TEAM_FAILURE_ROBOTS`` (2) distinct robots failed it (every live robot, in a smaller team),
+   and a robot's own ``drop_after`` failures of a place drop it for that robot only. A robot
+   that failed ``drop_after`` goals in a row, reaching none, while another robot is live, is the
+   problem (stuck in recovery, say): its further failures count against it only, not towards any place of the team's, until
+   it reaches a goal. So one stuck robot never ends the run while another can go on. Off (v1 and
+   before issue 21): every failure is the team's.
+5. **done / resume**: no frontier open to a live robot means exploration is done (once
    frontiers were seen at all, when ``require_frontiers_seen``): every goal is cancelled and
    forgotten. With ``drop_after`` > 0 blacklisted frontiers only end it once they are dropped for
-   good (until then the robots wait for the entries to expire and retry). Open frontiers after
+   good for every live robot (until then the robots wait for the entries to expire and retry). Open frontiers after
    that resume the exploration. Fail-safe: with ``gain_timeout`` > 0 and the known area of the
    map given (:attr:`FrontierSet.known_area`), no gain of ``MIN_GAIN_M2`` over the largest known
    area so far for ``gain_timeout`` seconds ends it too (``gave_up``), until the area grows
@@ -63,12 +71,15 @@ except ImportError:  # pragma: no cover
     Protocol = object  # type: ignore[assignment,misc]
 
 __all__ = ["TeamPlanner", "TeamPort", "PlannerRules", "RobotObservation", "GoalEvent",
-           "GoalOutcome", "FrontierSet", "Decision", "SHARED_RULES", "MIN_GAIN_M2"]
+           "GoalOutcome", "FrontierSet", "Decision", "SHARED_RULES", "MIN_GAIN_M2",
+           "TEAM_FAILURE_ROBOTS"]
 
 Robot = Hashable
 #: Newly known area (m²) that counts as a coverage gain for ``gain_timeout`` (a 0.05 m map: 400
 #: cells), so sensor noise at the edge of the known area does not keep a stuck team going.
 MIN_GAIN_M2 = 1.0
+#: Step 4 with ``failures_per_robot``: distinct robots whose failures of a place make it the team's.
+TEAM_FAILURE_ROBOTS = 2
 #: Step 7's push (``arrival_tolerance``): the robot is sent this far (m) short of the point it
 #: stopped short of, and not pushed again once it is within twice this of it.
 ARRIVAL_MARGIN_M = 0.01
@@ -142,6 +153,10 @@ class PlannerRules:
     progress_across_goals: bool = True  #: the progress watch survives reassignments (v1: False)
     drop_after: int = 3                 #: blacklistings of a place that drop it for good (0: never)
     gain_timeout: float = 300.0         #: s without coverage gain: give up (<= 0: off)
+    #: Step 4: a failure counts against the robot that failed; a place is the team's only once
+    #: distinct robots failed it; a robot failing drop_after goals in a row is the problem
+    #: (False: every failure is the team's, v1 and before issue 21).
+    failures_per_robot: bool = True
     #: m: the navigation's goal tolerance (move_base's xy_goal_tolerance). A robot that reached
     #: its goal but is assigned the same frontier again is sent on to the goal's point (step 7);
     #: 0: off (v1, and the engine without footprint_reachability).
@@ -164,7 +179,7 @@ class PlannerRules:
 #: same name and default (config/allocator.yaml), recorded in every run summary.
 SHARED_RULES = ("goal_change_tolerance", "progress_timeout", "blacklist_radius",
                 "blacklist_timeout", "switch_cost", "progress_across_goals", "drop_after",
-                "gain_timeout")
+                "gain_timeout", "failures_per_robot")
 
 
 @dataclass
@@ -222,6 +237,8 @@ class _RobotState:
     live: bool = False
     goal: Optional[_Goal] = None
     next_id: int = 0
+    failures_in_row: int = 0   #: failed goals since it last reached one (failures_per_robot)
+    failing: bool = False      #: failed drop_after in a row: its failures are its own only
 
 
 class TeamPlanner:
@@ -263,6 +280,12 @@ class TeamPlanner:
             return None
         return state.goal.goal_id
 
+    def is_failing(self, robot: Robot) -> bool:
+        """Whether the robot failed ``drop_after`` goals in a row, reaching none since
+        (``failures_per_robot``): its failures count against it only."""
+        state = self._robots.get(robot)
+        return bool(state and state.failing)
+
     def is_live(self, robot: Robot) -> bool:
         """Whether the robot took part in the last tick's assignment."""
         state = self._robots.get(robot)
@@ -283,7 +306,11 @@ class TeamPlanner:
 
         if frontiers.n_frontiers:
             self.seen_frontiers = True
-        open_columns = np.flatnonzero(~self.blacklist.mask(frontiers.goals, now))
+        # per live robot: the frontiers blacklisted for it (the team's, and its own failures)
+        blocked = {r: self.blacklist.mask(frontiers.goals, now, for_robot=r) for r in live}
+        open_mask = ~np.logical_and.reduce(list(blocked.values())) if live else \
+            ~self.blacklist.mask(frontiers.goals, now)
+        open_columns = np.flatnonzero(open_mask)
         indices = np.full(len(robots), NO_FRONTIER, dtype=np.int64)
         was_done = self.done
 
@@ -303,8 +330,8 @@ class TeamPlanner:
         if not live:
             return decision()
 
-        D = np.array([frontiers.row(r)[open_columns] for r in live],
-                     dtype=np.float64).reshape(len(live), open_columns.size)
+        D = np.array([np.where(blocked[r][open_columns], np.inf, frontiers.row(r)[open_columns])
+                      for r in live], dtype=np.float64).reshape(len(live), open_columns.size)
         self._add_switch_cost(D, live, frontiers.goals[open_columns])
         robot_xy = np.array([observations[r].plan_xy if observations[r].plan_xy is not None
                              else (np.nan, np.nan) for r in live],
@@ -345,14 +372,15 @@ class TeamPlanner:
                 continue  # a goal we replaced or cancelled, or a repeated report
             if event.outcome == GoalOutcome.SUCCEEDED:
                 goal.pending = False   # stays the robot's current goal
+                self._reached_goal(event.robot)
                 if self.rules.progress_across_goals:
                     self.progress.clear(event.robot)   # progress made: the streak ends
                 continue
             if event.outcome == GoalOutcome.FAILED:
                 self.port.report("warn", f"{event.robot}'s goal ({goal.xy[0]:.2f}, "
                                  f"{goal.xy[1]:.2f}) came back {event.status or 'FAILED'}; "
-                                 "blacklisted")
-                self._blacklist(goal.xy, now)
+                                 f"blacklisted{self._for_whom(event.robot)}")
+                self._blacklist(goal.xy, now, event.robot)
             # preempted or recalled by someone else, or lost: a goal again next tick; across
             # goals, the progress watch goes on (the robot got nowhere with this one)
             self._forget(event.robot, keep_progress=self.rules.progress_across_goals)
@@ -399,8 +427,9 @@ class TeamPlanner:
                 whose = "its goals, lastly " if self.rules.progress_across_goals else ""
                 self.port.report("warn", f"{robot} made no progress towards {whose}"
                                  f"({goal[0]:.2f}, {goal[1]:.2f}) for "
-                                 f"{self.rules.progress_timeout:g} s; blacklisted")
-                self._blacklist(goal, now)
+                                 f"{self.rules.progress_timeout:g} s; blacklisted"
+                                 f"{self._for_whom(robot)}")
+                self._blacklist(goal, now, robot)
                 self.port.cancel_goal(robot)
                 self._forget(robot)
                 self._replan = True
@@ -492,9 +521,11 @@ class TeamPlanner:
             self._declare_done("completed", "no frontier left")
         elif self.rules.drop_after <= 0:
             self._declare_done("gave_up", f"the {m} frontier(s) left are all blacklisted")
-        elif self.blacklist.mask(frontiers.goals, now, permanent_only=True).all():
+        elif all(self.blacklist.mask(frontiers.goals, now, permanent_only=True,
+                                     for_robot=r).all() for r in self._last_live):
             self._declare_done("gave_up", f"the {m} frontier(s) left failed "
-                               f"{self.rules.drop_after} times and were dropped for good")
+                               f"{self.rules.drop_after} times and were dropped for good"
+                               + (" for every robot" if self.rules.failures_per_robot else ""))
         # else: some are only blacklisted for now; the robots wait for the entries to expire
 
     def _declare_done(self, outcome: str, reason: str) -> None:
@@ -507,11 +538,39 @@ class TeamPlanner:
             self._forget(robot)
         self.port.report("info", f"exploration done ({outcome}: {reason})")
 
-    def _blacklist(self, xy: np.ndarray, now: float) -> None:
-        if self.blacklist.add(xy, now):
+    def _for_whom(self, robot: Robot) -> str:
+        alone = len(self._last_live) <= 1
+        return " for it" if self.rules.failures_per_robot and not alone else ""
+
+    def _blacklist(self, xy: np.ndarray, now: float, robot: Robot) -> None:
+        """Step 4: a failure of ``robot`` at ``xy``."""
+        per_robot = self.rules.failures_per_robot
+        state = self._robots[robot]
+        need = min(TEAM_FAILURE_ROBOTS, max(1, len(self._last_live))) if per_robot else 1
+        if self.blacklist.add(xy, now, robot if per_robot else None, need,
+                              counts=not state.failing):
             self.port.report("warn", f"({xy[0]:.2f}, {xy[1]:.2f}) failed "
-                             f"{self.rules.drop_after} times: dropped for good")
+                             f"{self.rules.drop_after} times"
+                             + (" (by distinct robots)" if per_robot and need > 1 else "")
+                             + ": dropped for good")
         self.blacklisted += 1
+        if not per_robot:
+            return
+        state.failures_in_row += 1
+        # alone it is no more the problem than the frontiers are: there is nobody to compare
+        if not state.failing and need > 1 and 0 < self.rules.drop_after <= state.failures_in_row:
+            state.failing = True
+            self.port.report("warn", f"{robot} failed {state.failures_in_row} goals in a row: "
+                             f"the problem is {robot}, not the frontiers; its failures count "
+                             "against it only until it reaches a goal")
+
+    def _reached_goal(self, robot: Robot) -> None:
+        state = self._robots[robot]
+        state.failures_in_row = 0
+        if state.failing:
+            state.failing = False
+            self.port.report("info", f"{robot} reached a goal again; its failures count for "
+                             "the team again")
 
     def _forget(self, robot: Robot, keep_progress: bool = False) -> None:
         self._robots[robot].goal = None

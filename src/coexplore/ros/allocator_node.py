@@ -59,6 +59,7 @@ class AllocatorParams:
     progress_across_goals: bool = True
     drop_after: int = 3
     gain_timeout: float = 300.0
+    failures_per_robot: bool = True
     arrival_tolerance: float = 0.3
     map_topic: str = "map"
     robot_base_frame: str = "base_link"
@@ -170,6 +171,7 @@ def read_params() -> AllocatorParams:
         progress_across_goals=read_bool("~progress_across_goals", True),
         drop_after=read_int("~drop_after", 3, minimum=0),
         gain_timeout=read_number("~gain_timeout", 300.0),
+        failures_per_robot=read_bool("~failures_per_robot", True),
         arrival_tolerance=read_number("~arrival_tolerance", 0.3, minimum=0.0),
         map_topic=_topic("map_topic", "map"),
         robot_base_frame=base_frame,

@@ -47,7 +47,7 @@ FIDELITY_PROFILES = ("stage", "ideal")
 V1_BEHAVIOUR: Dict[str, Any] = {"fidelity": "ideal", "switch_cost": 0.0,
                                  "progress_across_goals": False, "drop_after": 0,
                                  "gain_timeout": 0.0, "footprint_reachability": False,
-                                 "enter_goal_cell": False}
+                                 "enter_goal_cell": False, "failures_per_robot": False}
 #: Bounds that keep a run finite: a sub-millisecond step makes an episode take hours of wall
 #: time per simulated second, and the ray caster allocates per beam (1e9 beams: ~24 GB).
 MIN_TIME_STEP = 1e-3
@@ -183,6 +183,11 @@ class SimParams:
     progress_across_goals: bool = True
     drop_after: int = 3                 #: the k-th blacklisting of a place drops it for good (0 never)
     gain_timeout: float = 300.0         #: no coverage gain for this long: the run gives up (s; <= 0 off)
+    #: a failure counts against the robot that failed; a place is the team's (blacklisted,
+    #: dropped) once distinct robots failed it; a robot failing drop_after goals in a row is the
+    #: problem, not the frontiers (coexplore.allocation.team, step 4); False: every failure is
+    #: the team's (v1, and engine runs before issue 21)
+    failures_per_robot: bool = True
     # -- starts ----------------------------------------------------------------------------------
     start_jitter: float = 0.0          #: seeded uniform offset of each start within this radius (m)
     start_yaw_jitter: float = 0.0      #: seeded uniform yaw offset within +- this (rad)
@@ -291,7 +296,8 @@ class SimParams:
             raise ValueError(f"parameter drop_after must be an integer in 0..{MAX_DROP_AFTER} (0: "
                              f"never), got {self.drop_after!r}")
         for name in ("integrate_when_blocked", "integrate_at_goal", "progress_across_goals",
-                     "footprint_reachability", "filter_teammates", "enter_goal_cell"):
+                     "footprint_reachability", "filter_teammates", "enter_goal_cell",
+                     "failures_per_robot"):
             if not isinstance(getattr(self, name), bool):
                 raise ValueError(f"parameter {name} must be true or false, got "
                                  f"{getattr(self, name)!r}")
