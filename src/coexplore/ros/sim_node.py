@@ -16,6 +16,13 @@ for that instant (maps also come every ``~map_update_interval`` in between; map_
 robot's action server (topics are not ordered with respect to each other). The goals then take effect before the next step, as in
 the engine, so a lockstep ROS run makes the decisions of ``coexplore run``. A wall-clock
 ``~lockstep_timeout`` logs and continues. The ROS API is documented in docs/ros_api.md.
+
+Driver only (``~driver_only: true``, ``config/sim_driver.yaml``): the node is a robot driver
+for a real navigation stack (SLAM and move_base from upstream): odometry, ground truth, tf
+``robot_i/odom -> robot_i/base_link -> robot_i/base_laser_link``, scans every ``scan_period``
+and ``/clock`` every step (``time_step`` <= 0.02 s: move_base's timers run on ROS time and
+cannot fire more often than ``/clock`` advances), ``cmd_vel`` in; no move_base server, no maps,
+no ``map -> odom`` tf.
 """
 from __future__ import annotations
 
@@ -77,6 +84,25 @@ def harden_action_server(server: actionlib.ActionServer) -> None:
                                        f"sim_node: {server.ns}/status")
 
 
+#: /clock rate (Hz of sim time) a pure driver must at least give: move_base's control loop
+#: (controller_frequency, 10-20 Hz) and its costmaps' update timers run on ROS time, and a
+#: timer cannot fire more often than /clock advances (at 10 Hz it misses its 10 Hz loop).
+MIN_DRIVER_CLOCK_RATE = 50.0
+
+
+def check_driver_params(params, lockstep: bool) -> None:
+    """``~driver_only`` needs a /clock move_base can run on, and no lockstep (the lockstep clock
+    waits for assignments, which a real navigation stack does not keep pace with)."""
+    rate = 1.0 / params.time_step
+    if rate < MIN_DRIVER_CLOCK_RATE - 1e-9:
+        raise ValueError(f"~driver_only: /clock would run at 1 / time_step = {rate:g} Hz; move_base "
+                         f"needs at least {MIN_DRIVER_CLOCK_RATE:g} Hz: set ~time_step <= "
+                         f"{1.0 / MIN_DRIVER_CLOCK_RATE:g} s (config/sim_driver.yaml: 0.02)")
+    if lockstep:
+        raise ValueError("~driver_only and ~lockstep exclude each other: a pure driver has no "
+                         "move_base server whose goals a lockstep tick could wait for")
+
+
 class RobotIO:
     """One robot's topics, action server, services and the node's view of its goal."""
 
@@ -96,11 +122,24 @@ class RobotIO:
         self.pending_cmd: Optional[Tuple[float, float, float]] = None
         self.cmd_serial = 0
         self.applied_cmd_serial = 0
-        grid_class, scan_class = numpy_grid_class(), numpy_scan_class()
         self.odom_pub = rospy.Publisher(f"{self.name}/odom", Odometry, queue_size=50)
         self.truth_pub = rospy.Publisher(f"{self.name}/base_pose_ground_truth", Odometry,
                                          queue_size=50)
-        self.scan_pub = rospy.Publisher(f"{self.name}/base_scan", scan_class, queue_size=10)
+        self.scan_pub = rospy.Publisher(f"{self.name}/base_scan", numpy_scan_class(),
+                                        queue_size=10)
+        if not node.driver_only:
+            self.start_navigation_io(node)
+        self.cmd_sub = rospy.Subscriber(f"{self.name}/cmd_vel", Twist, self.on_cmd_vel,
+                                        queue_size=1)
+        self.kill_srv = rospy.Service(f"{self.name}/kill", Trigger,
+                                      lambda req: node.on_kill(index))
+        self._node = node
+
+    def start_navigation_io(self, node: "SimNode") -> None:
+        """What the simulator offers beyond a robot driver: the robot's map, trajectory and plan,
+        and its move_base action server (none of it under ``~driver_only``)."""
+        index = self.index
+        grid_class = numpy_grid_class()
         # a subscriber that lags (the recorder, on a loaded machine, while the headless run goes
         # as fast as it can) must not lose maps: coverage counts every stamp
         self.map_pub = rospy.Publisher(f"{self.name}/map", grid_class, queue_size=20, latch=True)
@@ -114,11 +153,6 @@ class RobotIO:
             cancel_cb=lambda gh: node.request("cancel", index, gh), auto_start=False)
         self.server.start()
         harden_action_server(self.server)
-        self.cmd_sub = rospy.Subscriber(f"{self.name}/cmd_vel", Twist, self.on_cmd_vel,
-                                        queue_size=1)
-        self.kill_srv = rospy.Service(f"{self.name}/kill", Trigger,
-                                      lambda req: node.on_kill(index))
-        self._node = node
 
     def on_cmd_vel(self, msg: Twist) -> None:
         self.pending_cmd = (msg.linear.x, msg.linear.y, msg.angular.z)
@@ -136,6 +170,9 @@ class SimNode:
         self.world = self.episode.world
         self.realtime_factor = read_number("~realtime_factor", 1.0, minimum=0.0)
         self.lockstep = read_bool("~lockstep", False)
+        self.driver_only = read_bool("~driver_only", False)
+        if self.driver_only:
+            check_driver_params(p, self.lockstep)
         self.lockstep_timeout = read_number("~lockstep_timeout", 30.0, positive=True)
         # Consecutive ticks without their assignment after which the graph counts as broken and
         # the run ends with a recorded failure (instead of ~lockstep_timeout per tick for hours).
@@ -160,7 +197,10 @@ class SimNode:
         self.feedback_steps = p.steps(read_number("~feedback_period", 0.5, positive=True),
                                       "~feedback_period")
 
-        self.sim = Simulator(self.world, self.episode.starts, p, noise_seed=self.episode.seed)
+        # a driver's scans come every scan_period whether or not the simulator's own mapping
+        # integrates them (SLAM downstream consumes every scan)
+        self.sim = Simulator(self.world, self.episode.starts, p, noise_seed=self.episode.seed,
+                             always_scan=self.driver_only)
         self.lidar = self.sim.lidar_info()
         self.grid_class = numpy_grid_class()
         self.scan_class = numpy_scan_class()
@@ -187,7 +227,8 @@ class SimNode:
                                           latch=True)
         rospy.loginfo("sim_node: %s, %d robots, seed %d, %s, realtime_factor %g%s",
                       self.world.name, self.sim.n_robots, self.episode.seed,
-                      "lockstep" if self.lockstep else "free-running", self.realtime_factor,
+                      f"driver only (/clock at {1.0 / p.time_step:g} Hz)" if self.driver_only
+                      else "lockstep" if self.lockstep else "free-running", self.realtime_factor,
                       " (as fast as possible)" if self.realtime_factor == 0 else "")
 
     # ---- callbacks (other threads): queue only ------------------------------------------------
@@ -250,7 +291,7 @@ class SimNode:
             if self.lockstep and k % self.tick_steps == 0:
                 self.lockstep_tick(k)
                 wall_ref, step_ref = time.monotonic(), k
-            elif k % self.map_steps == 0:
+            elif k % self.map_steps == 0 and not self.driver_only:
                 self.publish_maps(self.stamp(k))
             self.process_requests()
             self.sim.step()
@@ -293,8 +334,9 @@ class SimNode:
         transforms = []
         for robot in self.robots:
             start = self.episode.starts[robot.index] if self.odom_at_start else (0.0, 0.0, 0.0)
-            transforms.append(transform_stamped(self.global_frame, robot.odom_frame, stamp,
-                                                *start))
+            if not self.driver_only:   # a driver's odom is tied to a map by SLAM, not by us
+                transforms.append(transform_stamped(self.global_frame, robot.odom_frame, stamp,
+                                                    *start))
             transforms.append(transform_stamped(robot.base_frame, robot.laser_frame, stamp,
                                                 0.0, 0.0, 0.0))
         self.static_tf_pub.sendTransform(transforms)
