@@ -21,7 +21,7 @@ from coexplore import _core
 from coexplore.evaluation.bounds import BLOCK_SIZE, lower_bound, robot_region
 from coexplore.evaluation.reference import reference
 from coexplore.frontiers import distance_field
-from coexplore.sim.engine import resolve_world, start_poses, with_message_resolution
+from coexplore.sim.preparation import prepare_run
 from coexplore.sim.params import V1_BEHAVIOUR, SimParams
 
 PARAMS = {"max_time": 1200, "start_jitter": 0.3, "start_yaw_jitter": 0.5, "range_noise": 0.01,
@@ -34,8 +34,8 @@ def main() -> None:
           f"{'ratio':>6s} {'sight/cell':>10s} {'t_lb':>6s} {'lower':>6s} {'t_ref':>6s} "
           f"{'ref':>6s} {'lb wall':>8s}")
     for name in ("maze", "office", "open"):
-        world = with_message_resolution(resolve_world(name))
-        starts = start_poses(world, 3, 0, p)
+        run = prepare_run(name, 3, 0, p)
+        world, starts = run.world, run.starts
         t0 = time.process_time()
         robot = robot_region(world, p.robot_radius - 0.002)
         t1 = time.process_time()

@@ -26,7 +26,7 @@ from matplotlib.path import Path as MplPath
 
 from coexplore.sim.importers.cli import import_world
 from coexplore.sim.importers.houseexpo import parse_houseexpo
-from coexplore.sim.world import load_world
+from coexplore.sim.importers import load_world
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "test" / "data"

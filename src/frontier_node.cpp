@@ -375,7 +375,7 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
   // otherwise overflow the conversion to size_t (undefined behaviour).
   const double cells = static_cast<double>(map->data.size());
   options_.min_size = static_cast<std::size_t>(std::min(std::ceil(min_frontier_size_m_ / res - 1e-9), cells + 1.0));
-  // In cells, computed as the engine does (coexplore.sim.engine.footprint_arguments), so a
+  // In cells, computed as the engine does (coexplore.sim.preparation.footprint_arguments), so a
   // lockstep run is bit-identical.
   options_.footprint_radius = footprint_radius_m_ / res;
   options_.view_distance = view_distance_m_ / res;

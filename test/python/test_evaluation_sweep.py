@@ -35,7 +35,7 @@ def test_inline_and_file_strategies_and_world_paths(tmp_path):
         "name: mine\nweights: {size: 1, rank: 0.5, dist: 2}\nassignment: greedy\n")
     world_dir = tmp_path / "maps"
     world_dir.mkdir()
-    from coexplore.sim.world import worlds_dir
+    from coexplore.sim.importers import worlds_dir
     (world_dir / "copy.yaml").write_text(
         (worlds_dir() / "open.yaml").read_text().replace("image: open.png",
                                                          f"image: {worlds_dir() / 'open.png'}"))
@@ -166,7 +166,7 @@ def test_parse_sweep_from_a_mapping_uses_labels():
 
 def test_paper_protocol_sweep_file():
     from coexplore.evaluation.runner import engine_param_names
-    from coexplore.sim.world import worlds_dir
+    from coexplore.sim.importers import worlds_dir
     path = worlds_dir().parent / "bench" / "paper.yaml"
     sweep = load_sweep(path, known_params=engine_param_names())
     assert [w for w, _ in sweep.worlds] == ["maze", "office", "open"]

@@ -21,9 +21,10 @@ from coexplore import _core, safe_yaml
 from coexplore.cli import main as cli_main
 from coexplore.evaluation.sweep import SweepError, load_sweep
 from coexplore.frontiers import find_frontiers, frontiers_with_distances, wavefront_distances
-from coexplore.sim.engine import start_poses
+from coexplore.sim.preparation import start_poses
 from coexplore.sim.params import SimParams
-from coexplore.sim.world import MAX_WORLD_CELLS, World, WorldError, load_world
+from coexplore.sim.world import MAX_WORLD_CELLS, World, WorldError
+from coexplore.sim.importers import load_world
 
 GOOD_WORLD = "resolution: 0.1\norigin: [0.0, 0.0, 0.0]\nnegate: 0\n"
 

@@ -12,7 +12,8 @@ from scipy import ndimage
 
 from coexplore.sim.importers import detect_format
 from coexplore.sim.importers.raster import fill_polygons, polygon_edges, stroke_outline
-from coexplore.sim.world import WorldError, load_world
+from coexplore.sim.world import WorldError
+from coexplore.sim.importers import load_world
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 _spec = importlib.util.spec_from_file_location("make_houseexpo_fixtures",

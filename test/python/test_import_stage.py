@@ -10,7 +10,8 @@ import pytest
 from PIL import Image
 
 from coexplore.sim.importers.stage_worldfile import parse_worldfile
-from coexplore.sim.world import WorldError, load_world
+from coexplore.sim.world import WorldError
+from coexplore.sim.importers import load_world
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 

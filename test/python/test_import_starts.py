@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 from scipy import ndimage
 
-from coexplore.sim.world import World, WorldError, load_world
+from coexplore.sim.world import World, WorldError
+from coexplore.sim.importers import load_world
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 _spec = importlib.util.spec_from_file_location("make_houseexpo_fixtures",

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from coexplore.sim.world import load_world
+from coexplore.sim.importers import load_world
 from git_fixtures import bare_mirror
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -10,7 +10,7 @@ import yaml
 from coexplore.cli import main as coexplore_main
 from coexplore.evaluation.sweep import MAX_RUNS, SweepError, parse_sweep
 from coexplore.sim.params import MAX_LIDAR_BEAMS, SimParams, parse_param_overrides
-from coexplore.sim.world import load_world
+from coexplore.sim.importers import load_world
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 SWEEP = {"worlds": ["maze"], "strategies": ["coexplore"], "robots": [2], "seeds": 1}

@@ -185,7 +185,7 @@ def test_proximity_fraction_counts_live_robot_steps_near_a_teammate(fidelity):
 
 
 def test_start_jitter_keeps_solid_robots_apart():
-    from coexplore.sim.engine import start_poses
+    from coexplore.sim.preparation import start_poses
     world = make_world(room(60, 120))
     base = [(1.0 + 0.4 * i, 1.5, 0.0) for i in range(6)]   # 0.04 m gaps between the discs
     params = _params(start_jitter=0.3)

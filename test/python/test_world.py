@@ -8,7 +8,8 @@ import pytest
 from PIL import Image
 from scipy import ndimage
 
-from coexplore.sim.world import World, WorldError, load_world, shipped_worlds, worlds_dir
+from coexplore.sim.world import World, WorldError
+from coexplore.sim.importers import load_world, shipped_worlds, worlds_dir
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 REPO = Path(__file__).resolve().parents[2]

@@ -8,7 +8,7 @@ import pytest
 
 from coexplore.cli import main
 from coexplore.sim.importers.export import export_world
-from coexplore.sim.world import load_world
+from coexplore.sim.importers import load_world
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 

@@ -57,7 +57,7 @@ def _ints(text: Optional[str], what: str) -> Optional[List[int]]:
 
 
 def _world_ref(world: str) -> str:
-    from coexplore.sim.world import shipped_worlds
+    from coexplore.sim.importers import shipped_worlds
     return world if world in shipped_worlds() else str(Path(world).expanduser().resolve())
 
 

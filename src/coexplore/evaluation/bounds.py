@@ -81,8 +81,7 @@ import numpy as np
 from scipy import ndimage
 
 from coexplore import _core
-from coexplore.sim.engine import (COVERAGE_LEVELS, explorable_area, resolve_world, start_poses,
-                                  with_message_resolution)
+from coexplore.sim.preparation import COVERAGE_LEVELS, explorable_area, prepare_world
 from coexplore.sim.frame import GridFrame
 from coexplore.sim.params import SimParams
 
@@ -211,7 +210,7 @@ def lower_bound(world, starts: Sequence[Sequence[float]], params: Optional[SimPa
     and ``params`` (see the module docstring for what it bounds and every relaxation)."""
     begin = time.perf_counter()
     p = lower_bound_params(params or SimParams())
-    world = with_message_resolution(resolve_world(world))
+    world = prepare_world(world)
     res = world.resolution
     explorable, n_explorable = explorable_area(world, starts)
     radius = p.robot_radius - footprint_slack(p) - 1e-9

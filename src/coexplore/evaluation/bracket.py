@@ -1,7 +1,7 @@
 """The bracket [t_lb, t_ref] of a run configuration, as ``coexplore bound`` prints it (issue 14).
 
 A configuration is a world, a number of robots, a seed and parameter overrides; its start poses
-are chosen exactly as ``coexplore run`` chooses them (:func:`coexplore.sim.engine.start_poses`).
+are chosen exactly as ``coexplore run`` chooses them (:func:`coexplore.sim.preparation.prepare_run`).
 :func:`configuration_bounds` computes :func:`~coexplore.evaluation.bounds.lower_bound` and
 :func:`~coexplore.evaluation.reference.reference` and caches the result as JSON, keyed by a hash
 of everything it depends on: the world's grid, resolution and origin, the start poses, every parameter,
@@ -26,8 +26,7 @@ import numpy as np
 from coexplore.evaluation.bounds import (BOUND_VERSION, lower_bound, lower_bound_params,
                                          segment_clearance, shifted, speed_limit)
 from coexplore.evaluation.reference import reference
-from coexplore.sim.engine import (explorable_area, resolve_world, start_poses,
-                                  with_message_resolution)
+from coexplore.sim.preparation import explorable_area, prepare_run
 from coexplore.sim.params import SimParams
 
 __all__ = ["configuration_bounds", "cache_dir", "cache_key", "lower_bound_key"]
@@ -93,8 +92,8 @@ def _lower_bound(w, n_robots: int, seed: int, params: SimParams, starts, team: b
     base = starts
     shift = 0.0
     if params.start_jitter > 0 or params.start_yaw_jitter > 0:
-        nominal = start_poses(w, int(n_robots), int(seed),
-                              params.replace(start_jitter=0.0, start_yaw_jitter=0.0))
+        nominal = prepare_run(w, n_robots, seed,
+                              params.replace(start_jitter=0.0, start_yaw_jitter=0.0)).starts
         moves = [math.hypot(a[0] - b[0], a[1] - b[1]) for a, b in zip(nominal, starts)]
         same_area = np.array_equal(explorable_area(w, nominal)[0], explorable_area(w, starts)[0])
         clear = all(m == 0.0 or segment_clearance(w, a, b) >= params.robot_radius
@@ -132,8 +131,8 @@ def configuration_bounds(world, n_robots: int, seed: int,
     ``t_lb_single`` keeps the single-cell value). ``only_cached``: None unless the cache holds
     the reference (nothing is driven)."""
     params = SimParams.from_overrides(dict(overrides or {}))
-    w = with_message_resolution(resolve_world(world))
-    starts = start_poses(w, int(n_robots), int(seed), params)
+    run = prepare_run(world, n_robots, seed, params)
+    w, starts = run.world, run.starts
     key = cache_key(w, starts, params, seed, with_reference, team)
     path = cache_dir() / f"{key}.json"
     cached = _read(path) if use_cache and (cached_reference or not with_reference) else None

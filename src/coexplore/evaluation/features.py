@@ -154,7 +154,8 @@ _CACHE: Dict[tuple, MapFeatures] = {}
 
 def map_features(world_ref, robot_radius: float = DEFAULT_ROBOT_RADIUS) -> MapFeatures:
     """Features of a world (a shipped name, a world file or a ``World``); cached per file."""
-    from coexplore.sim.world import World, load_world
+    from coexplore.sim.world import World
+    from coexplore.sim.importers import load_world
     world = world_ref if isinstance(world_ref, World) else load_world(world_ref)
     key = (str(world.path), world.grid.shape, hash(world.grid.tobytes()), world.resolution,
            robot_radius)

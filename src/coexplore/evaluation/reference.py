@@ -39,8 +39,7 @@ from scipy import ndimage
 
 from coexplore import _core
 from coexplore.frontiers import distance_field
-from coexplore.sim.engine import (COVERAGE_LEVELS, explorable_area, resolve_world,
-                                  with_message_resolution)
+from coexplore.sim.preparation import COVERAGE_LEVELS, explorable_area, prepare_world
 from coexplore.sim.frame import GridFrame
 from coexplore.sim.mapping import TeamMap
 from coexplore.sim.navigation import GoalStatus
@@ -324,7 +323,7 @@ def reference(world, starts: Sequence[Sequence[float]], params: Optional[SimPara
     within ``max_time``."""
     begin = time.perf_counter()
     p = params or SimParams()
-    world = with_message_resolution(resolve_world(world))
+    world = prepare_world(world)
     explorable, n_explorable = explorable_area(world, starts)
     planner = _planner(world, p, starts, explorable)
     sim = Simulator(world, starts, p, noise_seed=seed)

@@ -63,7 +63,7 @@ class SweepOutcome:
 
 @functools.lru_cache(maxsize=32)
 def _load_world(world_ref: str):
-    from coexplore.sim.world import load_world
+    from coexplore.sim.importers import load_world
     return load_world(world_ref)
 
 
@@ -143,7 +143,7 @@ def _file_digest(path: Path) -> str:
 def _world_digest(world_ref: str) -> str:
     """The bytes of the world file and its image, or of every file an imported world was read
     from (includes, bitmaps; not the paths: an edited world is rerun)."""
-    from coexplore.sim.world import load_world
+    from coexplore.sim.importers import load_world
     world = load_world(world_ref)
     inputs = list(getattr(world, "inputs", None) or [])
     if not inputs:

@@ -249,7 +249,8 @@ def _looks_like_path(text: str) -> bool:
 
 def _worlds(value: Any, where: str, base: Path, robots: List[int],
             check: bool) -> List[Tuple[str, str]]:
-    from coexplore.sim.world import WorldError, load_world, shipped_worlds
+    from coexplore.sim.world import WorldError
+    from coexplore.sim.importers import load_world, shipped_worlds
 
     entries = _non_empty_list(value, "worlds", where)
     worlds: List[Tuple[str, str]] = []

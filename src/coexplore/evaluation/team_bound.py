@@ -54,7 +54,7 @@ from scipy import ndimage
 from coexplore import _core
 from coexplore.evaluation.bounds import (NOISE_SIGMAS, _penetration_footprint, lower_bound_params,
                                          speed_limit)
-from coexplore.sim.engine import resolve_world, with_message_resolution
+from coexplore.sim.preparation import prepare_world
 from coexplore.sim.params import SimParams
 
 __all__ = ["team_bound", "team_time", "chain_time", "combine", "MAX_WITNESSES", "COARSEN"]
@@ -178,7 +178,7 @@ def team_bound(world, starts: Sequence[Sequence[float]], params: Optional[SimPar
     :attr:`LowerBound.cell_times`). Returns ``t_lb_team`` (seconds), the witnesses (flat cells),
     their times and separations."""
     p = lower_bound_params(params or SimParams())
-    world = with_message_resolution(resolve_world(world))
+    world = prepare_world(world)
     res = world.resolution
     n = len(starts)
     times = np.where(np.isfinite(cell_times), cell_times, np.nan).reshape(-1)

@@ -68,8 +68,7 @@ from coexplore.ros.run_setup import episode_from_params
 from coexplore.ros.message_checks import pose_problem
 from coexplore.ros.senders import (SenderClock, accept_from, is_from, resolve_node_name,
                                   sender_of)
-from coexplore.sim.achievable import achievable_area
-from coexplore.sim.engine import EpisodeResult, explorable_area
+from coexplore.sim.engine import EpisodeResult
 
 __all__ = ["RecorderNode", "History", "main"]
 
@@ -252,9 +251,9 @@ class RecorderNode:
         # Checked now, not when the run is over: an unusable directory would lose the whole run.
         self.results_dir = prepare_results_dir(
             self.resolve_results_dir(str(rospy.get_param("~results_dir", ""))))
-        self.explorable, self.n_explorable = explorable_area(self.world, ep.starts)
-        _, self.n_achievable = achievable_area(self.world, ep.starts, self.explorable,
-                                               ep.params.robot_radius, ep.params.lidar_range_max)
+        # the run's explorable and achievable cells, prepared as the engine prepares them
+        self.explorable, self.n_explorable = ep.prepared.explorable, ep.prepared.n_explorable
+        self.n_achievable = ep.prepared.n_achievable
 
         self.lock = threading.Lock()
         self.names = [f"robot_{i}" for i in range(ep.n_robots)]

@@ -32,7 +32,7 @@ def world_extent(world: str) -> Optional[Extent]:
     """The map-frame box of a shipped world or world file (None for ``''``)."""
     if not world:
         return None
-    from coexplore.sim.world import load_world
+    from coexplore.sim.importers import load_world
 
     w = load_world(world)
     width, height = w.size_m

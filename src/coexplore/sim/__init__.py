@@ -1,6 +1,8 @@
 """The stage-like simulator and the in-process engine (no rospy).
 
-- :func:`load_world`, :class:`World`: ground-truth worlds (map_server YAML + image + starts).
+- :class:`World`: ground-truth worlds; :func:`load_world` (:mod:`coexplore.sim.importers`) reads
+  them from world files (map_server YAML + image + starts, HouseExpo, Stage);
+  :mod:`coexplore.sim.preparation` prepares one for a run (resolution, starts, explorable area).
 - :class:`Simulator`: robots, lidar ray casting, mapping with known poses, map merge and
   navigation, stepped at a fixed rate (what ``sim_node`` drives over ROS).
 - :class:`Episode`: one exploration run composed of the same core functions as the ROS graph;
@@ -8,12 +10,13 @@
 - :class:`SimParams`: every parameter with its default (``DEFAULT_PARAMS``).
 
 The simulator and engine (which need the compiled ``coexplore._core``) are imported on first
-use, so ``coexplore.sim.world`` works on its own.
+use, so ``coexplore.sim.world`` and ``coexplore.sim.importers`` work on their own.
 """
 from importlib import import_module
 
 from coexplore.sim.params import SimParams
-from coexplore.sim.world import World, WorldError, load_world, shipped_worlds
+from coexplore.sim.world import World, WorldError
+from coexplore.sim.importers import load_world, shipped_worlds
 
 #: Every engine parameter with its default.
 DEFAULT_PARAMS = SimParams.defaults()

@@ -28,81 +28,24 @@ identical summary (except ``wall_time`` and the cycle times) and series.
 from __future__ import annotations
 
 import csv
-import dataclasses
 import math
 import os
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
 from coexplore import _core
 from coexplore.frontiers import FrontierCycle, min_size_cells
-from coexplore.sim.achievable import achievable_area
-from coexplore.sim.frame import GridFrame
 from coexplore.sim.allocator import TeamAllocator
-from coexplore.sim.mapping import known_count
 from coexplore.sim.params import SimParams
+from coexplore.sim.preparation import (COVERAGE_LEVELS, PreparedRun, footprint_arguments,
+                                       prepare_run, prepare_world)
 from coexplore.sim.simulator import Simulator
 
-__all__ = ["Episode", "EpisodeResult", "COVERAGE_LEVELS", "resolve_strategy", "resolve_world",
-           "start_poses", "with_message_resolution", "explorable_area", "coverage_of"]
-
-#: Coverage levels whose first reaching time is reported as t_90, t_95, t_99.
-COVERAGE_LEVELS = (0.90, 0.95, 0.99)
-#: Extra clearance (m) a jittered start keeps from walls beyond the robot radius.
-JITTER_CLEARANCE = 0.02
-JITTER_TRIES = 100
-
-
-def resolve_world(world):
-    """A World, or a shipped world's name / a world file path -> World."""
-    from coexplore.sim.world import World, load_world
-    if isinstance(world, World):
-        return world
-    if isinstance(world, (str, os.PathLike)):
-        return load_world(world)
-    raise ValueError(f"world must be a World, a shipped world name or a world file path, "
-                     f"got {type(world).__name__}")
-
-
-def with_message_resolution(world):
-    """``world`` with its resolution rounded to float32, the precision ``nav_msgs/MapMetaData``
-    carries. frontier_node computes goals, distances and robot cells with the resolution of the
-    ROS map it gets; computing with that same number in-process makes a lockstep ROS run
-    bit-identical to ``coexplore run`` (0.05 becomes 0.05000000074505806)."""
-    resolution = float(np.float32(world.resolution))
-    if resolution == world.resolution:
-        return world
-    return dataclasses.replace(world, resolution=resolution)
-
-
-def explorable_area(world, starts) -> Tuple[np.ndarray, int]:
-    """The explorable cells of a run (docs/evaluation.md: The run summary): ground-truth free
-    cells 4-connected (the connectivity of a ray, see ``World.explorable_mask``) to the cells of
-    the start poses ``starts`` ((x, y, ...) in the map frame), as a boolean mask, and
-    their number (at least 1)."""
-    mask = world.explorable_mask([world.cell_of(s[0], s[1]) for s in starts])
-    return mask, max(1, int(np.count_nonzero(mask)))
-
-
-def coverage_of(grid: np.ndarray, explorable: np.ndarray, n_explorable: int) -> float:
-    """Coverage of a team map ``grid`` (docs/evaluation.md: The run summary): its known cells among the explorable ones
-    (:func:`explorable_area`), as a fraction; what the engine records, for other drivers."""
-    return known_count(grid, explorable) / n_explorable
-
-
-def footprint_arguments(params: SimParams, resolution: float, inflation=None) -> Dict[str, Any]:
-    """``frontiers_with_distances`` keyword arguments for ``params`` (what frontier_node's
-    ``~footprint_radius`` / ``~view_distance`` are set to): the robot's radius and the view
-    distance in cells, or v1's footprint-free frontiers when ``footprint_reachability`` is off.
-    ``inflation``: the navigation's layer (inscribed radius = the robot's), reused as is."""
-    if not params.footprint_reachability:
-        return {"footprint_radius": 0.0}
-    return {"footprint_radius": params.robot_radius / resolution,
-            "view_distance": params.view_distance / resolution, "inflation": inflation}
+__all__ = ["Episode", "EpisodeResult", "resolve_strategy"]
 
 
 def resolve_strategy(strategy):
@@ -162,63 +105,6 @@ def _copy(value):
     return value
 
 
-def start_poses(world, n_robots: int, seed: int, params: SimParams,
-                starts: Optional[Sequence[Sequence[float]]] = None) -> List[tuple]:
-    """The map-frame start poses of a run: ``starts`` if given, else the world's (or, for a world
-    without ``starts``, seeded ones, see ``World.starts_for``), then moved by the seeded start
-    jitter (``start_jitter`` m, ``start_yaw_jitter`` rad; a moved start keeps clear of walls and is
-    reachable from the original by a straight collision-free move, so it stays in the same free
-    space; under ``fidelity=stage`` it also keeps clear of the other robots' discs). The same
-    arguments always give the same poses (a ROS driver can call this too)."""
-    # The allocation uses numpy.random.default_rng(seed) itself, as allocator_node's ~seed does.
-    start_seed, jitter_seed = np.random.SeedSequence(int(seed)).spawn(2)
-    if starts is not None:
-        if len(starts) != n_robots:
-            raise ValueError(f"starts: {len(starts)} poses given for {n_robots} robots")
-        base = [tuple(float(v) for v in s) + ((0.0,) if len(s) == 2 else ()) for s in starts]
-    else:
-        generated = world.starts_for(n_robots, np.random.default_rng(start_seed),
-                                     robot_radius=params.robot_radius)
-        base = [tuple(map(float, s)) for s in generated]
-    if params.start_jitter <= 0 and params.start_yaw_jitter <= 0:
-        return base
-    rng = np.random.default_rng(jitter_seed)
-    frame = GridFrame(world.resolution, world.origin)
-    checker = _core.FootprintChecker(np.ascontiguousarray(world.grid, dtype=np.int8), world.resolution)
-    clearance = params.robot_radius + JITTER_CLEARANCE
-
-    def reachable(x0, y0, x1, y1) -> bool:
-        steps = max(1, int(math.ceil(math.hypot(x1 - x0, y1 - y0) / 0.02)))
-        for k in range(1, steps + 1):
-            gx, gy = frame.to_grid(x0 + (x1 - x0) * k / steps, y0 + (y1 - y0) * k / steps)
-            if checker.collides(gx, gy, clearance):
-                return False
-        return True
-
-    # Solid robots (fidelity stage): a moved start keeps clear of the starts chosen before it and
-    # of the unmoved ones after it, so falling back to an unmoved start stays clear too.
-    apart = 2 * params.robot_radius + JITTER_CLEARANCE if params.fidelity == "stage" else None
-
-    def clear_of_others(k: int, cx: float, cy: float) -> bool:
-        others = out[:k] + base[k + 1:]
-        return apart is None or all(math.hypot(cx - o[0], cy - o[1]) >= apart for o in others)
-
-    out = []
-    for k, (x, y, yaw) in enumerate(base):
-        chosen = (x, y, yaw)
-        for _ in range(JITTER_TRIES):
-            r = params.start_jitter * math.sqrt(rng.uniform())
-            a = rng.uniform(-math.pi, math.pi)
-            dyaw = rng.uniform(-params.start_yaw_jitter, params.start_yaw_jitter) \
-                if params.start_yaw_jitter > 0 else 0.0
-            cx, cy = x + r * math.cos(a), y + r * math.sin(a)
-            if reachable(x, y, cx, cy) and clear_of_others(k, cx, cy):
-                chosen = (cx, cy, math.atan2(math.sin(yaw + dyaw), math.cos(yaw + dyaw)))
-                break
-        out.append(chosen)
-    return out
-
-
 class Episode:
     """One exploration run. See the module docstring for the schedule.
 
@@ -238,7 +124,7 @@ class Episode:
 
     def __init__(self, world, strategy="coexplore", n_robots: int = 3, seed: int = 0, *,
                  starts: Optional[Sequence[Sequence[float]]] = None, **params: Any) -> None:
-        self.world = with_message_resolution(resolve_world(world))
+        prepared_world = prepare_world(world)   # a bad world is reported first
         self.strategy = resolve_strategy(strategy)
         if isinstance(n_robots, bool) or not isinstance(n_robots, (int, np.integer)) or n_robots < 1:
             raise ValueError(f"n_robots must be a positive integer, got {n_robots!r}")
@@ -247,8 +133,20 @@ class Episode:
         self.n_robots = int(n_robots)
         self.seed = int(seed)
         self.params = SimParams.from_overrides(params)
-        self.starts = start_poses(self.world, self.n_robots, self.seed, self.params, starts)
+        #: the world, start poses and explorable area of this run (coexplore.sim.preparation)
+        self.prepared: PreparedRun = prepare_run(prepared_world, self.n_robots, self.seed,
+                                                 self.params, starts)
         self._cycle: Optional[FrontierCycle] = None
+
+    @property
+    def world(self):
+        """The run's World (at the message resolution)."""
+        return self.prepared.world
+
+    @property
+    def starts(self) -> List[tuple]:
+        """The run's map-frame start poses (after the start jitter)."""
+        return self.prepared.starts
 
     # -- the run -----------------------------------------------------------------------------------
     def run(self) -> EpisodeResult:
@@ -260,9 +158,8 @@ class Episode:
         res = world.resolution
         sim = Simulator(world, self.starts, p, noise_seed=self.seed)
         allocator = TeamAllocator(self.strategy, self.n_robots, self.seed, p)
-        explorable, n_explorable = explorable_area(world, self.starts)
-        _, n_achievable = achievable_area(world, self.starts, explorable, p.robot_radius,
-                                          p.lidar_range_max)
+        explorable, n_explorable = self.prepared.explorable, self.prepared.n_explorable
+        n_achievable = self.prepared.n_achievable
         min_size = min_size_cells(p.min_frontier_size, res)
         tick_steps = p.steps(p.planning_period, "planning_period")
         sample_steps = p.steps(p.sample_period, "sample_period")

@@ -4,8 +4,11 @@ A world file is a map_server map YAML (``image`` PGM/PNG/..., ``resolution``, ``
 ``negate``, ``occupied_thresh``, ``free_thresh``, optional ``mode``) plus an optional
 ``starts: [[x, y, yaw], ...]`` list in metres/radians in the map frame. Any map_server map is
 therefore a world; the shipped ones are ``maze``, ``office`` and ``open`` in ``worlds/``.
-:func:`load_world` also reads HouseExpo JSON plans and Stage ``.world`` files; each format has
-its module in :mod:`coexplore.sim.importers`.
+
+:class:`World` is a plain type: it knows nothing of files. Reading a world file of any format
+(map_server YAML, HouseExpo JSON, Stage ``.world``) and finding the shipped worlds is
+:mod:`coexplore.sim.importers` (``load_world``), which builds Worlds; preparing one for a run
+(message resolution, start poses, explorable area) is :mod:`coexplore.sim.preparation`.
 
 Grid conventions follow ``nav_msgs/OccupancyGrid`` and map_server exactly: the image's top row is
 the grid's last row (row 0 is at the origin's y), values are ``-1`` unknown, ``0`` free and
@@ -16,7 +19,6 @@ the simulator and for coverage, unknown cells of the world count as solid (docs/
 from __future__ import annotations
 
 import math
-import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Dict, Iterable, List, Optional, Tuple, Union
@@ -24,8 +26,7 @@ from typing import Any, Dict, Iterable, List, Optional, Tuple, Union
 import numpy as np
 from scipy import ndimage
 
-__all__ = ["World", "WorldError", "load_world", "load_map_server", "shipped_worlds", "worlds_dir",
-           "OCCUPIED_THRESHOLD", "START_SPACING", "START_CLEARANCE"]
+__all__ = ["World", "WorldError", "OCCUPIED_THRESHOLD", "START_SPACING", "START_CLEARANCE"]
 
 UNKNOWN, FREE, OCCUPIED = -1, 0, 100
 OCCUPIED_THRESHOLD = 65          # grid value from which a cell is occupied (docs/frontiers.md)
@@ -46,32 +47,6 @@ Cell = Tuple[int, int]
 
 class WorldError(ValueError):
     """A world file (or a request on a world) is invalid; the message names the file and field."""
-
-
-def worlds_dir() -> Path:
-    """The directory holding the shipped worlds.
-
-    ``$COEXPLORE_WORLDS_DIR`` if set, else the package's ``worlds/`` (the repository root is the
-    catkin package, three levels above this file), else ``share/coexplore/worlds`` of an
-    installed package found through rospkg (optional; rospkg is not rospy).
-    """
-    env = os.environ.get("COEXPLORE_WORLDS_DIR")
-    if env:
-        return Path(env)
-    local = Path(__file__).resolve().parents[3] / "worlds"
-    if local.is_dir():
-        return local
-    try:  # pragma: no cover - only in an install space
-        import rospkg
-        return Path(rospkg.RosPack().get_path("coexplore")) / "worlds"
-    except Exception:  # noqa: BLE001 - any failure means "not installed"
-        return local
-
-
-def shipped_worlds() -> List[str]:
-    """Names of the shipped worlds (YAML files in :func:`worlds_dir`)."""
-    directory = worlds_dir()
-    return sorted(p.stem for p in directory.glob("*.yaml")) if directory.is_dir() else []
 
 
 @dataclass
@@ -292,42 +267,3 @@ class World:
                         return [(x, y, yaw) for x, y in poses]
         raise WorldError(f"{self.path}: could not find room for {n_robots} robots "
                          f"{spacing:g} m apart (add 'starts' to the world file)")
-
-
-# ---------------------------------------------------------------------------------------------
-# loading
-
-def _resolve(name_or_path: Union[str, os.PathLike]) -> Path:
-    text = os.fspath(name_or_path)
-    candidate = Path(text).expanduser()
-    if candidate.is_file():
-        return candidate
-    shipped = worlds_dir() / f"{text}.yaml"
-    if os.sep not in text and not text.endswith((".yaml", ".yml")) and shipped.is_file():
-        return shipped
-    names = ", ".join(shipped_worlds()) or "none found"
-    raise WorldError(f"unknown world {text!r}: not a shipped world ({names}) "
-                     "and no such world file")
-
-
-def load_world(name_or_path: Union[str, os.PathLike], *, resolution: Optional[float] = None,
-               wall_thickness: Optional[float] = None) -> World:
-    """Load a shipped world by name (``maze``, ``office``, ``open``) or a world file of any
-    supported format: map_server YAML, HouseExpo JSON, Stage ``.world`` (docs/worlds.md;
-    the format is told by the extension, else by the content, see
-    :func:`coexplore.sim.importers.detect_format`).
-
-    ``resolution`` (m per cell, default 0.05) and ``wall_thickness`` (m, default one cell) apply
-    to the formats that are rasterised on import (HouseExpo, Stage); a map_server map keeps its
-    own resolution and passing them for one is an error. Raises :class:`WorldError` (a
-    ``ValueError``) naming the file and field of anything malformed.
-    """
-    path = _resolve(name_or_path)
-    from coexplore.sim.importers import load_source
-    return load_source(path, resolution=resolution, wall_thickness=wall_thickness)
-
-
-def load_map_server(path: Union[str, os.PathLike]) -> World:
-    """Load a map_server map YAML (:func:`coexplore.sim.importers.map_server.load_map_server`)."""
-    from coexplore.sim.importers.map_server import load_map_server as load
-    return load(path)

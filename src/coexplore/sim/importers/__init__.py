@@ -1,6 +1,8 @@
-"""World importers: every world file format ``load_world`` reads (docs/worlds.md).
+"""World files -> Worlds: the shipped worlds, names and paths, every format ``load_world`` reads
+(docs/worlds.md).
 
-One module per format:
+:func:`load_world` takes a shipped world's name (``maze``, ``office``, ``open``, found by
+:func:`worlds_dir`) or a world file of any supported format. One module per format:
 
 - ``map_server`` YAML (``.yaml`` / ``.yml``): the native format,
   :mod:`coexplore.sim.importers.map_server`;
@@ -15,11 +17,12 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import Optional, Union
+from typing import List, Optional, Union
 
 from coexplore.sim.world import World, WorldError
 
-__all__ = ["FORMATS", "detect_format", "load_source"]
+__all__ = ["FORMATS", "detect_format", "load_source", "load_world", "resolve_world_file",
+           "shipped_worlds", "worlds_dir"]
 
 #: format name -> file extensions
 FORMATS = {"map_server": (".yaml", ".yml"), "houseexpo": (".json",), "stage": (".world",)}
@@ -70,3 +73,62 @@ def load_source(path: Union[str, os.PathLike], resolution: Optional[float] = Non
         return load_houseexpo(path, resolution=resolution, wall_thickness=wall_thickness)
     from coexplore.sim.importers.stage import load_stage
     return load_stage(path, resolution=resolution, wall_thickness=wall_thickness)
+
+
+# ---------------------------------------------------------------------------------------------
+# names and paths
+
+def worlds_dir() -> Path:
+    """The directory holding the shipped worlds.
+
+    ``$COEXPLORE_WORLDS_DIR`` if set, else the package's ``worlds/`` (the repository root is the
+    catkin package, four levels above this file), else ``share/coexplore/worlds`` of an
+    installed package found through rospkg (optional; rospkg is not rospy).
+    """
+    env = os.environ.get("COEXPLORE_WORLDS_DIR")
+    if env:
+        return Path(env)
+    local = Path(__file__).resolve().parents[4] / "worlds"
+    if local.is_dir():
+        return local
+    try:  # pragma: no cover - only in an install space
+        import rospkg
+        return Path(rospkg.RosPack().get_path("coexplore")) / "worlds"
+    except Exception:  # noqa: BLE001 - any failure means "not installed"
+        return local
+
+
+def shipped_worlds() -> List[str]:
+    """Names of the shipped worlds (YAML files in :func:`worlds_dir`)."""
+    directory = worlds_dir()
+    return sorted(p.stem for p in directory.glob("*.yaml")) if directory.is_dir() else []
+
+
+def resolve_world_file(name_or_path: Union[str, os.PathLike]) -> Path:
+    """The world file a name or path stands for: an existing file, else a shipped world's YAML;
+    :class:`WorldError` naming the shipped worlds otherwise."""
+    text = os.fspath(name_or_path)
+    candidate = Path(text).expanduser()
+    if candidate.is_file():
+        return candidate
+    shipped = worlds_dir() / f"{text}.yaml"
+    if os.sep not in text and not text.endswith((".yaml", ".yml")) and shipped.is_file():
+        return shipped
+    names = ", ".join(shipped_worlds()) or "none found"
+    raise WorldError(f"unknown world {text!r}: not a shipped world ({names}) "
+                     "and no such world file")
+
+
+def load_world(name_or_path: Union[str, os.PathLike], *, resolution: Optional[float] = None,
+               wall_thickness: Optional[float] = None) -> World:
+    """Load a shipped world by name (``maze``, ``office``, ``open``) or a world file of any
+    supported format: map_server YAML, HouseExpo JSON, Stage ``.world`` (docs/worlds.md;
+    the format is told by the extension, else by the content, see :func:`detect_format`).
+
+    ``resolution`` (m per cell, default 0.05) and ``wall_thickness`` (m, default one cell) apply
+    to the formats that are rasterised on import (HouseExpo, Stage); a map_server map keeps its
+    own resolution and passing them for one is an error. Raises :class:`WorldError` (a
+    ``ValueError``) naming the file and field of anything malformed.
+    """
+    return load_source(resolve_world_file(name_or_path), resolution=resolution,
+                       wall_thickness=wall_thickness)

@@ -53,9 +53,9 @@ def import_world(source: Path, out: Path, *, resolution: Optional[float] = None,
                  n_starts: int = DEFAULT_STARTS, robot_radius: Optional[float] = None,
                  name: Optional[str] = None) -> dict:
     """Import one source into ``out``; returns the report line (a dict)."""
-    from coexplore.sim.importers import detect_format
+    from coexplore.sim.importers import detect_format, load_world
     from coexplore.sim.importers.export import export_world
-    from coexplore.sim.world import WorldError, load_world
+    from coexplore.sim.world import WorldError
     if robot_radius is None:
         from coexplore.sim.params import SimParams
         robot_radius = SimParams().robot_radius
