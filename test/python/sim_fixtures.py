@@ -80,3 +80,16 @@ def analytic_room_ranges(x: float, y: float, angles: np.ndarray, x_min: float, x
         tx = np.where(dx > 1e-12, (x_max - x) / dx, np.where(dx < -1e-12, (x_min - x) / dx, np.inf))
         ty = np.where(dy > 1e-12, (y_max - y) / dy, np.where(dy < -1e-12, (y_min - y) / dy, np.inf))
     return np.minimum(np.minimum(tx, ty), range_max)
+
+
+def door_room(gap_cells: int) -> np.ndarray:
+    """A 40x100 grid: a free room (cols 1..29), a wall at col 30 with a ``gap_cells`` door, free
+    cells behind it (cols 31..79, farther than 2 m from the room) and unknown beyond: the only
+    frontier is behind the door. A robot at (0.5 m, 1.0 m) stands in the room."""
+    grid = np.full((40, 100), -1, dtype=np.int8)
+    grid[1:-1, 1:80] = 0
+    grid[0, :80] = grid[-1, :80] = 100
+    grid[:, 0] = 100
+    grid[:, 30] = 100
+    grid[20:20 + gap_cells, 30] = 0
+    return grid

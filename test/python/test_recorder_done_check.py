@@ -9,6 +9,7 @@ import pytest
 pytest.importorskip("rospy")
 from coexplore.ros.map_merge_node import MapMerger  # noqa: E402
 from coexplore.ros.recorder_node import History, RecorderNode  # noqa: E402
+from sim_fixtures import door_room as _room  # noqa: E402
 
 RES = 0.05
 SEC = 1_000_000_000
@@ -21,19 +22,6 @@ class _World:
     @staticmethod
     def cell_of(x, y):
         return int(y // RES), int(x // RES)
-
-
-def _room(gap_cells: int) -> np.ndarray:
-    """A 40x100 grid: a free room (cols 1..29), a wall at col 30 with a ``gap_cells`` door, free
-    cells behind it (cols 31..79, farther than the 2 m view distance from the room) and unknown
-    beyond: the only frontier is behind the door."""
-    grid = np.full((40, 100), -1, dtype=np.int8)
-    grid[1:-1, 1:80] = 0
-    grid[0, :80] = grid[-1, :80] = 100
-    grid[:, 0] = 100
-    grid[:, 30] = 100
-    grid[20:20 + gap_cells, 30] = 0
-    return grid
 
 
 def _recorder(grids, stamps, footprint_radius=0.18) -> RecorderNode:

@@ -57,7 +57,8 @@ from nav_msgs.msg import Odometry
 from std_msgs.msg import Bool, String
 
 from coexplore.allocation import SHARED_RULES
-from coexplore.frontiers import frontiers_with_distances, min_size_cells
+from coexplore.evaluation.done_check import DoneCheckRules, check_done
+from coexplore.frontiers import min_size_cells
 from coexplore.msg import Assignment, FrontierArray, SimStats
 from coexplore.ros.allocator_node import strategy_from_params
 from coexplore.ros.conversions import (assignment_goals, grid_geometry, grid_of,
@@ -530,43 +531,29 @@ class RecorderNode:
                 if n in m.newest and m.newest[n] < stamp and not m.gone(n, wall)]
 
     def done_contradicted(self, stamp: int) -> Optional[str]:
-        """Completion is decided from the data, not from the message alone (issue 11): the
-        allocator may stop when no frontier is reachable, or when it has blacklisted every
-        reachable one (its state: the tick's FrontierArray then shows reachable frontiers). If
-        that FrontierArray shows none while the team map the recorder merged from the robots'
-        own maps has reachable frontiers, the frontier data the allocator decided on was not
-        the team's map (a foreign /map, say), and the claim is refused. An allocator that gave up
-        (its status: ``gave_up: <reason>``, e.g. no coverage gain for ``gain_timeout``) stops
-        with frontiers open by design."""
-        if self.reachable_by_stamp.get(stamp, 0) > 0 or self.last_grid is None \
-                or self.status.startswith("gave_up"):
-            return None
-        res = self.world.resolution
-        cells = [self.world.cell_of(t.pose[0], t.pose[1]) for t in self.tracks]
-        try:
-            # Lockstep: each robot's newest map at or before the tick is the /map the tick's
-            # frontiers came from (not the merger's last merge, which may lack a robot whose map
-            # came late). Free-running: frontier_node may have used a newer /map than the tick's
-            # stamp, so only each robot's newest map can contradict the claim.
+        """Why the allocator's claim that exploration is done at the tick ``stamp`` does not hold
+        (None: it holds), decided by :func:`coexplore.evaluation.done_check.check_done` on the
+        tick's FrontierArray, the robots' merged map, their poses and frontier_node's rules.
+        Which merge: in lockstep each robot's newest map at or before the tick is the /map the
+        tick's frontiers came from (not the merger's last merge, which may lack a robot whose map
+        came late); free-running, frontier_node may have used a newer /map than the tick's stamp,
+        so only each robot's newest map can contradict the claim."""
+        grid = None
+        if self.last_grid is not None:
             try:
                 grid = self.merger.merged(stamp if self.lockstep else None)
             except ValueError:   # no robot map at or before the tick left (pruned): the last
                 grid = self.last_grid
-            _, distances = frontiers_with_distances(
-                grid, np.array(cells, dtype=np.int64).reshape(-1, 2),
-                min_size=min_size_cells(self.params.min_frontier_size, res),
-                downsample=self.params.distance_downsample,
-                footprint_radius=self.footprint_radius / res,
-                view_distance=self.view_distance / res)
-        except ValueError as exc:   # e.g. a robot pose outside the grid: cannot tell
-            rospy.logwarn_throttle_identical(30.0, f"recorder_node: cannot check completion: {exc}")
-            return None
-        reachable = int(np.count_nonzero(np.isfinite(distances).any(axis=0))) \
-            if distances.size else 0
-        if reachable == 0:
-            return None
-        return (f"{reachable} frontier(s) reachable in the robots' merged map, none in the "
-                "coexplore/frontiers the allocator decided on")
+        rules = DoneCheckRules(min_frontier_size=self.params.min_frontier_size,
+                               distance_downsample=self.params.distance_downsample,
+                               footprint_radius=self.footprint_radius,
+                               view_distance=self.view_distance)
+        verdict = check_done(self.reachable_by_stamp.get(stamp, 0), self.status, grid,
+                             [t.pose for t in self.tracks], self.world, rules)
+        if not verdict.checked:
+            rospy.logwarn_throttle_identical(
+                30.0, f"recorder_node: cannot check completion: {verdict.reason}")
+        return None if verdict.confirmed else verdict.reason
 
     def spin(self) -> None:
         """Waits (wall clock) for the end of the run, then records it."""
