@@ -7,6 +7,7 @@
     coexplore strategies
     coexplore bench SWEEP.yaml ...      (coexplore.evaluation.cli.bench_main)
     coexplore report ...                (coexplore.evaluation.cli.report_main)
+    coexplore split ...                 (coexplore.evaluation.tune_cli.split_main)
     coexplore worlds import SRC... --out DIR   (coexplore.sim.importers.cli.worlds_main)
 
 ``run`` prints the episode summary as one JSON object on stdout (logs go to stderr) and, with
@@ -166,6 +167,13 @@ def _evaluation(name: str):
     return run
 
 
+def _tuning(name: str):
+    def run(argv: Sequence[str]) -> int:
+        from coexplore.evaluation import tune_cli
+        return int(getattr(tune_cli, f"{name}_main")(list(argv)) or 0)
+    return run
+
+
 def _worlds(argv: Sequence[str]) -> int:
     from coexplore.sim.importers.cli import worlds_main
     return worlds_main(list(argv))
@@ -178,6 +186,7 @@ COMMANDS = {
     "report": _evaluation("report"),
     "bound": _evaluation("bound"),
     "rank": _evaluation("rank"),
+    "split": _tuning("split"),
     "worlds": _worlds,
 }
 
@@ -189,6 +198,7 @@ commands:
   bench       run a sweep of episodes (coexplore bench SWEEP.yaml)
   report      tables and plots from sweep results
   rank        strategies ranked over many worlds (bootstrap CIs, win rates, map features)
+  split       train / validation / test split of a world suite by building (manifest YAML)
   bound       lower bound t_lb and full-knowledge reference t_ref of a configuration (JSON)
   worlds      import world sources (HouseExpo .json, Stage .world) as map_server YAML + PNG
 
