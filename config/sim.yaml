@@ -14,6 +14,12 @@ base_watchdog_timeout: 0.2 # s (sim): a robot_i/cmd_vel command overrides naviga
 feedback_period: 0.5       # s (sim): robot_i/move_base feedback (the robot's pose) period
 global_frame: map          # frame of the maps, ground truth and goals
 odom_at_start: false       # false: robot_i/odom coincides with map (exact lockstep); true: it starts at the robot's start pose
+slam_like: false           # true: the real stack's timing and faults (maps only after motion, teammates mapped, late move_base; not with lockstep)
+slam_min_travel: 0.5       # m (slam_like): a robot's map goes out only after it moved this far since its last one (slam_toolbox minimum_travel_distance)
+slam_min_heading: 0.5      # rad (slam_like): ... or turned this much (minimum_travel_heading)
+move_base_start_delay: 0.0 # s (sim, slam_like): the move_base action servers start this late
+stuck_robots: []           # (slam_like) robots whose move_base is stuck in recovery: goals accepted, never driven, ABORTED after stuck_abort_after
+stuck_abort_after: 5.0     # s (sim, slam_like): how long a stuck robot's goal stays ACTIVE
 # Engine parameters (any name of `coexplore run --list-params` may be set here; defaults shown):
 fidelity: stage            # stage: robots are bodies (block, seen by lidar, maps clear); ideal: v1's ghosts
 time_step: 0.1             # s per simulation step (/clock advances by this)

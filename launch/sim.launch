@@ -35,6 +35,10 @@
   <arg name="respawn_allocator" default="true"
        doc="true: roslaunch restarts allocator_node when it dies; the new one starts afresh (no goals, empty blacklist) and sends each active robot its assigned goal"/>
   <arg name="respawn_delay" default="1.0" doc="wall s roslaunch waits before restarting a dead node"/>
+  <arg name="slam_like" default="false"
+       doc="true: sim_node behaves as the real stack (maps only after motion, teammates mapped, late move_base; docs/ros_api.md, SLAM-like mode); needs lockstep:=false"/>
+  <arg name="move_base_start_delay" default="0.0" doc="sim s (slam_like): the move_base servers start this late"/>
+  <arg name="stuck_robots" default="[]" doc="(slam_like) robots whose move_base is stuck in recovery, e.g. [robot_1]"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -47,6 +51,9 @@
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
     <param name="fidelity" value="$(arg fidelity)"/>
+    <param name="slam_like" value="$(arg slam_like)"/>
+    <param name="move_base_start_delay" value="$(arg move_base_start_delay)"/>
+    <rosparam param="stuck_robots" subst_value="true">$(arg stuck_robots)</rosparam>
   </node>
 
   <node pkg="coexplore" type="map_merge_node" name="map_merge_node" output="screen"
@@ -63,8 +70,9 @@
         respawn="$(arg respawn_frontier)" respawn_delay="$(arg respawn_delay)">
     <rosparam command="load" file="$(find coexplore)/config/frontier.yaml"/>
     <param name="robots" value="$(arg robots)"/>
-    <!-- sim_node's maps hold no robots (its robot filter), as the engine's: nothing to clear -->
-    <param name="robot_clear_radius" value="0.0"/>
+    <!-- sim_node's maps hold no robots (its robot filter), as the engine's: nothing to clear;
+         SLAM-like, they do (config/frontier.yaml's radius) -->
+    <param unless="$(arg slam_like)" name="robot_clear_radius" value="0.0"/>
   </node>
 
   <node pkg="coexplore" type="allocator_node" name="allocator_node" output="screen"

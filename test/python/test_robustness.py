@@ -175,6 +175,7 @@ def allocator_params(monkeypatch):
     ({"drop_after": -2}, r"~drop_after must be an integer >= 0, got -2"),
     ({"progress_across_goals": "maybe"}, "~progress_across_goals must be true or false"),
     ({"gain_timeout": float("nan")}, "~gain_timeout must be a finite number, got nan"),
+    ({"failures_per_robot": "maybe"}, "~failures_per_robot must be true or false"),
     ({"map_topic": "a map"}, "~map_topic must be a topic name"),
 ])
 def test_allocator_node_rejects_bad_parameters(allocator_params, values, message):
@@ -238,3 +239,38 @@ def test_robot_maps_with_invalid_geometry_are_rejected(field, value, message):
         msg.info.origin.orientation.w = value
     with pytest.raises(ValueError, match=message):
         grid_of(msg)
+
+
+@pytest.mark.parametrize("values, message", [
+    ({"slam_like": "yes"}, "~slam_like must be true or false"),
+    ({"slam_like": True, "stuck_robots": [1]}, r"~stuck_robots must be a list of robot names"),
+    ({"slam_like": True, "slam_min_travel": -0.5}, r"~slam_min_travel must be >= 0.0"),
+    ({"slam_like": True, "move_base_start_delay": float("nan")},
+     "~move_base_start_delay must be a finite number"),
+    ({"slam_like": True, "stuck_abort_after": "soon"}, "~stuck_abort_after must be"),
+])
+def test_sim_node_slam_like_rejects_bad_parameters(monkeypatch, values, message):
+    pytest.importorskip("rospy")
+    import rospy
+    from coexplore.ros.slam_like import read_slam_like_params
+    monkeypatch.setattr(rospy, "get_param",
+                        lambda name, default=None: values.get(name.lstrip("~"), default))
+    monkeypatch.setattr(rospy, "set_param", lambda name, value: values.update({name[1:]: value}))
+    with pytest.raises(ValueError, match=message):
+        read_slam_like_params()
+
+
+def test_sim_node_slam_like_maps_teammates(monkeypatch):
+    pytest.importorskip("rospy")
+    import rospy
+    from coexplore.ros.slam_like import read_slam_like_params
+    values = {"filter_teammates": True}
+    monkeypatch.setattr(rospy, "get_param",
+                        lambda name, default=None: values.get(name.lstrip("~"), default))
+    monkeypatch.setattr(rospy, "set_param", lambda name, value: values.update({name[1:]: value}))
+    assert read_slam_like_params() is None and values["filter_teammates"] is True   # off
+    values["slam_like"] = True
+    values["stuck_robots"] = "robot_1, robot_2"
+    params = read_slam_like_params()
+    assert params.stuck_robots == ("robot_1", "robot_2")
+    assert values["filter_teammates"] is False

@@ -52,6 +52,7 @@ from coexplore.ros.node import guarded, read_bool, read_int, read_number, run_no
 from coexplore.ros.run_setup import episode_from_params
 from coexplore.ros.message_checks import pose_problem
 from coexplore.ros.senders import accept_from, resolve_node_name
+from coexplore.ros.slam_like import MapGate, StuckRecovery, read_slam_like_params
 from coexplore.sim import GoalStatus, Simulator
 
 __all__ = ["SimNode", "main"]
@@ -151,8 +152,15 @@ class RobotIO:
             f"{self.name}/move_base", MoveBaseAction,
             goal_cb=lambda gh: node.request("goal", index, gh),
             cancel_cb=lambda gh: node.request("cancel", index, gh), auto_start=False)
+        self.server_started = False
+        if node.slam is None or node.slam.move_base_start_delay <= 0:
+            self.start_move_base()
+
+    def start_move_base(self) -> None:
+        """Start the move_base action server (late under ``~move_base_start_delay``)."""
         self.server.start()
         harden_action_server(self.server)
+        self.server_started = True
 
     def on_cmd_vel(self, msg: Twist) -> None:
         self.pending_cmd = (msg.linear.x, msg.linear.y, msg.angular.z)
@@ -164,6 +172,8 @@ class SimNode:
     """The simulator node (see the module docstring)."""
 
     def __init__(self) -> None:
+        # first: the SLAM-like mode sets ~filter_teammates, which the episode reads
+        self.slam = read_slam_like_params()
         self.episode = episode_from_params("~")
         self.params = self.episode.params
         p = self.params
@@ -201,6 +211,7 @@ class SimNode:
         # integrates them (SLAM downstream consumes every scan)
         self.sim = Simulator(self.world, self.episode.starts, p, noise_seed=self.episode.seed,
                              always_scan=self.driver_only)
+        self.map_gate, self.stuck = self.slam_like_parts()
         self.lidar = self.sim.lidar_info()
         self.grid_class = numpy_grid_class()
         self.scan_class = numpy_scan_class()
@@ -230,6 +241,66 @@ class SimNode:
                       f"driver only (/clock at {1.0 / p.time_step:g} Hz)" if self.driver_only
                       else "lockstep" if self.lockstep else "free-running", self.realtime_factor,
                       " (as fast as possible)" if self.realtime_factor == 0 else "")
+
+    # ---- the SLAM-like mode (coexplore.ros.slam_like) ------------------------------------------
+
+    def slam_like_parts(self) -> Tuple[Optional[MapGate], Optional[StuckRecovery]]:
+        """``~slam_like``'s map gate and stuck robots (``None, None`` when off)."""
+        if self.slam is None:
+            return None, None
+        if self.lockstep:
+            raise ValueError("~slam_like and ~lockstep exclude each other: SLAM sends no map "
+                             "for a tick while the robots stand still")
+        if self.driver_only:
+            raise ValueError("~slam_like and ~driver_only exclude each other: a driver has no "
+                             "maps or move_base of its own to make SLAM-like")
+        names = [f"robot_{i}" for i in range(self.sim.n_robots)]
+        unknown = [r for r in self.slam.stuck_robots if r not in names]
+        if unknown:
+            raise ValueError(f"~stuck_robots: no robot named {', '.join(unknown)} (robots: "
+                             f"{', '.join(names)})")
+        rospy.loginfo("sim_node: SLAM-like: maps after %g m or %g rad of motion, teammates "
+                      "%s, move_base after %g s%s", self.slam.min_travel, self.slam.min_heading,
+                      "filtered" if self.params.filter_teammates else "mapped",
+                      self.slam.move_base_start_delay,
+                      f", stuck in recovery: {', '.join(self.slam.stuck_robots)}"
+                      if self.slam.stuck_robots else "")
+        return (MapGate(self.sim.n_robots, self.slam.min_travel, self.slam.min_heading),
+                StuckRecovery(self.slam.stuck_robots, self.slam.stuck_abort_after))
+
+    def slam_map_due(self, robot: RobotIO) -> bool:
+        """Whether the robot's map goes out now (always, outside the SLAM-like mode)."""
+        if self.map_gate is None:
+            return True
+        pose = self.sim.pose(robot.index)
+        if not self.map_gate.due(robot.index, pose):
+            return False
+        self.map_gate.published(robot.index, pose)
+        return True
+
+    def slam_like_step(self) -> None:
+        """After a step: start late move_base servers, abort the stuck robots' due goals."""
+        if self.slam is None:
+            return
+        if self.sim.time >= self.slam.move_base_start_delay - 1e-9:
+            for robot in self.robots:
+                if not robot.server_started:
+                    robot.start_move_base()
+        for name, gh in self.stuck.due(self.sim.time):
+            robot = self.robots[self.index_by_name[name]]
+            if robot.dead or gh is not robot.active_handle:
+                continue
+            gh.set_aborted(MoveBaseResult(), "stuck: recovery behaviors failed (sim_node "
+                           "~stuck_robots)")
+            robot.active_handle, robot.active_id = None, ""
+            robot.last_goal_state = "ABORTED"
+
+    def drive_to(self, robot: RobotIO, gh, x: float, y: float, yaw: Optional[float]) -> None:
+        """The navigation takes the accepted goal ``gh``; a stuck robot's stays where it is."""
+        if self.stuck is not None and self.stuck.holds(robot.name):
+            self.stuck.accept(robot.name, gh, self.sim.time)
+            return
+        self.sim.send_goal(robot.index, x, y, yaw)
 
     # ---- callbacks (other threads): queue only ------------------------------------------------
 
@@ -296,6 +367,7 @@ class SimNode:
             self.process_requests()
             self.sim.step()
             self.report_goal_outcomes()
+            self.slam_like_step()
             if self.realtime_factor > 0:
                 target = wall_ref + (self.sim.step_count - step_ref) * self.params.time_step \
                     / self.realtime_factor
@@ -381,7 +453,7 @@ class SimNode:
         """Each live robot's map (and, when someone listens, its trajectory and plan)."""
         world = self.world
         for robot in self.robots:
-            if robot.dead:
+            if robot.dead or not self.slam_map_due(robot):
                 continue
             i = robot.index
             grid = self.sim.robot_map(i) if self.sim.team_map.per_robot else self.sim.merged_map
@@ -477,7 +549,7 @@ class SimNode:
         if previous is not None and previous.get_goal_status().status in CANCELLABLE:
             previous.set_canceled(MoveBaseResult(), "preempted by a newer goal")
         gh.set_accepted("")
-        self.sim.send_goal(robot.index, x, y, yaw if math.isfinite(yaw) else None)
+        self.drive_to(robot, gh, x, y, yaw if math.isfinite(yaw) else None)
         robot.active_handle, robot.active_id = gh, gh.get_goal_id().id
         robot.last_goal_xy, robot.last_goal_state = (x, y), "ACTIVE"
 
