@@ -146,4 +146,17 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   roslaunch_add_file_check(launch/example_real_team.launch USE_TEST_DEPENDENCIES
     slam:=false move_base:=false map_merge:=coexplore)
+  # The real-stack launch files start upstream packages (move_base, slam_gmapping,
+  # slam_toolbox, multirobot_map_merge, explore_lite) that are neither in Debian 12 nor in
+  # package.xml (rosdep could not resolve them). roslaunch-check fails on a package it cannot
+  # find ("cannot find package [move_base]") and, where it is installed, on one package.xml does
+  # not declare ("Missing package dependencies"), so both machines check our own wiring with
+  # the upstream nodes switched off; test/ros/real_stack.test runs the real thing where the
+  # upstream packages are installed (and skips with a message elsewhere).
+  roslaunch_add_file_check(launch/robot_real.launch USE_TEST_DEPENDENCIES
+    robot:=robot_0 slam:=none move_base:=false)
+  roslaunch_add_file_check(launch/team_real.launch USE_TEST_DEPENDENCIES
+    robots:=3 slam:=none move_base:=false map_merge:=coexplore)
+  roslaunch_add_file_check(launch/real_stack_sim.launch USE_TEST_DEPENDENCIES
+    slam:=none move_base:=false map_merge:=coexplore)
 endif()

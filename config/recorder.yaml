@@ -6,3 +6,6 @@ allocator_node: allocator_node  # strategy and allocation parameters are read fr
 frontier_node: frontier_node    # min_frontier_size and distance_downsample are read from here
 robot_timeout: 3.0         # s (sim): as map_merge_node's, for the recorder's merge (live metrics, map.png; coverage counts every robot map at its own stamp)
 wait_timeout: 1.0          # s (wall): as map_merge_node's
+place_maps: false          # true: robot maps on another grid (SLAM's own size and origin, in a frame that coincides with the world's) are resampled onto the world's grid; false: they are dropped with an error
+idle_timeout: 0.0          # s (sim), > 0: the run ends (outcome idle) once the team's known area has not grown and no robot moved 0.1 m for this long (an explorer that stops silently: explore_lite); 0 = off
+strategy_name: ""          # the summary's strategy; empty: allocator_node's (set it for another explorer, e.g. explore_lite)

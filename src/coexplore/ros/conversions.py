@@ -209,6 +209,29 @@ class GridGeometry:
         return out
 
 
+def place_grid(grid: np.ndarray, source: GridGeometry, target: GridGeometry) -> np.ndarray:
+    """``grid`` (laid out as ``source``) resampled onto ``target``'s cells, both in one frame:
+    each target cell takes the source cell under its centre (nearest neighbour; rotated origins
+    included), unknown (-1) where the source does not reach. This is how a SLAM map, whose size
+    and origin are its own and grow with it, is read in the world's grid."""
+    if not source.differences(target):
+        return grid
+    rows, cols = np.mgrid[0:target.height, 0:target.width]
+    tc, ts = math.cos(target.origin[2]), math.sin(target.origin[2])
+    u = (cols + 0.5) * target.resolution
+    v = (rows + 0.5) * target.resolution
+    x = target.origin[0] + tc * u - ts * v
+    y = target.origin[1] + ts * u + tc * v
+    sc, ss = math.cos(source.origin[2]), math.sin(source.origin[2])
+    dx, dy = x - source.origin[0], y - source.origin[1]
+    col = np.floor((sc * dx + ss * dy) / source.resolution).astype(np.int64)
+    row = np.floor((-ss * dx + sc * dy) / source.resolution).astype(np.int64)
+    inside = (col >= 0) & (col < source.width) & (row >= 0) & (row < source.height)
+    out = np.full((target.height, target.width), -1, dtype=np.int8)
+    out[inside] = grid[row[inside], col[inside]]
+    return out
+
+
 def grid_geometry(msg) -> GridGeometry:
     """The :class:`GridGeometry` of an OccupancyGrid."""
     info = msg.info

@@ -43,6 +43,7 @@ at most one ``~wait_timeout``. The ROS API is documented in docs/ros_api.md.
 """
 from __future__ import annotations
 
+import math
 import threading
 import time
 from typing import Dict, List, Optional, Set, Tuple
@@ -51,7 +52,7 @@ import numpy as np
 import rospy
 
 from coexplore.ros.conversions import (GridGeometry, grid_geometry, grid_of, numpy_grid_class,
-                                       occupancy_grid)
+                                       occupancy_grid, place_grid)
 from coexplore.ros.node import guarded, read_number, run_node
 
 __all__ = ["MapMerger", "MapMergeNode", "main"]
@@ -253,6 +254,25 @@ class MapMerger:
                     del maps[s]
 
 
+def placement_grid() -> Optional[GridGeometry]:
+    """``~grid_width`` > 0: the fixed grid (``~grid_origin`` [x, y], ``~grid_width`` x
+    ``~grid_height`` m, ``~grid_resolution`` m) every robot map is placed on by its own origin
+    (robot maps whose size and origin differ and change: slam_toolbox's); None: the robot maps
+    must share one grid."""
+    width = read_number("~grid_width", 0.0, minimum=0.0)
+    if width == 0:
+        return None
+    height = read_number("~grid_height", width, positive=True)
+    resolution = read_number("~grid_resolution", 0.05, positive=True)
+    origin = rospy.get_param("~grid_origin", [0.0, 0.0])
+    if not (isinstance(origin, (list, tuple)) and len(origin) == 2 and all(
+            isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+            for v in origin)):
+        raise ValueError(f"~grid_origin must be [x, y] in metres, got {origin!r}")
+    return GridGeometry(int(round(width / resolution)), int(round(height / resolution)),
+                        float(resolution), (float(origin[0]), float(origin[1]), 0.0))
+
+
 class MapMergeNode:
     """Subscribes ``<robot>/map`` for each of ``~robots``; publishes (latched) ``map``."""
 
@@ -264,6 +284,7 @@ class MapMergeNode:
                                 read_number("~wait_timeout", 1.0, positive=True),
                                 read_number("~publish_period", 0.0, minimum=0.0),
                                 read_number("~republish_period", 0.0, minimum=0.0))
+        self.place_geometry = placement_grid()
         self.lock = threading.Lock()
         self.grid_class = numpy_grid_class()
         self.frame = self.frame_id or "map"
@@ -285,6 +306,9 @@ class MapMergeNode:
         except ValueError as exc:
             grid, problems = None, [str(exc)]
         geometry = grid_geometry(msg)
+        if grid is not None and self.place_geometry is not None:
+            # a SLAM map that grows (its own size and origin) read in the team's fixed grid
+            grid, geometry = place_grid(grid, geometry, self.place_geometry), self.place_geometry
         with self.lock:
             if grid is not None:
                 problems = self.merger.check_geometry(geometry)

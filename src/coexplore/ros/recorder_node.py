@@ -61,8 +61,8 @@ from coexplore.evaluation.done_check import DoneCheckRules, check_done
 from coexplore.frontiers import min_size_cells
 from coexplore.msg import Assignment, FrontierArray, SimStats
 from coexplore.ros.allocator_node import strategy_from_params
-from coexplore.ros.conversions import (assignment_goals, grid_geometry, grid_of,
-                                       numpy_grid_class, yaw_of)
+from coexplore.ros.conversions import (GridGeometry, assignment_goals, grid_geometry, grid_of,
+                                       numpy_grid_class, place_grid, yaw_of)
 from coexplore.ros.map_merge_node import MapMerger
 from coexplore.ros.node import read_bool, read_number, run_node
 from coexplore.ros.run_setup import episode_from_params
@@ -89,8 +89,10 @@ QUIET = 0.5
 CATCH_UP = 5.0
 #: ``outcome`` of the runs that ended as planned (the engine's); a run that ended early is
 #: ``interrupted`` (SIGINT/SIGTERM/shutdown) or ``failed`` (coexplore/run_failed, a refused done).
-PLANNED_OUTCOMES = ("completed", "gave_up", "max_time")
-INTERRUPTED, FAILED = "interrupted", "failed"
+PLANNED_OUTCOMES = ("completed", "gave_up", "max_time", "idle")
+INTERRUPTED, FAILED, IDLE = "interrupted", "failed", "idle"
+#: metres a robot must move within ``~idle_timeout`` for the run not to count as idle
+IDLE_MOTION = 0.1
 
 
 class History:
@@ -248,13 +250,27 @@ class RecorderNode:
         self.view_distance = frontier_length(f"{frontier_ns}/view_distance", 2.0)
         self.lockstep = read_bool(f"{sim_ns}/lockstep", False)  # as sim_node reads it
         self.realtime_factor = float(rospy.get_param(f"{sim_ns}/realtime_factor", 1.0))
-        self.strategy_name = ep.strategy.name or str(ep.strategy.to_spec().get("name", ""))
+        #: ~strategy_name names an explorer that is not allocator_node (explore_lite)
+        self.strategy_name = str(rospy.get_param("~strategy_name", "")).strip() or \
+            ep.strategy.name or str(ep.strategy.to_spec().get("name", ""))
         # Checked now, not when the run is over: an unusable directory would lose the whole run.
         self.results_dir = prepare_results_dir(
             self.resolve_results_dir(str(rospy.get_param("~results_dir", ""))))
         # the run's explorable and achievable cells, prepared as the engine prepares them
         self.explorable, self.n_explorable = ep.prepared.explorable, ep.prepared.n_explorable
         self.n_achievable = ep.prepared.n_achievable
+        self.world_geometry = GridGeometry(self.world.width, self.world.height,
+                                           float(self.world.resolution),
+                                           tuple(float(v) for v in self.world.origin))
+        #: robot maps on another grid (SLAM's) are resampled onto the world's (their frame is
+        #: taken to coincide with the world's: real_stack_sim.launch's frames)
+        self.place_maps = read_bool("~place_maps", False)
+        #: > 0: the run ends (outcome ``idle``) once neither the team's known area grew nor any
+        #: robot moved 0.1 m for this long (sim s): a navigation stack's explorer that stopped
+        #: (explore_lite ends so, with no message)
+        self.idle_timeout = read_number("~idle_timeout", 0.0, minimum=0.0)
+        self.last_growth_ns = 0
+        self.last_known = 0.0
 
         self.lock = threading.Lock()
         self.names = [f"robot_{i}" for i in range(ep.n_robots)]
@@ -361,15 +377,21 @@ class RecorderNode:
         except ValueError as exc:
             rospy.logerr_throttle(10.0, f"recorder_node: dropping {name}/map: {exc}")
             return
-        if grid.shape != self.explorable.shape:
-            rospy.logerr_throttle(10.0, f"recorder_node: {name}/map has {grid.shape[1]}x"
-                                  f"{grid.shape[0]} cells, the world {self.world.width}x"
-                                  f"{self.world.height}; dropped")
-            return
+        geometry = grid_geometry(msg)
+        if geometry.differences(self.world_geometry):
+            if not self.place_maps:
+                rospy.logerr_throttle(10.0, f"recorder_node: {name}/map is not on the world's "
+                                      "grid (" + "; ".join(geometry.differences(
+                                          self.world_geometry)) + "); dropped (~place_maps: "
+                                      "false)")
+                return
+            # a SLAM map (its own size and origin, in a frame that coincides with the world's)
+            grid = place_grid(grid, geometry, self.world_geometry)
+            geometry = self.world_geometry
         with self.lock:
             self.first_known.add(msg.header.stamp.to_nsec(), grid)
             for stamp, merged in self.merger.feed(name, grid, msg.header.stamp.to_nsec(),
-                                                  grid_geometry(msg), wall):
+                                                  geometry, wall):
                 self.record_coverage(stamp, merged, wall)
 
     def record_coverage(self, stamp: int, grid: np.ndarray, wall: float) -> None:
@@ -377,6 +399,8 @@ class RecorderNode:
         map, the cycle time. (The recorded coverage is :attr:`first_known`'s, final only at the
         end: a robot map may still come for this stamp.)"""
         value = self.first_known.coverage_at(stamp)
+        if value > self.last_known:
+            self.last_known, self.last_growth_ns = value, max(self.last_growth_ns, stamp)
         if self.wall_start is None:
             self.wall_start = wall
         self.map_wall[stamp] = wall
@@ -575,6 +599,10 @@ class RecorderNode:
                 if self.sim_clock.now() >= self.max_time - 1e-9:
                     stamp = None
                     break
+                idle = self.idle_reason()
+                if idle is not None:
+                    early = (IDLE, idle)
+                    break
         else:
             early = (INTERRUPTED, f"interrupted ({self.shutdown_reason or 'shutdown'})")
         if early is not None:
@@ -589,6 +617,20 @@ class RecorderNode:
                     break
             time.sleep(0.01)
         self.finish(stamp)
+
+    def idle_reason(self) -> Optional[str]:
+        """Why the run counts as idle (``~idle_timeout``; lock held), else None."""
+        if self.idle_timeout <= 0:
+            return None
+        now_ns = ns(self.sim_clock.now())
+        since_ns = now_ns - ns(self.idle_timeout)
+        if since_ns < 0 or self.last_growth_ns > since_ns:
+            return None
+        if any(t.distance.at(now_ns) - t.distance.at(since_ns) >= IDLE_MOTION
+               for t in self.tracks):
+            return None
+        return (f"idle: no new known cells since t = {self.last_growth_ns * 1e-9:.1f} s and no "
+                f"robot moved {IDLE_MOTION:g} m in {self.idle_timeout:g} s (~idle_timeout)")
 
     def finish_early(self, outcome: str, reason: str) -> None:
         """The run ended before completion or max_time: write what was recorded up to the last

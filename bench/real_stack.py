@@ -1,0 +1,199 @@
+#!/usr/bin/python3
+"""coexplore vs explore_lite on the real ROS stack (issue 21; docs/results/real_stack.md).
+
+Every run is one ``roslaunch coexplore real_stack_sim.launch`` (sim_node as the robots' driver,
+per robot SLAM + move_base from upstream, the team map, the explorer, recorder_node), on its own
+ROS master port, one at a time (the runs are CPU-bound: move_base's 10 Hz loop and SLAM must
+keep up with the simulator's clock). Configurations are the cross product of ``--worlds``,
+``--robots``, ``--explorers`` and ``--seeds``, seed-major (every configuration gets seed 0 before
+any gets seed 1, so a table cut short by time has the same seeds everywhere). Each run leaves
+the recorder's ``summary.json`` (coverage against the world's ground truth) in
+``--out-dir/<world>_<explorer>_<N>robots_seed<S>/``; the script adds ``run.json`` there: the
+command, the wall time, move_base's aborted goals (from rosout.log) and the CPU
+seconds of each of our nodes (sim_node, map_merge_node, frontier_node, allocator_node,
+recorder_node) and of the upstream ones (sampled from /proc while the run goes).
+
+A configuration already present in ``--out-dir`` (a ``run.json``) is not run again, so the
+script resumes. ``--table FILE`` writes the Markdown table of every run found in ``--out-dir``.
+
+Needs navigation, slam_gmapping (or slam_toolbox) and m-explore built and sourced before this
+package's workspace (tools/realstack/; ``rospack find move_base`` must work):
+  source /work/realstack/ws/devel/setup.bash
+  source build/ws/devel/setup.bash --extend
+  nice /usr/bin/python3 bench/real_stack.py --out-dir build/real_stack \\
+      --worlds office maze --robots 2 3 --explorers coexplore explore_lite --seeds 0 1 2 3 4 \\
+      --table docs/results/real_stack_runs.md
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Dict, List, Optional
+
+#: processes whose CPU time a run reports, by what their command line contains
+NODES = {
+    "sim_node": "coexplore/sim_node", "map_merge_node": "coexplore/map_merge_node",
+    "frontier_node": "coexplore/frontier_node", "allocator_node": "coexplore/allocator_node",
+    "recorder_node": "coexplore/recorder_node", "move_base": "move_base/move_base",
+    "slam": "slam_gmapping", "slam_toolbox": "async_slam_toolbox_node",
+    "multirobot_map_merge": "multirobot_map_merge/map_merge", "explore_lite": "explore_lite/explore",
+}
+OURS = ("map_merge_node", "frontier_node", "allocator_node")
+CLK_TCK = os.sysconf("SC_CLK_TCK")
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("localhost", 0))
+        return s.getsockname()[1]
+
+
+def process_cpu(pids_seen: Dict[int, tuple]) -> None:
+    """Samples utime + stime of every process whose command line names a node of NODES."""
+    for entry in os.scandir("/proc"):
+        if not entry.name.isdigit():
+            continue
+        try:
+            cmd = Path(entry.path, "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
+            fields = Path(entry.path, "stat").read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        for name, needle in NODES.items():
+            if needle in cmd and "__name:=" in cmd:
+                cpu = (int(fields[11]) + int(fields[12])) / CLK_TCK
+                pids_seen[int(entry.name)] = (name, cpu)
+                break
+
+
+def run_one(world: str, robots: int, explorer: str, seed: int, args, out: Path) -> dict:
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}",
+               ROS_LOG_DIR=str(out / "logs"))
+    cmd = ["roslaunch", "-p", str(port), "coexplore", "real_stack_sim.launch",
+           f"world:={world}", f"robots:={robots}", f"explorer:={explorer}", f"seed:={seed}",
+           f"slam:={args.slam}", f"map_merge:={args.map_merge}", f"results_dir:={out}",
+           f"max_time:={args.max_time}", f"idle_timeout:={args.idle_timeout}",
+           f"realtime_factor:={args.realtime_factor}"]
+    out.mkdir(parents=True, exist_ok=True)
+    log = open(out / "launch.log", "wb")
+    wall0 = time.monotonic()
+    proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env,
+                            start_new_session=True)
+    cpu: Dict[int, tuple] = {}
+    deadline = wall0 + args.wall_limit
+    while proc.poll() is None:
+        process_cpu(cpu)
+        if time.monotonic() > deadline:
+            os.killpg(proc.pid, signal.SIGINT)
+            try:
+                proc.wait(30)
+            except subprocess.TimeoutExpired:
+                os.killpg(proc.pid, signal.SIGKILL)
+            break
+        time.sleep(2.0)
+    wall = time.monotonic() - wall0
+    log.close()
+    per_node: Dict[str, float] = {}
+    for name, value in cpu.values():
+        per_node[name] = per_node.get(name, 0.0) + value
+    record = {"command": " ".join(cmd), "wall_time": wall, "returncode": proc.returncode,
+              "cpu_s": per_node, "cpu_ours_s": sum(per_node.get(n, 0.0) for n in OURS),
+              "world": world, "robots": robots, "explorer": explorer, "seed": seed,
+              "slam": args.slam, "map_merge": args.map_merge}
+    (out / "run.json").write_text(json.dumps(record, indent=1))
+    return record
+
+
+def aborted_goals(run_dir: Path) -> Optional[int]:
+    """Goals move_base ABORTED, counted from its own words in the run's rosout.log ("Aborting
+    because a valid plan / control could not be found ...", "... oscillating ...")."""
+    total, found = 0, False
+    for path in (run_dir / "logs").rglob("rosout.log"):
+        found = True
+        total += len(re.findall(r"/robot_\d+/move_base .*Aborting because",
+                                path.read_text(errors="replace")))
+    return total if found else None
+
+
+def table(out_dir: Path) -> str:
+    rows = []
+    for run in sorted(out_dir.glob("*/run.json")):
+        rec = json.loads(run.read_text())
+        summary_path = run.parent / "summary.json"
+        s = json.loads(summary_path.read_text()) if summary_path.exists() else {}
+        rows.append((rec, s))
+    lines = ["| world | robots | explorer | seed | t_90 (s) | t_95 (s) | end | final coverage | "
+             "distance (m) | aborted goals | CPU ours (s) | CPU move_base (s) | CPU SLAM (s) | sim/wall |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+
+    def fmt(v, spec="{:.0f}"):
+        return "—" if v is None else spec.format(v)
+    for rec, s in rows:
+        cpu = rec.get("cpu_s", {})
+        sim_wall = s.get("sim_time", 0) / rec["wall_time"] if rec.get("wall_time") else None
+        lines.append("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
+            rec["world"], rec["robots"], rec["explorer"], rec["seed"],
+            fmt(s.get("t_90")), fmt(s.get("t_95")),
+            s.get("outcome", "no summary"), fmt(s.get("final_coverage"), "{:.3f}"),
+            fmt(s.get("distance_total")), fmt(rec.get("aborted_goals")),
+            fmt(rec.get("cpu_ours_s"), "{:.1f}"), fmt(cpu.get("move_base"), "{:.0f}"),
+            fmt(cpu.get("slam", cpu.get("slam_toolbox")), "{:.0f}"),
+            fmt(sim_wall, "{:.2f}")))
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--out-dir", type=Path, required=True)
+    ap.add_argument("--worlds", nargs="+", default=["office", "maze"])
+    ap.add_argument("--robots", nargs="+", type=int, default=[2, 3])
+    ap.add_argument("--explorers", nargs="+", default=["coexplore", "explore_lite"])
+    ap.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2, 3, 4])
+    ap.add_argument("--slam", default="gmapping")
+    ap.add_argument("--map-merge", default="multirobot_map_merge")
+    ap.add_argument("--max-time", type=float, default=900.0, help="sim s per run")
+    ap.add_argument("--idle-timeout", type=float, default=60.0, help="sim s (recorder ~idle_timeout)")
+    ap.add_argument("--realtime-factor", type=float, default=1.0)
+    ap.add_argument("--wall-limit", type=float, default=1500.0, help="wall s after which a run is stopped")
+    ap.add_argument("--until", default="", help="UTC HH:MM: start no run after this")
+    ap.add_argument("--table", type=Path, help="write the Markdown table of every run in --out-dir")
+    ap.add_argument("--table-only", action="store_true")
+    args = ap.parse_args(argv)
+    if not args.table_only:
+        for seed in args.seeds:
+            for world in args.worlds:
+                for robots in args.robots:
+                    for explorer in args.explorers:
+                        out = args.out_dir / f"{world}_{explorer}_{robots}robots_seed{seed}"
+                        if (out / "run.json").exists():
+                            continue
+                        if args.until and time.strftime("%H:%M", time.gmtime()) >= args.until:
+                            print(f"{args.until} UTC reached: no more runs", flush=True)
+                            break
+                        rec = run_one(world, robots, explorer, seed, args, out)
+                        rec["aborted_goals"] = aborted_goals(out)
+                        (out / "run.json").write_text(json.dumps(rec, indent=1))
+                        s = out / "summary.json"
+                        summary = json.loads(s.read_text()) if s.exists() else {}
+                        print(json.dumps({k: summary.get(k) for k in (
+                            "world", "strategy", "n_robots", "seed", "t_90", "t_95", "outcome",
+                            "final_coverage", "distance_total", "sim_time")}
+                            | {"wall": round(rec["wall_time"]), "cpu_ours": rec["cpu_ours_s"]}),
+                            flush=True)
+    text = table(args.out_dir)
+    if args.table:
+        args.table.write_text(text)
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
