@@ -63,6 +63,13 @@ inline std::vector<Cell> cellsFromArray(const py::array& a, const GridView& grid
   return cells;
 }
 
+/** @brief ValueError unless @p occupied_threshold is a grid value threshold in 1..101. */
+inline void checkThreshold(int occupied_threshold)
+{
+  if (occupied_threshold < 1 || occupied_threshold > 101)
+    throw py::value_error("occupied_threshold must be in 1..101, got " + std::to_string(occupied_threshold));
+}
+
 }  // namespace coexplore
 
 #endif  // COEXPLORE_BINDINGS_COMMON_H

@@ -37,12 +37,6 @@ py::list frontiersToList(const std::vector<GridFrontier>& frontiers)
   return out;
 }
 
-void checkThreshold(int occupied_threshold)
-{
-  if (occupied_threshold < 1 || occupied_threshold > 101)
-    throw py::value_error("occupied_threshold must be in 1..101, got " + std::to_string(occupied_threshold));
-}
-
 py::array_t<double> matrix(const std::vector<double>& data, std::size_t rows, std::size_t cols)
 {
   py::array_t<double> out({ static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(cols) });
