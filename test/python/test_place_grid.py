@@ -53,3 +53,22 @@ def test_the_same_geometry_is_returned_unchanged():
     g = GridGeometry(3, 2, 0.05, (0.0, 0.0, 0.0))
     grid = np.zeros((2, 3), np.int8)
     assert place_grid(grid, g, g) is grid
+
+
+def test_a_robot_map_in_its_own_frame_lands_where_its_frame_sits():
+    """map_merge_node's placement: a robot map in <robot>/map, which sits at the robot's initial
+    pose in `world` (world_frames' static tf): a cell at robot-frame point p lands on the world
+    cell of pose * p."""
+    from coexplore.ros.map_merge_node import in_frame
+    src = GridGeometry(40, 30, 0.1, (-1.0, -0.5, 0.0))
+    pose = (3.0, 2.0, math.pi / 2)
+    grid = np.full((30, 40), 0, np.int8)
+    grid[10, 25] = 100                      # robot-frame centre (1.55, 0.55)
+    world = GridGeometry(120, 120, 0.05, (0.0, 0.0, 0.0))
+    placed = place_grid(grid, in_frame(src, pose), world)
+    px, py = 1.55, 0.55                     # rotated by 90 degrees and shifted by (3, 2)
+    wx, wy = 3.0 - py, 2.0 + px
+    assert placed[int(wy / 0.05), int(wx / 0.05)] == 100
+    hits = np.argwhere(placed == 100)
+    assert len(hits) == 4                   # one 0.1 m cell = 2 x 2 world cells
+    assert np.allclose(hits.mean(axis=0) * 0.05 + 0.025, (wy, wx), atol=0.05)

@@ -79,8 +79,11 @@ class RealTeamStandinTest(unittest.TestCase):
             return self.maps[-1][1] >= 2 * first_known
         self.assertTrue(self.wait(explored, 60), f"the known area did not double: {self.maps[-1]}")
         for robot, s in start.items():
-            now = self.lookup("world", f"{robot}/base_link").transform.translation
-            self.assertGreater(math.hypot(now.x - s.x, now.y - s.y), 0.5, f"{robot} did not move")
+            def moved():
+                now = self.lookup("world", f"{robot}/base_link").transform.translation
+                return math.hypot(now.x - s.x, now.y - s.y) > 0.5
+            # (the known area may double before a robot moves: the first /map can lack a robot)
+            self.assertTrue(self.wait(moved, 60), f"{robot} did not move 0.5 m")
 
 
 if __name__ == "__main__":

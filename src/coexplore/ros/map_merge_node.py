@@ -3,7 +3,11 @@
 With known initial poses every robot map shares one grid (size, resolution, origin), so the merge
 is ``numpy.maximum`` over the robots' maps: occupied (100) > free (0) > unknown (-1). The first
 accepted map fixes the geometry; a map of another size, resolution or origin is rejected with a
-(throttled) error and that robot is left out until it sends a matching one.
+(throttled) error and that robot is left out until it sends a matching one. With ``~grid_width``
+> 0 the robot maps need not share a grid: each is placed on the fixed ``~grid_*`` grid in
+``~global_frame`` through the static tf from that frame to the map's own frame (world_frames
+publishes it from the initial poses; nearest cell, rotations included), as a real team's SLAM
+maps need: each in its robot's frame, with its own size and origin, growing.
 
 Merges are stamped: every stamp a robot map arrives with is a merge to publish, in stamp order,
 once every *awaited* robot has sent a map stamped at or after it (topics are not ordered with
@@ -50,9 +54,11 @@ from typing import Dict, List, Optional, Set, Tuple
 
 import numpy as np
 import rospy
+import tf2_ros
+from tf2_msgs.msg import TFMessage
 
 from coexplore.ros.conversions import (GridGeometry, grid_geometry, grid_of, numpy_grid_class,
-                                       occupancy_grid, place_grid)
+                                       occupancy_grid, place_grid, yaw_of)
 from coexplore.ros.node import guarded, read_number, run_node
 
 __all__ = ["MapMerger", "MapMergeNode", "main"]
@@ -254,6 +260,15 @@ class MapMerger:
                     del maps[s]
 
 
+def in_frame(geometry: GridGeometry, pose: Tuple[float, float, float]) -> GridGeometry:
+    """``geometry`` with its origin expressed in the frame where its own frame sits at ``pose``."""
+    x, y, yaw = pose
+    ox, oy, oyaw = geometry.origin
+    c, s = math.cos(yaw), math.sin(yaw)
+    return GridGeometry(geometry.width, geometry.height, geometry.resolution,
+                        (x + c * ox - s * oy, y + s * ox + c * oy, yaw + oyaw))
+
+
 def placement_grid() -> Optional[GridGeometry]:
     """``~grid_width`` > 0: the fixed grid (``~grid_origin`` [x, y], ``~grid_width`` x
     ``~grid_height`` m, ``~grid_resolution`` m) every robot map is placed on by its own origin
@@ -285,6 +300,15 @@ class MapMergeNode:
                                 read_number("~publish_period", 0.0, minimum=0.0),
                                 read_number("~republish_period", 0.0, minimum=0.0))
         self.place_geometry = placement_grid()
+        if self.place_geometry is not None:
+            if not self.frame_id:
+                raise ValueError("~grid_width > 0 needs ~global_frame: the frame the robot maps "
+                                 "are placed in")
+            # the robot map frames hang off the team frame by static transforms (world_frames):
+            # /tf_static only, not the 50 Hz /tf of every robot
+            self.static_tf = tf2_ros.Buffer()
+            self.tf_sub = rospy.Subscriber("/tf_static", TFMessage, self.on_static_tf,
+                                           queue_size=10)
         self.lock = threading.Lock()
         self.grid_class = numpy_grid_class()
         self.frame = self.frame_id or "map"
@@ -298,6 +322,21 @@ class MapMergeNode:
         rospy.loginfo("map_merge_node: merging %s into %s",
                       ", ".join(f"{n}/map" for n in self.names), self.pub.resolved_name)
 
+    def on_static_tf(self, msg: TFMessage) -> None:
+        for transform in msg.transforms:
+            self.static_tf.set_transform_static(transform, "map_merge_node")
+
+    def frame_pose(self, frame: str) -> Optional[Tuple[float, float, float]]:
+        """``frame`` in ``~global_frame`` as (x, y, yaw), from the static tf; None if unknown."""
+        if frame in ("", self.frame_id):
+            return (0.0, 0.0, 0.0)
+        try:
+            t = self.static_tf.lookup_transform(self.frame_id, frame, rospy.Time(0)).transform
+        except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
+                tf2_ros.ExtrapolationException):
+            return None
+        return (t.translation.x, t.translation.y, yaw_of(t.rotation))
+
     def on_map(self, name: str, msg) -> None:
         wall = time.monotonic()
         try:
@@ -307,8 +346,15 @@ class MapMergeNode:
             grid, problems = None, [str(exc)]
         geometry = grid_geometry(msg)
         if grid is not None and self.place_geometry is not None:
-            # a SLAM map that grows (its own size and origin) read in the team's fixed grid
-            grid, geometry = place_grid(grid, geometry, self.place_geometry), self.place_geometry
+            # a SLAM map (its own frame, size and origin, growing) read in the team's fixed grid
+            pose = self.frame_pose(msg.header.frame_id.lstrip("/"))
+            if pose is None:
+                rospy.logerr_throttle(10.0, f"map_merge_node: dropping {name}/map: no static tf "
+                                      f"{self.frame_id} -> {msg.header.frame_id!r} (world_frames "
+                                      "publishes it from the robots' initial poses)")
+                return
+            grid = place_grid(grid, in_frame(geometry, pose), self.place_geometry)
+            geometry = self.place_geometry
         with self.lock:
             if grid is not None:
                 problems = self.merger.check_geometry(geometry)
