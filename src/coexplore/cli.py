@@ -8,6 +8,7 @@
     coexplore bench SWEEP.yaml ...      (coexplore.evaluation.cli.bench_main)
     coexplore report ...                (coexplore.evaluation.cli.report_main)
     coexplore split ...                 (coexplore.evaluation.tune_cli.split_main)
+    coexplore tune ...                  (coexplore.evaluation.tune_cli.tune_main)
     coexplore worlds import SRC... --out DIR   (coexplore.sim.importers.cli.worlds_main)
 
 ``run`` prints the episode summary as one JSON object on stdout (logs go to stderr) and, with
@@ -187,6 +188,7 @@ COMMANDS = {
     "bound": _evaluation("bound"),
     "rank": _evaluation("rank"),
     "split": _tuning("split"),
+    "tune": _tuning("tune"),
     "worlds": _worlds,
 }
 
@@ -199,6 +201,7 @@ commands:
   report      tables and plots from sweep results
   rank        strategies ranked over many worlds (bootstrap CIs, win rates, map features)
   split       train / validation / test split of a world suite by building (manifest YAML)
+  tune        search a strategy family's parameters on the train split (Optuna TPE)
   bound       lower bound t_lb and full-knowledge reference t_ref of a configuration (JSON)
   worlds      import world sources (HouseExpo .json, Stage .world) as map_server YAML + PNG
 
