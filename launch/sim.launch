@@ -93,10 +93,11 @@
 
   <!-- bag: RESULTS_DIR/run_<date>.bag, or $ROS_HOME/coexplore_<date>.bag without results_dir -->
   <arg name="bag_prefix" value="$(eval results_dir.rstrip('/') + '/run' if results_dir else 'coexplore')"/>
-  <arg name="bag_dir" value="$(eval results_dir if results_dir else '.')"/>
-  <node if="$(arg record)" pkg="rosbag" type="record" name="rosbag_record"
-        launch-prefix="bash -c 'mkdir -p &quot;$1&quot; &amp;&amp; shift &amp;&amp; exec &quot;$@&quot;' mkdir_then $(arg bag_dir)"
-        args="-o $(arg bag_prefix) -e '/clock|/tf|/tf_static|/map|/coexplore/.*|/robot_[0-9]+/odom|/robot_[0-9]+/base_scan|/robot_[0-9]+/base_pose_ground_truth|/robot_[0-9]+/map|/robot_[0-9]+/move_base/.*'"/>
+  <!-- the prefix goes through the environment, not args= (split at spaces): any path works;
+       `coexplore record-bag` execs rosbag record on coexplore.launcher.BAG_TOPICS -->
+  <node if="$(arg record)" pkg="coexplore" type="coexplore" name="rosbag_record" args="record-bag">
+    <env name="COEXPLORE_BAG_PREFIX" value="$(arg bag_prefix)"/>
+  </node>
 
   <!-- rviz on a config for this run's robots (a group and a 2D Nav Goal per robot, relative
        topics, the view fitted to the world, a colour legend); the 2D Nav Goals are relayed to

@@ -55,6 +55,8 @@ import numpy as np
 from PIL import Image
 from scipy import ndimage
 
+from coexplore import atomic
+
 #: Output resolution of every converted plan (the shipped worlds' resolution).
 RESOLUTION = 0.05
 #: Solid cells around the plan's free space in the converted image.
@@ -259,16 +261,16 @@ def convert_source(git: GitSource, out: Path, resolution: float,
             rows.append(row)
             continue
         data = png_bytes(free)
-        (out / f"{name}.png").write_bytes(data)
-        (out / f"{name}.yaml").write_text(world_yaml(name, source, path, row["blob"],
-                                                     resolution))
+        atomic.write_bytes(out / f"{name}.png", data)
+        atomic.write_text(out / f"{name}.yaml", world_yaml(name, source, path, row["blob"],
+                                                              resolution))
         row["png_sha256"] = hashlib.sha256(data).hexdigest()
         rows.append(row)
     return rows
 
 
 def write_manifest(rows: Sequence[Dict[str, object]], path: Path) -> None:
-    with open(path, "w", newline="") as handle:
+    with atomic.target(path) as temp, open(temp, "w", newline="") as handle:
         writer = csv.DictWriter(handle, fieldnames=MANIFEST_FIELDS)
         writer.writeheader()
         for row in rows:
@@ -286,6 +288,12 @@ def add_source_arguments(parser: argparse.ArgumentParser, cache_name: str) -> No
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
+    """The tool behind the error boundary of every coexplore entry point (coexplore.errors)."""
+    from coexplore.errors import boundary
+    return boundary("floorplans", _main, list(sys.argv[1:] if argv is None else argv))
+
+
+def _main(argv: Sequence[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--out", default="build/floorplans",

@@ -38,6 +38,7 @@ from typing import Dict, List, Optional, Sequence
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from floorplans import GitSource, SourceError, add_source_arguments  # noqa: E402  (shared git access)
+from coexplore import atomic  # noqa: E402
 
 
 @dataclass(frozen=True)
@@ -123,8 +124,8 @@ def fetch_map(spec: RealMap, out: Path, mirror_root: Optional[Path], cache: Path
         raise SourceError(f"{spec.name}: {spec.repo}:{spec.image} at {spec.commit[:12]} has "
                           f"sha256 {digest}, expected {spec.sha256}")
     text = map_yaml(spec, git.read(spec.yaml) if spec.yaml else None)
-    (out / f"{spec.name}.pgm").write_bytes(image)
-    (out / f"{spec.name}.yaml").write_text(text)
+    atomic.write_bytes(out / f"{spec.name}.pgm", image)
+    atomic.write_text(out / f"{spec.name}.yaml", text)
     return {"name": spec.name, "repo": spec.repo, "url": spec.url, "commit": spec.commit,
             "image": spec.image, "blob": git.blob_id(spec.image), "yaml": spec.yaml or "",
             "licence": spec.licence, "sha256": digest, "note": spec.note}
@@ -141,10 +142,16 @@ def write_sources(rows: Sequence[Dict[str, str]], path: Path) -> None:
               "its `image:` renamed, or, for the willow maps (no YAML upstream), made from the "
               "Stage world that loads the image (resolution = its size over the image width, "
               "origin 0)."]
-    path.write_text("\n".join(lines) + "\n")
+    atomic.write_text(path, "\n".join(lines) + "\n")
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
+    """The tool behind the error boundary of every coexplore entry point (coexplore.errors)."""
+    from coexplore.errors import boundary
+    return boundary("real_maps", _main, list(sys.argv[1:] if argv is None else argv))
+
+
+def _main(argv: Sequence[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--out", default="build/real_maps",
@@ -161,7 +168,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     except SourceError as exc:
         print(f"real_maps: {exc}", file=sys.stderr)
         return 2
-    with open(out / "manifest.csv", "w", newline="") as handle:
+    with atomic.target(out / "manifest.csv") as temp, open(temp, "w", newline="") as handle:
         writer = csv.DictWriter(handle, fieldnames=MANIFEST_FIELDS)
         writer.writeheader()
         writer.writerows(rows)

@@ -13,8 +13,12 @@
 
 ``run`` prints the episode summary as one JSON object on stdout (logs go to stderr) and, with
 ``--out``, writes ``series.csv``, ``summary.json`` and ``map.png`` (the final merged map with each
-robot's trajectory and start) there. Bad arguments, worlds, strategies or parameters give a
-one-line error on stderr and exit code 2.
+robot's trajectory and start) there, all at once (:func:`coexplore.atomic.staged_directory`:
+a failed write leaves the earlier outputs as they were; the summary is printed first, so a run
+whose files cannot be written is not lost). Every command runs behind
+:func:`coexplore.errors.boundary`: bad arguments, worlds, strategies, parameters and OS faults
+give a one-line error on stderr and exit code 2, a bug one line naming its saved traceback and
+exit code 70.
 """
 from __future__ import annotations
 
@@ -22,17 +26,21 @@ import argparse
 import json
 import logging
 import math
+import os
 import sys
 from pathlib import Path
 from typing import List, Optional, Sequence
 
 __all__ = ["main", "run_main", "strategies_main"]
 
+from coexplore.errors import USAGE_ERROR, InputError, boundary
+
 LOG = logging.getLogger("coexplore")
-USAGE_ERROR = 2
+#: What ``coexplore run --out DIR`` writes there.
+RUN_OUTPUTS = ("series.csv", "summary.json", "map.png")
 
 
-class _UsageError(Exception):
+class _UsageError(InputError):
     """A bad command line: reported in one line, exit code 2."""
 
 
@@ -91,10 +99,9 @@ def run_main(argv: Optional[Sequence[str]] = None) -> int:
         for name, value in SimParams.defaults().items():
             print(f"{name}={json.dumps(value)}")
         return 0
-    if args.robots < 1:
-        raise _UsageError(f"--robots must be >= 1, got {args.robots}")
-    if args.seed < 0:
-        raise _UsageError(f"--seed must be >= 0, got {args.seed}")
+    from coexplore import values
+    values.integer(args.robots, "--robots", minimum=1, maximum=1000)
+    values.seed(args.seed, "--seed")
     try:
         overrides = parse_param_overrides(args.param)
     except ValueError as exc:
@@ -106,45 +113,60 @@ def run_main(argv: Optional[Sequence[str]] = None) -> int:
     if args.fidelity is not None:
         overrides["fidelity"] = args.fidelity
     out = Path(args.out) if args.out else None
-    if out is not None and out.exists() and not out.is_dir():
-        raise _UsageError(f"--out {out} exists and is not a directory")
     if out is not None:
-        # Before the run, not after it: an unwritable --out must not cost the whole episode.
-        try:
-            out.mkdir(parents=True, exist_ok=True)
-        except OSError as exc:
-            raise _UsageError(f"--out {out}: cannot create the directory: "
-                              f"{exc.strerror or exc}") from None
+        _check_out_dir(out)
 
     from coexplore.sim.engine import Episode
-    try:
-        episode = Episode(args.world, strategy=_strategy_arg(args.strategy), n_robots=args.robots,
-                          seed=args.seed, **overrides)
-    except ValueError as exc:   # WorldError is a ValueError too
-        raise _UsageError(str(exc).splitlines()[0] if str(exc) else type(exc).__name__) from None
+    # A ValueError of the world, the strategy or a check only the simulator makes (a start pose
+    # the robot's disc does not fit at with --param robot_radius=...) is bad input: the boundary
+    # reports it in one line.
+    episode = Episode(args.world, strategy=_strategy_arg(args.strategy), n_robots=args.robots,
+                      seed=args.seed, **overrides)
+    if out is not None:
+        from coexplore.paths import refuse_overwrite
+        world = episode.world
+        refuse_overwrite([out / n for n in RUN_OUTPUTS],
+                         list(getattr(world, "inputs", None) or []) +
+                         [p for p in (world.path, getattr(world, "image_path", None)) if p])
     if not args.quiet:
         LOG.info("running %s with %s, %d robots, seed %d", episode.world.name,
                  episode.strategy.name, args.robots, args.seed)
-    try:
-        result = episode.run()
-    except ValueError as exc:
-        # Checks that only the simulator makes (e.g. a start pose the robot's disc does not fit
-        # at with --param robot_radius=...) are bad input too.
-        raise _UsageError(str(exc).splitlines()[0] if str(exc) else type(exc).__name__) from None
+    result = episode.run()
     summary = result.summary()
-    if out is not None:
-        result.write_series_csv(out / "series.csv")
-        (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
-        result.plot(out / "map.png")
-        if not args.quiet:
-            LOG.info("wrote %s, %s and %s", out / "series.csv", out / "summary.json", out / "map.png")
     if not args.quiet:
         state = "complete" if summary["completed"] else "not complete"
         LOG.info("%s at %.0f s sim time, coverage %.3f, %.1f s wall (%.0fx real time)", state,
                  summary["sim_time"], summary["final_coverage"], summary["wall_time"],
                  summary["sim_time"] / max(summary["wall_time"], 1e-9))
-    print(json.dumps(summary))
+    # First, so that a run whose files cannot be written (a full disk) is not lost.
+    print(json.dumps(summary), flush=True)
+    if out is not None:
+        from coexplore import atomic, errors
+        try:
+            with atomic.staged_directory(out) as stage:
+                result.write_series_csv(stage / "series.csv")
+                (stage / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+                result.plot(stage / "map.png")
+        except OSError as exc:
+            raise _UsageError(f"--out {out}: cannot write {', '.join(RUN_OUTPUTS)}: "
+                              f"{errors.describe(exc)}; the summary is printed above") from None
+        if not args.quiet:
+            LOG.info("wrote %s, %s and %s", out / "series.csv", out / "summary.json", out / "map.png")
     return 0
+
+
+def _check_out_dir(out: Path) -> None:
+    """Before the run, not after it: an unusable --out must not cost the whole episode."""
+    from coexplore import paths
+    if paths.exists(out) and not out.is_dir():
+        raise _UsageError(f"--out {out} exists and is not a directory")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise _UsageError(f"--out {out}: cannot create the directory: "
+                          f"{exc.strerror or exc}") from None
+    if not os.access(out, os.W_OK | os.X_OK):
+        raise _UsageError(f"--out {out}: the directory is not writable")
 
 
 def strategies_main(argv: Optional[Sequence[str]] = None) -> int:
@@ -175,6 +197,16 @@ def _tuning(name: str):
     return run
 
 
+def _launch(argv: Sequence[str]) -> int:
+    from coexplore.launcher import launch_main
+    return launch_main(argv)
+
+
+def _record_bag(argv: Sequence[str]) -> int:
+    from coexplore.launcher import record_bag_main
+    return record_bag_main(argv)
+
+
 def _worlds(argv: Sequence[str]) -> int:
     from coexplore.sim.importers.cli import worlds_main
     return worlds_main(list(argv))
@@ -190,6 +222,8 @@ COMMANDS = {
     "split": _tuning("split"),
     "tune": _tuning("tune"),
     "worlds": _worlds,
+    "launch": _launch,
+    "record-bag": _record_bag,      # what sim.launch runs for record:=true (not in HELP)
 }
 
 HELP = """usage: coexplore <command> [options]
@@ -204,6 +238,8 @@ commands:
   tune        search a strategy family's parameters on the train split (Optuna TPE)
   bound       lower bound t_lb and full-knowledge reference t_ref of a configuration (JSON)
   worlds      import world sources (HouseExpo .json, Stage .world) as map_server YAML + PNG
+  launch      roslaunch sim.launch NAME:=VALUE...; exits non-zero (summary.json outcome: failed)
+              when the run fails
 
 'coexplore <command> --help' describes each command."""
 
@@ -220,19 +256,7 @@ def main(argv: Optional[List[str]] = None) -> int:
         print(f"coexplore: error: unknown command {command!r} (choose from "
               f"{', '.join(COMMANDS)})", file=sys.stderr)
         return USAGE_ERROR
-    try:
-        return COMMANDS[command](rest)
-    except _UsageError as exc:
-        print(f"coexplore {command}: error: {exc}", file=sys.stderr)
-        return USAGE_ERROR
-    except KeyboardInterrupt:
-        print("coexplore: interrupted", file=sys.stderr)
-        return 130
-    except BrokenPipeError:
-        # stdout was closed early (e.g. piped into head): not an error worth a traceback
-        import os
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        return 141
+    return boundary(f"coexplore {command}", COMMANDS[command], rest)
 
 
 if __name__ == "__main__":  # pragma: no cover

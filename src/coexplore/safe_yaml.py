@@ -18,6 +18,7 @@ invalid YAML catch it) and a ``ValueError``; the message says which limit and wh
 """
 from __future__ import annotations
 
+import errno
 import os
 from pathlib import Path
 from typing import Any, Dict, List, Union
@@ -142,10 +143,13 @@ def _decode(data: bytes) -> str:
 def read_text(path: Union[str, os.PathLike]) -> str:
     """The UTF-8 text of ``path``, at most ``MAX_BYTES`` read. OSError for I/O errors,
     :class:`YAMLLimitError` for a larger or non-UTF-8 file."""
-    with open(path, "rb") as handle:
-        data = handle.read(MAX_BYTES + 1)
-    if len(data) > MAX_BYTES:
-        raise YAMLLimitError(f"larger than {MAX_BYTES // (1024 * 1024)} MB")
+    from coexplore.paths import read_bytes
+    try:
+        data = read_bytes(path, limit=MAX_BYTES)   # a regular file only: a FIFO does not hang
+    except OSError as exc:
+        if exc.errno == errno.EFBIG:
+            raise YAMLLimitError(f"larger than {MAX_BYTES // (1024 * 1024)} MB") from None
+        raise
     return _decode(data)
 
 

@@ -17,7 +17,6 @@ subprocess, and is judged by what a user sees:
 from __future__ import annotations
 
 import hashlib
-import json
 import os
 import resource
 import shutil
@@ -26,7 +25,7 @@ import sqlite3
 import subprocess
 import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Dict, List, Optional, Sequence
 
@@ -61,6 +60,7 @@ class Case:
     timeout: float = 40.0
     file_limit: Optional[int] = None   # RLIMIT_FSIZE in bytes (a full disk)
     kill_at_write: Optional[int] = None   # SIGKILL at the k-th file opened for writing
+    code: int = 2                  # the exit code of this failure (summary_check: 1 = invalid)
 
 
 def _digest(path: Path) -> Optional[str]:
@@ -146,7 +146,7 @@ def judge(case: Case, tmp: Path, result: Result, before: Dict[str, Optional[str]
             lines = [l for l in result.stderr.splitlines() if l.strip()
                      and not l.startswith("coexplore: ")]   # progress logs of 'run'
             crash_saved = result.returncode == 70 and "traceback saved" in result.stderr
-            if result.returncode != 2 and not crash_saved or len(lines) != 1:
+            if result.returncode != case.code and not crash_saved or len(lines) != 1:
                 found.append("unclear")
     return sorted(set(found))
 
@@ -155,7 +155,10 @@ def run_case(case: Case, tmp: Path) -> List[str]:
     """Prepare, run and judge one case in ``tmp``."""
     argv = case.prepare(tmp)
     before = {name: _digest(tmp / name) for name in case.protected}
-    result = run_command(argv, tmp, case.timeout, case.file_limit, case.kill_at_write)
+    limit = case.file_limit
+    if limit == -1:     # the size of the database the case prepared: it cannot grow
+        limit = max(p.stat().st_size for p in tmp.glob("*.sqlite"))
+    result = run_command(argv, tmp, case.timeout, limit, case.kill_at_write)
     run_case.last = result   # for the report of a failing test
     return judge(case, tmp, result, before)
 
@@ -298,6 +301,15 @@ def _bitmap_source(tmp: Path) -> List[str]:
     return ["worlds", "import", "src/w.yaml", "--out", "src", "--starts", "0"]
 
 
+def _bound_db_full(tmp: Path) -> List[str]:
+    """A results database that exists and cannot grow (the file size limit is its size)."""
+    argv = ["bound", "--world", _tiny(tmp), "--robots", "1", "--no-reference", "--no-cache",
+            "--db", "b.sqlite"]
+    subprocess.run([sys.executable, "-m", "coexplore"] + argv, cwd=tmp, check=True,
+                   capture_output=True)
+    return argv + ["--seed", "1"]
+
+
 def _scheduler(address: str) -> Callable[[Path], List[str]]:
     def prepare(tmp: Path) -> List[str]:
         _sweep(tmp)
@@ -403,6 +415,16 @@ def _cases() -> List[Case]:
                                        "--plugin", _fifo(t, "p.py")], timeout=20))
     add(Case("worlds import over its own source bitmap", "paths", _bitmap_source,
              protected=("src/w.png", "src/w.yaml")))
+    add(Case("run --out over its own world image", "paths",
+             lambda t: _write(t, "d/w.yaml", "image: map.png\nresolution: 0.5\norigin: [-1.0, "
+                              "2.0, 0.0]\nstarts: [[-0.25, 2.75, 0.0]]\n",
+                              copy=("tiny_world.pgm", "d/map.png")) and
+             run + ["--world", "d/w.yaml", "--out", "d"], protected=("d/map.png",)))
+    add(Case("report --out over its own database", "paths",
+             lambda t: _report(t) and _write(t, "rep/runs.csv", "") and
+             shutil.copy(t / "r.sqlite", t / "rep" / "runs.csv") and
+             ["report", "--db", "rep/runs.csv", "--out", "rep", "--no-plots"],
+             protected=("rep/runs.csv",)))
     add(Case("report --out is the database", "paths",
              lambda t: _report(t) and ["report", "--db", "r.sqlite", "--out", "r.sqlite",
                                        "--no-plots"], protected=("r.sqlite",)))
@@ -438,16 +460,15 @@ def _cases() -> List[Case]:
              protected=("rep/summary.md", "rep/summary.csv", "rep/README.md")))
     add(Case("worlds import on a full disk leaves no partial world", "disk",
              lambda t: ["worlds", "import", _houseexpo(t, "[[0, 0], [30, 0], [30, 30], [0, 30]]"),
-                        "--out", "o", "--starts", "0"], file_limit=3000,
+                        "--out", "o", "--starts", "0"], file_limit=500,
              check=_no_partial("o")))
     add(Case("worlds import on a full disk keeps the earlier world", "disk",
              lambda t: _write(t, "o/plan.yaml", "earlier\n") and _write(t, "o/plan.png", "x") and
              ["worlds", "import", _houseexpo(t, "[[0, 0], [30, 0], [30, 30], [0, 30]]"),
-              "--out", "o", "--starts", "0"], file_limit=3000,
+              "--out", "o", "--starts", "0"], file_limit=500,
              protected=("o/plan.yaml", "o/plan.png")))
-    add(Case("bound --db on a full disk prints the bound", "disk",
-             lambda t: ["bound", "--world", _tiny(t), "--robots", "1", "--no-reference",
-                        "--no-cache", "--db", "b.sqlite"], file_limit=0, check=_bound_printed))
+    add(Case("bound --db on a full disk prints the bound", "disk", _bound_db_full,
+             file_limit=-1, check=_bound_printed))
     for k in (1, 2, 3):
         add(Case(f"report SIGKILLed at write {k} keeps the earlier report", "disk",
                  lambda t: _report(t) + ["--metric", "T_90"], kill_at_write=k, fails=False,
@@ -472,7 +493,7 @@ def _cases() -> List[Case]:
     add(Case("bench --scheduler tcp://localhost:99999", "scheduler",
              _scheduler("tcp://localhost:99999"), timeout=30))
     add(Case("bench --scheduler tcp://10.255.255.1:8786 (black hole)", "scheduler",
-             _scheduler("tcp://10.255.255.1:8786"), timeout=30))
+             _scheduler("tcp://10.255.255.1:8786"), timeout=20))
     # -- one definition per concept ----------------------------------------------------------
     add(Case("dry run after a world edit", "pending", _edited_world_dry_run, fails=False,
              check=_dry_run_agrees))
@@ -484,7 +505,7 @@ def _cases() -> List[Case]:
                         "--cache", _long(), "--mirror-root", _long()]))
     add(Case("summary_check of a FIFO", "paths",
              lambda t: ["python:", "-m", "coexplore.evaluation.summary_check",
-                        _fifo(t, "summary.json")], timeout=20))
+                        _fifo(t, "summary.json")], timeout=20, code=1))
     return c
 
 

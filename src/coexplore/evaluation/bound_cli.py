@@ -6,8 +6,9 @@
 prints one JSON line per configuration (``t_lb``, ``t_lb_90``, ``t_lb_95``, ``t_lb_99``, ``t_ref``,
 ``t_ref_90`` ... in seconds; the tabulated lower-bound curve is stored, not printed). Results are
 cached (``coexplore.evaluation.bracket``); with ``--db`` they are also stored in the results
-database next to the runs, where ``coexplore report`` finds them. Exit codes: 0 ok, 2 bad
-arguments.
+database next to the runs, where ``coexplore report`` finds them. Each line is printed before it
+is stored, so a bound the database cannot take (a full disk, a foreign file) is not lost. Exit
+codes: 0 ok, 2 bad arguments or a database that cannot be written.
 """
 from __future__ import annotations
 
@@ -101,8 +102,9 @@ def bound_main(argv: Optional[Sequence[str]] = None) -> int:
     else:
         if not args.world or not robots or len(robots) != 1:
             return error("give --world W --robots N (or --sweep SWEEP.yaml)")
-        if robots[0] < 1 or args.seed < 0:
-            return error("--robots must be >= 1 and --seed >= 0")
+        from coexplore.values import integer, seed
+        integer(robots[0], "--robots", minimum=1, maximum=10_000)
+        seed(args.seed, "--seed")
         configs.append((args.world, _world_ref(args.world), robots[0], args.seed, overrides))
     try:
         for _, _, _, _, params in configs[:1]:
@@ -111,9 +113,11 @@ def bound_main(argv: Optional[Sequence[str]] = None) -> int:
         return error(str(exc))
     store = None
     if args.db:
-        from coexplore.evaluation.store import ResultStore
+        from coexplore.evaluation.store import ResultStore, StoreError
         try:
             store = ResultStore(args.db)
+        except StoreError as exc:
+            return error(f"--db {exc}")
         except (sqlite3.Error, OSError) as exc:
             return error(f"--db {args.db}: not a usable results database: {exc}")
     try:
@@ -124,11 +128,15 @@ def bound_main(argv: Optional[Sequence[str]] = None) -> int:
                                               use_cache=not args.no_cache, team=args.team)
             except ValueError as exc:
                 return error(f"{label}, {n} robots, seed {seed}: {exc}")
-            if store is not None:
-                store.record_bounds(ref, n, seed, params, result)
             shown = {k: v for k, v in result.items() if k not in ("lb_curve", "params")}
             shown["world"] = label
-            print(json.dumps(shown), flush=True)
+            print(json.dumps(shown), flush=True)     # first: kept if the store fails
+            if store is not None:
+                try:
+                    store.record_bounds(ref, n, seed, params, result)
+                except (sqlite3.Error, OSError) as exc:
+                    return error(f"--db {args.db}: cannot store the bound printed above: "
+                                 f"{exc} (the bounds stored before are kept)")
     finally:
         if store is not None:
             store.close()

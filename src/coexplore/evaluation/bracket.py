@@ -23,6 +23,7 @@ from typing import Any, Dict, Mapping, Optional
 
 import numpy as np
 
+from coexplore import atomic
 from coexplore.evaluation.bounds import (BOUND_VERSION, lower_bound, lower_bound_params,
                                          segment_clearance, shifted, speed_limit)
 from coexplore.evaluation.reference import reference
@@ -71,9 +72,7 @@ def _read(path: Path) -> Optional[Dict[str, Any]]:
 def _write(path: Path, data: Mapping[str, Any]) -> None:
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_text(json.dumps(data))
-        tmp.replace(path)
+        atomic.write_text(path, json.dumps(data))
     except OSError:
         pass   # caching is an optimisation
 

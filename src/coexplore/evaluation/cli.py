@@ -8,15 +8,21 @@ arguments, sweep file or database (one-line error on stderr, nothing run). Also 
 from __future__ import annotations
 
 import argparse
+import os
 import sqlite3
 import sys
-from pathlib import Path
 from typing import List, Optional, Sequence
 
 __all__ = ["bench_main", "report_main", "bound_main", "rank_main", "bench_parser", "report_parser",
            "rank_parser", "main"]
 
+from coexplore.errors import boundary, describe
 from coexplore.evaluation.bound_cli import bound_main  # noqa: E402 - re-exported for coexplore bound
+from coexplore.paths import is_file
+from coexplore.values import seed, shown
+
+#: Bootstrap resamples of ``coexplore rank`` at most (each is a worlds x strategies matrix).
+MAX_BOOTSTRAP = 1_000_000
 
 
 def bench_parser() -> argparse.ArgumentParser:
@@ -107,6 +113,14 @@ def _parse(parser: argparse.ArgumentParser, argv: Optional[Sequence[str]]):
         return None, int(exc.code or 0)
 
 
+def _output_error(out: str, exc: OSError) -> str:
+    """An OS error of a report: about --out, or (with a file name elsewhere) an input."""
+    name = os.fsdecode(exc.filename) if exc.filename is not None else None
+    if name is not None and not os.path.abspath(name).startswith(os.path.abspath(out)):
+        return describe(exc)
+    return f"cannot write the report to --out {out}: {exc.strerror or exc}"
+
+
 def _error(prog: str, message: str) -> int:
     print(f"{prog}: error: {message}", file=sys.stderr)
     return 2
@@ -114,8 +128,8 @@ def _error(prog: str, message: str) -> int:
 
 def bench_main(argv: Optional[Sequence[str]] = None) -> int:
     """``coexplore bench SWEEP.yaml [--db F] [--workers N] [--scheduler ADDR] ...``."""
-    from coexplore.evaluation.runner import (engine_param_names, resolve_callable,
-                                             run_sweep)
+    from coexplore.evaluation.runner import (check_scheduler, engine_param_names, pending_runs,
+                                             resolve_callable, run_sweep, sweep_digests)
     from coexplore.evaluation.store import ResultStore, StoreError
     from coexplore.evaluation.sweep import SweepError, load_sweep
 
@@ -125,9 +139,12 @@ def bench_main(argv: Optional[Sequence[str]] = None) -> int:
         return code
     if args.workers is not None and args.workers < 1:
         return _error(prog, f"--workers must be >= 1, got {args.workers}")
-    if args.scheduler is not None and "://" not in args.scheduler:
-        return _error(prog, f"--scheduler must be an address like tcp://host:8786, "
-                            f"got {args.scheduler!r}")
+    if args.scheduler is not None:
+        if "://" not in args.scheduler:
+            return _error(prog, f"--scheduler must be an address like tcp://host:8786, "
+                                f"got {args.scheduler!r}")
+        if not args.dry_run:
+            check_scheduler(args.scheduler)     # seconds, not a minute and a traceback
     known_params = None
     if args.engine:
         try:
@@ -155,18 +172,19 @@ def bench_main(argv: Optional[Sequence[str]] = None) -> int:
             return _error(prog, f"{args.sweep}: 'params': {exc}")
 
     if args.dry_run:
-        stored = set()
-        if Path(args.db).is_file():     # a dry run never creates or changes the database
+        stored: dict = {}
+        if is_file(args.db):     # a dry run never creates or changes the database
             try:
                 with ResultStore(args.db, readonly=True) as store:
-                    stored = store.keys()
+                    stored = store.stored()
             except StoreError as exc:
                 if "no results" not in str(exc):
                     return _error(prog, f"--db {exc}")
             except sqlite3.Error as exc:
                 return _error(prog, f"--db {args.db}: not a usable results database: {exc}")
         runs = sweep.runs()
-        pending = sum(r.key() not in stored for r in runs)
+        # The sweep's own definition of what is still to run: keys and input digests.
+        pending = len(pending_runs(runs, stored, sweep_digests(runs, run_fn), args.retry_failed))
         print(f"sweep {sweep.name!r}: {len(sweep.worlds)} worlds x {len(sweep.strategies)} "
               f"strategies x {len(sweep.robots)} robot counts x {len(sweep.seeds)} seeds = "
               f"{len(runs)} runs; {pending} not yet in {args.db}")
@@ -218,8 +236,7 @@ def report_main(argv: Optional[Sequence[str]] = None) -> int:
     except sqlite3.Error as exc:
         return _error(prog, f"--db {args.db}: not a usable results database: {exc}")
     except OSError as exc:   # e.g. --out names a file
-        return _error(prog, f"cannot write the report to --out {args.out}: "
-                            f"{exc.strerror or exc}")
+        return _error(prog, _output_error(args.out, exc))
     print(f"{prog}: wrote {len(files)} files; index: {files[0]}", file=sys.stderr)
     return 0
 
@@ -234,7 +251,11 @@ def rank_main(argv: Optional[Sequence[str]] = None) -> int:
     if args is None:
         return code
     if args.bootstrap < 100:
-        return _error(prog, f"--bootstrap must be at least 100, got {args.bootstrap}")
+        return _error(prog, f"--bootstrap must be at least 100, got {shown(args.bootstrap)}")
+    if args.bootstrap > MAX_BOOTSTRAP:
+        return _error(prog, f"--bootstrap must be at most {MAX_BOOTSTRAP}, got "
+                            f"{shown(args.bootstrap)}")
+    seed(args.seed, "--seed")
     command = " ".join(["coexplore rank"] + [str(a) for a in (argv if argv is not None
                                                               else sys.argv[1:])])
     try:
@@ -250,8 +271,7 @@ def rank_main(argv: Optional[Sequence[str]] = None) -> int:
     except sqlite3.Error as exc:
         return _error(prog, f"--db {args.db}: not a usable results database: {exc}")
     except OSError as exc:
-        return _error(prog, f"cannot write the report to --out {args.out}: "
-                            f"{exc.strerror or exc}")
+        return _error(prog, _output_error(args.out, exc))
     print(f"{prog}: wrote {len(files)} files; index: {files[0]}", file=sys.stderr)
     return 0
 
@@ -259,12 +279,13 @@ def rank_main(argv: Optional[Sequence[str]] = None) -> int:
 def main(argv: Optional[List[str]] = None) -> int:
     """``python3 -m coexplore.evaluation.cli bench|report|rank ...``."""
     argv = list(sys.argv[1:] if argv is None else argv)
-    commands = {"bench": bench_main, "report": report_main, "rank": rank_main}
+    commands = {"bench": bench_main, "report": report_main, "rank": rank_main,
+                "bound": bound_main}
     if not argv or argv[0] not in commands:
-        print("usage: python3 -m coexplore.evaluation.cli {bench,report,rank} ...",
+        print("usage: python3 -m coexplore.evaluation.cli {bench,report,rank,bound} ...",
               file=sys.stderr)
         return 2
-    return commands[argv[0]](argv[1:])
+    return boundary(f"coexplore {argv[0]}", commands[argv[0]], argv[1:])
 
 
 if __name__ == "__main__":

@@ -30,11 +30,12 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
+from coexplore import atomic, paths
 from coexplore.evaluation.features import FEATURE_LABELS, MapFeatures, map_features
 from coexplore.evaluation.metrics import Metric, get_metric
-from coexplore.evaluation.ranking import (DEFAULT_BOOTSTRAP, Instance, bootstrap_ranking,
-                                          group_worlds, percent_vs_baseline, win_rates,
-                                          world_rank_matrix)
+from coexplore.evaluation.ranking import (DEFAULT_BOOTSTRAP, Instance, best_of,
+                                          bootstrap_ranking, group_worlds, percent_vs_baseline,
+                                          places, win_rates, world_rank_matrix)
 from coexplore.evaluation.store import STATUS_FAILED, STATUS_OK, ResultStore
 
 __all__ = ["write_rank_report", "RankReportError", "load_instances"]
@@ -66,7 +67,7 @@ def load_instances(db: Union[str, os.PathLike], metric: Metric, sweep: Optional[
     was left out and holds the runs' wall-time figures.
     """
     db = Path(db)
-    if not db.is_file():
+    if not paths.is_file(db):
         raise RankReportError(f"no such results database: {db}")
     with ResultStore(db, readonly=True) as store:
         runs = store.runs(status=None, sweep=sweep)
@@ -162,7 +163,8 @@ def _ranking_rows(table, strategies, metric, baseline, n_boot, seed) -> List[Dic
     pct = percent_vs_baseline(table, strategies, baseline, metric.lower_is_better, n_boot, seed) \
         if baseline in strategies else {}
     rows = []
-    for place, r in enumerate(ranked, start=1):
+    shared = places([r.mean_rank for r in ranked])     # ties share a place
+    for place, r in zip(shared, ranked):
         present = sum(1 for v in table.values() if v[r.strategy] is not None)
         p = pct.get(r.strategy, (None, None, None, 0))
         rows.append({"place": place, "strategy": r.strategy, "mean_rank": r.mean_rank,
@@ -205,14 +207,27 @@ RANK_FIELDS = ("group", "place", "strategy", "mean_rank", "ci_low", "ci_high", "
 
 
 def write_rank_report(db: Union[str, os.PathLike], out_dir: Union[str, os.PathLike],
-                      metric: str = "t_complete", baseline: str = "nextfrontier",
-                      sweep: Optional[str] = None,
-                      worlds_dir: Optional[Union[str, os.PathLike]] = None,
-                      manifest: Optional[Union[str, os.PathLike]] = None,
-                      notes: Optional[Union[str, os.PathLike]] = None,
-                      n_boot: int = DEFAULT_BOOTSTRAP, seed: int = 0, plots: bool = True,
-                      command: Optional[str] = None) -> List[Path]:
+                      **kwargs: Any) -> List[Path]:
     """Write the ranking report of ``db`` into ``out_dir``; returns the files (README first).
+    The keyword arguments are :func:`_write_rank_report`'s. Every file is written into a staging
+    directory and moved into place when all are: a failure or a kill leaves the earlier report
+    as it was."""
+    final = Path(out_dir)
+    inputs = [db, kwargs.get("manifest"), kwargs.get("notes")]
+    with atomic.staged_directory(final, protect=[p for p in inputs if p]) as stage:
+        files = _write_rank_report(db, stage, **kwargs)
+        return [final / f.relative_to(stage) for f in files]
+
+
+def _write_rank_report(db: Union[str, os.PathLike], out_dir: Union[str, os.PathLike],
+                       metric: str = "t_complete", baseline: str = "nextfrontier",
+                       sweep: Optional[str] = None,
+                       worlds_dir: Optional[Union[str, os.PathLike]] = None,
+                       manifest: Optional[Union[str, os.PathLike]] = None,
+                       notes: Optional[Union[str, os.PathLike]] = None,
+                       n_boot: int = DEFAULT_BOOTSTRAP, seed: int = 0, plots: bool = True,
+                       command: Optional[str] = None) -> List[Path]:
+    """The ranking report of ``db`` written into ``out_dir`` (see :func:`write_rank_report`).
 
     ``metric``: a registered metric (lower is better unless the metric says otherwise).
     ``worlds_dir``: where to find ``<world>.yaml`` when a run's ``world_ref`` is not readable
@@ -284,8 +299,8 @@ def write_rank_report(db: Union[str, os.PathLike], out_dir: Union[str, os.PathLi
             row[f"rank_{name}"] = float(matrix[w, s])
         # A building where several strategies share the lowest mean rank has no single best:
         # crediting the first of them would count every all-tied small plan for it.
-        lowest = np.flatnonzero(np.isclose(matrix[w], matrix[w].min(), rtol=0.0, atol=1e-9))
-        row["best"] = strategies[int(lowest[0])] if len(lowest) == 1 else TIE
+        lowest = best_of(list(matrix[w]))
+        row["best"] = strategies[lowest[0]] if len(lowest) == 1 else TIE
         feature_rows.append(row)
     feature_fields = ["world", "instances"] + list(MapFeatures.__dataclass_fields__) + \
         [f"rank_{s}" for s in strategies] + ["best"]
@@ -378,15 +393,17 @@ def _md_by_feature(rows, spearman, strategies) -> List[str]:
                   "| strategy | " + " | ".join(f"{g} ({sizes[g]} buildings)" for g in groups)
                   + " |",
                   "|---|" + "---|" * len(groups)]
-        best = {g: min((r for r in rows if r["feature"] == feature and r["group"] == g),
-                       key=lambda r: r["mean_rank"])["strategy"] for g in groups}
+        best = {}
+        for g in groups:
+            group = [r for r in rows if r["feature"] == feature and r["group"] == g]
+            best[g] = {group[i]["strategy"] for i in best_of([r["mean_rank"] for r in group])}
         for s in strategies:
             cells = []
             for g in groups:
                 r = next(r for r in rows if r["feature"] == feature and r["group"] == g
                          and r["strategy"] == s)
                 text = f"{r['mean_rank']:.2f} [{r['ci_low']:.2f}, {r['ci_high']:.2f}]"
-                cells.append(f"**{text}**" if best[g] == s else text)
+                cells.append(f"**{text}**" if s in best[g] else text)
             lines.append(f"| {s} | " + " | ".join(cells) + " |")
         lines.append("")
     if spearman:
@@ -588,9 +605,10 @@ def _write_index(out, db, metric, baseline, overall, per_robots, order, wins, sp
               f"resamples where the strategy ranks first; % vs {baseline}: mean over buildings "
               "of the per-instance time saving (positive = faster).", ""]
     lines += _md_ranking(overall, baseline)
-    lines += ["", "Per robot count (best strategy, mean rank [CI]): " + "; ".join(
-        f"{n} robots: **{rows[0]['strategy']}** {rows[0]['mean_rank']:.2f} "
-        f"[{rows[0]['ci_low']:.2f}, {rows[0]['ci_high']:.2f}]"
+    lines += ["", "Per robot count (best strategy, mean rank [CI]; tied ones all named): " + "; ".join(
+        f"{n} robots: " + ", ".join(
+            f"**{r['strategy']}** {r['mean_rank']:.2f} [{r['ci_low']:.2f}, {r['ci_high']:.2f}]"
+            for r in rows if r["place"] == 1)
         for n, rows in per_robots.items()) + " — all in [ranking.md](ranking.md).", ""]
     lines += ["## Pairwise win rates", "",
               "Row beats column in this share of instances (95 % bootstrap interval over "

@@ -31,11 +31,50 @@ import numpy as np
 
 __all__ = ["Instance", "RankedStrategy", "instance_ranks", "world_rank_matrix",
            "bootstrap_ranking", "win_rates", "percent_vs_baseline", "group_worlds",
-           "DEFAULT_BOOTSTRAP", "CONFIDENCE"]
+           "DEFAULT_BOOTSTRAP", "CONFIDENCE", "TIE_TOLERANCE", "tie_mask", "tied", "best_of",
+           "places"]
 
 Instance = Tuple[str, int, int]            # world, robots, seed
 DEFAULT_BOOTSTRAP = 2000
 CONFIDENCE = 0.95
+#: Two scores tie when they differ by at most this, relative to the larger (and at least 1):
+#: means over different numbers of instances differ in the last bits for equal results.
+TIE_TOLERANCE = 1e-9
+
+
+# -- ties: the one definition every table and plot uses ------------------------------------------
+
+def tie_mask(values: np.ndarray, target: float) -> np.ndarray:
+    """Which of ``values`` tie with ``target`` (:data:`TIE_TOLERANCE`)."""
+    values = np.asarray(values, dtype=float)
+    scale = np.maximum(1.0, np.maximum(np.abs(values), abs(float(target))))
+    return np.abs(values - float(target)) <= TIE_TOLERANCE * scale
+
+
+def tied(a: float, b: float) -> bool:
+    """True when the scores ``a`` and ``b`` tie."""
+    return bool(tie_mask(np.array([a]), b)[0])
+
+
+def best_of(scores: Sequence[Optional[float]], lower_is_better: bool = True) -> List[int]:
+    """Indices of every score that ties with the best (empty when none has a value): a table
+    marks them all, and a "best" of more than one is a tie."""
+    valid = [(i, float(s)) for i, s in enumerate(scores)
+             if s is not None and math.isfinite(float(s))]
+    if not valid:
+        return []
+    best = (min if lower_is_better else max)(s for _, s in valid)
+    return [i for i, s in valid if tied(s, best)]
+
+
+def places(scores: Sequence[float], lower_is_better: bool = True) -> List[int]:
+    """Competition places (1, 1, 3, ...): one plus the number of scores strictly better (not
+    tied)."""
+    out = []
+    for s in scores:
+        better = sum(1 for o in scores if not tied(o, s) and ((o < s) == lower_is_better))
+        out.append(1 + better)
+    return out
 
 
 def instance_ranks(values: Sequence[Optional[float]], lower_is_better: bool = True
@@ -53,7 +92,8 @@ def instance_ranks(values: Sequence[Optional[float]], lower_is_better: bool = Tr
     i = 0
     while i < n:
         j = i
-        while j + 1 < n and keyed[order[j + 1]] == keyed[order[i]]:
+        while j + 1 < n and keyed[order[j + 1]][0] == keyed[order[i]][0] and \
+                tied(keyed[order[j + 1]][1], keyed[order[i]][1]):
             j += 1
         for k in range(i, j + 1):
             ranks[order[k]] = (i + j) / 2.0 + 1.0
@@ -116,8 +156,8 @@ def bootstrap_ranking(matrix: np.ndarray, strategies: Sequence[str],
         raise ValueError(f"expected a (worlds x {len(strategies)}) matrix, got {matrix.shape}")
     idx = _resamples(matrix.shape[0], n_boot, seed)
     boot = matrix[idx].mean(axis=1)                     # n_boot x S
-    best = boot.min(axis=1, keepdims=True)
-    is_best = np.isclose(boot, best)
+    best = boot.min(axis=1)
+    is_best = np.array([tie_mask(row, b) for row, b in zip(boot, best)])
     share = is_best / is_best.sum(axis=1, keepdims=True)   # ties split the win
     mean = matrix.mean(axis=0)
     out = []
@@ -168,7 +208,7 @@ def _wins(a: Optional[float], b: Optional[float], lower_is_better: bool) -> Opti
         return None
     if a_ok != b_ok:
         return 1.0 if a_ok else 0.0
-    if a == b:
+    if tied(a, b):
         return 0.5
     return 1.0 if (a < b) == lower_is_better else 0.0
 

@@ -27,7 +27,9 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
+from coexplore import atomic, paths
 from coexplore.evaluation.metrics import Metric, get_metric
+from coexplore.evaluation.ranking import best_of, tied
 from coexplore.evaluation.stats import Comparison, compare_to_baseline, describe
 from coexplore.evaluation.store import STATUS_FAILED, STATUS_OK, ResultStore
 
@@ -121,7 +123,7 @@ def write_report(db: Union[str, os.PathLike], out_dir: Union[str, os.PathLike],
     there is nothing to report.
     """
     db = Path(db)
-    if not db.is_file():
+    if not paths.is_file(db):
         raise ReportError(f"no such results database: {db}")
     try:
         chosen = get_metric(metric)
@@ -132,9 +134,16 @@ def write_report(db: Union[str, os.PathLike], out_dir: Union[str, os.PathLike],
         what = f" of sweep {sweep!r}" if sweep else ""
         raise ReportError(f"{db}: no successful runs{what} to report "
                           f"({len(data.failed)} failed)")
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    final = Path(out_dir)
+    # Every file is written into a staging directory and moved into place when all are written:
+    # a failure (a full disk) or a kill leaves the earlier report as it was.
+    with atomic.staged_directory(final, protect=[db]) as out:
+        files = _write_all(out, db, data, chosen, baseline, plots)
+        return [final / f.relative_to(out) for f in files]
 
+
+def _write_all(out: Path, db: Path, data: "_Data", chosen: Metric, baseline: str,
+               plots: bool) -> List[Path]:
     import matplotlib
     matplotlib.use("Agg")
 
@@ -195,7 +204,6 @@ def _write_summary(out: Path, data: _Data, rows: List[Dict[str, Any]]) -> List[P
     lines = [f"# {data.metric.axis_label}: mean ± std per world, strategy and robot count", "",
              "Cells: mean ± std (runs with the metric; `+k` runs without it, e.g. not "
              "completed). Best mean per column in bold.", ""]
-    better = min if data.metric.lower_is_better else max
     for world in data.worlds:
         robots = data.robots_of(world)
         lines += [f"## {world}", "",
@@ -205,7 +213,8 @@ def _write_summary(out: Path, data: _Data, rows: List[Dict[str, Any]]) -> List[P
         for n in robots:
             means = [by_key[(world, s, n)]["mean"] for s in data.strategies
                      if (world, s, n) in by_key and by_key[(world, s, n)]["mean"] is not None]
-            best[n] = better(means) if means else None
+            chosen = best_of(means, data.metric.lower_is_better)
+            best[n] = means[chosen[0]] if chosen else None
         for strategy in data.strategies:
             cells = []
             for n in robots:
@@ -218,7 +227,7 @@ def _write_summary(out: Path, data: _Data, rows: List[Dict[str, Any]]) -> List[P
                 else:
                     text = f"{_fmt(row['mean'])} ± {_fmt(row['std'])} ({row['n']}"
                     text += f" +{row['missing']})" if row["missing"] else ")"
-                if row["mean"] is not None and row["mean"] == best[n]:
+                if row["mean"] is not None and best[n] is not None and tied(row["mean"], best[n]):
                     text = f"**{text}**"
                 cells.append(text)
             if any(cells):

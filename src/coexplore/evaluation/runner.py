@@ -32,7 +32,8 @@ from coexplore.evaluation.store import STATUS_FAILED, ResultStore
 from coexplore.evaluation.sweep import RunSpec, Sweep, load_sweep, parse_sweep
 
 __all__ = ["run_sweep", "engine_run", "engine_param_names", "resolve_callable", "SweepOutcome",
-           "default_workers", "inputs_digest", "ENGINE_VERSION"]
+           "default_workers", "inputs_digest", "ENGINE_VERSION", "sweep_digests", "pending_runs",
+           "check_scheduler", "SCHEDULER_TIMEOUT"]
 
 RunFn = Callable[[RunSpec], Any]
 MAX_ERROR_CHARS = 8000
@@ -40,6 +41,10 @@ MAX_ERROR_CHARS = 8000
 #: ``coexplore.sim.params.V1_BEHAVIOUR``), which the digest holds with every default; bump this
 #: when a change alters results without one, so stored runs are rerun.
 ENGINE_VERSION = "2"
+#: Seconds to reach a dask scheduler (the address is checked first: no DNS name, nothing
+#: listening, a port out of range fail at once).
+SCHEDULER_TIMEOUT = 10.0
+SCHEDULER_SCHEMES = ("tcp", "tls")
 
 
 @dataclass
@@ -186,6 +191,64 @@ def inputs_digest(run: RunSpec, run_fn: Optional[RunFn] = None,
     return hashlib.sha256(text.encode()).hexdigest()
 
 
+def sweep_digests(runs: Iterable[RunSpec], run_fn: Optional[RunFn] = None) -> Dict[Any, str]:
+    """Key -> inputs digest of every run (worlds read once per reference)."""
+    world_digests: Dict[str, str] = {}
+    return {run.key(): inputs_digest(run, run_fn, world_digests) for run in runs}
+
+
+def pending_runs(runs: Iterable[RunSpec], stored: Mapping[Any, Any], digests: Mapping[Any, str],
+                 retry_failed: bool = False) -> List[RunSpec]:
+    """The one definition of "still to run" (the sweep, its dry run and the sweep membership a
+    report reads all use it): not stored, or stored from other inputs (an edited world or
+    strategy, another engine), or -- with ``retry_failed`` -- stored as failed. ``stored`` is
+    :meth:`ResultStore.stored` (key -> (status, inputs))."""
+    out = []
+    for run in runs:
+        entry = stored.get(run.key())
+        if entry is None or not ResultStore.is_current(entry[1], digests[run.key()]) or \
+                (retry_failed and entry[0] == STATUS_FAILED):
+            out.append(run)
+    return out
+
+
+def check_scheduler(address: str) -> str:
+    """``address`` if it is a dask scheduler address that answers (a TCP connection within
+    :data:`SCHEDULER_TIMEOUT`); ``ValueError`` naming it and what is wrong otherwise."""
+    from urllib.parse import urlsplit
+    text = str(address).strip()
+    what = f"--scheduler {text!r}"
+    try:
+        parts = urlsplit(text)
+        port = parts.port
+    except ValueError as exc:
+        raise ValueError(f"{what}: not an address like tcp://host:8786 ({exc})") from None
+    if parts.scheme not in SCHEDULER_SCHEMES or not parts.hostname or port is None \
+            or parts.path not in ("", "/"):
+        raise ValueError(f"{what}: not an address like tcp://host:8786 (scheme "
+                         f"{'/'.join(SCHEDULER_SCHEMES)}, a host and a port)")
+    if not 0 < port < 65536:
+        raise ValueError(f"{what}: port {port} is not in 1..65535")
+    try:
+        infos = socket.getaddrinfo(parts.hostname, port, type=socket.SOCK_STREAM)
+    except (socket.gaierror, UnicodeError) as exc:
+        raise ValueError(f"{what}: cannot resolve host {parts.hostname!r} "
+                         f"({getattr(exc, 'strerror', None) or exc})") from None
+    last = None
+    for family, kind, proto, _, sockaddr in infos:
+        try:
+            with socket.socket(family, kind, proto) as sock:
+                sock.settimeout(SCHEDULER_TIMEOUT)
+                sock.connect(sockaddr)
+                return text
+        except OSError as exc:
+            last = exc
+    reason = "no answer" if isinstance(last, socket.timeout) else \
+        (getattr(last, "strerror", None) or str(last))
+    raise ValueError(f"{what}: no scheduler at {parts.hostname}:{port} ({reason} within "
+                     f"{SCHEDULER_TIMEOUT:g} s)")
+
+
 # -- one run, in a worker -----------------------------------------------------------------------
 
 _PR_SET_PDEATHSIG = 1
@@ -246,18 +309,13 @@ def run_sweep(sweep: Union[Sweep, str, os.PathLike, Mapping[str, Any]],
         sweep = load_sweep(sweep)
     run_fn = run_fn or engine_run
     runs = sweep.runs()
+    if scheduler:
+        check_scheduler(scheduler)
     _load_world.cache_clear()    # a world edited since an earlier sweep in this process
-    world_digests: Dict[str, str] = {}
-    digests = {run.key(): inputs_digest(run, run_fn, world_digests) for run in runs}
+    digests = sweep_digests(runs, run_fn)
     with ResultStore(db) as store:
         existing = store.stored()
-
-        def is_pending(run: RunSpec) -> bool:
-            if run.key() not in existing:
-                return True
-            status, inputs = existing[run.key()]
-            return inputs != digests[run.key()] or (retry_failed and status == STATUS_FAILED)
-        pending = [r for r in runs if is_pending(r)]
+        pending = pending_runs(runs, existing, digests, retry_failed)
         # The sweep's runs are those of its file as it is now: runs stored already (maybe by a
         # sweep of another name) join it, stale ones leave it until they are rerun.
         store.set_sweep(sweep.name, digests)
@@ -358,7 +416,7 @@ def _run_dask(pending: List[RunSpec], run_fn: RunFn, scheduler: str,
     """Submit every run to an existing dask.distributed cluster and write results as they come."""
     from distributed import Client, as_completed
 
-    client = Client(scheduler, timeout=30, set_as_default=False)
+    client = Client(scheduler, timeout=SCHEDULER_TIMEOUT, set_as_default=False)
     try:
         futures = {client.submit(_execute, run_fn, run, pure=False): run for run in pending}
         for future in as_completed(list(futures), loop=client.loop):

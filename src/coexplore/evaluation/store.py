@@ -233,6 +233,13 @@ class ResultStore:
             "FROM runs")
         return {(r[0], r[1], int(r[2]), int(r[3]), r[4]): (r[5], r[6]) for r in rows}
 
+    @staticmethod
+    def is_current(stored_inputs: Optional[str], digest: Optional[str]) -> bool:
+        """A stored run is the sweep's run of now when it was computed from the same inputs
+        (runs stored before schema 2 have none: they are rerun once). The one test of "already
+        done" (``runner.pending_runs``, :meth:`set_sweep`)."""
+        return stored_inputs is not None and stored_inputs == digest
+
     def set_sweep(self, sweep: str, current: Mapping[Key, Optional[str]]) -> int:
         """Make ``sweep``'s runs the stored runs of ``current`` (key -> inputs digest) whose
         inputs match: a run another sweep stored joins it, a run no longer in the sweep's file
@@ -243,7 +250,7 @@ class ResultStore:
                     "SELECT id, world_ref, strategy_spec, n_robots, seed, overrides, inputs "
                     "FROM runs"):
                 key = (row[1], row[2], int(row[3]), int(row[4]), row[5])
-                if key in current and current[key] == row[6]:
+                if key in current and self.is_current(row[6], current[key]):
                     members.add(int(row[0]))
             old = {int(r[0]) for r in self.conn.execute(
                 "SELECT run_id FROM run_sweeps WHERE sweep = ?", (sweep,))}

@@ -17,7 +17,12 @@ import sys
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Union
 
+from coexplore.errors import boundary
+from coexplore.paths import read_bytes
+
 __all__ = ["check_summary", "SUMMARY_KEYS", "PLANNED_OUTCOMES", "main"]
+
+MAX_SUMMARY_BYTES = 64 * 1024 * 1024
 
 #: Keys of DESIGN §8 every summary has.
 SUMMARY_KEYS = ("world", "strategy", "n_robots", "seed", "t_90", "t_95", "t_99", "t_complete",
@@ -34,7 +39,7 @@ def check_summary(path: Union[str, Path]) -> Dict[str, Any]:
     if path.is_dir():
         path = path / "summary.json"
     try:
-        summary = json.loads(path.read_text())
+        summary = json.loads(read_bytes(path, limit=MAX_SUMMARY_BYTES))   # a FIFO does not hang
     except OSError as exc:
         raise ValueError(f"{path}: no summary: {exc.strerror or exc}") from None
     except ValueError as exc:
@@ -57,7 +62,10 @@ def check_summary(path: Union[str, Path]) -> Dict[str, Any]:
 
 def main(argv: Optional[List[str]] = None) -> int:
     """Command line; see the module docstring."""
-    args = list(sys.argv[1:] if argv is None else argv)
+    return boundary("summary_check", _main, list(sys.argv[1:] if argv is None else argv))
+
+
+def _main(args: List[str]) -> int:
     if len(args) != 1:
         print("usage: python3 -m coexplore.evaluation.summary_check RESULTS_DIR|summary.json",
               file=sys.stderr)

@@ -1,15 +1,21 @@
 """What every coexplore rospy node shares: its entry point and typed private parameters.
 
 :func:`run_node` is the ``main()`` of each node (``scripts/<node>`` calls it through the node
-module's ``main``): init, build the node (a ``ValueError`` -- a bad parameter -- is logged as
-fatal and exits 1), then run it until shutdown.
+module's ``main``) and its error boundary (the nodes' share of :mod:`coexplore.errors`): init,
+build the node, then run it until shutdown. A bad parameter or environment fault (``ValueError``,
+``OSError``, ...) is logged as one FATAL line and exits 2; any other exception is a bug: one
+FATAL line naming the file its traceback was saved to (the ROS log directory), exit 70. With a
+``required`` node the launch then ends, and ``coexplore launch`` reports the line and fails.
 """
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import Any, Callable, Optional, TypeVar
 
 import rospy
+
+from coexplore import errors
 
 __all__ = ["run_node", "read_int", "read_number", "read_bool", "guarded", "steady_timer"]
 
@@ -23,14 +29,25 @@ def run_node(name: str, build: Callable[[], NodeT],
     rospy.init_node(name)
     try:
         node = build()
-    except ValueError as exc:
-        rospy.logfatal(f"{name}: {exc}")
-        return 1
-    try:
         code = rospy.spin() if run is None else run(node)
-    except rospy.ROSInterruptException:
+    except (rospy.ROSInterruptException, KeyboardInterrupt):
         return 0
+    except errors.INPUT_ERRORS as exc:
+        rospy.logfatal(f"{name}: {errors.describe(exc)}")
+        return errors.USAGE_ERROR
+    except Exception as exc:  # noqa: BLE001 - the boundary: a bug, with its traceback saved
+        rospy.logfatal(errors.internal_error_line(name, exc, _log_dir()))
+        return errors.INTERNAL_ERROR
     return int(code or 0)
+
+
+def _log_dir() -> Optional[Path]:
+    """The ROS log directory (where roslaunch puts the node logs), if there is one."""
+    try:
+        import rospkg
+        return Path(rospkg.get_log_dir())
+    except Exception:  # noqa: BLE001 - then the default crash directory
+        return None
 
 
 def read_int(name: str, default: int, minimum: Optional[int] = None) -> int:

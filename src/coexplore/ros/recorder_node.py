@@ -56,6 +56,7 @@ from move_base_msgs.msg import MoveBaseActionGoal
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Bool, String
 
+from coexplore import atomic
 from coexplore.allocation import SHARED_RULES
 from coexplore.evaluation.done_check import DoneCheckRules, check_done
 from coexplore.frontiers import min_size_cells
@@ -122,14 +123,10 @@ class History:
 
 
 def write_atomically(path: Path, write: Callable[[Path], Any]) -> Path:
-    """``write(tmp)`` to a temporary file next to ``path`` (same suffix), then rename it."""
-    tmp = path.with_name(f".{path.stem}.{os.getpid()}.tmp{path.suffix}")
-    try:
+    """``write(tmp)`` to a temporary file next to ``path`` (same suffix), fsync, rename
+    (:func:`coexplore.atomic.target`)."""
+    with atomic.target(path) as tmp:
         write(tmp)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
     return path
 
 

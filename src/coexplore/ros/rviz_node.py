@@ -24,6 +24,7 @@ from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
+from coexplore import atomic, errors
 from coexplore.ros import rviz_config
 from coexplore.ros.rviz_config import Extent
 
@@ -79,6 +80,11 @@ def _config_path(robots: List[str]) -> Path:
 
 
 def main(argv: Optional[List[str]] = None) -> int:
+    """The node's main behind the error boundary (coexplore.errors)."""
+    return errors.boundary("rviz_node", lambda _: _main(argv), [])
+
+
+def _main(argv: Optional[List[str]]) -> int:
     rospy.init_node("rviz_node", argv=argv if argv is not None else sys.argv)
     try:
         robots = rviz_config.robot_names(rospy.get_param("~robots", 3))
@@ -94,7 +100,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     if not config:
         path = Path(str(rospy.get_param("~config_out", "")) or _config_path(robots))
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(rviz_config.dump(rviz_config.config(robots, extent, frame)))
+        atomic.write_text(path, rviz_config.dump(rviz_config.config(robots, extent, frame)))
         config = str(path)
     legend_pub = rospy.Publisher("coexplore/legend_markers", MarkerArray, queue_size=1, latch=True)
     legend_pub.publish(legend_markers(robots, extent, frame))

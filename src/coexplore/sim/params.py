@@ -14,7 +14,7 @@ from typing import Any, Dict, Iterable, Mapping, Tuple
 
 import yaml
 
-from coexplore import safe_yaml
+from coexplore import safe_yaml, values
 
 __all__ = ["SimParams", "SCAN_INTEGRATION_POLICIES", "MAP_MODES", "FIDELITY_PROFILES",
            "V1_BEHAVIOUR", "parse_param_overrides"]
@@ -252,7 +252,8 @@ class SimParams:
                     "stuck_timeout", "obstacle_range", "yield_radius", "yield_timeout")
         for name in positive:
             value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+            # values.is_real: finite, and not subnormal (1e-320 is no speed, radius or time)
+            if not (values.is_real(value) and value > 0):
                 raise ValueError(f"parameter {name} must be a positive number, got {value!r}")
         non_negative = ("actuation_noise", "range_noise", "lidar_range_min", "integration_distance",
                         "integration_angle", "inflation_margin", "min_frontier_size",
@@ -260,7 +261,7 @@ class SimParams:
                         "blacklist_radius", "teammate_margin", "switch_cost", "view_distance")
         for name in non_negative:
             value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
+            if not (values.is_real(value) and value >= 0):
                 raise ValueError(f"parameter {name} must be a number >= 0, got {value!r}")
         for name in ("progress_timeout", "blacklist_timeout", "gain_timeout"):
             value = getattr(self, name)
@@ -395,7 +396,10 @@ def _coerce(cls, name: str, value: Any) -> Any:
         except ValueError:
             return value
     if kind in (float, "float") and isinstance(value, int) and not isinstance(value, bool):
-        return float(value)
+        try:
+            return float(value)
+        except OverflowError:       # an integer of hundreds of digits: rejected as inf
+            return math.inf
     if kind in (int, "int") and isinstance(value, float) and value.is_integer():
         return int(value)
     return value

@@ -19,6 +19,7 @@ import os
 from pathlib import Path
 from typing import List, Optional, Union
 
+from coexplore import paths
 from coexplore.sim.world import World, WorldError
 
 __all__ = ["FORMATS", "detect_format", "load_source", "load_world", "resolve_world_file",
@@ -39,6 +40,7 @@ def detect_format(path: Union[str, os.PathLike]) -> str:
         if suffix in suffixes:
             return name
     try:
+        paths.check_regular(path)
         with open(path, "rb") as handle:
             head = handle.read(SNIFF_BYTES).decode("utf-8", errors="replace")
     except OSError as exc:
@@ -109,10 +111,10 @@ def resolve_world_file(name_or_path: Union[str, os.PathLike]) -> Path:
     :class:`WorldError` naming the shipped worlds otherwise."""
     text = os.fspath(name_or_path)
     candidate = Path(text).expanduser()
-    if candidate.is_file():
+    if paths.is_file(candidate):
         return candidate
     shipped = worlds_dir() / f"{text}.yaml"
-    if os.sep not in text and not text.endswith((".yaml", ".yml")) and shipped.is_file():
+    if os.sep not in text and not text.endswith((".yaml", ".yml")) and paths.is_file(shipped):
         return shipped
     names = ", ".join(shipped_worlds()) or "none found"
     raise WorldError(f"unknown world {text!r}: not a shipped world ({names}) "

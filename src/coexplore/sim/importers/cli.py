@@ -17,9 +17,13 @@ import time
 from pathlib import Path
 from typing import List, Optional, Sequence
 
+from coexplore import paths, values
+from coexplore.sim.params import MAX_LENGTH_M
+
 __all__ = ["worlds_main", "import_world"]
 
 DEFAULT_STARTS = 8
+MAX_STARTS = 1000
 
 
 class _Parser(argparse.ArgumentParser):
@@ -113,11 +117,15 @@ def _import(argv: Sequence[str]) -> int:
     if args.starts < 0 or args.seed < 0:
         print(f"{prog}: error: --starts and --seed must be >= 0", file=sys.stderr)
         return 2
+    values.seed(args.seed, "--seed")
+    values.integer(args.starts, "--starts", maximum=MAX_STARTS)
+    if args.robot_radius is not None:
+        values.real(args.robot_radius, "--robot-radius", maximum=MAX_LENGTH_M)
     if args.name is not None and len(args.sources) != 1:
         print(f"{prog}: error: --name needs exactly one SRC", file=sys.stderr)
         return 2
     out = Path(args.out)
-    if out.exists() and not out.is_dir():
+    if paths.exists(out) and not out.is_dir():
         print(f"{prog}: error: --out {out} exists and is not a directory", file=sys.stderr)
         return 2
     stems: dict = {}

@@ -15,6 +15,8 @@ import numpy as np
 import yaml
 from PIL import Image
 
+from coexplore import atomic
+from coexplore.paths import refuse_overwrite
 from coexplore.sim.world import OCCUPIED_THRESHOLD, World, WorldError
 
 __all__ = ["export_world", "FREE_PIXEL", "OCCUPIED_PIXEL", "UNKNOWN_PIXEL"]
@@ -52,6 +54,9 @@ def export_world(world: World, out_dir: Union[str, os.PathLike], name: Optional[
     ``starts`` (default: the world's own) are written as ``starts: [[x, y, yaw], ...]``;
     ``source`` (default: ``world.meta``) as a ``source:`` mapping that map_server ignores and
     ``load_world`` keeps in ``World.meta``. The world's ``start_component`` is kept too.
+    Both files are written together (:func:`coexplore.atomic.staged_directory`): a failed
+    write leaves the earlier pair as it was. An output that is one of the files the world was
+    read from (its YAML, image, includes) is refused.
     """
     out = Path(out_dir)
     try:
@@ -82,11 +87,20 @@ def export_world(world: World, out_dir: Union[str, os.PathLike], name: Optional[
     meta = world.meta if source is None else source
     if meta:
         doc["source"] = _plain(meta)
+    sources = list(getattr(world, "inputs", None) or []) + \
+        [p for p in (world.path, getattr(world, "image_path", None)) if p is not None]
     try:
-        Image.fromarray(world_image(world), mode="L").save(image_path, optimize=True)
-        text = yaml.safe_dump(doc, sort_keys=False, default_flow_style=None)
-        yaml_path.write_text(f"# {stem}: imported by 'coexplore worlds import' "
-                             "(docs/worlds.md)\n" + text)
+        refuse_overwrite((image_path, yaml_path), sources)
+    except ValueError as exc:
+        raise WorldError(str(exc)) from None
+    text = yaml.safe_dump(doc, sort_keys=False, default_flow_style=None)
+    try:
+        with atomic.staged_directory(out) as stage:
+            Image.fromarray(world_image(world), mode="L").save(stage / image_path.name,
+                                                               optimize=True)
+            (stage / yaml_path.name).write_text(f"# {stem}: imported by 'coexplore worlds "
+                                                "import' (docs/worlds.md)\n" + text)
     except OSError as exc:
-        raise WorldError(f"{out}: cannot write the world: {exc.strerror or exc}") from None
+        raise WorldError(f"{out}: cannot write the world: {exc.strerror or exc} (the files "
+                         f"there before are kept)") from None
     return yaml_path

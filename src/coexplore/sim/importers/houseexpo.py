@@ -25,12 +25,15 @@ and a door is a gap in such a slit. Conversion (docs/worlds.md):
 """
 from __future__ import annotations
 
+import errno
+
 import json
-import math
 from pathlib import Path
 from typing import Any, Dict, Optional
 
 import numpy as np
+
+from coexplore import values
 
 from coexplore.sim.importers.raster import fill_polygons, polygon_edges, stroke_outline
 from coexplore.sim.world import (FREE, MAX_ORIGIN_M, MAX_WORLD_CELLS, OCCUPIED, World,
@@ -45,12 +48,12 @@ MAX_VERTS = 1_000_000
 
 
 def _short(value: Any) -> str:
-    text = repr(value)
-    return text if len(text) <= 60 else text[:57] + "..."
+    return values.shown(value)
 
 
 def _is_number(value: Any) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+    # coexplore.values: math.isfinite itself raises on a JSON integer of hundreds of digits
+    return values.is_real(value)
 
 
 def _point(path: Path, value: Any, where: str) -> np.ndarray:
@@ -71,7 +74,7 @@ def _fast_points(raw: list) -> Optional[np.ndarray]:
         if any(type(v) is bool for p in raw for v in p):
             return None
         verts = np.array(raw, dtype=np.float64)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         return None
     if verts.ndim != 2 or verts.shape[1] != 2 or not np.isfinite(verts).all() \
             or np.abs(verts).max() > MAX_ORIGIN_M:
@@ -192,12 +195,13 @@ def load_houseexpo(path: Path, resolution: Optional[float] = None,
     path = Path(path)
     res, wall = check_options(path, resolution, wall_thickness)
     try:
-        size = path.stat().st_size
-        if size > MAX_JSON_BYTES:
-            raise WorldError(f"{path}: {size} bytes, more than the limit of {MAX_JSON_BYTES} "
-                             "for a HouseExpo plan")
-        text = path.read_text(encoding="utf-8")
+        from coexplore.paths import read_bytes
+        data = read_bytes(path, limit=MAX_JSON_BYTES)
+        text = data.decode("utf-8")
     except OSError as exc:
+        if exc.errno == errno.EFBIG:
+            raise WorldError(f"{path}: more than the limit of {MAX_JSON_BYTES} bytes for a "
+                             "HouseExpo plan") from None
         raise WorldError(f"{path}: cannot read world file: {exc.strerror or exc}") from None
     except UnicodeDecodeError as exc:
         raise WorldError(f"{path}: not valid JSON: not UTF-8 text ({exc.reason} at byte "

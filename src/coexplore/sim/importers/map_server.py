@@ -13,7 +13,6 @@ never passes through, what the mapping robot never saw.
 """
 from __future__ import annotations
 
-import math
 import os
 import warnings
 from pathlib import Path
@@ -23,7 +22,7 @@ import numpy as np
 import yaml
 from PIL import Image, UnidentifiedImageError
 
-from coexplore import safe_yaml
+from coexplore import safe_yaml, values
 from coexplore.sim.world import (FREE, MAX_ORIGIN_M, MAX_WORLD_CELLS, MODES, OCCUPIED,
                                  OCCUPIED_THRESHOLD, START_COMPONENTS, UNKNOWN, Pose, World,
                                  WorldError)
@@ -48,12 +47,10 @@ def _number(path: Path, meta: dict, key: str, default=None, positive: bool = Fal
         if default is None:
             raise WorldError(f"{path}: field '{key}' is missing")
         return float(default)
-    value = _yaml_number(meta[key])
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise WorldError(f"{path}: field '{key}' must be a number, got {value!r}")
-    if positive and value <= 0:
-        raise WorldError(f"{path}: field '{key}' must be positive, got {value!r}")
-    return float(value)
+    try:   # finite, not of hundreds of digits, not subnormal (coexplore.values)
+        return values.real(_yaml_number(meta[key]), f"{path}: field '{key}'", positive=positive)
+    except ValueError as exc:
+        raise WorldError(str(exc)) from None
 
 
 def _pose_list(path: Path, value, key: str, index: Optional[int] = None) -> Pose:
@@ -61,9 +58,9 @@ def _pose_list(path: Path, value, key: str, index: Optional[int] = None) -> Pose
     if isinstance(value, (list, tuple)):
         value = [_yaml_number(v) for v in value]
     if (not isinstance(value, (list, tuple)) or len(value) not in (2, 3)
-            or not all(isinstance(v, (int, float)) and not isinstance(v, bool)
-                       and math.isfinite(v) for v in value)):
-        raise WorldError(f"{path}: field {where} must be [x, y, yaw] (numbers), got {value!r}")
+            or not all(values.is_real(v) for v in value)):
+        raise WorldError(f"{path}: field {where} must be [x, y, yaw] (numbers), "
+                         f"got {values.shown(value)}")
     x, y = float(value[0]), float(value[1])
     yaw = float(value[2]) if len(value) == 3 else 0.0
     return x, y, yaw

@@ -13,6 +13,8 @@
 """
 from __future__ import annotations
 
+import errno
+
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -92,12 +94,14 @@ class Entity:
 
 def _read(path: Path, where: str) -> str:
     try:
-        size = path.stat().st_size
-        if size > MAX_WORLDFILE_BYTES:
-            raise WorldError(f"{where}: {path} is {size} bytes, more than the limit of "
-                             f"{MAX_WORLDFILE_BYTES} for a worldfile")
-        return path.read_text(encoding="utf-8", errors="replace")
+        from coexplore.paths import read_bytes
+        # A regular file only: an include of /dev/zero or a FIFO hung here.
+        data = read_bytes(path, limit=MAX_WORLDFILE_BYTES)
+        return data.decode("utf-8", errors="replace")
     except OSError as exc:
+        if exc.errno == errno.EFBIG:
+            raise WorldError(f"{where}: {path} is more than the limit of "
+                             f"{MAX_WORLDFILE_BYTES} bytes for a worldfile") from None
         raise WorldError(f"{where}: cannot read {path}: {exc.strerror or exc}") from None
 
 
