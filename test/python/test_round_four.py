@@ -91,7 +91,8 @@ def test_seed_range_is_the_stores(value):
                             st.integers(min_value=-(10**400), max_value=10**400)))
 def test_world_resolution_property(tmp_path, resolution):
     """Any number YAML can hold as a resolution: a world, or a WorldError naming the field."""
-    from coexplore.sim.world import WorldError, load_world
+    from coexplore.sim.importers import load_world
+    from coexplore.sim.world import WorldError
     path = tmp_path / "w.yaml"
     round_four_cases._tiny(tmp_path, "w", resolution=repr(resolution) if not isinstance(
         resolution, float) or math.isfinite(resolution) else (".nan" if math.isnan(resolution)
