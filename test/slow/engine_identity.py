@@ -8,7 +8,10 @@ several strategies, both ``fidelity`` profiles, 2-5 robots, paper-protocol rando
 full summary (without ``wall_time`` and the cycle times), the 5 s series, every navigation goal
 (time, robot, x, y, yaw) and digests of the final team map, the trajectories and the final
 poses. ``--record`` writes them to a JSON file on the old code; ``--compare`` runs the new code
-and exits 1 if anything differs (floats compared exactly, as ``repr``).
+and exits 1 if anything differs (floats compared exactly, as ``repr``); keys the new code adds to
+the summary or to its parameters are listed, not counted as differences (a new metric or a new
+parameter whose default keeps today's behaviour: the series, goals, maps and trajectories say
+whether it does).
 
     # on the old code (e.g. a clone of main before the change, built):
     nice /usr/bin/python3 test/slow/engine_identity.py --record /tmp/before.json
@@ -123,14 +126,24 @@ def run_config(world, strategy: str, robots: int, seed: int, params: Dict[str, A
         "final_poses": [list(p) for p in result.final_poses]})
 
 
-def _first_difference(a, b, path: str = "") -> str:
+#: Where the new code may add keys without changing the run: new summary fields (metrics) and new
+#: parameters (whose defaults must keep today's behaviour, which the rest of the record checks).
+ADDITIVE_PATHS = (".summary", ".summary.params")
+
+
+def _first_difference(a, b, path: str = "", added: List[str] = None) -> str:
+    """The first difference between an old record ``a`` and a new one ``b`` ("" if none); keys
+    only in the new record under ``ADDITIVE_PATHS`` are appended to ``added`` instead."""
     if type(a) is not type(b):
         return f"{path}: {a!r} vs {b!r}"
     if isinstance(a, dict):
         for k in sorted(set(a) | set(b)):
+            if k not in a and path in ADDITIVE_PATHS and added is not None:
+                added.append(f"{path}.{k}")
+                continue
             if k not in a or k not in b:
                 return f"{path}.{k}: only in {'old' if k in a else 'new'}"
-            d = _first_difference(a[k], b[k], f"{path}.{k}")
+            d = _first_difference(a[k], b[k], f"{path}.{k}", added)
             if d:
                 return d
         return ""
@@ -138,11 +151,15 @@ def _first_difference(a, b, path: str = "") -> str:
         if len(a) != len(b):
             return f"{path}: length {len(a)} vs {len(b)}"
         for i, (x, y) in enumerate(zip(a, b)):
-            d = _first_difference(x, y, f"{path}[{i}]")
+            d = _first_difference(x, y, f"{path}[{i}]", added)
             if d:
                 return d
         return ""
     return "" if a == b else f"{path}: {a!r} vs {b!r}"
+
+
+def _added(keys: List[str]) -> str:
+    return f" (new keys: {', '.join(k.split('.')[-1] for k in keys)})" if keys else ""
 
 
 def main() -> int:
@@ -173,9 +190,10 @@ def main() -> int:
                 print(f"{name}: only in {'old' if name in old_records else 'new'}")
                 failures += 1
                 continue
-            diff = _first_difference(old_records[name], new_records[name])
+            added: List[str] = []
+            diff = _first_difference(old_records[name], new_records[name], added=added)
             failures += bool(diff)
-            print(f"{name}: {'DIFFERS: ' + diff if diff else 'identical'}")
+            print(f"{name}: {'DIFFERS: ' + diff if diff else 'identical'}{_added(added)}")
         print(f"{len(set(old_records) | set(new_records)) - failures} of "
               f"{len(set(old_records) | set(new_records))} configurations identical")
         return 1 if failures else 0
@@ -202,12 +220,13 @@ def main() -> int:
         line = (f"{name}: sim {sim_time:.0f} s, {cpu:.1f} s CPU ({sim_time / max(cpu, 1e-9):.0f}x), "
                 f"{len(record['goals'])} goals, outcome {s['outcome']}")
         if reference is not None:
-            diff = _first_difference(reference[name], record)
+            added = []
+            diff = _first_difference(reference[name], record, added=added)
             if diff:
                 failures += 1
                 line += f"  DIFFERS: {diff}"
             else:
-                line += "  identical"
+                line += "  identical" + _added(added)
         print(line, flush=True)
         records[name] = record
     if args.record:

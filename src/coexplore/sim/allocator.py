@@ -25,23 +25,40 @@ OUTCOMES = {GoalStatus.SUCCEEDED: GoalOutcome.SUCCEEDED, GoalStatus.ABORTED: Goa
 
 class SimulatorPort:
     """The planner's port on a Simulator. Robots are indices; a dead robot is not placed (the
-    engine's frontier data has no row for it) and silent (no goal events)."""
+    engine's frontier data has no row for it) and silent (no goal events).
+
+    Under limited communication (``knowledge``, a :class:`~coexplore.sim.knowledge.TeamKnowledge`)
+    the planner sits at the base station: a robot out of contact with it is not placed (the
+    frontier data has no row for it), is known by its last heard pose and that report's stamp
+    (so its age), and its goal outcomes wait until it is heard again; it keeps its last goal (the
+    planner sends nothing to a robot that is not live). A cancel for a robot out of contact (the
+    end of the exploration) cannot reach it: the planner forgets the goal, the robot does not."""
 
     def __init__(self) -> None:
         self.sim = None
+        self.knowledge = None
         self._sent: Dict[int, int] = {}   # robot -> id of the goal whose outcome is awaited
+
+    def _in_contact(self, robot: int) -> bool:
+        return self.knowledge is None or bool(self.knowledge.contact[robot])
 
     def observe(self, robot: int) -> RobotObservation:
         sim = self.sim
-        xy = np.array(sim.pose(robot)[:2], dtype=np.float64)
         alive = sim.alive(robot)
+        if not self._in_contact(robot):
+            report = self.knowledge.last_heard(self.knowledge.base, robot)
+            if report is None:
+                return RobotObservation(plan_xy=None, live_xy=None, stamp=None, placed=False)
+            xy = np.array(sim.frame.to_map(*report.pose), dtype=np.float64)
+            return RobotObservation(plan_xy=xy, live_xy=xy, stamp=report.stamp, placed=False)
+        xy = np.array(sim.pose(robot)[:2], dtype=np.float64)
         return RobotObservation(plan_xy=xy, live_xy=xy, stamp=sim.time if alive else None,
                                 placed=alive)
 
     def goal_events(self) -> Iterable[GoalEvent]:
         events: List[GoalEvent] = []
         for robot, goal_id in sorted(self._sent.items()):
-            if not self.sim.alive(robot):
+            if not self.sim.alive(robot) or not self._in_contact(robot):
                 continue
             status = self.sim.goal_status(robot)
             if status in OUTCOMES:
@@ -55,7 +72,8 @@ class SimulatorPort:
         return True
 
     def cancel_goal(self, robot: int) -> None:
-        self.sim.cancel_goal(robot)
+        if self._in_contact(robot):
+            self.sim.cancel_goal(robot)
         self._sent.pop(robot, None)
 
     def report(self, level: str, message: str) -> None:
@@ -100,13 +118,15 @@ class TeamAllocator:
 
     def plan(self, sim, now: float, frontier_xy: np.ndarray, sizes: np.ndarray,
              distances_m: np.ndarray, known_area: Optional[float] = None,
-             targets: Optional[np.ndarray] = None) -> Optional[np.ndarray]:
+             targets: Optional[np.ndarray] = None, knowledge=None) -> Optional[np.ndarray]:
         """One tick. ``sim``: the Simulator. ``frontier_xy`` (M, 2) map-frame goals, ``sizes``
         (M,), ``distances_m`` (N, M) metres, ``known_area`` the team map's known m²,
         ``targets`` (M, 2) the frontier cells viewpoint goals look at (or None). Sends the
         goals and returns the (N,) frontier index per robot (-1: none), or ``None`` when
-        exploration is done."""
+        exploration is done. ``knowledge``: the TeamKnowledge under limited communication
+        (``None``: every robot is in contact)."""
         self.port.sim = sim
+        self.port.knowledge = knowledge
         frontiers = FrontierSet(frontier_xy, sizes, distances_m,
                                 {i: i for i in range(self.n_robots)}, known_area, targets)
         decision = self.planner.tick(range(self.n_robots), frontiers, now)

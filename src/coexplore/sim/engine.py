@@ -40,6 +40,9 @@ import numpy as np
 from coexplore import _core
 from coexplore.frontiers import FrontierCycle, min_size_cells
 from coexplore.sim.allocator import TeamAllocator
+from coexplore.sim.comm import parse_base_station
+from coexplore.sim.frame import GridFrame
+from coexplore.sim.knowledge import TeamKnowledge, check_supported
 from coexplore.sim.params import SimParams
 from coexplore.sim.preparation import (COVERAGE_LEVELS, PreparedRun, footprint_arguments,
                                        prepare_run, prepare_world)
@@ -136,7 +139,29 @@ class Episode:
         #: the world, start poses and explorable area of this run (coexplore.sim.preparation)
         self.prepared: PreparedRun = prepare_run(prepared_world, self.n_robots, self.seed,
                                                  self.params, starts)
+        self.failures = self.params.failures()
+        for robot, _ in self.failures:
+            if robot >= self.n_robots:
+                raise ValueError(f"parameter robot_failures: robot {robot} does not exist "
+                                 f"(robots 0..{self.n_robots - 1})")
+        check_supported(self.params)
+        #: The base station, grid frame (m): robot 0's start or ``comm_base``.
+        self.base_xy = self._base_station()
         self._cycle: Optional[FrontierCycle] = None
+
+    def _base_station(self) -> tuple:
+        world = self.world
+        frame = GridFrame(world.resolution, world.origin)
+        given = parse_base_station(self.params.comm_base)
+        x, y = given if given is not None else self.starts[0][:2]
+        gx, gy = frame.to_grid(float(x), float(y))
+        row, col = frame.cell(gx, gy)
+        height, width = world.grid.shape
+        inside = 0 <= row < height and 0 <= col < width
+        if not inside or not 0 <= int(world.grid[row, col]) < 65:
+            raise ValueError(f"parameter comm_base: the base station at ({x:g}, {y:g}) must stand "
+                             f"in a free cell of world {world.name!r}")
+        return gx, gy
 
     @property
     def world(self):
@@ -158,6 +183,11 @@ class Episode:
         res = world.resolution
         sim = Simulator(world, self.starts, p, noise_seed=self.seed)
         allocator = TeamAllocator(self.strategy, self.n_robots, self.seed, p)
+        knowledge = TeamKnowledge(sim, p, self.base_xy)
+        failures = list(self.failures)
+        base_reached: Dict[float, Optional[float]] = {0.90: None, 0.99: None}
+        base_coverage = 0.0
+        base_series: List[List[float]] = []
         explorable, n_explorable = self.prepared.explorable, self.prepared.n_explorable
         n_achievable = self.prepared.n_achievable
         min_size = min_size_cells(p.min_frontier_size, res)
@@ -177,6 +207,8 @@ class Episode:
             k = sim.step_count
             t = round(k * p.time_step, 9)
             finished = k >= max_steps
+            while failures and failures[0][1] <= t + 1e-9:
+                sim.kill(failures.pop(0)[0])
             if k % coverage_steps == 0 or finished:
                 coverage = sim.team_map.known_count(explorable) / n_explorable
                 for level in COVERAGE_LEVELS:
@@ -184,7 +216,13 @@ class Episode:
                         reached[level] = t
             if k % tick_steps == 0 and not finished:
                 tick_start = time.perf_counter()
-                result = self._tick(sim, allocator, min_size, stats)
+                knowledge.exchange(sim.time, [sim.goal(i) if sim.robots[i].navigator.active
+                                              else None for i in range(sim.n_robots)])
+                base_coverage = knowledge.base_known(explorable) / n_explorable
+                for level in base_reached:
+                    if base_reached[level] is None and base_coverage >= level - 1e-12:
+                        base_reached[level] = t
+                result = self._tick(sim, allocator, min_size, stats, knowledge)
                 cycle_ms.append((time.perf_counter() - tick_start) * 1e3)
                 completed = result is None
                 n_frontiers = 0 if result is None else result
@@ -198,6 +236,7 @@ class Episode:
                     "t": t, "coverage": coverage, "n_frontiers": int(n_frontiers),
                     "distance_total": float(sum(r.distance for r in sim.robots)),
                     "distance_per_robot": [float(r.distance) for r in sim.robots]})
+                base_series.append([t, base_coverage])
             if completed or finished:
                 break
             sim.step()
@@ -252,6 +291,19 @@ class Episode:
             # within 1 m of a teammate, and the number of robot-robot block events (stage only).
             "proximity_fraction": float(sim.stats["proximity_fraction"]),
             "robot_blocks": int(sim.stats["robot_blocks"]),
+            # Communication (issue 24, docs/communication.md): the mean share of live robot
+            # pairs linked at the ticks, what was delivered, the cells more than one robot
+            # mapped itself, each robot's knowledge at the end, and what reached the base
+            # station (measured at the ticks, when the nodes exchange).
+            "comm_fraction": knowledge.comm_fraction(),
+            "bytes_exchanged": int(knowledge.bytes_exchanged),
+            "overlap": knowledge.overlap(),
+            "knowledge_coverage": knowledge.knowledge_coverage(explorable, n_explorable),
+            "base_coverage_final": float(base_coverage),
+            "t_base_90": base_reached[0.90],
+            "t_base_99": base_reached[0.99],
+            "base_coverage_series": base_series,
+            "robots_failed": [i for i in range(sim.n_robots) if not sim.alive(i)],
         }
         return EpisodeResult(
             summary_data=summary, series=series, merged_map=sim.merged_map.copy(),
@@ -260,14 +312,17 @@ class Episode:
             world=world)
 
     def _tick(self, sim: Simulator, allocator: TeamAllocator, min_size: int,
-              stats: Dict[str, int]) -> Optional[int]:
-        """One planning tick: frontier_node's work, then allocator_node's. Returns the number of
+              stats: Dict[str, int], knowledge: TeamKnowledge) -> Optional[int]:
+        """One planning tick: frontier_node's work, then allocator_node's, at the base station:
+        on its knowledge map, for the robots in contact with it. Returns the number of
         reachable frontiers, or None when exploration is done."""
         world = self.world
         res = world.resolution
         stats["ticks"] += 1
-        cells = np.array([sim.robot_cell(i) if sim.alive(i) else (-1, -1)
+        contact = knowledge.contact
+        cells = np.array([sim.robot_cell(i) if sim.alive(i) and contact[i] else (-1, -1)
                           for i in range(sim.n_robots)], dtype=np.int64).reshape(-1, 2)
+        grid = knowledge.base_map()
         p = self.params
         if self._cycle is None:
             arguments = footprint_arguments(p, res)
@@ -275,13 +330,13 @@ class Episode:
             self._cycle = FrontierCycle(min_size=min_size, downsample=p.distance_downsample,
                                         **arguments)
         frontiers, dist_cells = self._cycle.run(
-            sim.merged_map, cells, sim.team_map.inflation if p.footprint_reachability else None)
+            grid, cells, knowledge.base_inflation() if p.footprint_reachability else None)
         sizes = np.array([f.size for f in frontiers], dtype=np.int64)
         goal_cells = np.array([f.goal for f in frontiers], dtype=np.int64).reshape(-1, 2)
         gx, gy = world.point_of(goal_cells[:, 0], goal_cells[:, 1])
         frontier_xy = np.column_stack([np.asarray(gx, dtype=float).reshape(-1),
                                        np.asarray(gy, dtype=float).reshape(-1)])
-        known_area = float(_core.count_known(sim.merged_map)) * res * res
+        known_area = float(_core.count_known(grid)) * res * res
         targets = None
         if p.footprint_reachability:   # the frontier cells the viewpoints look at (goal yaw)
             target_cells = np.array([f.target for f in frontiers], dtype=np.int64).reshape(-1, 2)
@@ -289,7 +344,7 @@ class Episode:
             targets = np.column_stack([np.asarray(tx, dtype=float).reshape(-1),
                                        np.asarray(ty, dtype=float).reshape(-1)])
         decision = allocator.plan(sim, sim.time, frontier_xy, sizes, dist_cells * res, known_area,
-                                  targets)
+                                  targets, knowledge)
         stats["frontiers_left"] = len(frontiers)   # at the end: the blacklisted ones (if any)
         return None if decision is None else len(frontiers)
 

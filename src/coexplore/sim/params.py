@@ -191,6 +191,22 @@ class SimParams:
     # -- starts ----------------------------------------------------------------------------------
     start_jitter: float = 0.0          #: seeded uniform offset of each start within this radius (m)
     start_yaw_jitter: float = 0.0      #: seeded uniform yaw offset within +- this (rad)
+    # -- communication and failures (issue 24; coexplore.sim.comm, docs/communication.md) ---------
+    #: Nodes (live robots, the base station) farther apart than this (m) are not linked; ``inf``:
+    #: every pair is (every map reaches the planner at once, as before issue 24). In the results
+    #: store an ``inf`` is ``null`` (JSON has no infinity); ``None`` is read back as ``inf``.
+    comm_range: float = math.inf
+    #: One of COMM_MODELS: ``disc`` (distance only) or ``line_of_sight`` (and no solid cell of
+    #: the ground truth on the segment between the two nodes).
+    comm_model: str = "disc"
+    #: Messages travel through linked teammates (multi-hop); False: direct links only.
+    comm_relay: bool = True
+    #: Where the base station (the planner's node) stands: ``start`` (robot 0's start) or
+    #: ``"x,y"`` (map frame, m).
+    comm_base: str = "start"
+    #: Robots that die during the run: ``"k@t"`` items, comma-separated (robot k stops for good
+    #: at t s, as ``Simulator.kill``); empty: none.
+    robot_failures: str = ""
 
     def __post_init__(self) -> None:
         self.validate()
@@ -314,6 +330,47 @@ class SimParams:
         for name in ("planning_period", "sample_period", "coverage_period", "scan_period",
                      "replan_period"):
             self.steps(getattr(self, name), name)
+        self._validate_comm()
+
+    def _validate_comm(self) -> None:
+        from coexplore.sim.comm import COMM_MODELS, parse_base_station
+        value = self.comm_range
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or math.isnan(value) \
+                or value < 0:
+            raise ValueError(f"parameter comm_range must be a number of metres >= 0 (inf: "
+                             f"unlimited), got {value!r}")
+        if self.comm_model not in COMM_MODELS:
+            raise ValueError(f"parameter comm_model must be one of {', '.join(COMM_MODELS)}, "
+                             f"got {self.comm_model!r}")
+        if not isinstance(self.comm_relay, bool):
+            raise ValueError(f"parameter comm_relay must be true or false, got "
+                             f"{self.comm_relay!r}")
+        parse_base_station(self.comm_base)
+        self.failures()
+
+    @property
+    def limited_comm(self) -> bool:
+        """Whether some pair of nodes may be out of contact (``comm_range`` < inf)."""
+        return not math.isinf(self.comm_range)
+
+    def failures(self) -> Tuple[Tuple[int, float], ...]:
+        """``robot_failures`` as ``((robot, time), ...)`` sorted by time, then robot."""
+        text = self.robot_failures
+        if not isinstance(text, str):
+            raise ValueError(f"parameter robot_failures must be a string of 'k@t' items "
+                             f"(robot k dies at t s), comma-separated, got {text!r}")
+        out = []
+        for item in filter(None, (part.strip() for part in text.split(","))):
+            robot, sep, when = item.partition("@")
+            try:
+                k, t = int(robot), float(when)
+            except ValueError:
+                k, t = -1, math.nan
+            if not sep or k < 0 or not (math.isfinite(t) and 0 <= t <= MAX_DURATION_S):
+                raise ValueError(f"parameter robot_failures: item {item!r} must be 'k@t' with a "
+                                 f"robot index k >= 0 and a time t >= 0 (s), e.g. '1@300'")
+            out.append((k, t))
+        return tuple(sorted(out, key=lambda f: (f[1], f[0])))
 
     def _check_upper_bounds(self) -> None:
         """The bounds above (the lower ones and the types are checked by :meth:`validate`)."""
@@ -390,6 +447,8 @@ def _coerce(cls, name: str, value: Any) -> Any:
     sign, such as ``1e3`` in a sweep file or ``--param max_time=1e3``, as strings.
     """
     kind = {f.name: f.type for f in dataclasses.fields(cls)}[name]
+    if name == "comm_range" and value is None:   # a stored run's inf (JSON null)
+        return math.inf
     if kind in (float, "float", int, "int") and isinstance(value, str):
         try:
             value = float(value.strip())
