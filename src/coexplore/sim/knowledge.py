@@ -157,6 +157,10 @@ class TeamKnowledge:
         map as it is now, not as of its last report)."""
         if self.holds_current(node) or not self.maps:
             return self.sim.merged_map
+        return self.merge_held(node, own_current)
+
+    def merge_held(self, node: int, own_current: bool = False) -> np.ndarray:
+        """The cell-wise max of the maps of the reports ``node`` holds (a new array)."""
         team = self.sim.team_map
         merged = np.full(team.shape, -1, dtype=np.int8)
         for j, report in enumerate(self.heard[node]):

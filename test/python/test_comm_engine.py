@@ -1,0 +1,175 @@
+"""Limited communication in the engine (issue 24): knowledge per robot and at the base station,
+the planner at the base station, robot failures, the metrics, and identity with today's runs
+when every pair of nodes is linked."""
+import math
+
+import numpy as np
+import pytest
+
+from coexplore.sim import Episode, SimParams, load_world
+from coexplore.sim import knowledge as knowledge_module
+from coexplore.sim.knowledge import MAP_HEADER_BYTES, REPORT_BYTES, TeamKnowledge
+from coexplore.sim.simulator import Simulator
+
+TIMING_KEYS = ("wall_time", "cycle_ms_p50", "cycle_ms_p95")
+COMM_METRICS = ("comm_fraction", "bytes_exchanged", "overlap", "knowledge_coverage",
+                "base_coverage_final", "t_base_90", "t_base_99", "base_coverage_series",
+                "robots_failed")
+
+
+def _run(world, strategy, robots, seed, **params):
+    summary = Episode(world, strategy, robots, seed, **params).run().summary()
+    for key in TIMING_KEYS:
+        summary.pop(key)
+    return summary
+
+
+def _behaviour(summary):
+    """What the run did (everything but the parameters and the communication measures)."""
+    return {k: v for k, v in summary.items() if k not in COMM_METRICS + ("params",)}
+
+
+# -- identity with today's team ---------------------------------------------------------------------
+@pytest.mark.parametrize("world, strategy, robots, seed, extra", [
+    ("office", "coexplore", 3, 0, {}),
+    ("maze", "nearest", 2, 1, {"fidelity": "ideal"}),
+    ("open", "minpos", 4, 2, {"start_jitter": 0.3, "range_noise": 0.01}),
+])
+def test_every_pair_linked_through_the_exchange_gives_todays_run(world, strategy, robots, seed,
+                                                                  extra, monkeypatch):
+    """comm_range inf (today) against a finite range that links everyone, with the base
+    station's knowledge map built from the exchanged snapshots (never the team map itself): the
+    exchange reproduces the team map cell for cell, so the runs are the same bit for bit."""
+    today = _run(world, strategy, robots, seed, **extra)
+    monkeypatch.setattr(TeamKnowledge, "holds_current", lambda self, node: False)
+    exchanged = _run(world, strategy, robots, seed, comm_range=1e4, **extra)
+    assert _behaviour(exchanged) == _behaviour(today)
+    assert exchanged["base_coverage_final"] == today["base_coverage_final"]
+    assert exchanged["comm_fraction"] == today["comm_fraction"] == 1.0
+    assert exchanged["knowledge_coverage"] == today["knowledge_coverage"]
+    assert math.isinf(today["params"]["comm_range"]) and exchanged["params"]["comm_range"] == 1e4
+
+
+def test_with_every_pair_linked_the_base_station_knows_what_the_team_knows():
+    s = _run("office", "coexplore", 3, 0)
+    assert s["t_base_90"] is not None and s["t_90"] <= s["t_base_90"] <= s["t_90"] + 2.0
+    assert s["base_coverage_final"] == pytest.approx(s["final_coverage"], abs=1e-12)
+    assert s["knowledge_coverage"] == [s["base_coverage_final"]] * 3
+    assert 0 < s["overlap"] < 1 and s["bytes_exchanged"] > 0 and s["robots_failed"] == []
+    t = [row[0] for row in s["base_coverage_series"]]
+    assert t == sorted(t) and len(t) >= s["sim_time"] // 5
+
+
+# -- limited range ------------------------------------------------------------------------------------
+def test_a_short_range_leaves_the_base_station_knowing_less_than_the_team():
+    full = _run("office", "coexplore", 3, 0)
+    short = _run("office", "coexplore", 3, 0, comm_range=6.0)
+    assert short["comm_fraction"] < 1.0
+    assert short["base_coverage_final"] < short["final_coverage"]
+    assert min(short["knowledge_coverage"]) <= short["final_coverage"] + 1e-12
+    assert short["bytes_exchanged"] < full["bytes_exchanged"]
+    assert short["t_base_99"] is None or short["t_base_99"] > full["t_base_99"]
+
+
+def test_a_base_station_out_of_every_robots_range_assigns_nothing():
+    s = _run("office", "coexplore", 2, 0, comm_range=0.5, comm_base="1.0,1.0", max_time=60.0)
+    assert s["goals_sent"] == 0 and s["base_coverage_final"] == 0.0 and s["t_base_90"] is None
+    assert s["distance_total"] == 0.0   # nobody was told to go anywhere
+
+
+def test_line_of_sight_links_fewer_pairs_than_the_disc():
+    disc = _run("office", "coexplore", 3, 0, comm_range=8.0, max_time=200.0)
+    sight = _run("office", "coexplore", 3, 0, comm_range=8.0, comm_model="line_of_sight",
+                 max_time=200.0)
+    assert sight["comm_fraction"] < disc["comm_fraction"]
+
+
+def test_limited_communication_needs_robot_maps():
+    with pytest.raises(ValueError, match="comm_range < inf needs map_mode per_robot"):
+        Episode("office", "coexplore", 2, 0, comm_range=5.0, map_mode="shared")
+
+
+def test_a_base_station_in_a_wall_is_refused():
+    with pytest.raises(ValueError, match="comm_base"):
+        Episode("office", "coexplore", 2, 0, comm_base="-100,-100")
+
+
+# -- the exchange, step by step ---------------------------------------------------------------------
+def _line_sim(params):
+    """Three robots on a line in the open world, 4 m apart."""
+    world = load_world("open")
+    x0, y0 = 3.0 + world.origin[0], 3.0 + world.origin[1]
+    starts = [(x0, y0, 0.0), (x0 + 4.0, y0, 0.0), (x0 + 8.0, y0, 0.0)]
+    sim = Simulator(world, starts, params)
+    base = sim.frame.to_grid(x0 - 1.0, y0)
+    return sim, TeamKnowledge(sim, params, base)
+
+
+def test_with_relay_a_chain_reaches_the_base_station_at_once():
+    sim, k = _line_sim(SimParams(comm_range=4.5, comm_relay=True))
+    contact = k.exchange(0.0, [None] * 3)
+    assert contact.tolist() == [True, True, True]
+    assert all(k.last_heard(k.base, j).stamp == 0.0 for j in range(3))
+    assert k.holds_current(k.base)
+
+
+def test_without_relay_news_travels_one_hop_per_tick():
+    sim, k = _line_sim(SimParams(comm_range=4.5, comm_relay=False))
+    contact = k.exchange(0.0, [None, None, (9.0, 9.0)])
+    assert contact.tolist() == [True, False, False]
+    assert k.last_heard(k.base, 1) is None and k.last_heard(1, 2).goal == (9.0, 9.0)
+    k.exchange(2.0, [None] * 3)   # the base hears robot 0, which heard robot 1 at 0 s
+    assert k.last_heard(k.base, 1).stamp == 0.0 and k.last_heard(k.base, 2) is None
+    k.exchange(4.0, [None] * 3)
+    assert k.last_heard(k.base, 1).stamp == 2.0 and k.last_heard(k.base, 2).stamp == 0.0
+    assert k.last_heard(k.base, 2).goal == (9.0, 9.0)   # robot 2's goal, 4 s old, two hops
+
+
+def test_a_teammate_out_of_contact_is_known_by_its_last_report():
+    sim, k = _line_sim(SimParams(comm_range=4.5))
+    k.exchange(0.0, [None] * 3)
+    before = k.last_heard(0, 2)
+    sim.robots[2].x += 20.0   # out of everybody's range
+    k.exchange(2.0, [None] * 3)
+    assert k.last_heard(0, 2) is before and before.stamp == 0.0   # 2 s old now
+    assert k.last_heard(2, 2).stamp == 2.0
+    assert not k.contact[2] and k.contact[0] and k.contact[1]
+
+
+def test_knowledge_map_is_the_max_of_the_held_maps_and_the_team_map_when_all_are_current():
+    for fidelity in ("ideal", "stage"):
+        sim, k = _line_sim(SimParams(fidelity=fidelity, comm_range=4.5))
+        k.exchange(0.0, [None] * 3)
+        assert k.knowledge_map(k.base) is sim.merged_map
+        assert np.array_equal(k.merge_held(k.base), sim.merged_map)
+        sim.robots[2].x += 20.0
+        for _ in range(30):
+            sim.step()
+        k.exchange(3.0, [None] * 3)
+        held = k.knowledge_map(k.base)
+        expected = np.maximum(sim.robot_map(0), sim.robot_map(1))
+        expected = np.maximum(expected, k.last_heard(k.base, 2).snapshot)
+        assert np.array_equal(held, expected)
+
+
+def test_bytes_count_reports_and_changed_maps():
+    sim, k = _line_sim(SimParams(comm_range=4.5))
+    k.exchange(0.0, [None] * 3)
+    map_bytes = sim.team_map.shape[0] * sim.team_map.shape[1] + MAP_HEADER_BYTES
+    # every node but the robot itself receives each robot's first report, with its map
+    assert k.bytes_exchanged == 3 * 3 * (REPORT_BYTES + map_bytes)
+    k.exchange(2.0, [None] * 3)   # nothing moved: new reports, the same maps
+    assert k.bytes_exchanged == 3 * 3 * (REPORT_BYTES + map_bytes) + 3 * 3 * REPORT_BYTES
+
+
+# -- robot failures -----------------------------------------------------------------------------------
+def test_a_robot_that_dies_leaves_the_others_to_finish():
+    s = _run("office", "coexplore", 3, 0, robot_failures="1@20")
+    assert s["robots_failed"] == [1] and s["completed"] and s["final_coverage"] >= 0.99
+    alone = _run("office", "coexplore", 3, 0)
+    assert s["distance_per_robot"][1] < alone["distance_per_robot"][1]
+
+
+def test_a_failure_of_a_robot_that_does_not_exist_is_refused():
+    with pytest.raises(ValueError, match="robot_failures: robot 3 does not exist"):
+        Episode("office", "coexplore", 3, 0, robot_failures="3@10")
