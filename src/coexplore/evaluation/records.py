@@ -27,6 +27,10 @@ SUMMARY_FIELDS: Tuple[Tuple[str, str], ...] = (
     ("cycle_ms_p50", "real"), ("cycle_ms_p95", "real"),
     # robot-robot interaction (issue 10): NULL in runs recorded before the keys existed
     ("proximity_fraction", "real"), ("robot_blocks", "int"),
+    # communication (issue 24, docs/communication.md): NULL in runs recorded before the keys
+    ("comm_fraction", "real"), ("bytes_exchanged", "int"), ("overlap", "real"),
+    ("knowledge_coverage", "json"), ("base_coverage_final", "real"), ("t_base_90", "real"),
+    ("t_base_99", "real"),
 )
 SAMPLE_FIELDS = ("t", "coverage", "n_frontiers", "distance_total", "distance_per_robot")
 

@@ -205,8 +205,8 @@ class SimParams:
     #: ``"x,y"`` (map frame, m).
     comm_base: str = "start"
     #: Robots that die during the run: ``"k@t"`` items, comma-separated (robot k stops for good
-    #: at t s, as ``Simulator.kill``); empty: none.
-    robot_failures: str = ""
+    #: at t s, as ``Simulator.kill``); ``none``: no failures.
+    robot_failures: str = "none"
 
     def __post_init__(self) -> None:
         self.validate()
@@ -360,7 +360,8 @@ class SimParams:
             raise ValueError(f"parameter robot_failures must be a string of 'k@t' items "
                              f"(robot k dies at t s), comma-separated, got {text!r}")
         out = []
-        for item in filter(None, (part.strip() for part in text.split(","))):
+        items = () if text.strip() == "none" else (part.strip() for part in text.split(","))
+        for item in filter(None, items):
             robot, sep, when = item.partition("@")
             try:
                 k, t = int(robot), float(when)
