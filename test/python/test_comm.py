@@ -152,6 +152,8 @@ def test_linked_pair_fraction():
     ({"comm_relay": "yes"}, "comm_relay"), ({"comm_base": "1,2,3"}, "comm_base"),
     ({"comm_base": "here"}, "comm_base"), ({"robot_failures": "1@"}, "robot_failures"),
     ({"robot_failures": "x@5"}, "robot_failures"), ({"robot_failures": "1@-3"}, "robot_failures"),
+    ({"coordination": "anarchy"}, "coordination"), ({"claim_timeout": -1.0}, "claim_timeout"),
+    ({"claim_timeout": float("nan")}, "claim_timeout"),
 ])
 def test_bad_communication_parameters_get_a_one_line_error(overrides, field):
     with pytest.raises(ValueError) as error:

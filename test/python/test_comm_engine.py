@@ -50,6 +50,22 @@ def test_every_pair_linked_through_the_exchange_gives_todays_run(world, strategy
     assert math.isinf(today["params"]["comm_range"]) and exchanged["params"]["comm_range"] == 1e4
 
 
+@pytest.mark.parametrize("world, strategy, robots, seed, extra", [
+    ("office", "coexplore", 3, 0, {}),
+    ("maze", "co122", 2, 1, {"fidelity": "ideal", "robot_failures": "1@40"}),
+    ("open", "nearest", 4, 2, {"start_jitter": 0.3, "range_noise": 0.01}),
+])
+def test_decentralised_with_every_pair_linked_is_the_centralised_run(world, strategy, robots,
+                                                                     seed, extra):
+    """One group that never changes keeps one planner: the run is the centralised one (and so
+    today's), also when a robot dies (the group shrinks, its planner stays)."""
+    central = _run(world, strategy, robots, seed, **extra)
+    group = _run(world, strategy, robots, seed, coordination="decentralised", **extra)
+    assert group["params"].pop("coordination") == "decentralised"
+    central["params"].pop("coordination")
+    assert group == central
+
+
 def test_with_every_pair_linked_the_base_station_knows_what_the_team_knows():
     s = _run("office", "coexplore", 3, 0)
     assert s["t_base_90"] is not None and s["t_90"] <= s["t_base_90"] <= s["t_90"] + 2.0
@@ -92,6 +108,31 @@ def test_limited_communication_needs_robot_maps():
 def test_a_base_station_in_a_wall_is_refused():
     with pytest.raises(ValueError, match="comm_base"):
         Episode("office", "coexplore", 2, 0, comm_base="-100,-100")
+
+
+def test_decentralised_groups_plan_out_of_the_base_stations_reach():
+    """With a short range the centralised team stalls once its robots leave the base station's
+    reach; groups planning on their own knowledge explore on and bring it back."""
+    central = _run("office", "coexplore", 3, 0, comm_range=8.0)
+    groups = _run("office", "coexplore", 3, 0, comm_range=8.0, coordination="decentralised")
+    assert central["final_coverage"] < 0.9 <= groups["final_coverage"]
+    assert groups["completed"] and groups["outcome"] == "completed"
+    assert groups["comm_fraction"] < 1.0
+    assert min(groups["knowledge_coverage"]) >= 0.99   # every group's knowledge is complete
+
+
+def test_decentralised_any_robot_can_die_and_the_others_finish():
+    for robot in range(3):
+        s = _run("office", "coexplore", 3, 0, comm_range=8.0, coordination="decentralised",
+                 robot_failures=f"{robot}@30")
+        assert s["robots_failed"] == [robot] and s["completed"], robot
+        alive = [c for i, c in enumerate(s["knowledge_coverage"]) if i != robot]
+        assert min(alive) >= 0.99 and s["final_coverage"] >= 0.99, robot
+
+
+def test_decentralised_needs_the_relay():
+    with pytest.raises(ValueError, match="coordination decentralised needs comm_relay"):
+        Episode("office", "coexplore", 2, 0, coordination="decentralised", comm_relay=False)
 
 
 # -- the exchange, step by step ---------------------------------------------------------------------

@@ -708,3 +708,98 @@ def test_blacklist_per_robot_entries():
     assert b.mask([(0.0, 0.0)], 1e6, permanent_only=True).tolist() == [True]
     assert b.mask([(0.0, 0.0)], 1e6, for_robot="c").tolist() == [True]
     assert b.dropped == 1
+
+
+# -- issue 24: claims, forks and teammates meeting ----------------------------------------------------
+class ClaimingPort(ScriptedPort):
+    """A scripted port that also tells each robot's own last reported goal."""
+
+    def __init__(self, robots):
+        super().__init__(robots)
+        self.goal: Dict[str, np.ndarray] = {}
+
+    def observe(self, robot):
+        obs = super().observe(robot)
+        goal = self.goal.get(robot)
+        return RobotObservation(obs.plan_xy, obs.live_xy, obs.stamp, obs.placed,
+                                None if goal is None else np.asarray(goal, dtype=float))
+
+
+def test_the_goal_of_a_robot_out_of_contact_is_claimed_until_it_is_too_old():
+    robots = {"a": (0.0, 0.0), "b": (10.0, 0.0)}
+    goals = [(3.0, 0.0), (9.0, 0.0)]   # b's goal is nearer to a than nothing, but claimed
+    port = ClaimingPort(robots)
+    port.placed["b"] = False           # out of contact, last heard at 0 s going to (9, 0)
+    port.goal["b"] = (9.2, 0.0)
+    p = planner(port, claim_timeout=30.0)
+    port.stamp["a"] = 10.0
+    d = p.tick(["a", "b"], frontiers(goals, robots), 10.0)
+    assert list(d.frontier_indices) == [0, -1]
+    port.finish("a", GoalOutcome.SUCCEEDED)
+    f = frontiers([(9.0, 0.0)], robots)   # only b's frontier is left
+    port.stamp["a"] = 20.0
+    d = p.tick(["a", "b"], f, 20.0)
+    assert list(d.frontier_indices) == [-1, -1] and not d.done   # claimed, and not done
+    port.stamp["a"] = 40.0
+    d = p.tick(["a", "b"], f, 40.0)   # b's last report is 40 s old: the claim lapsed
+    assert list(d.frontier_indices) == [0, -1]
+    assert port.last_goal("a")[2:4] == (9.0, 0.0)
+
+
+def test_without_claims_a_robot_out_of_contact_keeps_nothing_for_itself():
+    robots = {"a": (0.0, 0.0), "b": (10.0, 0.0)}
+    port = ClaimingPort(robots)
+    port.placed["b"] = False
+    port.goal["b"] = (9.0, 0.0)
+    p = planner(port)   # claim_timeout 0: before issue 24
+    d = p.tick(["a", "b"], frontiers([(9.0, 0.0)], robots), 1.0)
+    assert list(d.frontier_indices) == [0, -1]
+
+
+def test_a_fork_is_independent_and_decides_as_the_original():
+    port = ScriptedPort(TWO)
+    p = planner(port, strategy="coexplore", seed=4)
+    p.tick(["a", "b"], frontiers(GOALS + [(5.0, 5.0)], TWO), 0.0)
+    port.finish("a", GoalOutcome.FAILED)
+    other_port = ScriptedPort(TWO)
+    q = p.fork(other_port)
+    assert q.port is other_port and q.strategy is p.strategy
+    f = frontiers(GOALS + [(5.0, 5.0), (1.0, 1.0)], TWO)
+    port.keep_fresh(2.0)
+    other_port.keep_fresh(2.0)
+    other_port.events = list(port.events)
+    dp, dq = p.tick(["a", "b"], f, 2.0), q.tick(["a", "b"], f, 2.0)
+    assert list(dp.frontier_indices) == list(dq.frontier_indices)
+    assert port.sent[-len(other_port.sent):] == other_port.sent
+    q.blacklist.add((50.0, 50.0), 2.0)
+    assert not p.blacklist.contains((50.0, 50.0), 2.0)   # independent state
+
+
+def test_teammates_meeting_merge_blacklists_and_take_each_robots_own_record():
+    port_a, port_b = ScriptedPort(TWO), ScriptedPort(TWO)
+    pa, pb = planner(port_a), planner(port_b)
+    pa.tick(["a", "b"], frontiers(GOALS, TWO), 0.0)
+    pb.tick(["a", "b"], frontiers([(20.0, 0.0)], TWO), 0.0)   # b's own goal, in its planner
+    pb.blacklist.add((30.0, 30.0), 0.0)
+    pa.adopt(pb, ["b"])
+    assert pa.blacklist.contains((30.0, 30.0), 1.0)
+    assert list(pa.goal_of("b")) == [20.0, 0.0] and list(pa.goal_of("a")) == [2.0, 0.0]
+    assert pa.pending_goal_id("b") == pb.pending_goal_id("b")
+
+
+def test_merged_blacklists_blacklist_what_either_did():
+    from coexplore.allocation.blacklist import Blacklist
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        a, b = Blacklist(0.5, 60.0, 3), Blacklist(0.5, 60.0, 3)
+        for bl in (a, b):
+            for _ in range(int(rng.integers(0, 6))):
+                bl.add(rng.integers(0, 8, size=2) * 2.0, float(rng.uniform(0, 10)),
+                       str(rng.integers(0, 3)), need=1)
+        points = rng.integers(0, 8, size=(30, 2)) * 2.0 + rng.uniform(-0.3, 0.3, size=(30, 2))
+        expected = {r: a.mask(points, 20.0, for_robot=r) | b.mask(points, 20.0, for_robot=r)
+                    for r in ("0", "1", "2")}
+        a.merge(b)
+        a.merge(b)   # idempotent
+        for r, mask in expected.items():
+            assert (a.mask(points, 20.0, for_robot=r) == mask).all()

@@ -172,6 +172,11 @@ def main() -> int:
     mode.add_argument("--list", action="store_true", help="print the configuration names")
     parser.add_argument("--only", default="", help="only configurations whose name contains this")
     parser.add_argument("--quick", action="store_true", help="skip the building configurations")
+    parser.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
+                        help="an engine parameter added to every configuration (e.g. "
+                             "coordination=decentralised: compared against a record without it, "
+                             "a parameter that must not change today's runs); the record's "
+                             "params then differ in it only")
     args = parser.parse_args()
     configs = [c for c in CONFIGS if args.only in c[0]
                and not (args.quick and c[1] == "building")]
@@ -203,6 +208,8 @@ def main() -> int:
         if not configs:
             print(f"no configuration of {args.compare} matches", file=sys.stderr)
             return 1
+    from coexplore.sim.params import parse_param_overrides
+    extra = parse_param_overrides(args.param)
     building = None
     records: Dict[str, Any] = {}
     failures = 0
@@ -213,7 +220,12 @@ def main() -> int:
         else:
             world = world_name
         t0 = time.process_time()
-        record = run_config(world, strategy, robots, seed, params)
+        record = run_config(world, strategy, robots, seed, {**params, **extra})
+        if extra and reference is not None:   # the added parameters are what is being tested
+            old_params = reference[name]["summary"]["params"]
+            for key in extra:
+                if key in old_params:
+                    record["summary"]["params"][key] = old_params[key]
         cpu = time.process_time() - t0
         s = record["summary"]
         sim_time = float(s["sim_time"])

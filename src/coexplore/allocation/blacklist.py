@@ -138,6 +138,31 @@ class Blacklist:
         """Whether the single point ``xy`` is blacklisted at ``now``."""
         return bool(self.mask([xy], now, for_robot=for_robot)[0])
 
+    def merge(self, other: "Blacklist") -> None:
+        """Adds what ``other`` (a blacklist with the same rules, kept by teammates apart from
+        this one's) holds and this one does not: its places (one within ``radius`` is the same
+        place: counts and per-robot counts by maximum, robots by union, the team and dropped
+        flags by or) and its entries (the same point, time and robot is the same entry)."""
+        places = {}
+        for theirs in other._places:
+            mine = next((p for p in self._places
+                         if math.hypot(p.x - theirs.x, p.y - theirs.y) <= self.radius), None)
+            if mine is None:
+                mine = _Place(theirs.x, theirs.y)
+                self._places.append(mine)
+            mine.count = max(mine.count, theirs.count)
+            mine.robots |= theirs.robots
+            for robot, count in theirs.per_robot.items():
+                mine.per_robot[robot] = max(mine.per_robot.get(robot, 0), count)
+            mine.team = mine.team or theirs.team
+            mine.dropped = mine.dropped or theirs.dropped
+            places[id(theirs)] = mine
+        held = {(e.x, e.y, e.added, e.robot) for e in self._points}
+        for e in other._points:
+            if (e.x, e.y, e.added, e.robot) not in held:
+                self._points.append(_Entry(e.x, e.y, e.added, e.robot, places[id(e.place)],
+                                           e.permanent, e.permanent_own))
+
     @property
     def dropped(self) -> int:
         """How many places were dropped for good for the team."""

@@ -1,6 +1,7 @@
 """Detects robots that stopped getting closer to their goal (``~progress_timeout``)."""
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass, field
 from typing import Dict, Hashable, List, Optional, Tuple
@@ -48,6 +49,14 @@ class ProgressMonitor:
     def start(self, robot: Hashable, distance: float, now: float) -> None:
         """A new goal was sent to ``robot``, currently ``distance`` away."""
         self._tracks[robot] = _Track(float(distance), float(now))
+
+    def adopt(self, other: "ProgressMonitor", robot: Hashable) -> None:
+        """Take ``robot``'s watch from ``other`` (or none, if ``other`` watches it not)."""
+        track = other._tracks.get(robot)
+        if track is None:
+            self._tracks.pop(robot, None)
+        else:
+            self._tracks[robot] = copy.deepcopy(track)
 
     def clear(self, robot: Hashable) -> None:
         """``robot`` has no goal any more (or is not observed)."""

@@ -42,7 +42,12 @@ through a :class:`TeamPort`. One :meth:`TeamPlanner.tick`:
 6. **assignment**: the strategy assigns the live robots to the open frontiers (distances in
    metres, one ``numpy.random.default_rng(seed)`` for the planner's life). Hysteresis: a robot
    pursuing a goal pays ``switch_cost`` metres more for every frontier but its goal's, so it
-   only switches to one that is clearly better (0: no hysteresis, v1).
+   only switches to one that is clearly better (0: no hysteresis, v1). Claims (issue 24,
+   ``claim_timeout`` > 0): the goal of a robot that is not live (out of contact: the driver
+   tells its last heard goal, :attr:`RobotObservation.goal_xy`, else the planner's own record)
+   counts as claimed while its pose is at most ``claim_timeout`` s old; frontiers within
+   ``goal_change_tolerance`` of a claimed goal are assigned to nobody (they still count as open:
+   the team is not done while a teammate explores them).
 7. **goals**: a robot gets its frontier's goal only when it lies farther than
    ``goal_change_tolerance`` from the goal it already has, facing the frontier from the robot
    (yaw from the pose the distances were computed from; 0 when unknown). A robot assigned no
@@ -53,6 +58,7 @@ and watches progress, and says when a tick is due although no new frontier data 
 """
 from __future__ import annotations
 
+import copy
 import enum
 import math
 from dataclasses import dataclass, field
@@ -112,13 +118,16 @@ class RobotObservation:
     ``robot_xy`` and the goal's yaw use it); ``live_xy``: the current position (progress is
     watched on it; ``None``: use ``plan_xy``); ``stamp``: when the pose was last heard of
     (``None``: never); ``placed``: whether the frontier data has this robot (a row of finite
-    distances computed from a known pose).
+    distances computed from a known pose). ``goal_xy``: the goal the robot itself last said it
+    pursues (a teammate out of contact: as last heard; ``None``: not told, the planner's own
+    record stands), for step 6's claims.
     """
 
     plan_xy: Optional[np.ndarray]
     live_xy: Optional[np.ndarray]
     stamp: Optional[float]
     placed: bool
+    goal_xy: Optional[np.ndarray] = None
 
 
 class TeamPort(Protocol):
@@ -161,6 +170,9 @@ class PlannerRules:
     #: its goal but is assigned the same frontier again is sent on to the goal's point (step 7);
     #: 0: off (v1, and the engine without footprint_reachability).
     arrival_tolerance: float = 0.0
+    #: s: step 6's claims, how long the goal of a robot that is not live stays claimed after its
+    #: pose was last heard (0: no claims, as before issue 24).
+    claim_timeout: float = 0.0
     #: Declare done on "no open frontier" only after some tick had frontiers (a ROS allocator
     #: may get frontier data before any map exists); the engine's first tick already sees the
     #: start scans, so it ends on no frontier at all.
@@ -330,7 +342,9 @@ class TeamPlanner:
         if not live:
             return decision()
 
-        D = np.array([np.where(blocked[r][open_columns], np.inf, frontiers.row(r)[open_columns])
+        claimed = self._claimed(robots, observations, frontiers.goals[open_columns], now)
+        D = np.array([np.where(blocked[r][open_columns] | claimed, np.inf,
+                               frontiers.row(r)[open_columns])
                       for r in live], dtype=np.float64).reshape(len(live), open_columns.size)
         self._add_switch_cost(D, live, frontiers.goals[open_columns])
         robot_xy = np.array([observations[r].plan_xy if observations[r].plan_xy is not None
@@ -361,6 +375,45 @@ class TeamPlanner:
             return True
         self._watch_progress(observations, frontiers, now)
         return self._replan
+
+    # -- groups of teammates (issue 24: decentralised coordination) --------------------------------
+    def fork(self, port: TeamPort) -> "TeamPlanner":
+        """An independent copy of this planner's whole state (rules, blacklist, goals, progress,
+        the generator's state) driven through ``port``; the strategy is shared (it keeps no
+        state across ticks)."""
+        return copy.deepcopy(self, memo={id(self.port): port, id(self.strategy): self.strategy})
+
+    def adopt(self, other: "TeamPlanner", robots: Iterable[Robot]) -> None:
+        """Teammates meet: take in what ``other`` (the planner of teammates that were apart from
+        this one's) knows. Its blacklist is merged into this one's, and the records of
+        ``robots`` (their goals and goal ids, failure streaks, progress watches), of which
+        ``other`` was the planner, replace this one's."""
+        self.blacklist.merge(other.blacklist)
+        self.seen_frontiers = self.seen_frontiers or other.seen_frontiers
+        for robot in robots:
+            state = other._robots.get(robot)
+            if state is not None:
+                self._robots[robot] = copy.deepcopy(state)
+            self.progress.adopt(other.progress, robot)
+
+    def _claimed(self, robots: Tuple[Robot, ...], observations: Dict[Robot, RobotObservation],
+                 goals: np.ndarray, now: float) -> np.ndarray:
+        """Step 6's claims: (M,) bool over ``goals``, within ``goal_change_tolerance`` of the
+        goal of a robot that is not live, heard at most ``claim_timeout`` s ago."""
+        claimed = np.zeros(goals.shape[0], dtype=bool)
+        timeout = self.rules.claim_timeout
+        if timeout <= 0 or goals.shape[0] == 0:
+            return claimed
+        for robot in robots:
+            obs, state = observations[robot], self._robots[robot]
+            if state.live or obs.stamp is None or now - obs.stamp > timeout:
+                continue
+            goal = obs.goal_xy if obs.goal_xy is not None else \
+                (state.goal.xy if state.goal is not None and state.goal.pending else None)
+            if goal is not None:
+                claimed |= np.hypot(goals[:, 0] - goal[0], goals[:, 1] - goal[1]) \
+                    <= self.rules.goal_change_tolerance
+        return claimed
 
     # -- the rules ---------------------------------------------------------------------------------
     def handle_goal_events(self, now: float) -> None:

@@ -313,16 +313,39 @@ class Episode:
 
     def _tick(self, sim: Simulator, allocator: TeamAllocator, min_size: int,
               stats: Dict[str, int], knowledge: TeamKnowledge) -> Optional[int]:
-        """One planning tick: frontier_node's work, then allocator_node's, at the base station:
-        on its knowledge map, for the robots in contact with it. Returns the number of
-        reachable frontiers, or None when exploration is done."""
+        """One planning tick: frontier_node's work, then allocator_node's. ``centralised``: at
+        the base station, on its knowledge map, for the robots in contact with it;
+        ``decentralised``: for every connected group of robots, on the knowledge its members
+        share. Returns the number of reachable frontiers (decentralised: the largest group's
+        count), or None when exploration is done."""
+        stats["ticks"] += 1
+        if not allocator.decentralised:
+            members = [i for i in range(sim.n_robots) if knowledge.contact[i]]
+            decision, count = self._plan(sim, allocator, min_size, knowledge, knowledge.base_map(),
+                                         members, knowledge.base, None)
+            stats["frontiers_left"] = count   # at the end: the blacklisted ones (if any)
+            return None if decision.done else count
+        decisions, counts = [], []
+        groups = knowledge.groups
+        for members, planner in zip(groups, allocator.group_planners(groups)):
+            decision, count = self._plan(sim, allocator, min_size, knowledge,
+                                         knowledge.knowledge_map(members[0]), members,
+                                         members[0], planner)
+            decisions.append(decision)
+            counts.append(count)
+        stats["frontiers_left"] = max(counts, default=0)
+        return None if allocator.conclude(decisions) else max(counts, default=0)
+
+    def _plan(self, sim: Simulator, allocator: TeamAllocator, min_size: int,
+              knowledge: TeamKnowledge, grid: np.ndarray, members: Sequence[int], viewer: int,
+              planner) -> tuple:
+        """Frontiers on ``grid`` from the cells of ``members``, then the planner's tick for
+        them; returns (the Decision, the number of reachable frontiers)."""
         world = self.world
         res = world.resolution
-        stats["ticks"] += 1
-        contact = knowledge.contact
-        cells = np.array([sim.robot_cell(i) if sim.alive(i) and contact[i] else (-1, -1)
-                          for i in range(sim.n_robots)], dtype=np.int64).reshape(-1, 2)
-        grid = knowledge.base_map()
+        cells = np.full((sim.n_robots, 2), -1, dtype=np.int64)
+        for i in members:
+            cells[i] = sim.robot_cell(i)
         p = self.params
         if self._cycle is None:
             arguments = footprint_arguments(p, res)
@@ -330,7 +353,7 @@ class Episode:
             self._cycle = FrontierCycle(min_size=min_size, downsample=p.distance_downsample,
                                         **arguments)
         frontiers, dist_cells = self._cycle.run(
-            grid, cells, knowledge.base_inflation() if p.footprint_reachability else None)
+            grid, cells, knowledge.inflation_of(grid) if p.footprint_reachability else None)
         sizes = np.array([f.size for f in frontiers], dtype=np.int64)
         goal_cells = np.array([f.goal for f in frontiers], dtype=np.int64).reshape(-1, 2)
         gx, gy = world.point_of(goal_cells[:, 0], goal_cells[:, 1])
@@ -344,9 +367,8 @@ class Episode:
             targets = np.column_stack([np.asarray(tx, dtype=float).reshape(-1),
                                        np.asarray(ty, dtype=float).reshape(-1)])
         decision = allocator.plan(sim, sim.time, frontier_xy, sizes, dist_cells * res, known_area,
-                                  targets, knowledge)
-        stats["frontiers_left"] = len(frontiers)   # at the end: the blacklisted ones (if any)
-        return None if decision is None else len(frontiers)
+                                  targets, knowledge, members, viewer, planner)
+        return decision, len(frontiers)
 
 
 def _plain(value):

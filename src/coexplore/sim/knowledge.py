@@ -87,6 +87,8 @@ class TeamKnowledge:
         self.pair_fractions: List[float] = []
         #: per robot: whether the base station heard it at the last exchange
         self.contact = np.zeros(self.n, dtype=bool)
+        #: the live robots in groups that hear each other (sorted tuples, by lowest index)
+        self.groups: List[Tuple[int, ...]] = []
         self._base_map: Optional[np.ndarray] = None
         self._base_ever: Optional[np.ndarray] = None   # stage: cells the base ever knew
         self._inflation = None
@@ -131,6 +133,9 @@ class TeamKnowledge:
         base_row = hears[len(nodes) - 1]
         for b, node in enumerate(nodes[:-1]):
             self.contact[node] = bool(base_row[b])
+        groups = {tuple(nodes[b] for b in np.flatnonzero(hears[a, :-1]))
+                  for a in range(len(nodes) - 1)}
+        self.groups = sorted(groups)
         self._base_map = None
         self._update_base_ever()
         return self.contact.copy()
@@ -176,9 +181,9 @@ class TeamKnowledge:
             self._base_map = self.knowledge_map(self.base)
         return self._base_map
 
-    def base_inflation(self):
-        """The inflation layer of :meth:`base_map` (the team map's own when they coincide)."""
-        grid = self.base_map()
+    def inflation_of(self, grid: np.ndarray):
+        """The inflation layer of a knowledge map ``grid`` (the team map's own when ``grid`` is
+        the team map; else one layer rebuilt for it, valid until the next call)."""
         team = self.sim.team_map
         if grid is self.sim.merged_map:
             return team.inflation

@@ -16,7 +16,7 @@ import yaml
 
 from coexplore import safe_yaml, values
 
-__all__ = ["SimParams", "SCAN_INTEGRATION_POLICIES", "MAP_MODES", "FIDELITY_PROFILES",
+__all__ = ["SimParams", "SCAN_INTEGRATION_POLICIES", "MAP_MODES", "FIDELITY_PROFILES", "COORDINATIONS",
            "V1_BEHAVIOUR", "parse_param_overrides"]
 
 #: ``travel``: like the paper's slam_toolbox settings, a scan is integrated when the robot moved
@@ -40,6 +40,11 @@ MAP_MODES = ("per_robot", "shared")
 #: version's behaviour, bit for bit (robots pass through each other, are invisible to each other's
 #: lidar, maps are monotone), kept so that old results stay comparable.
 FIDELITY_PROFILES = ("stage", "ideal")
+#: Who plans under limited communication (docs/communication.md). ``centralised``: one planner at
+#: the base station, on what reached it. ``decentralised``: every connected group of robots plans
+#: on the knowledge its members share, with the same planner state. The same run under
+#: ``comm_range: inf``.
+COORDINATIONS = ("centralised", "decentralised")
 #: The parameter values under which the engine reproduces v1's runs bit for bit (the paper-protocol
 #: sweep in docs/results/runs.csv, engine 5e553cb; test/python/test_v1_reproduction.py checks a
 #: sample). Every change of behaviour comes with a parameter whose v1 value is added here, so old
@@ -79,7 +84,7 @@ _LENGTHS = ("robot_radius", "lidar_range_min", "lidar_range_max", "integration_d
 _DURATIONS = ("time_step", "planning_period", "sample_period", "coverage_period", "max_time",
               "scan_period", "replan_period", "stuck_timeout", "progress_timeout",
               "blacklist_timeout", "gain_timeout", "integration_angle", "goal_yaw_tolerance",
-              "start_yaw_jitter", "yield_timeout")
+              "start_yaw_jitter", "yield_timeout", "claim_timeout")
 
 
 @dataclass(frozen=True)
@@ -201,6 +206,13 @@ class SimParams:
     comm_model: str = "disc"
     #: Messages travel through linked teammates (multi-hop); False: direct links only.
     comm_relay: bool = True
+    #: One of COORDINATIONS: ``centralised`` (one planner at the base station, on what reached
+    #: it) or ``decentralised`` (every connected group of robots plans on its shared knowledge;
+    #: needs ``comm_relay``).
+    coordination: str = "centralised"
+    #: The goal of a robot out of contact stays claimed (assigned to nobody else) for this long
+    #: after it was last heard (s; 0: no claims). TeamPlanner's step 6.
+    claim_timeout: float = 60.0
     #: Where the base station (the planner's node) stands: ``start`` (robot 0's start) or
     #: ``"x,y"`` (map frame, m).
     comm_base: str = "start"
@@ -339,6 +351,15 @@ class SimParams:
                 or value < 0:
             raise ValueError(f"parameter comm_range must be a number of metres >= 0 (inf: "
                              f"unlimited), got {value!r}")
+        if self.coordination not in COORDINATIONS:
+            raise ValueError(f"parameter coordination must be one of {', '.join(COORDINATIONS)}, "
+                             f"got {self.coordination!r}")
+        if self.coordination == "decentralised" and not self.comm_relay:
+            raise ValueError("parameter coordination decentralised needs comm_relay true (a "
+                             "group plans on the knowledge its members share)")
+        if not (values.is_real(self.claim_timeout) and self.claim_timeout >= 0):
+            raise ValueError(f"parameter claim_timeout must be a number of seconds >= 0 (0: no "
+                             f"claims), got {self.claim_timeout!r}")
         if self.comm_model not in COMM_MODELS:
             raise ValueError(f"parameter comm_model must be one of {', '.join(COMM_MODELS)}, "
                              f"got {self.comm_model!r}")
