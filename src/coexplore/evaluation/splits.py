@@ -28,7 +28,7 @@ from typing import Dict, Iterable, List, Mapping, Optional, Sequence, Union
 
 import yaml
 
-from coexplore import safe_yaml
+from coexplore import atomic, safe_yaml
 
 __all__ = ["SplitError", "SplitManifest", "SPLITS", "FINAL_TEST", "DEFAULT_FRACTIONS",
            "REAL_MAPS", "make_split", "read_suite_manifest", "build_split", "load_split",
@@ -244,10 +244,7 @@ def write_split(manifest: SplitManifest, path: Union[str, os.PathLike], command:
             "worlds": manifest.worlds}
     text = "\n".join(header) + "\n" + yaml.safe_dump(body, sort_keys=False, width=100)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    tmp.write_text(text)
-    os.replace(tmp, path)
-    return path
+    return atomic.write_text(path, text)
 
 
 def load_split(path: Union[str, os.PathLike]) -> SplitManifest:

@@ -11,6 +11,7 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 
 import yaml
 
+from coexplore import atomic
 from coexplore.evaluation.families import Family
 from coexplore.evaluation.tuning import Instances, Score, SearchResult, TrialRecord
 
@@ -25,10 +26,7 @@ OBJECTIVE = ("mean over worlds of the mean over their instances (robots x seeds)
 def _atomic_write(path: Union[str, os.PathLike], text: str) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    tmp.write_text(text)
-    os.replace(tmp, path)
-    return path
+    return atomic.write_text(path, text)     # the one helper: temp file, fsync, rename
 
 
 class TrialLog:
