@@ -283,3 +283,29 @@ def test_launch_verdict_writes_failed_summary(tmp_path, capsys):
     assert summary["end_reason"] == "allocator_node: unknown strategy 'x'"
     assert summary["recorder_outcome"] == "interrupted" and summary["world"] == "m"
     assert "the run failed: allocator_node" in capsys.readouterr().err
+
+
+# -- the nodes' boundary (run_node) -------------------------------------------------------------
+
+@pytest.mark.parametrize("exc, code, text", [
+    (ValueError("~robots must be an integer >= 1, got 0"), 2,
+     "node_x: ~robots must be an integer >= 1, got 0"),
+    (OSError(errno.EACCES, "Permission denied", "/results"), 2,
+     "node_x: /results: Permission denied"),
+    (KeyError("k"), 70, "node_x: internal error (a bug): KeyError: 'k'; traceback saved to"),
+])
+def test_run_node_is_the_nodes_boundary(exc, code, text, monkeypatch, tmp_path):
+    rospy = pytest.importorskip("rospy")
+    from coexplore.ros import node
+    fatal = []
+    monkeypatch.setattr(rospy, "init_node", lambda name: None)
+    monkeypatch.setattr(rospy, "logfatal", fatal.append)
+    monkeypatch.setattr(node, "_log_dir", lambda: tmp_path)
+
+    def build():
+        raise exc
+    assert node.run_node("node_x", build) == code
+    assert len(fatal) == 1 and fatal[0].startswith(text), fatal
+    if code == 70:
+        assert "Traceback" in Path(fatal[0].rsplit("saved to ", 1)[1]).read_text()
+    assert node.run_node("node_x", lambda: "built", lambda built: 3) == 3
