@@ -114,7 +114,7 @@ def test_path_helpers_never_raise_for_any_name(name):
     assert paths.exists(name) in (True, False)
     try:
         paths.read_bytes(name)
-    except OSError as exc:
+    except (OSError, ValueError) as exc:    # ValueError: a lone surrogate cannot be a file name
         assert errors.is_input_error(exc)
         line = errors.describe(exc)
         assert "\n" not in line and len(line) < 400

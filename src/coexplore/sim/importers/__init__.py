@@ -116,6 +116,11 @@ def resolve_world_file(name_or_path: Union[str, os.PathLike]) -> Path:
     shipped = worlds_dir() / f"{text}.yaml"
     if os.sep not in text and not text.endswith((".yaml", ".yml")) and paths.is_file(shipped):
         return shipped
+    if paths.exists(candidate) and candidate.is_dir() is False:
+        try:     # a FIFO, a device: say so (reading it would block or never end)
+            paths.check_regular(candidate)
+        except OSError as exc:
+            raise WorldError(f"{text}: {exc.strerror}") from None
     names = ", ".join(shipped_worlds()) or "none found"
     raise WorldError(f"unknown world {text!r}: not a shipped world ({names}) "
                      "and no such world file")
