@@ -214,3 +214,22 @@ def test_a_robot_that_dies_leaves_the_others_to_finish():
 def test_a_failure_of_a_robot_that_does_not_exist_is_refused():
     with pytest.raises(ValueError, match="robot_failures: robot 3 does not exist"):
         Episode("office", "coexplore", 3, 0, robot_failures="3@10")
+
+
+def test_a_cancel_for_a_robot_out_of_contact_reaches_neither_it_nor_its_awaited_outcome():
+    """A group that ends its exploration cancels every goal it knows of; a robot of another
+    group is not told, and its own planner still awaits its goal's outcome."""
+    from coexplore.sim.allocator import SimulatorPort
+
+    class Sim:
+        cancelled = []
+
+        def cancel_goal(self, robot):
+            self.cancelled.append(robot)
+
+    sent = {0: 3, 1: 5}
+    port = SimulatorPort(sent)
+    port.sim, port.members = Sim(), frozenset({0})
+    port.cancel_goal(1)
+    port.cancel_goal(0)
+    assert Sim.cancelled == [0] and sent == {1: 5}

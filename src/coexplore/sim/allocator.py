@@ -80,9 +80,9 @@ class SimulatorPort:
         return True
 
     def cancel_goal(self, robot: int) -> None:
-        if self._in_contact(robot):
+        if self._in_contact(robot):   # else it cannot be told (its own planner still waits)
             self.sim.cancel_goal(robot)
-        self._sent.pop(robot, None)
+            self._sent.pop(robot, None)
 
     def report(self, level: str, message: str) -> None:
         pass  # the engine's summary counts what matters (goals_sent, goals_blacklisted)
