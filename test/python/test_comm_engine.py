@@ -233,3 +233,27 @@ def test_a_cancel_for_a_robot_out_of_contact_reaches_neither_it_nor_its_awaited_
     port.cancel_goal(1)
     port.cancel_goal(0)
     assert Sim.cancelled == [0] and sent == {1: 5}
+
+
+def test_the_communication_measures_reach_the_store_and_the_report_metrics(tmp_path):
+    from coexplore.evaluation.metrics import get_metric
+    from coexplore.evaluation.records import split_result
+    from coexplore.evaluation.store import ResultStore
+    from coexplore.evaluation.sweep import RunSpec
+    params = {"comm_range": 6.0, "max_time": 120.0}
+    result = Episode("office", "coexplore", 3, 0, **params).run()
+    summary, samples = split_result(result)
+    run = RunSpec(world="office", world_ref="office", strategy="coexplore",
+                  strategy_spec="coexplore", n_robots=3, seed=0, params=params, sweep="c")
+    with ResultStore(tmp_path / "c.sqlite") as store:
+        store.record(run, summary, samples)
+        (row,) = store.runs()
+    expected = result.summary()
+    for key in ("comm_fraction", "bytes_exchanged", "overlap", "base_coverage_final",
+                "t_base_90", "t_base_99"):
+        assert row[key] == expected[key], key
+        value = get_metric(key)(row, [])
+        assert value == (None if expected[key] is None else float(expected[key])), key
+    assert row["knowledge_coverage"] == expected["knowledge_coverage"]
+    assert row["summary"]["base_coverage_series"] == expected["base_coverage_series"]
+    assert row["params"]["comm_range"] == 6.0

@@ -152,3 +152,16 @@ register_metric("proximity_fraction", _summary_field("proximity_fraction"),
 register_metric("robot_blocks", _summary_field("robot_blocks"),
                 label="robot-robot block events")
 register_metric("wall_time", _summary_field("wall_time"), label="wall-clock time", unit="s")
+# communication (issue 24, docs/communication.md); runs recorded before it have none (None)
+register_metric("t_base_90", _summary_field("t_base_90"),
+                label="time until the base station knows 90 %", unit="s")
+register_metric("t_base_99", _summary_field("t_base_99"),
+                label="time until the base station knows 99 %", unit="s")
+register_metric("base_coverage_final", _summary_field("base_coverage_final"),
+                label="what the base station knows at the end", lower_is_better=False)
+register_metric("comm_fraction", _summary_field("comm_fraction"),
+                label="share of robot pairs linked", lower_is_better=False)
+register_metric("bytes_exchanged", _summary_field("bytes_exchanged"),
+                label="bytes delivered between nodes", unit="B")
+register_metric("overlap", _summary_field("overlap"),
+                label="cells mapped by more than one robot / cells mapped")

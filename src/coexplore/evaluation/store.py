@@ -36,6 +36,9 @@ SCHEMA_VERSION = 2
 STATUS_OK, STATUS_FAILED = "ok", "failed"
 
 _SQL_TYPES = {"real": "REAL", "int": "INTEGER", "json": "TEXT"}
+#: Columns holding JSON, decoded by :meth:`ResultStore.runs`.
+_JSON_COLUMNS = ("params", "summary") + tuple(name for name, kind in SUMMARY_FIELDS
+                                              if kind == "json")
 #: A configuration's bracket (issue 14), stored per (world_ref, n_robots, seed, overrides).
 BOUND_FIELDS = ("t_lb", "t_lb_90", "t_lb_95", "t_lb_99", "t_ref", "t_ref_90", "t_ref_95", "t_ref_99")
 
@@ -347,7 +350,7 @@ class ResultStore:
             record = dict(row)
             if sweep is not None:
                 record["sweep"] = sweep   # the run may have been stored by another sweep first
-            for key in ("params", "summary", "distance_per_robot"):
+            for key in _JSON_COLUMNS:
                 if record.get(key) is not None:
                     record[key] = json.loads(record[key])
             record["strategy_spec"] = json.loads(record["strategy_spec"])
