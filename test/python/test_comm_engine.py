@@ -121,6 +121,13 @@ def test_decentralised_groups_plan_out_of_the_base_stations_reach():
     assert min(groups["knowledge_coverage"]) >= 0.99   # every group's knowledge is complete
 
 
+def test_limited_runs_are_deterministic_under_both_coordinations():
+    for coordination in ("centralised", "decentralised"):
+        params = dict(comm_range=7.0, comm_model="line_of_sight", coordination=coordination,
+                      start_jitter=0.3, range_noise=0.01, max_time=300.0)
+        assert _run("office", "greedy", 3, 5, **params) == _run("office", "greedy", 3, 5, **params)
+
+
 def test_decentralised_any_robot_can_die_and_the_others_finish():
     for robot in range(3):
         s = _run("office", "coexplore", 3, 0, comm_range=8.0, coordination="decentralised",
