@@ -7,7 +7,6 @@ import numpy as np
 import pytest
 
 from coexplore.sim import Episode, SimParams, load_world
-from coexplore.sim import knowledge as knowledge_module
 from coexplore.sim.knowledge import MAP_HEADER_BYTES, REPORT_BYTES, TeamKnowledge
 from coexplore.sim.simulator import Simulator
 
