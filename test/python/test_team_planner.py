@@ -108,7 +108,6 @@ def test_an_aborted_goal_is_blacklisted_until_the_entry_expires():
     p.tick(["a"], frontiers(goals, robots), 0.0)
     port.finish("a", GoalOutcome.FAILED, "ABORTED")
     port.keep_fresh(2.0)
-    assert p.poll(["a"], frontiers(goals, robots), 2.0)    # a failure makes a tick due
     d = p.tick(["a"], frontiers(goals, robots), 2.0)
     assert list(d.frontier_indices) == [1] and port.last_goal("a")[2:4] == (5.0, 0.0)
     assert p.blacklisted == 1 and any("came back ABORTED; blacklisted" in m for _, m in port.reports)
@@ -172,16 +171,25 @@ def test_a_robot_getting_closer_is_not_blacklisted():
     assert p.blacklisted == 0 and len(port.sent) == 1
 
 
-def test_poll_watches_progress_between_ticks():
+def test_ticks_on_the_same_data_watch_progress_and_send_what_could_not_be_sent():
+    """A timer-driven driver ticks on the last frontier data when no new data comes (SLAM sends
+    no map while the team stands still): goals are sent once they can be, stalls are caught."""
     robots = {"a": (0.0, 0.0)}
-    port = ScriptedPort(robots)
+    port = ScriptedPort(robots, ready=False)     # move_base not up yet
     p = planner(port, progress_timeout=3.0)
     data = frontiers([(4.0, 0.0)], robots)
     p.tick(["a"], data, 0.0)
+    assert port.sent == [] and p.goal_of("a") is None
+    port.ready = True
     port.keep_fresh(0.5)
-    assert not p.poll(["a"], data, 0.5)        # starts watching
-    port.keep_fresh(4.0)
-    assert p.poll(["a"], data, 4.0)            # stalled: a tick is due
+    p.tick(["a"], data, 0.5)                     # the same data: the goal goes out now
+    assert [s[:4] for s in port.sent] == [("a", 1, 4.0, 0.0)]
+    for t in (1.0, 3.0):                         # the watch starts at the first tick with a goal
+        port.keep_fresh(t)
+        p.tick(["a"], data, t)
+    assert port.cancelled == [] and p.blacklisted == 0
+    port.keep_fresh(4.5)
+    p.tick(["a"], data, 4.5)                     # no closer for 3.5 s: stalled
     assert port.cancelled == ["a"] and p.blacklisted == 1
 
 
@@ -192,7 +200,6 @@ def test_a_robot_timing_out_leaves_and_rejoins_keeping_its_goal():
     p.tick(["a", "b"], frontiers(goals, TWO), 0.0)
     assert len(port.sent) == 2
     port.stamp["a"] = 2.0                       # b's pose is 2 s old at t = 2
-    assert p.poll(["a", "b"], frontiers(goals, TWO), 2.0)   # the live set changed
     d = p.tick(["a", "b"], frontiers(goals, TWO), 2.0)
     assert not p.is_live("b") and list(d.frontier_indices) == [0, -1]
     assert ("warn", "b left out: no pose newer than 1 s or not in the frontier data") in port.reports

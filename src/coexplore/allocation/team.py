@@ -53,8 +53,8 @@ through a :class:`TeamPort`. One :meth:`TeamPlanner.tick`:
    (yaw from the pose the distances were computed from; 0 when unknown). A robot assigned no
    frontier keeps its goal.
 
-Timer-driven drivers call :meth:`TeamPlanner.poll` between ticks: it handles goal outcomes
-and watches progress, and says when a tick is due although no new frontier data came.
+Timer-driven drivers tick on every period, on new frontier data or on the last (issue 21: on
+the real stack frontier data can stop coming while goals are still to be sent).
 """
 from __future__ import annotations
 
@@ -276,7 +276,6 @@ class TeamPlanner:
         self.goals_sent = 0
         self.blacklisted = 0
         self._robots: Dict[Robot, _RobotState] = {}
-        self._replan = False
         self._last_live: Tuple[Robot, ...] = ()
 
     # -- queries -----------------------------------------------------------------------------------
@@ -307,7 +306,6 @@ class TeamPlanner:
     def tick(self, robots: Sequence[Robot], frontiers: FrontierSet, now: float) -> Decision:
         """One planning tick on ``frontiers`` for ``robots`` at time ``now`` (s)."""
         robots = tuple(robots)
-        self._replan = False
         self.handle_goal_events(now)
         observations = self._observe(robots)
         for robot in robots:
@@ -362,19 +360,6 @@ class TeamPlanner:
             self._send_if_moved(robot, frontiers.goals[column], observations[robot].plan_xy,
                                 facing)
         return decision()
-
-    def poll(self, robots: Sequence[Robot], frontiers: FrontierSet, now: float) -> bool:
-        """Between ticks, with no new frontier data: handle goal outcomes and, while nothing
-        changed, watch progress. ``True`` when a tick is due now (a goal failed, was cancelled
-        or stalled, or the set of live robots changed)."""
-        robots = tuple(robots)
-        self.handle_goal_events(now)
-        observations = self._observe(robots)
-        live = tuple(r for r in robots if self._is_fresh(observations[r], now))
-        if self._replan or live != self._last_live:
-            return True
-        self._watch_progress(observations, frontiers, now)
-        return self._replan
 
     # -- groups of teammates (issue 24: decentralised coordination) --------------------------------
     def fork(self, port: TeamPort) -> "TeamPlanner":
@@ -437,7 +422,6 @@ class TeamPlanner:
             # preempted or recalled by someone else, or lost: a goal again next tick; across
             # goals, the progress watch goes on (the robot got nowhere with this one)
             self._forget(event.robot, keep_progress=self.rules.progress_across_goals)
-            self._replan = True
 
     def _observe(self, robots: Tuple[Robot, ...]) -> Dict[Robot, RobotObservation]:
         for robot in robots:
@@ -485,8 +469,7 @@ class TeamPlanner:
                 self._blacklist(goal, now, robot)
                 self.port.cancel_goal(robot)
                 self._forget(robot)
-                self._replan = True
-
+    
     def _send_if_moved(self, robot: Robot, goal_xy: np.ndarray,
                        robot_xy: Optional[np.ndarray], facing: Optional[np.ndarray] = None) -> None:
         """Step 7: send ``goal_xy`` unless the robot pursues a goal within the tolerance. A
