@@ -810,3 +810,36 @@ def test_merged_blacklists_blacklist_what_either_did():
         a.merge(b)   # idempotent
         for r, mask in expected.items():
             assert (a.mask(points, 20.0, for_robot=r) == mask).all()
+
+
+def test_an_entry_kept_for_its_robot_expires_for_the_others():
+    from coexplore.allocation.blacklist import Blacklist
+    b = Blacklist(radius=0.5, timeout=10.0, drop_after=2)
+    b.add((0.0, 0.0), 0.0, "a", need=2)
+    b.add((0.0, 0.0), 1.0, "a", need=2)                   # dropped for a for good
+    b.add((0.0, 0.0), 2.0, "b", need=2, counts=False)     # the place is not the team's yet
+    b.add((0.0, 0.0), 3.0, "c", need=2)                   # now it is (a and c), dropped: 3 counting
+    assert b.dropped == 1
+    b2 = Blacklist(radius=0.5, timeout=10.0, drop_after=3)
+    b2.add((0.0, 0.0), 0.0, "a", need=2)
+    b2.add((0.0, 0.0), 1.0, "a", need=2)
+    b2.add((0.0, 0.0), 2.0, "a", need=2)                  # dropped for a
+    b2.add((0.0, 0.0), 3.0, "b", need=2, counts=False)    # b's failure does not count
+    b2.add((0.0, 0.0), 4.0, "c", need=2)                  # a and c: the team's, 4 counting: dropped
+    assert b2.dropped == 1
+    b3 = Blacklist(radius=0.5, timeout=10.0, drop_after=3)
+    b3.add((0.0, 0.0), 0.0, "a", need=2)
+    b3.add((0.0, 0.0), 1.0, "a", need=2)
+    b3.add((0.0, 0.0), 2.0, "a", need=2, counts=False)   # a's own third: permanent for a
+    b3.add((0.0, 0.0), 3.0, "c", need=2)                  # the team's (a, c), 3 counting? no: 3
+    assert b3.dropped == 1
+    b4 = Blacklist(radius=0.5, timeout=10.0, drop_after=3)
+    for t in range(3):
+        b4.add((0.0, 0.0), float(t), "a", need=2, counts=False)   # a is the problem: its own
+    b4.add((0.0, 0.0), 5.0, "c", need=2)
+    b4.add((0.0, 0.0), 6.0, "d", need=2)                  # the team's (c, d), 2 of 3: not dropped
+    assert b4.dropped == 0
+    assert b4.mask([(0.0, 0.0)], 15.0).tolist() == [True]          # d's entry is live
+    assert b4.mask([(0.0, 0.0)], 16.5).tolist() == [False]         # ... and expired: a's entries
+    assert b4.mask([(0.0, 0.0)], 16.5, for_robot="a").tolist() == [True]   # stay a's only
+    assert b4.mask([(0.0, 0.0)], 16.5, for_robot="c").tolist() == [False]

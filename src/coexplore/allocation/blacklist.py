@@ -113,12 +113,15 @@ class Blacklist:
         (K, 2) array: the team's (its places' entries), or, ``for_robot``, the team's and that
         robot's own."""
         self.prune(now)
-        keep_all = not permanent_only or self.timeout <= 0
+        never_expire = self.timeout <= 0
 
         def applies(p: _Entry) -> bool:
-            if p.place.team and (p.permanent or keep_all):
+            # an entry kept for its robot (permanent_own) is the team's only while it is live
+            live = not permanent_only and (never_expire or now - p.added < self.timeout)
+            if p.place.team and (p.permanent or never_expire or live):
                 return True
-            return for_robot is not TEAM and p.robot == for_robot and (p.permanent_own or keep_all)
+            return for_robot is not TEAM and p.robot == for_robot and \
+                (p.permanent_own or never_expire or live)
 
         return np.array([(p.x, p.y) for p in self._points if applies(p)],
                         dtype=np.float64).reshape(-1, 2)

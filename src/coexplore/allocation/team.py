@@ -27,10 +27,11 @@ through a :class:`TeamPort`. One :meth:`TeamPlanner.tick`:
    the robot that failed only; the place is blacklisted (and dropped) for the whole team once
    ``TEAM_FAILURE_ROBOTS`` (2) distinct robots failed it (every live robot, in a smaller team),
    and a robot's own ``drop_after`` failures of a place drop it for that robot only. A robot
-   that failed ``drop_after`` goals in a row, reaching none, while another robot is live, is the
-   problem (stuck in recovery, say): its further failures count against it only, not towards any place of the team's, until
-   it reaches a goal. So one stuck robot never ends the run while another can go on. Off (v1 and
-   before issue 21): every failure is the team's.
+   that failed ``drop_after`` goals in a row, reaching none, while another live robot does not,
+   is the problem (stuck in recovery, say): its further failures count against it only, not
+   towards any place of the team's, until it reaches a goal (when every robot fails, it is the
+   frontiers: their failures count). So one stuck robot never ends the run while another can
+   go on. Off (v1 and before issue 21): every failure is the team's.
 5. **done / resume**: no frontier open to a live robot means exploration is done (once
    frontiers were seen at all, when ``require_frontiers_seen``): every goal is cancelled and
    forgotten. With ``drop_after`` > 0 blacklisted frontiers only end it once they are dropped for
@@ -584,7 +585,7 @@ class TeamPlanner:
         state = self._robots[robot]
         need = min(TEAM_FAILURE_ROBOTS, max(1, len(self._last_live))) if per_robot else 1
         if self.blacklist.add(xy, now, robot if per_robot else None, need,
-                              counts=not state.failing):
+                              counts=not (state.failing and self._others_fine(robot))):
             self.port.report("warn", f"({xy[0]:.2f}, {xy[1]:.2f}) failed "
                              f"{self.rules.drop_after} times"
                              + (" (by distinct robots)" if per_robot and need > 1 else "")
@@ -596,9 +597,15 @@ class TeamPlanner:
         # alone it is no more the problem than the frontiers are: there is nobody to compare
         if not state.failing and need > 1 and 0 < self.rules.drop_after <= state.failures_in_row:
             state.failing = True
-            self.port.report("warn", f"{robot} failed {state.failures_in_row} goals in a row: "
-                             f"the problem is {robot}, not the frontiers; its failures count "
-                             "against it only until it reaches a goal")
+            if self._others_fine(robot):
+                self.port.report("warn", f"{robot} failed {state.failures_in_row} goals in a "
+                                 f"row: the problem is {robot}, not the frontiers; its failures "
+                                 "count against it only until it reaches a goal")
+
+    def _others_fine(self, robot: Robot) -> bool:
+        """Whether another live robot is not failing: then ``robot``'s failing is its own
+        problem (when every robot fails, it is the frontiers')."""
+        return any(not self._robots[r].failing for r in self._last_live if r != robot)
 
     def _reached_goal(self, robot: Robot) -> None:
         state = self._robots[robot]
