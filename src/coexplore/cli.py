@@ -175,8 +175,10 @@ def strategies_main(argv: Optional[Sequence[str]] = None) -> int:
     parser.parse_args(list(argv) if argv is not None else None)
     from coexplore.allocation import get_strategy, strategy_names
     for name in strategy_names():
-        description = str(get_strategy(name).to_spec().get("description", "")).strip()
-        print(f"{name:14s} {description}".rstrip())
+        strategy = get_strategy(name)
+        description = str(strategy.to_spec().get("description")
+                          or getattr(strategy, "description", "")).strip()
+        print(f"{name:16s} {description}".rstrip())
     return 0
 
 

@@ -7,7 +7,7 @@ from coexplore.allocation import (Strategy, WeightedCostStrategy, get_strategy, 
                                   strategy_names)
 
 BUILTINS = ["coexplore", "co122", "co122_repo", "nearest", "minpos", "nextfrontier", "burgard",
-            "greedy"]
+            "greedy", "coexplore_tuned"]
 
 
 def problems(count, seed=0, max_robots=6, max_frontiers=6):

@@ -52,6 +52,12 @@ ALL = strategy_names() + list(SPECS)
 HUNGARIAN = {"coexplore", "co122", "co122_repo", "nextfrontier", "spec_mine", "spec_euclid",
              "spec_size_only", "spec_nf_nospread"}
 GREEDY = {"greedy", "spec_rank_greedy"}
+#: The tuned strategy (config/strategies/coexplore_tuned.yaml) is in the family its file says.
+_TUNED = get_strategy("coexplore_tuned")
+if isinstance(_TUNED, NextFrontierStrategy) or getattr(_TUNED, "assignment", "") == "hungarian":
+    HUNGARIAN.add("coexplore_tuned")
+elif getattr(_TUNED, "assignment", "") == "greedy":
+    GREEDY.add("coexplore_tuned")
 
 PROPERTY_SETTINGS = settings(max_examples=80, deadline=None,
                              suppress_health_check=[HealthCheck.too_slow,

@@ -79,10 +79,15 @@ def test_search_resumes_from_the_store(tiny_split, tmp_path):
     assert _without_cost(longer) == _without_cost(fresh)
     assert record["best"] == fresh_record["best"]
     assert [int(r["new_runs"]) for r in longer[:2]] == [0, 0]     # replayed from the store
-    assert record["budget"]["new_runs"] < fresh_record["budget"]["new_runs"]
+    assert record["budget"]["this_invocation"]["new_runs"] \
+        < fresh_record["budget"]["this_invocation"]["new_runs"]
+    # The cost of the search is that of all its runs, however many invocations made them.
+    assert {part: c["runs"] for part, c in record["budget"]["cost"].items()} \
+        == {part: c["runs"] for part, c in fresh_record["budget"]["cost"].items()}
     with ResultStore(db, readonly=True) as store:
         sweeps = store.sweeps()
-    assert "tune/weighted_seed0/baselines/nextfrontier" in sweeps
+    assert "tune/weighted_seed0/baselines/train/nextfrontier" in sweeps
+    assert "tune/weighted_seed0/score/validation/" + record["best"]["spec"]["name"] in sweeps
     assert "tune/weighted_seed0/0003/1" in sweeps                 # every trial is auditable
 
 

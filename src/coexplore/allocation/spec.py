@@ -15,12 +15,12 @@ A YAML file holds one such mapping.
 from __future__ import annotations
 
 import os
-from typing import Any, Mapping, Union
+from typing import Any, Mapping, Optional, Union
 
 import yaml
 
 from coexplore import safe_yaml
-from coexplore.allocation import registry
+from coexplore.allocation import registry, shipped
 from coexplore.allocation.strategy import Strategy
 from coexplore.allocation.weighted import ASSIGNMENTS, DISTANCES, WEIGHT_NAMES, \
     WeightedCostStrategy
@@ -60,8 +60,14 @@ def get_strategy(name_or_spec: StrategyLike, **params: Any) -> Strategy:
                      f"{', '.join(registry.strategy_names())} (or a dict spec / YAML file)")
 
 
-def strategy_from_spec(spec: Mapping[str, Any], origin: str = "strategy spec") -> Strategy:
-    """Build a strategy from a dict spec; ``origin`` names the source in error messages."""
+def strategy_from_spec(spec: Mapping[str, Any], origin: str = "strategy spec",
+                       registered_as: Optional[str] = None) -> Strategy:
+    """Build a strategy from a dict spec; ``origin`` names the source in error messages.
+
+    A spec named like a registered strategy is that strategy's own spec (as ``to_spec`` records
+    it; it is built as the registered one) or refused. ``registered_as``: the spec is that of the
+    registered strategy of this name being built (a shipped file, coexplore.allocation.shipped).
+    """
     if not isinstance(spec, Mapping):
         raise ValueError(f"{origin}: a strategy spec must be a mapping, got {type(spec).__name__}")
     name = spec.get("name")
@@ -80,8 +86,14 @@ def strategy_from_spec(spec: Mapping[str, Any], origin: str = "strategy spec") -
         if name is None:
             name = base if not params else \
                 f"{base}({', '.join(f'{k}={v}' for k, v in sorted(params.items()))})"
-        elif name.lower() in registry.strategy_names() and name.lower() != str(base).lower():
-            raise ValueError(f"{origin}: name {name!r} is a built-in strategy; choose another")
+        elif name.lower() in registry.strategy_names() and name.lower() != str(base).lower() \
+                and name != registered_as:
+            builtin = get_strategy(name)
+            strategy.name = name
+            if _settings(builtin.to_spec()) != _settings(strategy.to_spec()):
+                raise ValueError(f"{origin}: name {name!r} is a built-in strategy with other "
+                                 "settings; choose another name")
+            return builtin
         strategy.name = name
         return strategy
 
@@ -117,7 +129,7 @@ def strategy_from_spec(spec: Mapping[str, Any], origin: str = "strategy spec") -
                                         description=str(spec.get("description", "")))
     except ValueError as exc:
         raise ValueError(f"{origin}: {exc}") from None
-    if name.lower() in registry.strategy_names():
+    if name.lower() in registry.strategy_names() and name != registered_as:
         # A built-in's own spec (as recorded by to_spec) round-trips; anything else would make
         # results under a built-in name mean something different.
         builtin = get_strategy(name)
@@ -155,3 +167,30 @@ def _reject_unknown_keys(spec: Mapping[str, Any], allowed, origin: str) -> None:
     if unknown:
         raise ValueError(f"{origin}: unknown key(s) {', '.join(unknown)}; "
                          f"valid: {', '.join(allowed)}")
+
+
+def _shipped_factory(name: str):
+    """A registry factory building the shipped strategy ``name`` from its file
+    (:mod:`coexplore.allocation.shipped`; read on each call, so an edited file is what runs; its
+    ``name`` must be ``name``)."""
+    def build() -> Strategy:
+        path = shipped.strategy_file(name)
+        origin = f"shipped strategy file {str(path)!r}"
+        try:
+            spec = safe_yaml.load_file(path)
+        except OSError as exc:
+            raise ValueError(f"{origin} cannot be read: {exc.strerror or exc}") from None
+        except yaml.YAMLError as exc:   # safe_yaml.YAMLLimitError too
+            raise ValueError(f"{origin} is not valid YAML: {exc}") from None
+        if not isinstance(spec, Mapping) or spec.get("name") != name:
+            raise ValueError(f"{origin} must hold a strategy spec named {name!r}")
+        strategy = strategy_from_spec(spec, origin=origin, registered_as=name)
+        strategy.description = str(spec.get("description", ""))
+        return strategy
+    build.__name__ = name
+    build.__doc__ = f"The shipped strategy {name} (config/strategies/{name}.yaml)."
+    return build
+
+
+for _name in shipped.SHIPPED:
+    registry.register_strategy(_name, _shipped_factory(_name))

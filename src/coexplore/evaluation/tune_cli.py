@@ -117,7 +117,8 @@ def tune_parser() -> argparse.ArgumentParser:
     parser.add_argument("--name", default="coexplore_tuned",
                         help="name of the strategy --write-strategy writes (default %(default)s)")
     parser.add_argument("--study", default=None,
-                        help="study name in the store's sweep names (default <family>_seed<seed>)")
+                        help="study name in the store's sweep names (default <family>_seed<seed>; "
+                             "with --score: score)")
     parser.add_argument("--workers", type=int, default=None,
                         help="local worker processes (default: one per core)")
     parser.add_argument("--scheduler", default=None, metavar="ADDRESS",
@@ -161,7 +162,7 @@ def tune_main(argv: Optional[Sequence[str]] = None) -> int:
     from coexplore.evaluation.store import StoreError
     from coexplore.evaluation.sweep import SweepError, parse_sweep
     from coexplore.evaluation.tuning import (DEFAULT_BASELINES, Instances, cheapest_first,
-                                             score_strategy, search)
+                                             score_strategy, search, study_cost)
 
     prog = "coexplore tune"
     args, code = _parse(tune_parser(), argv)
@@ -214,14 +215,14 @@ def tune_main(argv: Optional[Sequence[str]] = None) -> int:
     baseline_specs = [spec for _, spec in sweep.strategies[:len(baselines)]]
     worlds = _spread(cheapest_first(refs), args.max_worlds)
     instances = Instances(tuple(worlds), tuple(robots), tuple(seeds), params)
-    study = args.study or f"{family.name}_seed{args.seed}"
+    study = args.study or ("score" if scoring else f"{family.name}_seed{args.seed}")
     out = Path(args.out) if args.out else None
     common = dict(baselines=baseline_specs, workers=args.workers, scheduler=args.scheduler,
                   run_fn=run_fn)
     try:
         if scoring:
             label, spec = sweep.strategies[-1]
-            result = score_strategy(spec, instances, args.db, study, **common)
+            result = score_strategy(spec, instances, args.db, study, tag=on, **common)
             print(tune_record.score_line(label, on, result))
             return 1 if result.failed else 0
         log = tune_record.TrialLog(out / "trials.csv" if out else None, family)
@@ -241,11 +242,15 @@ def tune_main(argv: Optional[Sequence[str]] = None) -> int:
         middle = len(val_instances.worlds) // 2
         check_instances = Instances(val_instances.worlds[middle:middle + CHECK_WORLDS],
                                     instances.robots, instances.seeds[:1], params)
-        check = score_strategy(found.best.spec, check_instances, args.db, study, **common)
+        check = score_strategy(found.best.spec, check_instances, args.db, study, tag="check",
+                               **common)
         record = tune_record.search_record(command, args, family, instances, found, val_score,
-                                           val_instances, check, check_instances, baselines)
+                                           val_instances, check, check_instances, baselines,
+                                           study_cost(args.db, study))
         if out:
             tune_record.write_yaml(out / "search.yaml", record)
+            tune_record.plot_learning_curve(log.rows, out / "learning_curve.png",
+                                            validation=val_score.score)
         if args.write_strategy:
             tune_record.write_strategy(args.write_strategy, family, found.best, args.name,
                                        command, val_score)

@@ -16,7 +16,7 @@ from coexplore.evaluation.families import Family
 from coexplore.evaluation.tuning import Instances, Score, SearchResult, TrialRecord
 
 __all__ = ["TrialLog", "search_record", "write_yaml", "write_strategy", "score_line",
-           "summary_line", "score_dict", "OBJECTIVE"]
+           "summary_line", "score_dict", "plot_learning_curve", "OBJECTIVE"]
 
 OBJECTIVE = ("mean over worlds of the mean over their instances (robots x seeds) of "
              "T / T_ref; T = t_complete (sim_time if not completed, max_time if failed), "
@@ -76,8 +76,8 @@ def score_dict(score: Score, instances: Instances) -> Dict[str, Any]:
 
 def search_record(command: str, args: Any, family: Family, instances: Instances,
                   found: SearchResult, validation: Score, validation_instances: Instances,
-                  check: Score, check_instances: Instances,
-                  baselines: Sequence[str]) -> Dict[str, Any]:
+                  check: Score, check_instances: Instances, baselines: Sequence[str],
+                  cost: Mapping[str, Any]) -> Dict[str, Any]:
     """The record of a search (``search.yaml``)."""
     complete = [t for t in found.trials if t.state == "complete"]
     return {
@@ -92,10 +92,14 @@ def search_record(command: str, args: Any, family: Family, instances: Instances,
                     "startup_trials": args.startup_trials},
         "pruner": {"name": "optuna MedianPruner", "rungs": args.rungs,
                    "order": "worlds by ascending free area"},
+        # cost: every run of the study in the store, whichever invocation made it (a resumed
+        # search made few); this_invocation: what the command that wrote this record did.
         "budget": {"trials": len(found.trials), "complete": len(complete),
-                   "pruned": len(found.trials) - len(complete),
-                   "new_runs": sum(t.new_runs for t in found.trials) + found.reference_new_runs,
-                   "wall_time_s": round(found.wall_time, 1)},
+                   "pruned": len(found.trials) - len(complete), "cost": dict(cost),
+                   "this_invocation": {
+                       "new_runs": sum(t.new_runs for t in found.trials)
+                       + found.reference_new_runs,
+                       "wall_time_s": round(found.wall_time, 1)}},
         "train": {"worlds": [label for label, _ in instances.worlds],
                   "robots": list(instances.robots), "seeds": list(instances.seeds)},
         "best": {"trial": found.best.number, "values": dict(found.best.values),
@@ -138,3 +142,37 @@ def summary_line(found: SearchResult, validation: Score) -> str:
     return (f"coexplore tune: {len(found.trials)} trials in {found.wall_time:.0f} s; best trial "
             f"{best.number} {best.values}: train {best.score:.4f}, validation "
             f"{validation.score:.4f} (T / T_ref)")
+
+
+def plot_learning_curve(rows: Sequence[Mapping[str, Any]], path: Union[str, os.PathLike],
+                        validation: Optional[float] = None) -> Path:
+    """``learning_curve.png``: each trial's train score (pruned trials: their partial score, on
+    the cheapest worlds only, hollow), the best so far, and the best point's validation score."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for state, style in (("complete", dict(marker="o", color="tab:blue")),
+                         ("pruned", dict(marker="o", markerfacecolor="none", color="tab:gray"))):
+        points = [(int(r["trial"]), float(r["score"])) for r in rows if r["state"] == state]
+        if points:
+            ax.plot(*zip(*points), linestyle="none", label=f"{state} trial", **style)
+    best = [(int(r["trial"]), float(r["best_so_far"])) for r in rows
+            if r.get("best_so_far") not in (None, "")]
+    if best:
+        ax.step(*zip(*best), where="post", color="tab:blue", label="best so far (train)")
+    if validation is not None:
+        ax.axhline(validation, color="tab:green", linestyle="--",
+                   label=f"best point on validation ({validation:.3f})")
+    ax.axhline(1.0, color="black", linewidth=0.8, label="reference (T / T_ref = 1)")
+    ax.set_xlabel("trial")
+    ax.set_ylabel("score: mean T / T_ref (lower is better)")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

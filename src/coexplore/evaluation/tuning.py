@@ -41,7 +41,7 @@ from coexplore.evaluation.store import STATUS_FAILED, ResultStore
 from coexplore.evaluation.sweep import Sweep
 
 __all__ = ["Instances", "Score", "TrialRecord", "SearchResult", "score_strategy",
-           "reference_times", "search", "cheapest_first", "DEFAULT_BASELINES"]
+           "reference_times", "search", "cheapest_first", "study_cost", "DEFAULT_BASELINES"]
 
 DEFAULT_BASELINES = ("nextfrontier",)
 Instance = Tuple[str, int, int]          # world_ref, robots, seed
@@ -149,13 +149,14 @@ def _baseline_label(spec: StrategySpec) -> str:
 
 def reference_times(baselines: Sequence[StrategySpec], instances: Instances, db, study: str,
                     workers: Optional[int] = None, scheduler: Optional[str] = None,
-                    run_fn=None) -> Tuple[Dict[Instance, float], int]:
-    """Per instance the lowest T of the ``baselines`` (run when not stored); (times, new runs)."""
+                    run_fn=None, tag: str = "train") -> Tuple[Dict[Instance, float], int]:
+    """Per instance the lowest T of the ``baselines`` (run when not stored); (times, new runs).
+    Their sweeps are ``tune/<study>/baselines/<tag>/<name>`` (``tag``: which instances)."""
     best: Dict[Instance, float] = {}
     new = 0
     for spec in baselines:
         label = _baseline_label(spec)
-        times, made, _, _ = _run(spec, label, instances, f"tune/{study}/baselines/{label}", db,
+        times, made, _, _ = _run(spec, label, instances, f"tune/{study}/baselines/{tag}/{label}", db,
                                  workers, scheduler, run_fn)
         new += made
         for key, value in times.items():
@@ -184,17 +185,39 @@ def _score(times: Mapping[Instance, float], reference: Mapping[Instance, float],
 def score_strategy(spec: StrategySpec, instances: Instances, db, study: str,
                    baselines: Sequence[StrategySpec] = DEFAULT_BASELINES,
                    workers: Optional[int] = None, scheduler: Optional[str] = None,
-                   run_fn=None, reference: Optional[Mapping[Instance, float]] = None) -> Score:
+                   run_fn=None, tag: str = "validation") -> Score:
     """The score of ``spec`` on ``instances`` against the ``baselines`` (all runs through the
-    store ``db``, sweeps ``tune/<study>/...``)."""
-    new = 0
-    if reference is None:
-        reference, new = reference_times(baselines, instances, db, study, workers, scheduler,
-                                         run_fn)
+    store ``db``; sweeps ``tune/<study>/score/<tag>/<name>`` and ``.../baselines/<tag>/...``)."""
+    reference, new = reference_times(baselines, instances, db, study, workers, scheduler,
+                                     run_fn, tag=tag)
     label = _baseline_label(spec)
-    times, made, incomplete, failed = _run(spec, label, instances, f"tune/{study}/score/{label}",
-                                           db, workers, scheduler, run_fn)
+    times, made, incomplete, failed = _run(spec, label, instances,
+                                           f"tune/{study}/score/{tag}/{label}", db, workers,
+                                           scheduler, run_fn)
     return _score(times, reference, instances, incomplete, failed, new + made)
+
+
+def study_cost(db, study: str) -> Dict[str, Any]:
+    """What the runs of a study cost, whichever invocation made them: per part (``search``: the
+    trials and their baselines; ``validation``, ``check``, ...: the scores) the distinct runs and
+    the sum of their wall times (s)."""
+    parts: Dict[str, Dict[int, float]] = {}
+    with ResultStore(db, readonly=True) as store:
+        for name in store.sweeps():
+            if not name.startswith(f"tune/{study}/"):
+                continue
+            rest = name[len(f"tune/{study}/"):].split("/")
+            if rest[0] in ("score", "baselines"):
+                if len(rest) != 3:
+                    continue        # not a sweep of this version's layout
+                part = "search" if rest[1] == "train" else rest[1]
+            else:
+                part = "search"
+            runs = parts.setdefault(part, {})
+            for row in store.runs(status=None, sweep=name):
+                runs[int(row["id"])] = float(row.get("run_wall_time") or 0.0)
+    return {part: {"runs": len(runs), "run_wall_time_s": round(sum(runs.values()), 1)}
+            for part, runs in sorted(parts.items())}
 
 
 def cheapest_first(worlds: Sequence[Tuple[str, str]]) -> List[Tuple[str, str]]:
