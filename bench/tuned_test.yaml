@@ -1,5 +1,5 @@
-# The tuned strategy against every baseline on the 20 TEST houses of bench/splits.yaml (issue 25,
-# docs/results/tuned/README.md): buildings no search saw. The worlds are the split's 'test' list.
+# coexplore_tuned against every baseline on the 20 TEST houses of bench/splits.yaml
+# (issue 25, docs/results/tuned/README.md): houses no search saw (the split's 'test' list).
 #   /usr/bin/python3 tools/floorplans.py --out build/floorplans
 #   nice -n 19 coexplore bench bench/tuned_test.yaml --db results/tune.sqlite --workers 1
 #   coexplore rank --db results/tune.sqlite --sweep tuned_test --out docs/results/tuned/test \
@@ -8,7 +8,7 @@
 name: tuned_test
 description: >-
   The 20 test houses of bench/splits.yaml x nearest, minpos, nextfrontier, coexplore, co122,
-  burgard, coexplore_tuned x 2-5 robots x seed 0, fidelity stage.
+  burgard, coexplore_tuned x 2-5 robots x 2 seeds, fidelity stage.
 worlds:
   - ../build/floorplans/he_1605d751.yaml
   - ../build/floorplans/he_2b2708ca.yaml
@@ -32,7 +32,7 @@ worlds:
   - ../build/floorplans/he_f841045c.yaml
 strategies: [nearest, minpos, nextfrontier, coexplore, co122, burgard, coexplore_tuned]
 robots: [2, 3, 4, 5]
-seeds: 1
+seeds: 2
 params:
   fidelity: stage
   max_time: 1200

@@ -173,6 +173,7 @@ def plot_learning_curve(rows: Sequence[Mapping[str, Any]], path: Union[str, os.P
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
+    with atomic.target(path) as temp:
+        fig.savefig(temp, dpi=110, format="png")
     plt.close(fig)
     return path
