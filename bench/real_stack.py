@@ -56,8 +56,9 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
-def process_cpu(pids_seen: Dict[int, tuple]) -> None:
-    """Samples utime + stime of every process whose command line names a node of NODES."""
+def process_cpu(pids_seen: Dict[int, tuple], run_mark: str) -> None:
+    """Samples utime + stime of this run's processes (their command line holds the run's log
+    folder, ``run_mark``: the machine may run other ROS graphs) that name a node of NODES."""
     for entry in os.scandir("/proc"):
         if not entry.name.isdigit():
             continue
@@ -67,13 +68,14 @@ def process_cpu(pids_seen: Dict[int, tuple]) -> None:
         except OSError:
             continue
         for name, needle in NODES.items():
-            if needle in cmd and "__name:=" in cmd:
+            if needle in cmd and "__name:=" in cmd and run_mark in cmd:
                 cpu = (int(fields[11]) + int(fields[12])) / CLK_TCK
                 pids_seen[int(entry.name)] = (name, cpu)
                 break
 
 
 def run_one(world: str, robots: int, explorer: str, seed: int, args, out: Path) -> dict:
+    out = out.resolve()   # roslaunch runs the nodes in $ROS_HOME: a relative results_dir lands there
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}",
                ROS_LOG_DIR=str(out / "logs"))
@@ -90,7 +92,7 @@ def run_one(world: str, robots: int, explorer: str, seed: int, args, out: Path) 
     cpu: Dict[int, tuple] = {}
     deadline = wall0 + args.wall_limit
     while proc.poll() is None:
-        process_cpu(cpu)
+        process_cpu(cpu, str(out / "logs"))
         if time.monotonic() > deadline:
             os.killpg(proc.pid, signal.SIGINT)
             try:

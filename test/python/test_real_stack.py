@@ -108,6 +108,9 @@ def test_gmapping_map_merge_node_coexplore_ends_by_itself(tmp_path):
     assert s["completed"] and s["outcome"] == "completed", s
 
 
+@pytest.mark.xfail(strict=False, reason="measured once (issue 21): the run ended 'completed' "
+                   "(no frontier left) at 0.85 of the office, robot_1 stuck after 26 m, the "
+                   "maps of the upper rooms doubled by slam_toolbox's registration: open")
 def test_slam_toolbox_map_merge_node_coexplore(tmp_path):
     """slam_toolbox's growing maps, placed on one grid by map_merge_node and the recorder."""
     require("move_base", "slam_toolbox", "navfn", "dwa_local_planner")
