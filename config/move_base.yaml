@@ -62,7 +62,7 @@ DWAPlannerROS:
   vth_samples: 16
   path_distance_bias: 32.0
   goal_distance_bias: 20.0
-  occdist_scale: 0.02
+  occdist_scale: 0.05          # keep trajectories off the walls (0.02 grazed door corners)
   forward_point_distance: 0.3
   stop_time_buffer: 0.2
   oscillation_reset_dist: 0.05
@@ -108,7 +108,12 @@ global_costmap:
     cost_scaling_factor: 5.0
 
 local_costmap:
-  robot_radius: 0.18
+  # DWA's collision check: a little under the 0.18 m body. A robot that DWA drove past a door
+  # corner at 0.2 m, whose next scan then marked a corner cell within 0.18 m (cell
+  # quantisation), had every trajectory in collision and never moved again (DWA "failed to
+  # produce path" 2900 times, rotate recovery too); the global costmap keeps the full 0.18 m
+  # for the plans' clearance, and the simulated body still cannot enter a wall.
+  robot_radius: 0.15
   update_frequency: 5.0
   publish_frequency: 0.0
   transform_tolerance: 0.5
