@@ -46,6 +46,7 @@ NODES = {
     "slam": "slam_gmapping", "slam_toolbox": "async_slam_toolbox_node",
     "multirobot_map_merge": "multirobot_map_merge/map_merge", "explore_lite": "explore_lite/explore",
 }
+#: "CPU ours": coexplore's nodes in the graph (sim_node and recorder_node are the test rig)
 OURS = ("map_merge_node", "frontier_node", "allocator_node")
 CLK_TCK = os.sysconf("SC_CLK_TCK")
 
@@ -125,6 +126,16 @@ def aborted_goals(run_dir: Path) -> Optional[int]:
     return total if found else None
 
 
+def explorer_cpu(rec: dict) -> Optional[float]:
+    """CPU s of the exploration decisions: frontier_node + allocator_node, or every explore_lite."""
+    cpu = rec.get("cpu_s") or {}
+    if not cpu:
+        return None
+    if rec["explorer"] == "explore_lite":
+        return cpu.get("explore_lite", 0.0)
+    return cpu.get("frontier_node", 0.0) + cpu.get("allocator_node", 0.0)
+
+
 def table(out_dir: Path) -> str:
     rows = []
     for run in sorted(out_dir.glob("*/run.json")):
@@ -133,22 +144,54 @@ def table(out_dir: Path) -> str:
         s = json.loads(summary_path.read_text()) if summary_path.exists() else {}
         rows.append((rec, s))
     lines = ["| world | robots | explorer | seed | t_90 (s) | t_95 (s) | end | final coverage | "
-             "distance (m) | aborted goals | CPU ours (s) | CPU move_base (s) | CPU SLAM (s) | sim/wall |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "distance (m) | aborted goals | CPU ours (s) | CPU explorer (s) | CPU move_base (s) | "
+             "CPU SLAM (s) | sim/wall |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
 
     def fmt(v, spec="{:.0f}"):
         return "—" if v is None else spec.format(v)
     for rec, s in rows:
         cpu = rec.get("cpu_s", {})
         sim_wall = s.get("sim_time", 0) / rec["wall_time"] if rec.get("wall_time") else None
-        lines.append("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
+        lines.append("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
             rec["world"], rec["robots"], rec["explorer"], rec["seed"],
             fmt(s.get("t_90")), fmt(s.get("t_95")),
             s.get("outcome", "no summary"), fmt(s.get("final_coverage"), "{:.3f}"),
             fmt(s.get("distance_total")), fmt(rec.get("aborted_goals")),
-            fmt(rec.get("cpu_ours_s"), "{:.1f}"), fmt(cpu.get("move_base"), "{:.0f}"),
+            fmt(rec.get("cpu_ours_s"), "{:.1f}"), fmt(explorer_cpu(rec), "{:.1f}"),
+            fmt(cpu.get("move_base"), "{:.0f}"),
             fmt(cpu.get("slam", cpu.get("slam_toolbox")), "{:.0f}"),
             fmt(sim_wall, "{:.2f}")))
+    lines += ["", "Per configuration (median over its runs; a run that never reached a level counts "
+              "as not reaching it):", "",
+              "| world | robots | explorer | runs | t_90 (s) | t_95 (s) | ends | distance (m) | "
+              "aborted goals | CPU explorer (s) |", "|---|---|---|---|---|---|---|---|---|---|"]
+    groups: Dict[tuple, list] = {}
+    for rec, s in rows:
+        groups.setdefault((rec["world"], rec["robots"], rec["explorer"]), []).append((rec, s))
+
+    def median(values):
+        values = sorted(v for v in values if v is not None)
+        if not values:
+            return None
+        mid = len(values) // 2
+        return values[mid] if len(values) % 2 else 0.5 * (values[mid - 1] + values[mid])
+
+    def level(runs, key):
+        reached = [s.get(key) for _, s in runs]
+        if any(v is None for v in reached):
+            return f"{sum(v is not None for v in reached)}/{len(reached)} reached"
+        return fmt(median(reached))
+    for (world, robots, explorer), runs in sorted(groups.items()):
+        ends = {}
+        for _, s in runs:
+            ends[s.get("outcome", "no summary")] = ends.get(s.get("outcome", "no summary"), 0) + 1
+        lines.append("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
+            world, robots, explorer, len(runs), level(runs, "t_90"), level(runs, "t_95"),
+            ", ".join(f"{k} {v}" for k, v in sorted(ends.items())),
+            fmt(median(s.get("distance_total") for _, s in runs)),
+            fmt(median(r.get("aborted_goals") for r, _ in runs)),
+            fmt(median(explorer_cpu(r) for r, _ in runs), "{:.1f}")))
     return "\n".join(lines) + "\n"
 
 
