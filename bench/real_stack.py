@@ -213,31 +213,36 @@ def main(argv: Optional[List[str]] = None) -> int:
     ap.add_argument("--table-only", action="store_true")
     args = ap.parse_args(argv)
     if not args.table_only:
-        for seed in args.seeds:
-            for world in args.worlds:
-                for robots in args.robots:
-                    for explorer in args.explorers:
-                        out = args.out_dir / f"{world}_{explorer}_{robots}robots_seed{seed}"
-                        if (out / "run.json").exists():
-                            continue
-                        if args.until and time.strftime("%H:%M", time.gmtime()) >= args.until:
-                            print(f"{args.until} UTC reached: no more runs", flush=True)
-                            break
-                        rec = run_one(world, robots, explorer, seed, args, out)
-                        rec["aborted_goals"] = aborted_goals(out)
-                        (out / "run.json").write_text(json.dumps(rec, indent=1))
-                        s = out / "summary.json"
-                        summary = json.loads(s.read_text()) if s.exists() else {}
-                        print(json.dumps({k: summary.get(k) for k in (
-                            "world", "strategy", "n_robots", "seed", "t_90", "t_95", "outcome",
-                            "final_coverage", "distance_total", "sim_time")}
-                            | {"wall": round(rec["wall_time"]), "cpu_ours": rec["cpu_ours_s"]}),
-                            flush=True)
+        run_all(args)
     text = table(args.out_dir)
     if args.table:
         args.table.write_text(text)
     print(text)
     return 0
+
+
+def run_all(args) -> None:
+    """Every configuration not yet in ``--out-dir``, seed-major, until ``--until``."""
+    for seed in args.seeds:
+        for world in args.worlds:
+            for robots in args.robots:
+                for explorer in args.explorers:
+                    out = args.out_dir / f"{world}_{explorer}_{robots}robots_seed{seed}"
+                    if (out / "run.json").exists():
+                        continue
+                    if args.until and time.strftime("%H:%M", time.gmtime()) >= args.until:
+                        print(f"{args.until} UTC reached: no more runs", flush=True)
+                        return
+                    rec = run_one(world, robots, explorer, seed, args, out)
+                    rec["aborted_goals"] = aborted_goals(out)
+                    (out / "run.json").write_text(json.dumps(rec, indent=1))
+                    s = out / "summary.json"
+                    summary = json.loads(s.read_text()) if s.exists() else {}
+                    print(json.dumps({k: summary.get(k) for k in (
+                        "world", "strategy", "n_robots", "seed", "t_90", "t_95", "outcome",
+                        "final_coverage", "distance_total", "sim_time")}
+                        | {"wall": round(rec["wall_time"]), "cpu_ours": rec["cpu_ours_s"]}),
+                        flush=True)
 
 
 if __name__ == "__main__":
