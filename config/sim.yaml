@@ -14,6 +14,7 @@ base_watchdog_timeout: 0.2 # s (sim): a robot_i/cmd_vel command overrides naviga
 feedback_period: 0.5       # s (sim): robot_i/move_base feedback (the robot's pose) period
 global_frame: map          # frame of the maps, ground truth and goals
 odom_at_start: false       # false: robot_i/odom coincides with map (exact lockstep); true: it starts at the robot's start pose
+driver_only: false         # true: a pure robot driver for an upstream navigation stack (config/sim_driver.yaml; docs/ros_api.md)
 slam_like: false           # true: the real stack's timing and faults (maps only after motion, teammates mapped, late move_base; not with lockstep)
 slam_min_travel: 0.5       # m (slam_like): a robot's map goes out only after it moved this far since its last one (slam_toolbox minimum_travel_distance)
 slam_min_heading: 0.5      # rad (slam_like): ... or turned this much (minimum_travel_heading)
