@@ -198,3 +198,61 @@ def test_real_engine_tiny_sweep(tmp_path):
         assert 0.0 <= row["final_coverage"] <= 1.0
         assert row["params"], "the engine records every parameter"
         assert len(samples[row["id"]]) >= 1
+
+
+def _office_run(**params):
+    from coexplore.evaluation.sweep import RunSpec
+    return RunSpec(world="office", world_ref="office", strategy="coexplore",
+                   strategy_spec="coexplore", n_robots=3, seed=1, params=params)
+
+
+def test_digest_neutral_parameters_at_their_defaults_leave_the_digest_as_without_them():
+    """Issue 24's parameters at their defaults are not in the digest, so a store made before
+    they existed stays current; given any other value, each one changes the digest."""
+    import dataclasses
+    from coexplore.evaluation.runner import inputs_digest
+    from coexplore.sim.params import DIGEST_NEUTRAL_DEFAULTS, SimParams
+    fields = {f.name for f in dataclasses.fields(SimParams)}
+    assert set(DIGEST_NEUTRAL_DEFAULTS) <= fields
+    held = SimParams().digest_dict()
+    assert not set(held) & set(DIGEST_NEUTRAL_DEFAULTS)
+    assert set(held) == fields - set(DIGEST_NEUTRAL_DEFAULTS)
+    defaults = SimParams.defaults()
+    base = inputs_digest(_office_run())
+    assert inputs_digest(_office_run(**{name: defaults[name] for name in
+                                        DIGEST_NEUTRAL_DEFAULTS})) == base
+    other_values = {"comm_range": 10.0, "comm_model": "line_of_sight", "comm_relay": False,
+                    "coordination": "decentralised", "claim_timeout": 5.0, "comm_base": "1,2",
+                    "robot_failures": "1@30"}
+    assert set(other_values) == set(DIGEST_NEUTRAL_DEFAULTS)
+    digests = {base}
+    for name, value in other_values.items():
+        extra = {"comm_range": 10.0} if name == "coordination" else {}
+        if name == "coordination":   # decentralised needs the relay it has by default
+            digests.add(inputs_digest(_office_run(coordination=value, **extra)))
+        else:
+            digests.add(inputs_digest(_office_run(**{name: value})))
+    assert len(digests) == 1 + len(other_values)
+
+
+def test_a_parameter_outside_the_neutral_list_is_in_the_digest_at_its_default():
+    """Only the listed parameters are dropped: a run's every other parameter, default or not,
+    is held (a changed default must rerun the stored runs)."""
+    from coexplore.sim.params import SimParams
+    held = SimParams().digest_dict()
+    assert held["fidelity"] == SimParams().fidelity
+    assert held["failures_per_robot"] is True
+    assert SimParams.from_overrides({"comm_relay": False}).digest_dict()["comm_relay"] is False
+
+
+#: inputs_digest of _office_run() on main 8f578bb, the last commit before issue 24's parameters.
+DIGEST_BEFORE_ISSUE_24 = "85d06d70083ccbefe0489d4f76bb1b0ed2907a0272fbff1d837c6bd87838837c"
+
+
+def test_stores_made_before_issue_24_stay_current():
+    """The digest of a default office run is still the one stored before issue 24. When this
+    fails, a change made every stored run stale (a default, the office world, the coexplore
+    spec or ENGINE_VERSION changed): if that is meant, say so in the commit and update the pin
+    and its commit; if not, put the new parameter in SimParams' DIGEST_NEUTRAL_DEFAULTS."""
+    from coexplore.evaluation.runner import inputs_digest
+    assert inputs_digest(_office_run()) == DIGEST_BEFORE_ISSUE_24

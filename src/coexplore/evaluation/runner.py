@@ -160,9 +160,11 @@ def inputs_digest(run: RunSpec, run_fn: Optional[RunFn] = None,
                   world_digests: Optional[Dict[str, str]] = None) -> str:
     """A digest of the content of everything ``run`` depends on: the world file and image bytes,
     the strategy resolved to its full spec (a named strategy whose definition changed is another
-    input), every parameter with its default (for the in-process engine), the engine (its version,
-    or the ``--engine`` callable's name) and the run's robots and seed. ``world_digests`` caches
-    the world part per world reference (within one sweep)."""
+    input), every parameter with its default (for the in-process engine; but not the
+    ``SimParams.DIGEST_NEUTRAL_DEFAULTS`` at their defaults, so adding such a parameter leaves the
+    stored runs current), the engine (its version, or the ``--engine`` callable's name) and the
+    run's robots and seed. ``world_digests`` caches the world part per world reference (within
+    one sweep)."""
     from coexplore.evaluation.sweep import canonical_json
     default_engine = run_fn is None or run_fn is engine_run
     cache = {} if world_digests is None else world_digests
@@ -181,7 +183,7 @@ def inputs_digest(run: RunSpec, run_fn: Optional[RunFn] = None,
     if default_engine:
         from coexplore.sim.params import SimParams
         try:
-            params = SimParams.from_overrides(run.params).as_dict()
+            params = SimParams.from_overrides(run.params).digest_dict()
         except ValueError:
             params = run.params
     engine = ENGINE_VERSION if default_engine else \

@@ -17,7 +17,7 @@ import yaml
 from coexplore import safe_yaml, values
 
 __all__ = ["SimParams", "SCAN_INTEGRATION_POLICIES", "MAP_MODES", "FIDELITY_PROFILES", "COORDINATIONS",
-           "V1_BEHAVIOUR", "parse_param_overrides"]
+           "V1_BEHAVIOUR", "DIGEST_NEUTRAL_DEFAULTS", "parse_param_overrides"]
 
 #: ``travel``: like the paper's slam_toolbox settings, a scan is integrated when the robot moved
 #: at least ``integration_distance`` or turned at least ``integration_angle`` since the last
@@ -53,6 +53,15 @@ V1_BEHAVIOUR: Dict[str, Any] = {"fidelity": "ideal", "switch_cost": 0.0,
                                  "progress_across_goals": False, "drop_after": 0,
                                  "gain_timeout": 0.0, "footprint_reachability": False,
                                  "enter_goal_cell": False, "failures_per_robot": False}
+#: Parameters added after results stores existed whose defaults leave every run exactly as it was
+#: before them (issue 24's communication model: ``comm_range: inf`` links every pair, so the other
+#: communication values and the claims never act; no scheduled failure). The run inputs digest
+#: (``coexplore.evaluation.runner.inputs_digest``) leaves each one out while it has its default, so
+#: a store made before the parameter existed stays current; any other value is in the digest. A
+#: new parameter whose default changes no run goes here, one that changes runs does not.
+DIGEST_NEUTRAL_DEFAULTS: Tuple[str, ...] = ("comm_range", "comm_model", "comm_relay",
+                                            "coordination", "claim_timeout", "comm_base",
+                                            "robot_failures")
 #: Bounds that keep a run finite: a sub-millisecond step makes an episode take hours of wall
 #: time per simulated second, and the ray caster allocates per beam (1e9 beams: ~24 GB).
 MIN_TIME_STEP = 1e-3
@@ -255,6 +264,13 @@ class SimParams:
     def as_dict(self) -> Dict[str, Any]:
         """``{name: value}`` of every parameter (JSON-safe)."""
         return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+
+    def digest_dict(self) -> Dict[str, Any]:
+        """:meth:`as_dict` without the :data:`DIGEST_NEUTRAL_DEFAULTS` that have their default:
+        what the run inputs digest holds of the parameters."""
+        defaults = _DEFAULTS_OF_NEUTRAL
+        return {name: value for name, value in self.as_dict().items()
+                if not (name in defaults and _same_value(value, defaults[name]))}
 
     # -- derived values --------------------------------------------------------------------------
     def steps(self, period: float, name: str) -> int:
@@ -501,3 +517,11 @@ def parse_param_overrides(items: Iterable[str]) -> Dict[str, Any]:
         out[key] = value
     return out
 
+
+def _same_value(value: Any, default: Any) -> bool:
+    """``value == default``, with a bool never equal to a number (``True == 1`` in Python)."""
+    return type(value) is type(default) and value == default
+
+
+_DEFAULTS_OF_NEUTRAL: Dict[str, Any] = {name: SimParams.defaults()[name]
+                                        for name in DIGEST_NEUTRAL_DEFAULTS}
