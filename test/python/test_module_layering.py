@@ -111,3 +111,18 @@ def test_every_driver_prepares_its_run_in_one_module():
                   "footprint_arguments", "coverage_of"):
         assert not hasattr(engine, moved) or getattr(engine, moved).__module__ == \
             "coexplore.sim.preparation", moved
+
+
+def test_the_done_check_loads_no_other_part_of_the_evaluation():
+    """recorder_node imports the done check at start: the package's public names are loaded on
+    first use, so it does not pay for the report's plotting, the runner and the store."""
+    import subprocess
+    import sys
+    code = ("import sys, coexplore.evaluation.done_check; "
+            "print(sorted(m for m in sys.modules if m.startswith('coexplore.evaluation')))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "['coexplore.evaluation', 'coexplore.evaluation.done_check']"
+    lazy = subprocess.run([sys.executable, "-c", "from coexplore.evaluation import run_sweep, "
+                           "ResultStore, write_report; print(run_sweep.__module__)"],
+                          capture_output=True, text=True, check=True)
+    assert lazy.stdout.strip() == "coexplore.evaluation.runner"

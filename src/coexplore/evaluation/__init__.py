@@ -8,16 +8,32 @@ No rospy. Typical use::
 
 See docs/evaluation.md.
 """
-from coexplore.evaluation.metrics import Metric, get_metric, metric_names, register_metric
-from coexplore.evaluation.report import ReportError, write_report
-from coexplore.evaluation.runner import SweepOutcome, engine_run, run_sweep
-from coexplore.evaluation.stats import compare_to_baseline, describe, percent_better
-from coexplore.evaluation.store import ResultStore
-from coexplore.evaluation.sweep import RunSpec, Sweep, SweepError, load_sweep, parse_sweep
+import importlib
+from typing import Any
 
-__all__ = [
-    "Metric", "get_metric", "metric_names", "register_metric", "ReportError", "write_report",
-    "SweepOutcome", "engine_run", "run_sweep", "compare_to_baseline", "describe",
-    "percent_better", "ResultStore", "RunSpec", "Sweep", "SweepError", "load_sweep",
-    "parse_sweep",
-]
+#: Public name -> the module that defines it. Imported on first use (PEP 562), so a module that
+#: needs one piece (recorder_node: the done check) does not load the report's plotting, the
+#: runner and the store with it.
+_EXPORTS = {
+    "Metric": "metrics", "get_metric": "metrics", "metric_names": "metrics",
+    "register_metric": "metrics", "ReportError": "report", "write_report": "report",
+    "SweepOutcome": "runner", "engine_run": "runner", "run_sweep": "runner",
+    "compare_to_baseline": "stats", "describe": "stats", "percent_better": "stats",
+    "ResultStore": "store", "RunSpec": "sweep", "Sweep": "sweep", "SweepError": "sweep",
+    "load_sweep": "sweep", "parse_sweep": "sweep",
+}
+
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name: str) -> Any:
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list:
+    return sorted(set(globals()) | set(_EXPORTS))
