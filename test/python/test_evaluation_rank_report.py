@@ -160,7 +160,7 @@ def test_errors(tmp_path, capsys):
         write_rank_report(db, tmp_path / "o", metric="no_such_metric")
     bad_manifest = tmp_path / "m.csv"
     bad_manifest.write_text("a,b\n1,2\n")
-    with pytest.raises(RankReportError, match="not a tools/floorplans.py manifest"):
+    with pytest.raises(RankReportError, match="a floor-plan manifest needs the columns repo, commit, licence, status"):
         write_rank_report(db, tmp_path / "o", manifest=bad_manifest, n_boot=200, plots=False)
     assert rank_main(["--db", str(db), "--out", str(tmp_path / "o"), "--bootstrap", "5"]) == 2
     assert "--bootstrap must be at least 100" in capsys.readouterr().err

@@ -125,7 +125,7 @@ def test_write_then_load_round_trips(tmp_path):
 def test_cli_errors_name_the_problem(tmp_path, capsys):
     assert split_main(["--suite", str(tmp_path / "none.csv"), "--seed", "1",
                        "--out", str(tmp_path / "s.yaml")]) == 2
-    assert "none.csv: cannot read the suite manifest" in capsys.readouterr().err
+    assert "none.csv: cannot read the floor-plan manifest" in capsys.readouterr().err
     assert split_main(["--suite", str(SUITE), "--seed", "1", "--fractions", "0.5,0.5",
                        "--out", str(tmp_path / "s.yaml")]) == 2
     assert "--fractions must be three numbers" in capsys.readouterr().err

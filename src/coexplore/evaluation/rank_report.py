@@ -32,6 +32,7 @@ import numpy as np
 
 from coexplore import atomic, paths
 from coexplore.evaluation.features import FEATURE_LABELS, MapFeatures, map_features
+from coexplore.evaluation.floorplan_manifest import read_manifest_rows
 from coexplore.evaluation.metrics import Metric, get_metric
 from coexplore.evaluation.ranking import (DEFAULT_BOOTSTRAP, Instance, best_of,
                                           bootstrap_ranking, group_worlds, percent_vs_baseline,
@@ -545,15 +546,8 @@ def _manifest_lines(manifest: Optional[Union[str, os.PathLike]]) -> List[str]:
     if manifest is None:
         return []
     path = Path(manifest)
-    try:
-        with open(path, newline="") as handle:
-            rows = list(csv.DictReader(handle))
-    except OSError as exc:
-        raise RankReportError(f"cannot read the manifest {path}: {exc.strerror or exc}") \
-            from None
-    if rows and not {"repo", "commit", "licence", "status"} <= set(rows[0]):
-        raise RankReportError(f"{path}: not a tools/floorplans.py manifest (expected columns "
-                              "repo, commit, licence, status)")
+    rows = read_manifest_rows(path, ("repo", "commit", "licence", "status"), RankReportError,
+                              allow_empty=True)
     groups: Dict[Tuple[str, str, str], List[Dict[str, str]]] = OrderedDict()
     for row in rows:
         groups.setdefault((row["repo"], row["commit"], row["licence"]), []).append(row)

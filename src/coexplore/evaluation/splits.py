@@ -18,7 +18,6 @@ one house) lands in one split, never in two. It is fixed by a seed and written t
 """
 from __future__ import annotations
 
-import csv
 import hashlib
 import math
 import os
@@ -29,6 +28,7 @@ from typing import Dict, Iterable, List, Mapping, Optional, Sequence, Union
 import yaml
 
 from coexplore import atomic, safe_yaml
+from coexplore.evaluation.floorplan_manifest import read_manifest_rows
 
 __all__ = ["SplitError", "SplitManifest", "SPLITS", "FINAL_TEST", "DEFAULT_FRACTIONS",
            "REAL_MAPS", "make_split", "read_suite_manifest", "build_split", "load_split",
@@ -181,16 +181,7 @@ def read_suite_manifest(path: Union[str, os.PathLike]) -> Dict[str, Dict[str, st
     """tools/floorplans.py's ``manifest.csv`` -> {world: {building, png_sha256}} for its rows
     with status ``ok``."""
     path = Path(path)
-    try:
-        with open(path, newline="") as handle:
-            rows = list(csv.DictReader(handle))
-    except OSError as exc:
-        raise SplitError(f"{path}: cannot read the suite manifest: {exc.strerror or exc}") \
-            from None
-    needed = ("name", "source_id", "status", "png_sha256")
-    if not rows or any(k not in rows[0] for k in needed):
-        raise SplitError(f"{path}: a suite manifest needs the columns {', '.join(needed)} "
-                         "(tools/floorplans.py's manifest.csv)")
+    rows = read_manifest_rows(path, ("name", "source_id", "status", "png_sha256"), SplitError)
     out: Dict[str, Dict[str, str]] = {}
     for i, row in enumerate(rows, start=2):
         if row["status"] != "ok":
