@@ -8,22 +8,76 @@ process killed in the middle leaves the earlier file byte-identical.
 Commands that write several files at once (a report, a run's outputs, an imported world) write
 them into a :func:`staged_directory` first and move them into place only when all of them were
 written, so a failure leaves every earlier output as it was, not a mix.
+
+A process killed while it writes leaves its hidden temporary file or staging directory behind;
+their names carry the writer's host and process id, and the next write into the same directory
+removes those of this host whose process is gone (never another host's, never a live one's).
 """
 from __future__ import annotations
 
 import contextlib
+import hashlib
 import os
 import shutil
+import socket
 import tempfile
 from pathlib import Path
 from typing import Iterable, Iterator, List, Union
 
 __all__ = ["write_bytes", "write_text", "target", "staged_directory", "fsync_directory",
-           "STAGE_PREFIX"]
+           "remove_orphans", "STAGE_PREFIX", "TEMP_PREFIX"]
 
 PathLike = Union[str, os.PathLike]
 STAGE_PREFIX = ".coexplore-stage-"
 TEMP_PREFIX = ".coexplore-tmp-"
+
+
+def _host_tag() -> str:
+    """8 hex digits naming this host (a hostname may hold any character, a pid file name not)."""
+    return hashlib.sha256(socket.gethostname().encode()).hexdigest()[:8]
+
+
+def _owner_tag() -> str:
+    """``<host>-<pid>-``: who is writing a temporary file or staging directory."""
+    return f"{_host_tag()}-{os.getpid()}-"
+
+
+def _process_is_gone(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return True
+    except OSError:      # EPERM: alive, another user's
+        return False
+    return False
+
+
+def remove_orphans(directory: PathLike) -> List[Path]:
+    """Remove the temporary files and staging directories in ``directory`` left by a writer of
+    this host that was killed (its process no longer exists); returns what was removed."""
+    removed: List[Path] = []
+    host = _host_tag()
+    try:
+        entries = list(os.scandir(directory))
+    except OSError:
+        return removed
+    for entry in entries:
+        for prefix in (STAGE_PREFIX, TEMP_PREFIX):
+            if not entry.name.startswith(prefix):
+                continue
+            owner_host, _, rest = entry.name[len(prefix):].partition("-")
+            pid_text = rest.partition("-")[0]
+            if owner_host != host or not pid_text.isdigit() or int(pid_text) == os.getpid() \
+                    or not _process_is_gone(int(pid_text)):
+                continue
+            path = Path(entry.path)
+            if entry.is_dir(follow_symlinks=False):
+                shutil.rmtree(path, ignore_errors=True)
+            else:
+                with contextlib.suppress(OSError):
+                    path.unlink()
+            removed.append(path)
+    return removed
 
 
 def fsync_directory(directory: PathLike) -> None:
@@ -55,8 +109,9 @@ def target(path: PathLike) -> Iterator[Path]:
     final = Path(path)
     directory = final.parent
     # the same suffix: savefig and PIL choose the format by it
-    fd, name = tempfile.mkstemp(prefix=TEMP_PREFIX + final.stem[:80] + "-", suffix=final.suffix,
-                                dir=directory)
+    remove_orphans(directory)
+    fd, name = tempfile.mkstemp(prefix=TEMP_PREFIX + _owner_tag() + final.stem[:80] + "-",
+                                suffix=final.suffix, dir=directory)
     os.close(fd)
     temp = Path(name)
     try:
@@ -103,7 +158,8 @@ def staged_directory(out_dir: PathLike, protect: Iterable[PathLike] = ()) -> Ite
     (``ValueError``) before anything is moved."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    stage = Path(tempfile.mkdtemp(prefix=STAGE_PREFIX, dir=out))
+    remove_orphans(out)
+    stage = Path(tempfile.mkdtemp(prefix=STAGE_PREFIX + _owner_tag(), dir=out))
     try:
         yield stage
         moved: List[Path] = []

@@ -309,3 +309,36 @@ def test_run_node_is_the_nodes_boundary(exc, code, text, monkeypatch, tmp_path):
     if code == 70:
         assert "Traceback" in Path(fatal[0].rsplit("saved to ", 1)[1]).read_text()
     assert node.run_node("node_x", lambda: "built", lambda built: 3) == 3
+
+
+KILLED_WRITER = """
+import os, signal, sys
+from coexplore import atomic
+out = sys.argv[1]
+with atomic.staged_directory(out) as stage:
+    (stage / "summary.json").write_text("{}")
+    with atomic.target(os.path.join(out, "map.png")) as temp:
+        temp.write_bytes(b"half")
+        os.kill(os.getpid(), signal.SIGKILL)
+"""
+
+
+def test_what_a_killed_writer_leaves_is_removed_by_the_next_write_and_nothing_else(tmp_path):
+    """SIGKILL in the middle of a multi-file write leaves a hidden staging directory and a
+    temporary file; the next write into the directory removes them, but not a live writer's
+    nor another host's (its process id means nothing here)."""
+    import subprocess
+    import sys
+    out = tmp_path / "run"
+    killed = subprocess.run([sys.executable, "-c", KILLED_WRITER, str(out)])
+    assert killed.returncode == -9
+    left = sorted(p.name for p in out.iterdir())
+    assert any(n.startswith(atomic.STAGE_PREFIX) for n in left)
+    assert any(n.startswith(atomic.TEMP_PREFIX) for n in left)
+    live = out / f"{atomic.STAGE_PREFIX}{atomic._host_tag()}-{os.getpid()}-live"
+    foreign = out / f"{atomic.STAGE_PREFIX}0badcafe-1-elsewhere"
+    live.mkdir()
+    foreign.mkdir()
+    atomic.write_text(out / "summary.json", "{\"done\": true}")
+    assert sorted(p.name for p in out.iterdir()) == sorted([live.name, foreign.name,
+                                                            "summary.json"])
