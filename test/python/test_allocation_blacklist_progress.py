@@ -72,3 +72,49 @@ def test_progress_distance_follows_the_path_of_the_goals_frontier():
     assert progress_distance(np.array([0.0, 0.0]), goal, frontiers[:1], np.array([3.0]), 0.5) == 5.0
     assert progress_distance(np.array([0.0, 0.0]), goal, frontiers, np.array([3.0, np.inf]), 0.5) == 5.0
     assert progress_distance(np.array([0.0, 0.0]), goal, np.zeros((0, 2)), np.zeros(0), 0.5) == 5.0
+
+
+def _random_blacklist(rng, drop_after=3):
+    blacklist = Blacklist(radius=0.5, timeout=20.0, drop_after=drop_after)
+    robots = ["robot_0", "robot_1", "robot_2", None]
+    for _ in range(int(rng.integers(0, 25))):
+        xy = rng.uniform(0.0, 4.0, size=2)
+        blacklist.add(xy, float(rng.uniform(0.0, 50.0)), robots[int(rng.integers(0, 4))],
+                      need=int(rng.integers(1, 3)), counts=bool(rng.random() < 0.8))
+    return blacklist
+
+
+def test_blacklist_record_round_trip_through_json_decides_alike_on_random_blacklists():
+    import json
+    rng = np.random.default_rng(7)
+    for _ in range(40):
+        original = _random_blacklist(rng)
+        record = json.loads(json.dumps(original.to_record()))
+        copy = Blacklist.from_record(record, 0.5, 20.0, 3)
+        assert copy.to_record() == record
+        assert copy.dropped == original.dropped and len(copy) == len(original)
+        points = rng.uniform(-0.5, 4.5, size=(60, 2))
+        for now in (10.0, 30.0, 80.0):
+            for who in ("robot_0", "robot_2", None):
+                for permanent in (False, True):
+                    np.testing.assert_array_equal(
+                        copy.mask(points, now, permanent, for_robot=who),
+                        original.mask(points, now, permanent, for_robot=who))
+        # merging the copy of a teammate's blacklist is merging the blacklist itself
+        mine_a, mine_b = _random_blacklist(rng), None
+        mine_b = Blacklist.from_record(mine_a.to_record(), 0.5, 20.0, 3)
+        mine_a.merge(original)
+        mine_b.merge(copy)
+        assert mine_a.to_record() == mine_b.to_record()
+
+
+@pytest.mark.parametrize("record, field", [
+    ({}, "not a blacklist record"),
+    ({"places": [[0, 0, 1, [], [], True, False]], "entries": [[0, 0, 1.0, None, 3, 0, 0]]},
+     "place index"),
+    ({"places": [[float("nan"), 0, 1, [], [], True, False]], "entries": []}, "places.x"),
+    ({"places": [], "entries": [[0, 0, 1.0, None]]}, "not a blacklist record"),
+])
+def test_bad_blacklist_records_name_the_problem(record, field):
+    with pytest.raises(ValueError, match=field):
+        Blacklist.from_record(record, 0.5, 20.0, 3)

@@ -171,3 +171,32 @@ def test_communication_parameters_parse_and_default_to_todays_team():
     assert math.isinf(SimParams.from_overrides({"comm_range": None}).comm_range)  # stored inf
     assert comm.parse_base_station("start") is None
     assert comm.parse_base_station("1.5, -2") == (1.5, -2.0)
+
+
+def test_take_freshest_matches_a_per_pair_reference_on_random_graphs():
+    """The exchange rule the engine and the ROS relay share: each node ends with, per robot,
+    the freshest report among the nodes it hears, as held before the tick."""
+    from types import SimpleNamespace
+    from coexplore.sim.knowledge import take_freshest
+    rng = np.random.default_rng(3)
+    for _ in range(50):
+        k, n = int(rng.integers(2, 7)), int(rng.integers(1, 5))
+        heard = [[None if rng.random() < 0.3 else SimpleNamespace(stamp=float(rng.integers(0, 9)))
+                  for _ in range(n)] for _ in range(k)]
+        before = [list(row) for row in heard]
+        nodes = list(rng.permutation(k)[:int(rng.integers(1, k + 1))])
+        adjacency = np.triu(rng.random((len(nodes), len(nodes))) < 0.4, 1)
+        hears = comm.hears(adjacency | adjacency.T, bool(rng.random() < 0.5))
+        changes = take_freshest(heard, nodes, hears)
+        for a, node in enumerate(nodes):
+            for j in range(n):
+                candidates = [before[nodes[b]][j] for b in range(len(nodes)) if hears[a, b]]
+                stamps = [r.stamp for r in candidates if r is not None]
+                if not stamps:
+                    assert heard[node][j] is None
+                else:
+                    assert heard[node][j].stamp == max(stamps)
+        for node in set(range(k)) - set(nodes):
+            assert heard[node] == before[node]
+        assert {(c[0], c[1]) for c in changes} == {
+            (node, j) for node in nodes for j in range(n) if heard[node][j] is not before[node][j]}

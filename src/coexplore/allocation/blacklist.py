@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Dict, Hashable, List, Set
+from typing import Any, Dict, Hashable, List, Mapping, Set
 
 import numpy as np
 
@@ -166,6 +166,43 @@ class Blacklist:
                 self._points.append(_Entry(e.x, e.y, e.added, e.robot, places[id(e.place)],
                                            e.permanent, e.permanent_own))
 
+    def to_record(self) -> Dict[str, list]:
+        """Everything this blacklist holds as plain JSON-serialisable data (robots must be
+        strings, numbers or None), for teammates that merge it (:meth:`from_record`,
+        :meth:`merge`): ``places`` as ``[x, y, count, robots, per_robot, team, dropped]``
+        (``per_robot`` a list of ``[robot, count]``), ``entries`` as ``[x, y, added, robot,
+        place index, permanent, permanent_own]``."""
+        index = {id(place): k for k, place in enumerate(self._places)}
+        return {
+            "places": [[p.x, p.y, p.count, sorted(p.robots, key=repr),
+                        [[r, c] for r, c in sorted(p.per_robot.items(), key=lambda i: repr(i[0]))],
+                        p.team, p.dropped] for p in self._places],
+            "entries": [[e.x, e.y, e.added, e.robot, index[id(e.place)], e.permanent,
+                         e.permanent_own] for e in self._points]}
+
+    @classmethod
+    def from_record(cls, record: Mapping[str, Any], radius: float, timeout: float,
+                    drop_after: int = 0) -> "Blacklist":
+        """The blacklist :meth:`to_record` described, under these rules; ``ValueError`` naming
+        the field when ``record`` is not such a description."""
+        out = cls(radius, timeout, drop_after)
+        try:
+            for x, y, count, robots, per_robot, team, dropped in _rows(record, "places", 7):
+                out._places.append(_Place(_finite(x, "places.x"), _finite(y, "places.y"),
+                                          int(count), set(robots),
+                                          {r: int(c) for r, c in per_robot}, bool(team),
+                                          bool(dropped)))
+            for x, y, added, robot, place, permanent, permanent_own in _rows(record, "entries", 7):
+                if isinstance(place, bool) or not 0 <= int(place) < len(out._places):
+                    raise ValueError(f"entries: place index {place!r} out of range")
+                out._points.append(_Entry(_finite(x, "entries.x"), _finite(y, "entries.y"),
+                                          _finite(added, "entries.added"), robot,
+                                          out._places[int(place)], bool(permanent),
+                                          bool(permanent_own)))
+        except (KeyError, TypeError) as exc:
+            raise ValueError(f"not a blacklist record: {type(exc).__name__}: {exc}") from None
+        return out
+
     @property
     def dropped(self) -> int:
         """How many places were dropped for good for the team."""
@@ -173,3 +210,17 @@ class Blacklist:
 
     def __len__(self) -> int:
         return len(self._points)
+
+
+def _rows(record: Mapping[str, Any], field: str, width: int) -> list:
+    rows = record[field]
+    if not isinstance(rows, list) or not all(isinstance(r, list) and len(r) == width
+                                             for r in rows):
+        raise TypeError(f"{field} must be a list of {width}-item lists")
+    return rows
+
+
+def _finite(value: Any, field: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise ValueError(f"{field} must be a finite number, got {value!r}")
+    return float(value)

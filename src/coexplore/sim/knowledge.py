@@ -25,7 +25,7 @@ Under ``map_mode=shared`` there are no robot maps to exchange: limited communica
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import List, Optional, Sequence, Tuple
+from typing import Any, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -33,7 +33,8 @@ from coexplore import _core
 from coexplore.sim import comm
 from coexplore.sim.params import SimParams
 
-__all__ = ["Report", "TeamKnowledge", "REPORT_BYTES", "MAP_HEADER_BYTES", "check_supported"]
+__all__ = ["Report", "TeamKnowledge", "take_freshest", "REPORT_BYTES", "MAP_HEADER_BYTES",
+           "check_supported"]
 
 #: A report's pose, goal and stamp as a message (geometry_msgs/PoseStamped-like, plus a goal).
 REPORT_BYTES = 96
@@ -46,6 +47,32 @@ def check_supported(params: SimParams) -> None:
     if params.limited_comm and params.map_mode != "per_robot":
         raise ValueError("parameter comm_range < inf needs map_mode per_robot (robots exchange "
                          "their own maps; map_mode shared keeps none)")
+
+
+def take_freshest(heard: List[List[Optional[Any]]], nodes: Sequence[int],
+                  hears: np.ndarray) -> List[Tuple[int, int, Optional[Any], Any]]:
+    """The exchange rule of one tick, for any driver (the engine's :class:`TeamKnowledge`, the
+    ROS relay ``comm_relay_node``): every node of ``nodes`` (indices into ``heard``, where
+    ``heard[node][robot]`` is the latest report of ``robot`` held by ``node``, anything with a
+    ``stamp``, or None) takes, for each robot, the freshest report among the nodes it hears
+    (``hears``: (K, K) bool over ``nodes``, :func:`coexplore.sim.comm.hears`), from what they
+    held before the tick (synchronous). Updates ``heard`` in place and returns the changes as
+    ``(node, robot, old report, new report)``."""
+    before = {node: list(heard[node]) for node in nodes}
+    changes = []
+    for a, node in enumerate(nodes):
+        sources = [nodes[b] for b in np.flatnonzero(hears[a])]
+        row = heard[node]
+        for j in range(len(row)):
+            best = before[node][j]
+            for source in sources:
+                report = before[source][j]
+                if report is not None and (best is None or report.stamp > best.stamp):
+                    best = report
+            if best is not row[j]:
+                changes.append((node, j, row[j], best))
+                row[j] = best
+    return changes
 
 
 @dataclass(frozen=True)
@@ -113,22 +140,10 @@ class TeamKnowledge:
             self.pair_fractions.append(fraction)
         hears = comm.hears(adjacency, p.comm_relay)
         nodes = [self.base if i < 0 else i for i in index]
-        before = {node: list(self.heard[node]) for node in nodes}
-        for a, node in enumerate(nodes):
-            sources = [nodes[b] for b in np.flatnonzero(hears[a])]
-            row = self.heard[node]
-            for j in range(self.n):
-                best = before[node][j]
-                for source in sources:
-                    report = before[source][j]
-                    if report is not None and (best is None or report.stamp > best.stamp):
-                        best = report
-                if best is not row[j]:
-                    old = row[j]
-                    self.bytes_exchanged += REPORT_BYTES
-                    if self.maps and (old is None or best.snapshot is not old.snapshot):
-                        self.bytes_exchanged += self.map_bytes
-                    row[j] = best
+        for _node, _robot, old, best in take_freshest(self.heard, nodes, hears):
+            self.bytes_exchanged += REPORT_BYTES
+            if self.maps and (old is None or best.snapshot is not old.snapshot):
+                self.bytes_exchanged += self.map_bytes
         self.contact = np.zeros(self.n, dtype=bool)
         base_row = hears[len(nodes) - 1]
         for b, node in enumerate(nodes[:-1]):
