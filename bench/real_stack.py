@@ -3,13 +3,15 @@
 
 Every run is one ``roslaunch coexplore real_stack_sim.launch`` (sim_node as the robots' driver,
 per robot SLAM + move_base from upstream, the team map, the explorer, recorder_node), on its own
-ROS master port, one at a time (the runs are CPU-bound: move_base's 10 Hz loop and SLAM must
-keep up with the simulator's clock). Configurations are the cross product of ``--worlds``,
+ROS master port and ROS_HOME, one at a time or ``--jobs`` at once (the runs are CPU-bound:
+move_base's 10 Hz loop and SLAM must keep up with the simulator's clock; each run's sim/wall
+and move_base's missed control loops in run.json say whether they did). Configurations are the cross product of ``--worlds``,
 ``--robots``, ``--explorers`` and ``--seeds``, seed-major (every configuration gets seed 0 before
 any gets seed 1, so a table cut short by time has the same seeds everywhere). Each run leaves
 the recorder's ``summary.json`` (coverage against the world's ground truth) in
 ``--out-dir/<world>_<explorer>_<N>robots_seed<S>/``; the script adds ``run.json`` there: the
-command, the wall time, move_base's aborted goals (from rosout.log) and the CPU
+command, the wall time, move_base's aborted goals and missed control loops (from rosout.log),
+the jobs that ran alongside, and the CPU
 seconds of each of our nodes (sim_node, map_merge_node, frontier_node, allocator_node,
 recorder_node) and of the upstream ones (sampled from /proc while the run goes).
 
@@ -35,6 +37,7 @@ import socket
 import subprocess
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Dict, List, Optional
 
@@ -79,7 +82,7 @@ def run_one(world: str, robots: int, explorer: str, seed: int, args, out: Path) 
     out = out.resolve()   # roslaunch runs the nodes in $ROS_HOME: a relative results_dir lands there
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}",
-               ROS_LOG_DIR=str(out / "logs"))
+               ROS_LOG_DIR=str(out / "logs"), ROS_HOME=str(out / "ros_home"))
     cmd = ["roslaunch", "-p", str(port), "coexplore", "real_stack_sim.launch",
            f"world:={world}", f"robots:={robots}", f"explorer:={explorer}", f"seed:={seed}",
            f"slam:={args.slam}", f"map_merge:={args.map_merge}", f"results_dir:={out}",
@@ -115,15 +118,25 @@ def run_one(world: str, robots: int, explorer: str, seed: int, args, out: Path) 
     return record
 
 
-def aborted_goals(run_dir: Path) -> Optional[int]:
-    """Goals move_base ABORTED, counted from its own words in the run's rosout.log ("Aborting
-    because a valid plan / control could not be found ...", "... oscillating ...")."""
+def move_base_count(run_dir: Path, words: str) -> Optional[int]:
+    """How often any robot's move_base logged ``words`` (a regex) in the run's rosout.log."""
     total, found = 0, False
     for path in (run_dir / "logs").rglob("rosout.log"):
         found = True
-        total += len(re.findall(r"/robot_\d+/move_base .*Aborting because",
+        total += len(re.findall(r"/robot_\d+/move_base .*" + words,
                                 path.read_text(errors="replace")))
     return total if found else None
+
+
+def aborted_goals(run_dir: Path) -> Optional[int]:
+    """Goals move_base ABORTED, counted from its own words in the run's rosout.log ("Aborting
+    because a valid plan / control could not be found ...", "... oscillating ...")."""
+    return move_base_count(run_dir, "Aborting because")
+
+
+def missed_control_loops(run_dir: Path) -> Optional[int]:
+    """move_base's "Control loop missed its desired rate": the run did not keep up with the clock."""
+    return move_base_count(run_dir, "Control loop missed its desired rate")
 
 
 def explorer_cpu(rec: dict) -> Optional[float]:
@@ -136,6 +149,39 @@ def explorer_cpu(rec: dict) -> Optional[float]:
     return cpu.get("frontier_node", 0.0) + cpu.get("allocator_node", 0.0)
 
 
+#: a coexplore run that ended ``completed`` below this ground-truth coverage is a false done: the
+#: team map had no frontier left but covers less of the building than the maps of a correct run
+#: (the robots' maps disagree with the truth, e.g. SLAM misregistration; docs/real_stack.md)
+FALSE_DONE_BELOW = 0.95
+
+
+def false_done(s: dict) -> bool:
+    """Whether a run's ``completed`` is one the ground truth does not bear out."""
+    return s.get("outcome") == "completed" and (s.get("final_coverage") or 0.0) < FALSE_DONE_BELOW
+
+
+def median(values):
+    """The median of the values that are not None (None if none is)."""
+    values = sorted(v for v in values if v is not None)
+    if not values:
+        return None
+    mid = len(values) // 2
+    return values[mid] if len(values) % 2 else 0.5 * (values[mid - 1] + values[mid])
+
+
+def level_median(reached: List[Optional[float]]) -> str:
+    """Median time to a coverage level, a run that never reached it counting as later than any
+    that did; undefined (shown as a count) when half the runs or more never reached it."""
+    hit = sorted(v for v in reached if v is not None)
+    n, missing = len(reached), sum(v is None for v in reached)
+    if 2 * missing >= n:
+        return f"{len(hit)}/{n} reached"
+    values = hit + [float("inf")] * missing
+    mid = n // 2
+    m = values[mid] if n % 2 else 0.5 * (values[mid - 1] + values[mid])
+    return f"{m:.0f}" + ("" if missing == 0 else f" ({len(hit)}/{n} reached)")
+
+
 def table(out_dir: Path) -> str:
     rows = []
     for run in sorted(out_dir.glob("*/run.json")):
@@ -143,55 +189,53 @@ def table(out_dir: Path) -> str:
         summary_path = run.parent / "summary.json"
         s = json.loads(summary_path.read_text()) if summary_path.exists() else {}
         rows.append((rec, s))
+    rows.sort(key=lambda r: (r[0]["world"], r[0]["robots"], r[0]["explorer"], r[0]["seed"]))
     lines = ["| world | robots | explorer | seed | t_90 (s) | t_95 (s) | end | final coverage | "
-             "distance (m) | aborted goals | CPU ours (s) | CPU explorer (s) | CPU move_base (s) | "
-             "CPU SLAM (s) | sim/wall |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "false done | distance (m) | least by one robot (m) | aborted goals | missed control loops | jobs | "
+             "CPU ours (s) | CPU explorer (s) | CPU move_base (s) | CPU SLAM (s) | sim/wall |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
 
     def fmt(v, spec="{:.0f}"):
         return "—" if v is None else spec.format(v)
     for rec, s in rows:
         cpu = rec.get("cpu_s", {})
         sim_wall = s.get("sim_time", 0) / rec["wall_time"] if rec.get("wall_time") else None
-        lines.append("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
+        lines.append("| " + " | ".join(str(c) for c in (
             rec["world"], rec["robots"], rec["explorer"], rec["seed"],
             fmt(s.get("t_90")), fmt(s.get("t_95")),
             s.get("outcome", "no summary"), fmt(s.get("final_coverage"), "{:.3f}"),
-            fmt(s.get("distance_total")), fmt(rec.get("aborted_goals")),
+            "**yes**" if false_done(s) else "no",
+            fmt(s.get("distance_total")), fmt(min(s.get("distance_per_robot") or [None])),
+            fmt(rec.get("aborted_goals")),
+            fmt(rec.get("missed_control_loops")), rec.get("jobs", 1),
             fmt(rec.get("cpu_ours_s"), "{:.1f}"), fmt(explorer_cpu(rec), "{:.1f}"),
             fmt(cpu.get("move_base"), "{:.0f}"),
             fmt(cpu.get("slam", cpu.get("slam_toolbox")), "{:.0f}"),
-            fmt(sim_wall, "{:.2f}")))
-    lines += ["", "Per configuration (median over its runs; a run that never reached a level counts "
-              "as not reaching it):", "",
-              "| world | robots | explorer | runs | t_90 (s) | t_95 (s) | ends | distance (m) | "
-              "aborted goals | CPU explorer (s) |", "|---|---|---|---|---|---|---|---|---|---|"]
+            fmt(sim_wall, "{:.2f}"))) + " |")
+    lines += ["", "Per configuration (medians over its runs; a run that never reached a level counts "
+              "as later than any that did, and the median is undefined when half the runs never "
+              "reached it):", "",
+              "| world | robots | explorer | runs | t_90 (s) | t_95 (s) | ends | false dones | "
+              "runs ≥ 95 % | distance (m) | aborted goals (median / total) | CPU explorer (s) |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     groups: Dict[tuple, list] = {}
     for rec, s in rows:
         groups.setdefault((rec["world"], rec["robots"], rec["explorer"]), []).append((rec, s))
-
-    def median(values):
-        values = sorted(v for v in values if v is not None)
-        if not values:
-            return None
-        mid = len(values) // 2
-        return values[mid] if len(values) % 2 else 0.5 * (values[mid - 1] + values[mid])
-
-    def level(runs, key):
-        reached = [s.get(key) for _, s in runs]
-        if any(v is None for v in reached):
-            return f"{sum(v is not None for v in reached)}/{len(reached)} reached"
-        return fmt(median(reached))
     for (world, robots, explorer), runs in sorted(groups.items()):
-        ends = {}
+        ends: Dict[str, int] = {}
         for _, s in runs:
             ends[s.get("outcome", "no summary")] = ends.get(s.get("outcome", "no summary"), 0) + 1
-        lines.append("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
-            world, robots, explorer, len(runs), level(runs, "t_90"), level(runs, "t_95"),
+        aborted = [r.get("aborted_goals") for r, _ in runs]
+        lines.append("| " + " | ".join(str(c) for c in (
+            world, robots, explorer, len(runs),
+            level_median([s.get("t_90") for _, s in runs]),
+            level_median([s.get("t_95") for _, s in runs]),
             ", ".join(f"{k} {v}" for k, v in sorted(ends.items())),
+            sum(false_done(s) for _, s in runs),
+            sum((s.get("final_coverage") or 0.0) >= 0.95 for _, s in runs),
             fmt(median(s.get("distance_total") for _, s in runs)),
-            fmt(median(r.get("aborted_goals") for r, _ in runs)),
-            fmt(median(explorer_cpu(r) for r, _ in runs), "{:.1f}")))
+            f"{fmt(median(aborted))} / {sum(a or 0 for a in aborted)}",
+            fmt(median(explorer_cpu(r) for r, _ in runs), "{:.1f}"))) + " |")
     return "\n".join(lines) + "\n"
 
 
@@ -209,6 +253,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     ap.add_argument("--realtime-factor", type=float, default=1.0)
     ap.add_argument("--wall-limit", type=float, default=1500.0, help="wall s after which a run is stopped")
     ap.add_argument("--until", default="", help="UTC HH:MM: start no run after this")
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="runs at once (each its own ROS master); check sim/wall and missed control loops")
     ap.add_argument("--table", type=Path, help="write the Markdown table of every run in --out-dir")
     ap.add_argument("--table-only", action="store_true")
     args = ap.parse_args(argv)
@@ -222,27 +268,42 @@ def main(argv: Optional[List[str]] = None) -> int:
 
 
 def run_all(args) -> None:
-    """Every configuration not yet in ``--out-dir``, seed-major, until ``--until``."""
-    for seed in args.seeds:
-        for world in args.worlds:
-            for robots in args.robots:
-                for explorer in args.explorers:
-                    out = args.out_dir / f"{world}_{explorer}_{robots}robots_seed{seed}"
-                    if (out / "run.json").exists():
-                        continue
-                    if args.until and time.strftime("%H:%M", time.gmtime()) >= args.until:
-                        print(f"{args.until} UTC reached: no more runs", flush=True)
-                        return
-                    rec = run_one(world, robots, explorer, seed, args, out)
-                    rec["aborted_goals"] = aborted_goals(out)
-                    (out / "run.json").write_text(json.dumps(rec, indent=1))
-                    s = out / "summary.json"
-                    summary = json.loads(s.read_text()) if s.exists() else {}
-                    print(json.dumps({k: summary.get(k) for k in (
-                        "world", "strategy", "n_robots", "seed", "t_90", "t_95", "outcome",
-                        "final_coverage", "distance_total", "sim_time")}
-                        | {"wall": round(rec["wall_time"]), "cpu_ours": rec["cpu_ours_s"]}),
-                        flush=True)
+    """Every configuration not yet in ``--out-dir``, seed-major, ``--jobs`` at a time, none
+    started after ``--until``."""
+    todo = [(world, robots, explorer, seed)
+            for seed in args.seeds for world in args.worlds for robots in args.robots
+            for explorer in args.explorers
+            if not (args.out_dir / f"{world}_{explorer}_{robots}robots_seed{seed}" / "run.json").exists()]
+
+    def job(config) -> None:
+        world, robots, explorer, seed = config
+        if args.until and time.strftime("%H:%M", time.gmtime()) >= args.until:
+            print(f"{args.until} UTC reached: {world}/{robots}/{explorer}/seed {seed} not run",
+                  flush=True)
+            return
+        out = args.out_dir / f"{world}_{explorer}_{robots}robots_seed{seed}"
+        rec = run_one(world, robots, explorer, seed, args, out)
+        rec["jobs"] = args.jobs
+        rec["aborted_goals"] = aborted_goals(out)
+        rec["missed_control_loops"] = missed_control_loops(out)
+        (out / "run.json").write_text(json.dumps(rec, indent=1))
+        summary_path = out / "summary.json"
+        summary = json.loads(summary_path.read_text()) if summary_path.exists() else {}
+        print(json.dumps({k: summary.get(k) for k in (
+            "world", "strategy", "n_robots", "seed", "t_90", "t_95", "outcome",
+            "final_coverage", "distance_total", "sim_time")}
+            | {"wall": round(rec["wall_time"]), "cpu_ours": rec["cpu_ours_s"],
+               "aborted": rec["aborted_goals"], "missed_loops": rec["missed_control_loops"]}),
+            flush=True)
+
+    with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        futures = []
+        for i, config in enumerate(todo):
+            futures.append(pool.submit(job, config))
+            if i < args.jobs:
+                time.sleep(5.0)   # stagger the first starts: roslaunch's start is the busiest moment
+        for future in futures:
+            future.result()       # a run's exception ends the batch loudly
 
 
 if __name__ == "__main__":

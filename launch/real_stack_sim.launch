@@ -49,6 +49,8 @@
     <arg name="strategy" value="$(arg strategy)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="map_half_size" value="$(arg map_half_size)"/>
+    <!-- exact simulated odometry: gmapping maps from it (the file says why) -->
+    <arg name="gmapping_overrides" value="$(find coexplore)/config/gmapping_sim.yaml"/>
   </include>
 
   <node pkg="coexplore" type="recorder_node" name="recorder_node" output="screen" required="true">

@@ -19,6 +19,8 @@
   <arg name="x" default="0.0" doc="m: where ROBOT/map lies in `world` (multirobot_map_merge's init_pose_x)"/>
   <arg name="y" default="0.0"/>
   <arg name="yaw" default="0.0"/>
+  <arg name="gmapping_overrides" default=""
+       doc="a YAML file of slam_gmapping params loaded after config/gmapping.yaml (real_stack_sim.launch: config/gmapping_sim.yaml)"/>
 
   <group ns="$(arg robot)">
     <param name="map_merge/init_pose_x" value="$(arg x)"/>
@@ -29,6 +31,7 @@
     <node if="$(eval slam == 'gmapping')" pkg="gmapping" type="slam_gmapping" name="slam_gmapping"
           output="log">
       <rosparam command="load" file="$(find coexplore)/config/gmapping.yaml"/>
+      <rosparam if="$(eval gmapping_overrides != '')" command="load" file="$(arg gmapping_overrides)"/>
       <param name="base_frame" value="$(arg robot)/$(arg base_frame)"/>
       <param name="odom_frame" value="$(arg robot)/odom"/>
       <param name="map_frame" value="$(arg robot)/map"/>
