@@ -150,7 +150,7 @@ def test_unknown_name_lists_valid_ones():
     ({"name": "x", "weights": {"size": "big"}}, "size"),
     ({"name": "x", "weights": {"size": True}}, "size"),
     ({"name": "x", "weights": {"size": 0, "rank": 0, "dist": 0}}, "at least one"),
-    ({"name": "x", "weights": {"gain": 1}}, "unknown weight.*gain.*size, rank, dist"),
+    ({"name": "x", "weights": {"utility": 1}}, "unknown weight.*utility.*size, rank, dist, gain, spread"),
     ({"name": "x", "weights": [1, 2, 3]}, "weights"),
     ({"name": "x", "weights": {"dist": 1}, "assignment": "auction"},
      "auction.*hungarian, greedy, independent"),

@@ -344,6 +344,21 @@ def test_switch_cost_keeps_a_robot_on_its_goal_unless_clearly_better(cost, switc
     assert port.last_goal("a")[2:4] == (0.0, 4.0)
 
 
+@pytest.mark.parametrize("rule, own, switches", [(0.0, None, True), (0.0, 2.0, False),
+                                                 (2.0, None, False), (2.0, 0.0, True)])
+def test_a_strategy_s_own_switch_cost_replaces_the_rule(rule, own, switches):
+    """A spec's ``switch_cost`` (a tuned strategy's, issue 25) is the hysteresis for its team."""
+    spec = {"name": "near", "base": "nearest"}
+    if own is not None:
+        spec["switch_cost"] = own
+    port = ScriptedPort({"a": (0.0, 0.0)})
+    p = planner(port, strategy=spec, switch_cost=rule)
+    goals = [(5.0, 0.0), (0.0, 4.0)]
+    p.tick(["a"], scene(goals, [5.0, 6.0]), 0.0)
+    p.tick(["a"], scene(goals, [5.0, 4.0]), 2.0)        # B 1 m nearer
+    assert (port.last_goal("a")[2:4] == (0.0, 4.0)) == switches
+
+
 def test_switch_cost_applies_only_while_the_goal_is_pursued():
     robots = {"a": (0.0, 0.0)}
     port = ScriptedPort(robots)

@@ -162,3 +162,18 @@ def test_every_family_point_is_a_valid_strategy_with_a_stable_name():
             assert family.spec(dict(values))["name"] == spec["name"]
         with pytest.raises(ValueError, match="values need exactly"):
             family.spec({})
+
+
+def test_a_family_s_anchors_are_tried_first(tiny_split, tmp_path):
+    rows, record = _tune(tiny_split, tmp_path / "an.sqlite", tmp_path / "an", "--trials", "3",
+                         "--family", "combined", "--engine", SYNTHETIC)
+    family = get_family("combined")
+    assert [r["anchor"] for r in rows] == [name for name, _ in family.anchors] + [""]
+    for row, (_, point) in zip(rows, family.anchors):
+        assert row["strategy"] == family.spec(point)["name"]
+        assert float(row["switch_cost"]) == point["switch_cost"]
+    assert record["anchors"] == [name for name, _ in family.anchors]
+    # The anchor coexplore is coExplore's cost: its spec builds the same cost as the built-in.
+    coexplore = dict(get_family("combined").spec(family.anchors[0][1]))
+    assert coexplore["weights"] == {"size": 1.0, "rank": 1.0, "dist": 1.0, "gain": 0.0,
+                                    "spread": 0.0}

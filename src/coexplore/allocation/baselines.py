@@ -13,7 +13,8 @@ import numpy as np
 from coexplore.allocation.assignment import (NO_FRONTIER, hungarian_assignment,
                                              independent_assignment, lexicographic_assignment,
                                              random_fallback)
-from coexplore.allocation.cost import normalise_distances
+from coexplore.allocation.cost import (gain_term, nearest_other_robot_distance,  # noqa: F401
+                                       normalise_distances, spread_term)
 from coexplore.allocation.ranks import robot_ranks
 from coexplore.allocation.strategy import Strategy
 from coexplore.allocation.validation import check_positive, check_weight
@@ -32,7 +33,7 @@ class NearestStrategy(Strategy):
         return independent_assignment(D, np.isfinite(D))
 
     def to_spec(self) -> Dict[str, Any]:
-        return {"name": self.name, "base": "nearest", "params": {}}
+        return self.with_own_rules({"name": self.name, "base": "nearest", "params": {}})
 
 
 class MinPosStrategy(Strategy):
@@ -46,21 +47,7 @@ class MinPosStrategy(Strategy):
         return lexicographic_assignment(robot_ranks(D).astype(np.float64), D, np.isfinite(D))
 
     def to_spec(self) -> Dict[str, Any]:
-        return {"name": self.name, "base": "minpos", "params": {}}
-
-
-def nearest_other_robot_distance(D: np.ndarray) -> np.ndarray:
-    """``C[i, j] = min_{k != i} D[k, j]``: how far frontier j is from the closest *other* robot
-    (``inf`` with a single robot or when no other robot reaches j)."""
-    n, m = D.shape
-    if n < 2:
-        return np.full((n, m), np.inf)
-    two_smallest = np.partition(D, 1, axis=0)[:2]
-    closest_robot = np.argmin(D, axis=0)
-    C = np.broadcast_to(two_smallest[0], (n, m)).copy()
-    rows = closest_robot
-    C[rows, np.arange(m)] = two_smallest[1]
-    return C
+        return self.with_own_rules({"name": self.name, "base": "minpos", "params": {}})
 
 
 class NextFrontierStrategy(Strategy):
@@ -92,12 +79,9 @@ class NextFrontierStrategy(Strategy):
             return np.full(D.shape, np.inf)
         d_max = float(D[reachable].max())
         scale = d_max if d_max > 0 else 1.0
-        s_max = float(S.max()) if S.size else 0.0
-        gain = S / s_max if s_max > 0 else np.zeros_like(S)
-        spread = np.minimum(nearest_other_robot_distance(D), d_max) / scale
         X = (self.w_dist * np.where(reachable, D, 0.0) / scale
-             + self.w_gain * (1.0 - gain)[None, :]
-             + self.w_spread * (1.0 - spread))
+             + self.w_gain * gain_term(S)[None, :]
+             + self.w_spread * spread_term(D))
         return np.where(reachable, X, np.inf)
 
     def _assign(self, D, S, rng, robot_xy, frontier_xy):
@@ -106,9 +90,9 @@ class NextFrontierStrategy(Strategy):
         return random_fallback(goals, reachable, rng)
 
     def to_spec(self) -> Dict[str, Any]:
-        return {"name": self.name, "base": "nextfrontier",
-                "params": {"w_dist": self.w_dist, "w_gain": self.w_gain,
-                           "w_spread": self.w_spread}}
+        return self.with_own_rules({"name": self.name, "base": "nextfrontier",
+                                    "params": {"w_dist": self.w_dist, "w_gain": self.w_gain,
+                                               "w_spread": self.w_spread}})
 
 
 def overlap_probability(distance: np.ndarray, sensor_range: float) -> np.ndarray:
@@ -158,5 +142,6 @@ class BurgardStrategy(Strategy):
         return goals
 
     def to_spec(self) -> Dict[str, Any]:
-        return {"name": self.name, "base": "burgard",
-                "params": {"beta": self.beta, "sensor_range": self.sensor_range}}
+        return self.with_own_rules({"name": self.name, "base": "burgard",
+                                    "params": {"beta": self.beta,
+                                               "sensor_range": self.sensor_range}})

@@ -1,6 +1,8 @@
 """Normalisation and the weighted cost matrix X of Alg. 1 (lines 14-18).
 
-``X = w_size * Rs/max(Rs) + w_rank * Ra/max(Ra) + w_dist * D/max_finite(D)``.
+``X = w_size * Rs/max(Rs) + w_rank * Ra/max(Ra) + w_dist * D/max_finite(D)``, optionally plus
+nextFrontier's two terms (:func:`gain_term`, :func:`spread_term`; issue 25's combined family):
+``+ w_gain * (1 - S/Smax) + w_spread * (1 - min(C, Dmax)/Dmax)``.
 
 Every reachable entry of X lies in ``[0, w_size + w_rank + w_dist]``. Unreachable entries
 (``D = inf``) get :func:`unreachable_cost`, a finite value larger than the total of any set of
@@ -50,6 +52,36 @@ def penalise_unreachable(cost: np.ndarray, reachable: np.ndarray, max_entry: flo
     return out
 
 
+def nearest_other_robot_distance(D: np.ndarray) -> np.ndarray:
+    """``C[i, j] = min_{k != i} D[k, j]``: how far frontier j is from the closest *other* robot
+    (``inf`` with a single robot or when no other robot reaches j)."""
+    n, m = D.shape
+    if n < 2:
+        return np.full((n, m), np.inf)
+    two_smallest = np.partition(D, 1, axis=0)[:2]
+    closest_robot = np.argmin(D, axis=0)
+    C = np.broadcast_to(two_smallest[0], (n, m)).copy()
+    C[closest_robot, np.arange(m)] = two_smallest[1]
+    return C
+
+
+def gain_term(S: np.ndarray) -> np.ndarray:
+    """nextFrontier's information-gain cost ``1 - S/Smax`` per frontier (0 for the largest; all
+    0 when every size is 0)."""
+    s_max = float(S.max()) if S.size else 0.0
+    return 1.0 - (S / s_max if s_max > 0 else np.zeros_like(S, dtype=np.float64))
+
+
+def spread_term(D: np.ndarray) -> np.ndarray:
+    """nextFrontier's coordination cost ``1 - min(C, Dmax)/Dmax`` (N, M), C from
+    :func:`nearest_other_robot_distance`: 0 for a frontier as far from the other robots as
+    anything is, 1 for one another robot stands on. ``Dmax``: the largest finite entry of D."""
+    reachable = np.isfinite(D)
+    d_max = float(D[reachable].max()) if reachable.any() else 0.0
+    scale = d_max if d_max > 0 else 1.0
+    return 1.0 - np.minimum(nearest_other_robot_distance(D), d_max) / scale
+
+
 def cost_matrix(distances, sizes, w_size: float = 1.0, w_rank: float = 1.0,
                 w_dist: float = 1.0) -> np.ndarray:
     """The (N, M) cost matrix X of Alg. 1 before padding with mock columns.
@@ -68,8 +100,9 @@ def cost_matrix(distances, sizes, w_size: float = 1.0, w_rank: float = 1.0,
 
 
 def weighted_cost(D: np.ndarray, S: np.ndarray, w_size: float, w_rank: float,
-                  w_dist: float) -> np.ndarray:
-    """:func:`cost_matrix` on already validated inputs."""
+                  w_dist: float, w_gain: float = 0.0, w_spread: float = 0.0) -> np.ndarray:
+    """:func:`cost_matrix` on already validated inputs, plus ``w_gain`` times
+    :func:`gain_term` and ``w_spread`` times :func:`spread_term` when they are > 0."""
     n, m = D.shape
     if n == 0 or m == 0:
         return np.zeros((n, m), dtype=np.float64)
@@ -78,4 +111,8 @@ def weighted_cost(D: np.ndarray, S: np.ndarray, w_size: float, w_rank: float,
     Rs = normalise_by_max(size_rank_matrix(S, n))
     Dn = np.where(reachable, normalise_distances(D), 0.0)
     X = w_size * Rs + w_rank * Ra + w_dist * Dn
-    return penalise_unreachable(X, reachable, w_size + w_rank + w_dist)
+    if w_gain > 0:
+        X = X + w_gain * gain_term(S)[None, :]
+    if w_spread > 0:
+        X = X + w_spread * np.where(reachable, spread_term(D), 0.0)
+    return penalise_unreachable(X, reachable, w_size + w_rank + w_dist + w_gain + w_spread)

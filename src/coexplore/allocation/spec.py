@@ -10,6 +10,9 @@ Two forms::
     # a built-in strategy with other parameters
     {"name": "burgard_b2", "base": "burgard", "params": {"beta": 2.0}}
 
+Either form may add ``"switch_cost": <m>``: the strategy's own hysteresis, overriding the
+engine's / allocator_node's (``Strategy.switch_cost``).
+
 A YAML file holds one such mapping.
 """
 from __future__ import annotations
@@ -22,11 +25,12 @@ import yaml
 from coexplore import safe_yaml
 from coexplore.allocation import registry, shipped
 from coexplore.allocation.strategy import Strategy
+from coexplore.allocation.validation import check_positive
 from coexplore.allocation.weighted import ASSIGNMENTS, DISTANCES, WEIGHT_NAMES, \
     WeightedCostStrategy
 
-WEIGHTED_KEYS = ("name", "weights", "assignment", "distance", "description")
-BASE_KEYS = ("name", "base", "params", "description")
+WEIGHTED_KEYS = ("name", "weights", "assignment", "distance", "description", "switch_cost")
+BASE_KEYS = ("name", "base", "params", "description", "switch_cost")
 
 StrategyLike = Union[str, "os.PathLike[str]", Mapping[str, Any], Strategy]
 
@@ -82,7 +86,7 @@ def strategy_from_spec(spec: Mapping[str, Any], origin: str = "strategy spec",
         params = spec.get("params") or {}
         if not isinstance(params, Mapping):
             raise ValueError(f"{origin}: 'params' must be a mapping, got {params!r}")
-        strategy = get_strategy(base, **dict(params))
+        strategy = _own_rules(get_strategy(base, **dict(params)), spec, origin)
         if name is None:
             name = base if not params else \
                 f"{base}({', '.join(f'{k}={v}' for k, v in sorted(params.items()))})"
@@ -126,9 +130,12 @@ def strategy_from_spec(spec: Mapping[str, Any], origin: str = "strategy spec",
                                         w_rank=weights.get("rank", 0.0),
                                         w_dist=weights.get("dist", 0.0), assignment=assignment,
                                         distance=distance,
-                                        description=str(spec.get("description", "")))
+                                        description=str(spec.get("description", "")),
+                                        w_gain=weights.get("gain", 0.0),
+                                        w_spread=weights.get("spread", 0.0))
     except ValueError as exc:
         raise ValueError(f"{origin}: {exc}") from None
+    _own_rules(strategy, spec, origin)
     if name.lower() in registry.strategy_names() and name != registered_as:
         # A built-in's own spec (as recorded by to_spec) round-trips; anything else would make
         # results under a built-in name mean something different.
@@ -137,6 +144,17 @@ def strategy_from_spec(spec: Mapping[str, Any], origin: str = "strategy spec",
             raise ValueError(f"{origin}: name {name!r} is a built-in strategy with other "
                              "settings; choose another name")
         return builtin
+    return strategy
+
+
+def _own_rules(strategy: Strategy, spec: Mapping[str, Any], origin: str) -> Strategy:
+    """``strategy`` with the spec's own ``switch_cost`` (m, >= 0), if it gives one."""
+    if "switch_cost" in spec:
+        try:
+            strategy.switch_cost = check_positive(spec["switch_cost"], "switch_cost",
+                                                  allow_zero=True)
+        except ValueError as exc:
+            raise ValueError(f"{origin}: {exc}") from None
     return strategy
 
 

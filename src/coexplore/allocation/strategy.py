@@ -25,6 +25,11 @@ class Strategy(ABC):
     needs_robot_xy: bool = False
     #: Whether :meth:`assign` needs ``frontier_xy`` (frontier goal positions, metres).
     needs_frontier_xy: bool = False
+    #: m: this strategy's own hysteresis (TeamPlanner step 6: a robot pursuing a goal pays this
+    #: much more for every other frontier), overriding the engine's / allocator_node's
+    #: ``switch_cost``; ``None``: theirs. A spec sets it with a top-level ``switch_cost`` key
+    #: (issue 25: a tuned strategy carries the hysteresis it was tuned with).
+    switch_cost: Optional[float] = None
 
     def assign(self, distances, sizes, rng: RngLike = None, *, robot_xy=None,
                frontier_xy=None) -> np.ndarray:
@@ -66,6 +71,13 @@ class Strategy(ABC):
     def to_spec(self) -> Dict[str, Any]:
         """A dict spec that :func:`coexplore.allocation.get_strategy` turns back into an
         equivalent strategy (recorded in run summaries)."""
+
+    def with_own_rules(self, spec: Dict[str, Any]) -> Dict[str, Any]:
+        """``spec`` plus the strategy's own planner rules (``switch_cost``) when it has them;
+        every :meth:`to_spec` ends with it, so specs without them stay as they were."""
+        if self.switch_cost is not None:
+            spec["switch_cost"] = self.switch_cost
+        return spec
 
     def __repr__(self) -> str:
         return f"<{type(self).__name__} {self.to_spec()}>"

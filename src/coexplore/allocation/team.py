@@ -520,8 +520,11 @@ class TeamPlanner:
 
     def _add_switch_cost(self, D: np.ndarray, live: List[Robot], goals: np.ndarray) -> None:
         """Step 6's hysteresis: ``switch_cost`` metres on every (reachable) open frontier but the
-        one of the goal a live robot is still pursuing (the nearest within the tolerance)."""
-        if self.rules.switch_cost <= 0 or goals.shape[0] == 0:
+        one of the goal a live robot is still pursuing (the nearest within the tolerance). A
+        strategy with its own ``switch_cost`` (a tuned one, issue 25) uses that instead."""
+        own = getattr(self.strategy, "switch_cost", None)
+        switch_cost = self.rules.switch_cost if own is None else own
+        if switch_cost <= 0 or goals.shape[0] == 0:
             return
         for k, robot in enumerate(live):
             goal = self._robots[robot].goal
@@ -533,7 +536,7 @@ class TeamPlanner:
                 continue   # its goal's frontier is gone: nothing to stay on
             others = np.ones(goals.shape[0], dtype=bool)
             others[current] = False
-            D[k, others] += self.rules.switch_cost   # inf stays inf
+            D[k, others] += switch_cost   # inf stays inf
 
     def _watch_gain(self, known_area: Optional[float], now: float) -> bool:
         """Step 5's fail-safe; ``True`` while the team has given up for want of coverage gain."""

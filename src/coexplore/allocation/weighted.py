@@ -3,6 +3,9 @@
 Cost (docs/strategies.md, paper Alg. 1 lines 3-18)::
 
     X = w_size * Rs/max(Rs) + w_rank * Ra/max(Ra) + w_dist * D/max_finite(D)
+        [+ w_gain * (1 - S/Smax) + w_spread * (1 - min(C, Dmax)/Dmax)]
+
+(the bracket: nextFrontier's gain and spread terms, 0 unless a spec weights them; issue 25)
 
 assigned by the Hungarian method with mock columns (Alg. 1 lines 19-27), by greedy iterative
 assignment, or independently per robot.
@@ -28,7 +31,9 @@ ASSIGNMENTS: Dict[str, Callable[[np.ndarray, np.ndarray], np.ndarray]] = {
 #: Distance measures a weighted strategy may use.
 DISTANCES = ("wavefront", "euclidean")
 #: Names of the weights in a spec's ``weights`` mapping.
-WEIGHT_NAMES = ("size", "rank", "dist")
+WEIGHT_NAMES = ("size", "rank", "dist", "gain", "spread")
+#: Weights a spec records only when they are > 0 (coExplore's own specs never had them).
+OPTIONAL_WEIGHTS = ("gain", "spread")
 
 
 def euclidean_distances(robot_xy: np.ndarray, frontier_xy: np.ndarray,
@@ -40,7 +45,9 @@ def euclidean_distances(robot_xy: np.ndarray, frontier_xy: np.ndarray,
 
 
 class WeightedCostStrategy(Strategy):
-    """``X = w_size*Rs + w_rank*Ra + w_dist*D`` (each normalised by its maximum), then assignment.
+    """``X = w_size*Rs + w_rank*Ra + w_dist*D`` (each normalised by its maximum), optionally
+    ``+ w_gain*(1 - S/Smax) + w_spread*(1 - min(C, Dmax)/Dmax)`` (nextFrontier's terms, see
+    :class:`coexplore.allocation.baselines.NextFrontierStrategy`), then assignment.
 
     Source: Scheler & Dietrich, *coExplore*, Alg. 1. With ``assignment="hungarian"`` robots that
     land on a mock column (robots outnumber frontiers) or on a frontier they cannot reach go to a
@@ -50,14 +57,16 @@ class WeightedCostStrategy(Strategy):
 
     def __init__(self, name: str, w_size: float = 1.0, w_rank: float = 1.0, w_dist: float = 1.0,
                  assignment: str = "hungarian", distance: str = "wavefront",
-                 description: str = "") -> None:
+                 description: str = "", w_gain: float = 0.0, w_spread: float = 0.0) -> None:
         if not isinstance(name, str) or not name.strip():
             raise ValueError(f"strategy name must be a non-empty string, got {name!r}")
         self.name = name
         self.w_size = check_weight(w_size, "size")
         self.w_rank = check_weight(w_rank, "rank")
         self.w_dist = check_weight(w_dist, "dist")
-        if self.w_size + self.w_rank + self.w_dist <= 0:
+        self.w_gain = check_weight(w_gain, "gain")
+        self.w_spread = check_weight(w_spread, "spread")
+        if self.w_size + self.w_rank + self.w_dist + self.w_gain + self.w_spread <= 0:
             raise ValueError(f"strategy {name!r}: at least one of the weights "
                              f"{', '.join(WEIGHT_NAMES)} must be > 0")
         if assignment not in ASSIGNMENTS:
@@ -76,7 +85,8 @@ class WeightedCostStrategy(Strategy):
         """The (N, M) cost matrix X this strategy assigns on (validated inputs)."""
         if self.distance == "euclidean":
             D = euclidean_distances(robot_xy, frontier_xy, np.isfinite(D))
-        return weighted_cost(D, S, self.w_size, self.w_rank, self.w_dist)
+        return weighted_cost(D, S, self.w_size, self.w_rank, self.w_dist, self.w_gain,
+                             self.w_spread)
 
     def _assign(self, D, S, rng, robot_xy, frontier_xy):
         reachable = np.isfinite(D)
@@ -85,15 +95,18 @@ class WeightedCostStrategy(Strategy):
         return random_fallback(goals, reachable, rng)
 
     def to_spec(self) -> Dict[str, Any]:
+        weights = {"size": self.w_size, "rank": self.w_rank, "dist": self.w_dist}
+        weights.update({k: w for k, w in (("gain", self.w_gain), ("spread", self.w_spread))
+                        if w > 0})
         spec: Dict[str, Any] = {
             "name": self.name,
-            "weights": {"size": self.w_size, "rank": self.w_rank, "dist": self.w_dist},
+            "weights": weights,
             "assignment": self.assignment,
             "distance": self.distance,
         }
         if self.description:
             spec["description"] = self.description
-        return spec
+        return self.with_own_rules(spec)
 
 
 def coexplore() -> WeightedCostStrategy:

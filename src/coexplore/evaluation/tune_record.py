@@ -46,7 +46,7 @@ class TrialLog:
         row = {"trial": trial.number, "state": trial.state, "score": _round(trial.score),
                "best_so_far": _round(self.best), "worlds_done": trial.worlds_done,
                "new_runs": trial.new_runs, "wall_time_s": round(trial.wall_time, 2),
-               "strategy": trial.spec["name"]}
+               "strategy": trial.spec["name"], "anchor": trial.anchor}
         row.update(trial.values)
         self.rows.append(row)
         if self.path is None:
@@ -84,6 +84,7 @@ def search_record(command: str, args: Any, family: Family, instances: Instances,
         "command": command,
         "family": family.name,
         "parameters": {p.name: p.describe() for p in family.params},
+        "anchors": [name for name, _ in family.anchors],
         "objective": OBJECTIVE,
         "baselines": list(baselines),
         "split": str(args.split),

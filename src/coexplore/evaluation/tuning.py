@@ -92,6 +92,7 @@ class TrialRecord:
     worlds_done: int
     new_runs: int
     wall_time: float
+    anchor: str = ""          # the family's anchor this trial is (tried first), if any
 
 
 @dataclass
@@ -242,8 +243,8 @@ def search(family: Family, instances: Instances, db, study: str, trials: int, se
            scheduler: Optional[str] = None, run_fn=None,
            on_trial: Optional[Callable[[TrialRecord], None]] = None) -> SearchResult:
     """Seeded TPE over ``family``'s parameters on ``instances`` (worlds in the order given: pass
-    them :func:`cheapest_first`), ``trials`` trials, median pruning after each of ``rungs``
-    chunks of worlds once ``startup_trials`` trials are complete. ``on_trial`` is called after
+    them :func:`cheapest_first`), ``trials`` trials (the family's anchors first), median pruning
+    after each of ``rungs`` chunks of worlds once ``startup_trials`` trials are complete. ``on_trial`` is called after
     every trial (e.g. to write ``trials.csv`` as the search goes)."""
     import optuna
 
@@ -257,6 +258,8 @@ def search(family: Family, instances: Instances, db, study: str, trials: int, se
     pruner = optuna.pruners.MedianPruner(n_startup_trials=startup_trials, n_warmup_steps=0)
     optuna_study = optuna.create_study(direction="minimize", sampler=sampler, pruner=pruner,
                                        study_name=study)
+    for _, point in family.anchors:     # known strategies first, before the random start-up
+        optuna_study.enqueue_trial(dict(point))
     ends = _chunks(len(instances.worlds), rungs)
     records: List[TrialRecord] = []
 
@@ -264,6 +267,7 @@ def search(family: Family, instances: Instances, db, study: str, trials: int, se
         t0 = time.perf_counter()
         values = family.suggest(trial)
         spec = family.spec(values)
+        anchor = family.anchors[trial.number][0] if trial.number < len(family.anchors) else ""
         times: Dict[Instance, float] = {}
         new = incomplete = failed = 0
         start = 0
@@ -281,12 +285,12 @@ def search(family: Family, instances: Instances, db, study: str, trials: int, se
             trial.report(running, step)
             if end < len(instances.worlds) and trial.should_prune():
                 records.append(TrialRecord(trial.number, "pruned", values, spec, running, done,
-                                           new, time.perf_counter() - t0))
+                                           new, time.perf_counter() - t0, anchor))
                 if on_trial:
                     on_trial(records[-1])
                 raise optuna.TrialPruned()
         records.append(TrialRecord(trial.number, "complete", values, spec, running, done, new,
-                                   time.perf_counter() - t0))
+                                   time.perf_counter() - t0, anchor))
         if on_trial:
             on_trial(records[-1])
         return running
