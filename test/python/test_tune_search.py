@@ -177,3 +177,34 @@ def test_a_family_s_anchors_are_tried_first(tiny_split, tmp_path):
     coexplore = dict(get_family("combined").spec(family.anchors[0][1]))
     assert coexplore["weights"] == {"size": 1.0, "rank": 1.0, "dist": 1.0, "gain": 0.0,
                                     "spread": 0.0}
+
+
+def test_the_weights_analysis_follows_the_trials():
+    from coexplore.evaluation.tune_analysis import weights_analysis
+    from coexplore.evaluation.tuning import TrialRecord
+    family = get_family("weighted")
+    # Score rises with 'size' and falls with 'rank'; greedy trials score worse; building 'b'
+    # (the larger) is where 'rank' helps.
+    trials = []
+    for k in range(6):
+        values = {"size": 0.5 * k, "rank": 3.0 - 0.5 * k,
+                  "assignment": "greedy" if k % 2 else "hungarian"}
+        per_world = {"a": 1.0 + 0.01 * k, "b": 1.0 + 0.03 * k}
+        trials.append(TrialRecord(k, "complete", values, family.spec(values),
+                                  sum(per_world.values()) / 2, 2, 0, 0.0, "", per_world))
+    trials.append(TrialRecord(6, "pruned", {"size": 9.0, "rank": 0.0, "assignment": "greedy"},
+                              {}, 0.1, 1, 0, 0.0, "", {"a": 0.1}))
+    result = weights_analysis(family, trials, {"a": {"area_m2": 30.0, "rooms": 2,
+                                                     "corridor_share": 0.1},
+                                               "b": {"area_m2": 300.0, "rooms": 9,
+                                                     "corridor_share": 0.3}})
+    assert result["complete_trials"] == 6                  # pruned trials are left out
+    assert result["overall"]["size"]["spearman_rho"] == pytest.approx(1.0)
+    assert result["overall"]["rank"]["spearman_rho"] == pytest.approx(-1.0)
+    assert result["overall"]["assignment"]["greedy"]["trials"] == 3
+    assert result["overall"]["assignment"]["greedy"]["mean_score"] \
+        > result["overall"]["assignment"]["hungarian"]["mean_score"]
+    small, large = result["by_feature"]["area_m2"]
+    assert (small["buildings"], large["buildings"]) == (1, 1)
+    assert small["best_trial"] == large["best_trial"] == 0
+    assert large["best_score"] == pytest.approx(1.0)

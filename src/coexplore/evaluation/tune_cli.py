@@ -244,9 +244,11 @@ def tune_main(argv: Optional[Sequence[str]] = None) -> int:
                                     instances.robots, instances.seeds[:1], params)
         check = score_strategy(found.best.spec, check_instances, args.db, study, tag="check",
                                **common)
+        from coexplore.evaluation.tune_analysis import weights_analysis, world_features
+        weights = weights_analysis(family, found.trials, world_features(instances.worlds))
         record = tune_record.search_record(command, args, family, instances, found, val_score,
                                            val_instances, check, check_instances, baselines,
-                                           study_cost(args.db, study))
+                                           study_cost(args.db, study), weights)
         if out:
             tune_record.write_yaml(out / "search.yaml", record)
             tune_record.plot_learning_curve(log.rows, out / "learning_curve.png",

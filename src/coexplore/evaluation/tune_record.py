@@ -77,8 +77,10 @@ def score_dict(score: Score, instances: Instances) -> Dict[str, Any]:
 def search_record(command: str, args: Any, family: Family, instances: Instances,
                   found: SearchResult, validation: Score, validation_instances: Instances,
                   check: Score, check_instances: Instances, baselines: Sequence[str],
-                  cost: Mapping[str, Any]) -> Dict[str, Any]:
-    """The record of a search (``search.yaml``)."""
+                  cost: Mapping[str, Any],
+                  weights: Optional[Mapping[str, Any]] = None) -> Dict[str, Any]:
+    """The record of a search (``search.yaml``); ``weights``: the analysis of
+    :func:`coexplore.evaluation.tune_analysis.weights_analysis`."""
     complete = [t for t in found.trials if t.state == "complete"]
     return {
         "command": command,
@@ -107,6 +109,7 @@ def search_record(command: str, args: Any, family: Family, instances: Instances,
                  "spec": dict(found.best.spec), "train_score": _round(found.best.score)},
         "validation": score_dict(validation, validation_instances),
         "check": score_dict(check, check_instances),
+        **({"weights": dict(weights)} if weights is not None else {}),
     }
 
 

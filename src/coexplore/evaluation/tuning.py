@@ -93,6 +93,7 @@ class TrialRecord:
     new_runs: int
     wall_time: float
     anchor: str = ""          # the family's anchor this trial is (tried first), if any
+    per_world: Dict[str, float] = field(default_factory=dict)   # over the worlds done
 
 
 @dataclass
@@ -281,16 +282,18 @@ def search(family: Family, instances: Instances, db, study: str, trials: int, se
             times.update(part_times)
             new, incomplete, failed = new + made, incomplete + inc, failed + fail
             start = done = end
-            running = _score(times, reference, instances.subset(instances.worlds[:end])).score
+            partial = _score(times, reference, instances.subset(instances.worlds[:end]))
+            running = partial.score
             trial.report(running, step)
             if end < len(instances.worlds) and trial.should_prune():
                 records.append(TrialRecord(trial.number, "pruned", values, spec, running, done,
-                                           new, time.perf_counter() - t0, anchor))
+                                           new, time.perf_counter() - t0, anchor,
+                                           partial.per_world))
                 if on_trial:
                     on_trial(records[-1])
                 raise optuna.TrialPruned()
         records.append(TrialRecord(trial.number, "complete", values, spec, running, done, new,
-                                   time.perf_counter() - t0, anchor))
+                                   time.perf_counter() - t0, anchor, partial.per_world))
         if on_trial:
             on_trial(records[-1])
         return running
