@@ -128,12 +128,14 @@ def test_limited_runs_are_deterministic_under_both_coordinations():
 
 
 def test_decentralised_any_robot_can_die_and_the_others_finish():
+    # fidelity ideal: under stage a dead robot is an obstacle, and robot 2 dying at 30 s stands
+    # in a 0.9 m door of the office that no survivor can pass (a body, not the coordination)
     for robot in range(3):
         s = _run("office", "coexplore", 3, 0, comm_range=8.0, coordination="decentralised",
-                 robot_failures=f"{robot}@30")
-        assert s["robots_failed"] == [robot] and s["completed"], robot
+                 robot_failures=f"{robot}@30", fidelity="ideal")
+        assert s["robots_failed"] == [robot] and s["outcome"] == "completed", robot
         alive = [c for i, c in enumerate(s["knowledge_coverage"]) if i != robot]
-        assert min(alive) >= 0.99 and s["final_coverage"] >= 0.99, robot
+        assert min(alive) >= 0.999 and s["final_coverage"] >= 0.999, robot
 
 
 def test_decentralised_needs_the_relay():
@@ -197,6 +199,91 @@ def test_knowledge_map_is_the_max_of_the_held_maps_and_the_team_map_when_all_are
         expected = np.maximum(sim.robot_map(0), sim.robot_map(1))
         expected = np.maximum(expected, k.last_heard(k.base, 2).snapshot)
         assert np.array_equal(held, expected)
+
+
+def _robot_2_maps_the_far_side_out_of_contact(sim, k):
+    """Robot 2 goes out of everybody's range and maps (ground truth) the area right of x0 + 20 m (beyond every scan robot 0 holds),
+    which then only it knows; returns a free map-frame point there."""
+    k.exchange(0.0, [None] * 3)
+    sim.robots[2].x += 20.0
+    world = sim.world
+    known = np.where(world.grid >= 65, 100, 0).astype(np.int8)
+    right = int((sim.robots[0].x + 9.0) / world.resolution)
+    known[:, :right] = -1
+    team = sim.team_map
+    np.maximum(team.robot_map(2), known, out=team.robot_maps[2])
+    np.maximum(team.merged, team.robot_maps[2], out=team.merged)
+    team.inflation.rebuild(team.merged)
+    team.robot_versions[2] += 1
+    k.exchange(2.0, [None] * 3)
+    row, col = sim.robot_cell(0)
+    free = np.flatnonzero(known[row, right + 100:] == 0)
+    gx, gy = (right + 100 + free[0] + 0.5) * world.resolution, sim.robots[0].y
+    return sim.frame.to_map(gx, gy)
+
+
+def test_a_robot_navigates_on_its_own_knowledge_not_on_the_team_map():
+    for fidelity in ("ideal", "stage"):
+        sim, k = _line_sim(SimParams(fidelity=fidelity, comm_range=4.5, lidar_range_max=4.5,
+                                      unknown_cost_factor=0))
+        goal = _robot_2_maps_the_far_side_out_of_contact(sim, k)
+        maps = k.navigation_maps()
+        assert maps[2] is None   # robot 2 holds every current map: the team map
+        assert maps[0].merged is maps[1].merged is k.knowledge_map(0)   # one map per group
+        expected = np.maximum(np.maximum(sim.robot_map(0), sim.robot_map(1)),
+                              k.last_heard(0, 2).snapshot)   # robot 2 as it was at 0 s
+        assert np.array_equal(maps[0].merged, expected)
+        assert not np.array_equal(maps[0].merged, sim.merged_map)
+        assert np.array_equal(maps[0].inflation.levels,
+                              _inflation_levels(sim, maps[0].merged))
+        # the far side is known to the team (robot 2), not to robot 0: no way there
+        sim.navigation_maps = maps
+        sim.send_goal(0, *goal)
+        sim.step(3.0)
+        assert sim.goal_status(0).name in ("ABORTED", "ACTIVE")
+        assert sim.robots[0].navigator.path is None, fidelity
+        # on the team map (as before issue 24) it would drive there
+        sim2, k2 = _line_sim(SimParams(fidelity=fidelity, comm_range=4.5, lidar_range_max=4.5,
+                                      unknown_cost_factor=0))
+        goal = _robot_2_maps_the_far_side_out_of_contact(sim2, k2)
+        sim2.send_goal(0, *goal)
+        sim2.step(3.0)
+        assert sim2.goal_status(0).name == "ACTIVE" and sim2.robots[0].navigator.path is not None
+
+
+def test_the_engine_gives_robots_out_of_contact_their_own_knowledge_to_navigate_on(monkeypatch):
+    from coexplore.sim.knowledge import NavigationMap
+    from coexplore.sim.navigation import Navigator
+    planned_on = []
+    original = Navigator._plan
+
+    def recording(self, x, y, now, team_map, *args, **kwargs):
+        planned_on.append(type(team_map))
+        return original(self, x, y, now, team_map, *args, **kwargs)
+
+    monkeypatch.setattr(Navigator, "_plan", recording)
+    for comm_range in (math.inf, 6.0):
+        planned_on.clear()
+        _run("office", "nearest", 3, 0, comm_range=comm_range, max_time=120.0)
+        own = planned_on.count(NavigationMap)
+        assert own == 0 if math.isinf(comm_range) else 0 < own < len(planned_on), comm_range
+
+
+def _inflation_levels(sim, grid):
+    from coexplore import _core
+    p, res = sim.params, sim.frame.resolution
+    layer = _core.InflationLayer(grid.shape[0], grid.shape[1], p.robot_radius / res,
+                                 p.inflation_radius / res)
+    layer.rebuild(grid)
+    return layer.levels
+
+
+def test_with_every_pair_linked_every_robot_navigates_on_the_team_map():
+    sim, k = _line_sim(SimParams(comm_range=math.inf))
+    for t in (0.0, 2.0):
+        k.exchange(t, [None] * 3)
+        assert k.navigation_maps() == [None] * 3
+        sim.step(2.0)
 
 
 def test_bytes_count_reports_and_changed_maps():

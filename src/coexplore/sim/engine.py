@@ -223,6 +223,7 @@ class Episode:
                     if base_reached[level] is None and base_coverage >= level - 1e-12:
                         base_reached[level] = t
                 result = self._tick(sim, allocator, min_size, stats, knowledge)
+                sim.navigation_maps = knowledge.navigation_maps()
                 cycle_ms.append((time.perf_counter() - tick_start) * 1e3)
                 completed = result is None
                 n_frontiers = 0 if result is None else result

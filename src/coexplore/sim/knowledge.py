@@ -25,7 +25,7 @@ Under ``map_mode=shared`` there are no robot maps to exchange: limited communica
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -33,8 +33,8 @@ from coexplore import _core
 from coexplore.sim import comm
 from coexplore.sim.params import SimParams
 
-__all__ = ["Report", "TeamKnowledge", "take_freshest", "REPORT_BYTES", "MAP_HEADER_BYTES",
-           "check_supported"]
+__all__ = ["Report", "TeamKnowledge", "NavigationMap", "take_freshest", "REPORT_BYTES",
+           "MAP_HEADER_BYTES", "check_supported"]
 
 #: A report's pose, goal and stamp as a message (geometry_msgs/PoseStamped-like, plus a goal).
 REPORT_BYTES = 96
@@ -89,6 +89,19 @@ class Report:
     version: int
 
 
+@dataclass(frozen=True)
+class NavigationMap:
+    """A knowledge map as a robot's navigation plans on it (``TeamMap``'s ``merged``,
+    ``inflation`` and ``shape``, which ``Navigator`` and ``Traffic`` read)."""
+
+    merged: np.ndarray
+    inflation: object
+
+    @property
+    def shape(self) -> Tuple[int, int]:
+        return self.merged.shape
+
+
 class TeamKnowledge:
     """What every node knows, across the ticks of one episode (see the module docstring).
 
@@ -118,7 +131,12 @@ class TeamKnowledge:
         self.groups: List[Tuple[int, ...]] = []
         self._base_map: Optional[np.ndarray] = None
         self._base_ever: Optional[np.ndarray] = None   # stage: cells the base ever knew
-        self._inflation = None
+        #: this tick's knowledge maps, by the stamps of the reports they merge (the nodes of a
+        #: group hold the same reports: one map for all of them), and their inflation layers
+        #: (by the map's id; layers are reused across ticks from the pool)
+        self._held_maps: Dict[Tuple, np.ndarray] = {}
+        self._layers: Dict[int, object] = {}
+        self._layer_pool: List[object] = []
 
     # -- the exchange ------------------------------------------------------------------------------
     def exchange(self, now: float, goals: Sequence[Optional[Tuple[float, float]]]) -> np.ndarray:
@@ -152,6 +170,7 @@ class TeamKnowledge:
                   for a in range(len(nodes) - 1)}
         self.groups = sorted(groups)
         self._base_map = None
+        self._held_maps, self._layers = {}, {}
         self._update_base_ever()
         return self.contact.copy()
 
@@ -167,6 +186,9 @@ class TeamKnowledge:
     # -- what a node knows ---------------------------------------------------------------------
     def holds_current(self, node: int) -> bool:
         """Whether ``node`` holds every robot's map as it is now (its knowledge is the team map)."""
+        return self._holds_every_current_map(node)
+
+    def _holds_every_current_map(self, node: int) -> bool:
         versions = self.sim.team_map.robot_versions
         return all(r is not None and r.version == versions[j]
                    for j, r in enumerate(self.heard[node]))
@@ -174,10 +196,33 @@ class TeamKnowledge:
     def knowledge_map(self, node: int, own_current: bool = False) -> np.ndarray:
         """``node``'s knowledge map (do not modify it): the team map itself when it holds every
         current map, else the cell-wise max of the maps it holds (``own_current``: a robot's own
-        map as it is now, not as of its last report)."""
+        map as it is now, not as of its last report). Without ``own_current`` one array per set
+        of held reports and tick: the members of a group get the same array."""
         if self.holds_current(node) or not self.maps:
             return self.sim.merged_map
-        return self.merge_held(node, own_current)
+        if own_current:
+            return self.merge_held(node, own_current)
+        key = tuple(None if r is None else r.stamp for r in self.heard[node])
+        grid = self._held_maps.get(key)
+        if grid is None:
+            grid = self._held_maps[key] = self.merge_held(node)
+        return grid
+
+    def navigation_maps(self) -> List[Optional[NavigationMap]]:
+        """Per robot, the map its navigation plans on until the next tick: its knowledge map
+        (its own map and the reports it holds, as of this tick) with an inflation layer of its
+        own, or None (the team map, which the simulator keeps current step by step) when it
+        holds every robot's current map, and for a dead robot. So a robot never plans a path
+        through what has not reached it; with every pair linked (``comm_range: inf``) every
+        robot navigates on the team map, as before issue 24."""
+        out: List[Optional[NavigationMap]] = [None] * self.n
+        if not self.maps:
+            return out
+        for j in range(self.n):
+            if self.sim.alive(j) and not self._holds_every_current_map(j):
+                grid = self.knowledge_map(j)
+                out[j] = NavigationMap(grid, self.inflation_of(grid))
+        return out
 
     def merge_held(self, node: int, own_current: bool = False) -> np.ndarray:
         """The cell-wise max of the maps of the reports ``node`` holds (a new array)."""
@@ -198,17 +243,22 @@ class TeamKnowledge:
 
     def inflation_of(self, grid: np.ndarray):
         """The inflation layer of a knowledge map ``grid`` (the team map's own when ``grid`` is
-        the team map; else one layer rebuilt for it, valid until the next call)."""
+        the team map; else a layer rebuilt for it once per tick, valid until the next tick)."""
         team = self.sim.team_map
         if grid is self.sim.merged_map:
             return team.inflation
-        if self._inflation is None:
+        layer = self._layers.get(id(grid))
+        if layer is not None:
+            return layer
+        if len(self._layers) == len(self._layer_pool):
             height, width = team.shape
             p, res = self.params, team.resolution
-            self._inflation = _core.InflationLayer(height, width, p.robot_radius / res,
-                                                   p.inflation_radius / res)
-        self._inflation.rebuild(grid)
-        return self._inflation
+            self._layer_pool.append(_core.InflationLayer(height, width, p.robot_radius / res,
+                                                         p.inflation_radius / res))
+        layer = self._layer_pool[len(self._layers)]
+        layer.rebuild(grid)
+        self._layers[id(grid)] = layer
+        return layer
 
     def _update_base_ever(self) -> None:
         if not self.sim.team_map.log_odds:

@@ -129,6 +129,10 @@ class Simulator:
         self.planner = _core.PathPlanner(p.inflated_cost_factor, p.inflation_radius / res + 1.0,
                                          unknown_cost_factor=p.unknown_cost_factor)
         self.team_map = TeamMap(grid.shape, res, len(starts), p)
+        #: Per robot, the map its navigation plans on (``NavigationMap``-like: ``merged``,
+        #: ``inflation``, ``shape``); None: the team map. The engine sets a robot's own knowledge
+        #: here under limited communication (docs/communication.md: Navigation).
+        self.navigation_maps: List[Optional[object]] = [None] * len(starts)
         #: Teammates as obstacles and the yield protocol (stage only; ideal robots are ghosts).
         self.traffic = Traffic(p, res, self.caster) if p.fidelity == "stage" else None
         self.noise_seed = int(noise_seed)
@@ -198,8 +202,8 @@ class Simulator:
                 turn = wz
             else:
                 was_active = nav.active
-                vx, vy, turn = nav.command(robot.x, robot.y, robot.yaw, now, self.team_map,
-                                           self.planner,
+                vx, vy, turn = nav.command(robot.x, robot.y, robot.yaw, now,
+                                           self.navigation_map(robot.index), self.planner,
                                            None if seen is None else seen[robot.index], bodies)
                 if was_active and nav.status == GoalStatus.SUCCEEDED \
                         and self.params.integrate_at_goal:
@@ -211,7 +215,8 @@ class Simulator:
         if live > 1:
             self.near_steps += self.bodies.count_near(PROXIMITY_DISTANCE)
         if seen is not None:
-            self.traffic.coordinate(self.robots, now + dt, self.team_map, self.planner, seen)
+            self.traffic.coordinate(self.robots, now + dt, self.team_map, self.planner, seen,
+                                    self.navigation_map)
         self.step_count += 1
         if self.step_count % self._scan_steps == 0:
             for robot in self.robots:
@@ -385,6 +390,12 @@ class Simulator:
         """Robot ``index``'s own map (int8 grid of the world's geometry; ``per_robot`` mode)."""
         self._robot(index)
         return self.team_map.robot_map(index)
+
+    def navigation_map(self, index: int):
+        """The map robot ``index``'s navigation plans on: its entry of :attr:`navigation_maps`,
+        or the team map (``TeamMap``: ``merged``, ``inflation``, ``shape``)."""
+        own = self.navigation_maps[index]
+        return self.team_map if own is None else own
 
     @property
     def merged_map(self) -> np.ndarray:

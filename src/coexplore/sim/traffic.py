@@ -83,6 +83,7 @@ class Traffic:
         self._memory: List[Dict[int, Tuple[float, float]]] = []   # robot -> {teammate: last seen}
         #: For every robot, the teammates it sees now (the others it perceives are remembered).
         self.visible: List[set] = []
+        self._map_of = None   # set by coordinate(): robot index -> the map it navigates on
 
     # -- perception ------------------------------------------------------------------------------
     def perceive(self, robots: Sequence) -> List[List[Teammate]]:
@@ -163,8 +164,11 @@ class Traffic:
         return (0 if robot.navigator.active else 1, robot.index)
 
     def coordinate(self, robots: Sequence, now: float, team_map, planner,
-                   seen: List[List[Teammate]]) -> None:
-        """After the robots moved: grant, renew and end yields."""
+                   seen: List[List[Teammate]], map_of=None) -> None:
+        """After the robots moved: grant, renew and end yields. ``map_of(i)``: the map robot i
+        navigates on (None: every robot on ``team_map``); a yield path is planned on the
+        yielder's, the requester's detour on the requester's."""
+        self._map_of = map_of if map_of is not None else (lambda i: team_map)
         # Requests from blocked robots to lower-ranked blockers; the highest-ranked wins.
         wanted: Dict[int, object] = {}
         for robot in robots:
@@ -215,7 +219,8 @@ class Traffic:
                     return
             elif now - self._computed.get(yielder.index, -math.inf) < 3 * RECOMPUTE_PERIOD:
                 return
-        path = self._yield_path(robots, yielder, requester, team_map, planner, seen)
+        path = self._yield_path(robots, yielder, requester, self._map_of(yielder.index), planner,
+                                seen)
         self._computed[yielder.index] = now
         if path is None:
             return
@@ -361,5 +366,6 @@ class Traffic:
         radius = self.params.robot_radius
         mates = [(yielder.index, x, y, radius)]
         mates += [m for m in seen[requester.index] if m[0] != yielder.index]
-        return requester.navigator.find_detour(requester.x, requester.y, team_map, planner,
+        return requester.navigator.find_detour(requester.x, requester.y,
+                                               self._map_of(requester.index), planner,
                                                mates) is not None
