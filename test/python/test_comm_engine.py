@@ -6,6 +6,7 @@ import math
 import numpy as np
 import pytest
 
+from coexplore.allocation import get_strategy
 from coexplore.sim import Episode, SimParams, load_world
 from coexplore.sim.knowledge import MAP_HEADER_BYTES, REPORT_BYTES, TeamKnowledge
 from coexplore.sim.simulator import Simulator
@@ -138,9 +139,81 @@ def test_decentralised_any_robot_can_die_and_the_others_finish():
         assert min(alive) >= 0.999 and s["final_coverage"] >= 0.999, robot
 
 
-def test_decentralised_needs_the_relay():
-    with pytest.raises(ValueError, match="coordination decentralised needs comm_relay"):
-        Episode("office", "coexplore", 2, 0, coordination="decentralised", comm_relay=False)
+def test_decentralised_without_the_relay_every_robot_plans_alone_and_the_team_finishes():
+    sim, k = _line_sim(SimParams(comm_range=4.5, comm_relay=False, coordination="decentralised"))
+    k.exchange(0.0, [None] * 3)
+    assert k.groups == [(0,), (1,), (2,)]   # 0-1 and 1-2 are linked, yet nobody shares inputs
+    s = _run("office", "coexplore", 3, 0, comm_range=8.0, coordination="decentralised",
+             comm_relay=False, fidelity="ideal")
+    assert s["outcome"] == "completed" and min(s["knowledge_coverage"]) >= 0.999
+    linked = _run("office", "coexplore", 3, 0, comm_range=8.0, coordination="decentralised",
+                  fidelity="ideal")
+    assert s["goals_sent"] != linked["goals_sent"]   # it is another coordination
+
+
+def test_decentralised_the_base_station_is_no_single_point_of_failure():
+    s = _run("office", "coexplore", 3, 0, comm_range=8.0, coordination="decentralised",
+             comm_base_failure=20.0)
+    assert s["outcome"] == "completed" and s["final_coverage"] >= 0.99
+    assert min(s["knowledge_coverage"]) >= 0.99
+    after = [c for t, c in s["base_coverage_series"] if t >= 20.0]
+    assert s["base_coverage_final"] < 0.6 and len(set(after)) == 1   # it stopped listening
+    assert s["t_base_99"] is None
+
+
+def test_centralised_the_base_station_is_the_single_point_of_failure():
+    s = _run("office", "coexplore", 3, 0, comm_base_failure=20.0, max_time=300.0)
+    alive = _run("office", "coexplore", 3, 0, max_time=300.0)   # every pair linked
+    assert alive["outcome"] == "completed" and alive["final_coverage"] >= 0.99
+    assert s["outcome"] == "max_time" and s["final_coverage"] < 0.7
+    assert s["goals_sent"] < alive["goals_sent"]
+
+
+def test_a_bad_base_station_failure_or_return_flag_is_refused():
+    for value in (-1.0, math.nan, "soon"):
+        with pytest.raises(ValueError, match="parameter comm_base_failure"):
+            SimParams(comm_base_failure=value)
+    with pytest.raises(ValueError, match="parameter comm_return must be true or false"):
+        SimParams(comm_return="yes")
+
+
+# -- returning to report (comm_return) ---------------------------------------------------------------
+def test_returning_to_report_completes_what_the_centralised_base_station_never_learns():
+    plain = _run("office", "coexplore", 3, 0, comm_range=5.0, start_jitter=0.3)
+    back = _run("office", "coexplore", 3, 0, comm_range=5.0, start_jitter=0.3, comm_return=True)
+    assert plain["t_base_99"] is None and plain["base_coverage_final"] < 0.5
+    assert back["outcome"] == "completed" and back["t_base_99"] is not None
+    assert back["base_coverage_final"] >= 0.99
+
+
+def test_returning_at_infinite_range_changes_nothing():
+    for coordination in ("centralised", "decentralised"):
+        a = _run("maze", "nearest", 2, 1, coordination=coordination, fidelity="ideal")
+        b = _run("maze", "nearest", 2, 1, coordination=coordination, fidelity="ideal",
+                 comm_return=True)
+        assert _behaviour(a) == _behaviour(b)
+
+
+def test_a_robot_sent_back_keeps_its_finished_goal_for_the_planner_that_hears_it_next():
+    from coexplore.sim.allocator import TeamAllocator
+    from coexplore.sim.navigation import GoalStatus
+    from coexplore.allocation import GoalOutcome
+    params = SimParams(comm_range=4.5)
+    sim, k = _line_sim(params)
+    allocator = TeamAllocator(get_strategy("nearest"), 3, 0, params)
+    port = allocator.port
+    port.sim, port.knowledge = sim, k
+    x, y = sim.pose(0)[:2]
+    port.send_goal(0, 7, x + 0.05, y, 0.0)   # the planner's goal 7, reached at once
+    sim.step(1.0)
+    assert sim.goal_status(0) == GoalStatus.SUCCEEDED
+    allocator.take_over(sim, 0)
+    sim.send_goal(0, x + 3.0, y)             # comm_return drives it elsewhere
+    sim.step(0.5)
+    assert sim.goal_status(0) == GoalStatus.ACTIVE
+    events = list(port.goal_events())
+    assert [(e.robot, e.goal_id, e.outcome) for e in events] == [(0, 7, GoalOutcome.SUCCEEDED)]
+    assert list(port.goal_events()) == []    # reported once
 
 
 # -- the exchange, step by step ---------------------------------------------------------------------

@@ -223,7 +223,7 @@ def test_digest_neutral_parameters_at_their_defaults_leave_the_digest_as_without
                                         DIGEST_NEUTRAL_DEFAULTS})) == base
     other_values = {"comm_range": 10.0, "comm_model": "line_of_sight", "comm_relay": False,
                     "coordination": "decentralised", "claim_timeout": 5.0, "comm_base": "1,2",
-                    "robot_failures": "1@30"}
+                    "robot_failures": "1@30", "comm_base_failure": 60.0, "comm_return": True}
     assert set(other_values) == set(DIGEST_NEUTRAL_DEFAULTS)
     digests = {base}
     for name, value in other_values.items():

@@ -5,7 +5,7 @@ import pytest
 
 from coexplore.evaluation.cli import bench_main
 from coexplore.evaluation.runner import run_sweep
-from coexplore.evaluation.sweep import SweepError, load_sweep, parse_sweep
+from coexplore.evaluation.sweep import SweepError, canonical_json, load_sweep, parse_sweep
 from coexplore.evaluation.synthetic import synthetic_run
 from evaluation_fixtures import TINY_SWEEP, write_sweep
 
@@ -21,6 +21,26 @@ def test_tiny_sweep_product_and_order(tmp_path):
     assert [r.seed for r in runs[:8]] == [0] * 8          # seeds outermost
     assert all(r.params == {"max_time": 240} and r.sweep == "tiny" for r in runs)
     assert runs[0].world_ref == "maze"
+
+
+def test_variants_are_one_more_axis_over_params(tmp_path):
+    data = dict(TINY_SWEEP, variants=[{}, {"comm_range": 5.0, "coordination": "decentralised"},
+                                      {"max_time": 100}])
+    sweep = load_sweep(write_sweep(tmp_path, data))
+    runs = sweep.runs()
+    assert len(sweep) == len(runs) == 48 and len({r.key() for r in runs}) == 48
+    assert {canonical_json(r.params) for r in runs} == {
+        canonical_json(p) for p in ({"max_time": 240},
+                                    {"max_time": 240, "comm_range": 5.0,
+                                     "coordination": "decentralised"},
+                                    {"max_time": 100})}
+    assert [r.seed for r in runs[:24]] == [0] * 24          # seeds still outermost
+
+
+def test_unknown_parameter_in_a_variant(tmp_path):
+    path = write_sweep(tmp_path, dict(TINY_SWEEP, variants=[{"comm_rnage": 5}]))
+    with pytest.raises(SweepError, match=r"'variants\[0\]': unknown parameter\(s\) comm_rnage"):
+        load_sweep(path, known_params=["max_time", "comm_range"])
 
 
 def test_seed_list_single_robot_count_and_default_name(tmp_path):
@@ -104,6 +124,11 @@ BAD_SWEEPS = {
     "empty robots": (bad(changed(robots=[])), "'robots' is empty"),
     "empty seeds": (bad(changed(seeds=[])), "'seeds' is empty"),
     "name wrong type": (bad(changed(name=5)), "'name' must be a non-empty string"),
+    "variants not a list": (bad(changed(variants={"comm_range": 5})), "'variants' must be a list"),
+    "variants empty": (bad(changed(variants=[])), "'variants' is empty"),
+    "variant not a mapping": (bad(changed(variants=[{}, 5])), "'variants[1]' must be a mapping"),
+    "variant repeated": (bad(changed(variants=[{"max_time": 240}, {}])),
+                         "'variants[1]' repeats variants[0]"),
 }
 
 

@@ -170,6 +170,11 @@ def bench_main(argv: Optional[Sequence[str]] = None) -> int:
             SimParams.from_overrides(sweep.params)
         except ValueError as exc:
             return _error(prog, f"{args.sweep}: 'params': {exc}")
+        for i, variant in enumerate(sweep.variants):
+            try:
+                SimParams.from_overrides(dict(sweep.params, **variant))
+            except ValueError as exc:
+                return _error(prog, f"{args.sweep}: 'variants[{i}]': {exc}")
 
     if args.dry_run:
         stored: dict = {}
@@ -186,13 +191,17 @@ def bench_main(argv: Optional[Sequence[str]] = None) -> int:
         # The sweep's own definition of what is still to run: keys and input digests.
         pending = len(pending_runs(runs, stored, sweep_digests(runs, run_fn), args.retry_failed))
         print(f"sweep {sweep.name!r}: {len(sweep.worlds)} worlds x {len(sweep.strategies)} "
-              f"strategies x {len(sweep.robots)} robot counts x {len(sweep.seeds)} seeds = "
+              f"strategies x {len(sweep.robots)} robot counts x {len(sweep.seeds)} seeds x "
+              f"{len(sweep.variants)} variants = "
               f"{len(runs)} runs; {pending} not yet in {args.db}")
         print("  worlds:     " + ", ".join(label for label, _ in sweep.worlds))
         print("  strategies: " + ", ".join(label for label, _ in sweep.strategies))
         print("  robots:     " + ", ".join(map(str, sweep.robots)))
         print(f"  seeds:      {sweep.seeds[0]}..{sweep.seeds[-1]} ({len(sweep.seeds)})")
         print(f"  params:     {sweep.params}")
+        if sweep.variants != [{}]:
+            print(f"  variants:   {len(sweep.variants)} (x every run above): "
+                  + "; ".join(str(v) for v in sweep.variants))
         return 0
 
     try:

@@ -11,8 +11,11 @@ A sweep file is YAML::
     robots: [2, 3, 4, 5]            # robot counts (an int is one count)
     seeds: 15                       # a count (0..14) or an explicit list of seeds
     params: {max_time: 1200}        # optional overrides passed to every run
+    variants:                       # optional: one more axis, overrides on top of params
+      - {}                          #   (e.g. comm_range inf, the default)
+      - {comm_range: 5, coordination: decentralised}
 
-The runs are the product worlds x strategies x robots x seeds. Everything is checked before any
+The runs are the product worlds x strategies x robots x seeds (x variants). Everything is checked before any
 run starts: unknown keys, wrong types, unknown worlds or strategies (worlds are loaded, strategy
 specs are built), more robots than a world has starts, unknown parameters (when the engine can
 tell which it accepts), duplicate labels and an empty product all raise :class:`SweepError`.
@@ -32,7 +35,8 @@ from coexplore import safe_yaml
 
 __all__ = ["SweepError", "RunSpec", "Sweep", "load_sweep", "parse_sweep", "canonical_json"]
 
-TOP_LEVEL_KEYS = ("name", "description", "worlds", "strategies", "robots", "seeds", "params")
+TOP_LEVEL_KEYS = ("name", "description", "worlds", "strategies", "robots", "seeds", "params",
+                  "variants")
 REQUIRED_KEYS = ("worlds", "strategies", "robots", "seeds")
 #: Upper bounds: a sweep's runs are listed in memory (``seeds: 10000000000`` was a MemoryError),
 #: and seeds are stored as SQLite INTEGERs (signed 64 bit).
@@ -107,18 +111,23 @@ class Sweep:
     params: Dict[str, Any]
     path: Optional[Path] = None
     description: str = ""
+    #: overrides on top of ``params``, one more axis of the product (``[{}]``: none)
+    variants: List[Dict[str, Any]] = field(default_factory=lambda: [{}])
 
     def runs(self) -> List[RunSpec]:
         """Every run of the product, seeds outermost so an interrupted sweep stays balanced."""
         return [RunSpec(world=w_label, world_ref=w_ref, strategy=s_label, strategy_spec=s_spec,
-                        n_robots=n, seed=seed, params=dict(self.params), sweep=self.name)
+                        n_robots=n, seed=seed, params=dict(self.params, **variant),
+                        sweep=self.name)
                 for seed in self.seeds
                 for w_label, w_ref in self.worlds
                 for n in self.robots
+                for variant in self.variants
                 for s_label, s_spec in self.strategies]
 
     def __len__(self) -> int:
-        return len(self.worlds) * len(self.strategies) * len(self.robots) * len(self.seeds)
+        return len(self.worlds) * len(self.strategies) * len(self.robots) * len(self.seeds) \
+            * len(self.variants)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -169,32 +178,48 @@ def parse_sweep(data: Any, where: str = "sweep", base_dir: Union[str, os.PathLik
 
     robots = _robot_counts(data["robots"], where)
     seeds = _seeds(data["seeds"], where)
-    params = data.get("params") or {}
-    if not isinstance(params, Mapping):
-        raise SweepError(f"{where}: 'params' must be a mapping of parameter overrides, "
-                         f"got {type(params).__name__}")
-    params = {str(k): v for k, v in params.items()}
-    try:
-        canonical_json(params)
-    except (TypeError, ValueError) as exc:
-        raise SweepError(f"{where}: 'params' must hold plain values: {exc}") from None
-    if known_params is not None:
-        valid = set(known_params)
-        bad = sorted(set(params) - valid)
-        if bad:
-            raise SweepError(f"{where}: 'params': unknown parameter(s) {', '.join(bad)}; "
-                             f"valid: {', '.join(sorted(valid))}")
+    known_params = None if known_params is None else set(known_params)
+    params = _overrides(data.get("params") or {}, "params", where, known_params)
+    variants = [{}]
+    if data.get("variants") is not None:
+        entries = _non_empty_list(data["variants"], "variants", where)
+        variants = [_overrides(v, f"variants[{i}]", where, known_params)
+                    for i, v in enumerate(entries)]
+        seen = [canonical_json(dict(params, **v)) for v in variants]
+        for i, key in enumerate(seen):
+            if key in seen[:i]:
+                raise SweepError(f"{where}: 'variants[{i}]' repeats variants[{seen.index(key)}]")
 
     worlds = _worlds(data["worlds"], where, base, robots, check_worlds)
     strategies = _strategies(data["strategies"], where, base, check_strategies)
     sweep = Sweep(name=name, worlds=worlds, strategies=strategies, robots=robots, seeds=seeds,
-                  params=params, path=path, description=description)
+                  params=params, path=path, description=description, variants=variants)
     if len(sweep) == 0:   # pragma: no cover - every axis is checked non-empty above
         raise SweepError(f"{where}: the sweep has no runs")
     if len(sweep) > MAX_RUNS:
         raise SweepError(f"{where}: the sweep has {len(sweep)} runs (worlds x strategies x robots "
-                         f"x seeds); at most {MAX_RUNS}")
+                         f"x seeds x variants); at most {MAX_RUNS}")
     return sweep
+
+
+def _overrides(value: Any, key: str, where: str,
+               known_params: Optional[Iterable[str]]) -> Dict[str, Any]:
+    """A mapping of engine parameter overrides (``params``, or one of ``variants``)."""
+    if not isinstance(value, Mapping):
+        raise SweepError(f"{where}: '{key}' must be a mapping of parameter overrides, "
+                         f"got {type(value).__name__}")
+    overrides = {str(k): v for k, v in value.items()}
+    try:
+        canonical_json(overrides)
+    except (TypeError, ValueError) as exc:
+        raise SweepError(f"{where}: '{key}' must hold plain values: {exc}") from None
+    if known_params is not None:
+        valid = set(known_params)
+        bad = sorted(set(overrides) - valid)
+        if bad:
+            raise SweepError(f"{where}: '{key}': unknown parameter(s) {', '.join(bad)}; "
+                             f"valid: {', '.join(sorted(valid))}")
+    return overrides
 
 
 def _non_empty_list(value: Any, key: str, where: str) -> List[Any]:

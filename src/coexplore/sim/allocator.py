@@ -37,13 +37,17 @@ class SimulatorPort:
     out of contact (the end of the exploration) cannot reach it: the planner forgets the goal,
     the robot does not. The ports of one team share the record of awaited goal ids (``sent``)."""
 
-    def __init__(self, sent: Optional[Dict[int, int]] = None) -> None:
+    def __init__(self, sent: Optional[Dict[int, int]] = None,
+                 ended: Optional[Dict[int, GoalStatus]] = None) -> None:
         self.sim = None
         self.knowledge = None
         self.members: Optional[FrozenSet[int]] = None   #: None: every robot
         self.viewer = 0
         # robot -> id of the goal whose outcome is awaited
         self._sent: Dict[int, int] = {} if sent is None else sent
+        # robot -> how its awaited goal ended, when the robot has driven another goal since
+        # (comm_return sent it back to the base station before any planner heard the outcome)
+        self._ended: Dict[int, GoalStatus] = {} if ended is None else ended
 
     def _in_contact(self, robot: int) -> bool:
         return self.members is None or robot in self.members
@@ -68,15 +72,17 @@ class SimulatorPort:
         for robot, goal_id in sorted(self._sent.items()):
             if not self.sim.alive(robot) or not self._in_contact(robot):
                 continue
-            status = self.sim.goal_status(robot)
+            status = self._ended.get(robot) or self.sim.goal_status(robot)
             if status in OUTCOMES:
                 events.append(GoalEvent(robot, goal_id, OUTCOMES[status], status.value))
                 del self._sent[robot]
+                self._ended.pop(robot, None)
         return events
 
     def send_goal(self, robot: int, goal_id: int, x: float, y: float, yaw: float) -> bool:
         self.sim.send_goal(robot, x, y, yaw)
         self._sent[robot] = goal_id
+        self._ended.pop(robot, None)
         return True
 
     def cancel_goal(self, robot: int) -> None:
@@ -104,7 +110,8 @@ class TeamAllocator:
         self.n_robots = int(n_robots)
         self.decentralised = params.coordination == "decentralised"
         self._sent: Dict[int, int] = {}
-        self.port = SimulatorPort(self._sent)
+        self._ended: Dict[int, GoalStatus] = {}
+        self.port = SimulatorPort(self._sent, self._ended)
         # The first tick sees the start scans: no frontier at all then means nothing to explore.
         # The push of reached goals (arrival_tolerance) is for viewpoint goals (a frontier cell
         # goal is seen from anywhere near it): on with footprint_reachability.
@@ -166,7 +173,7 @@ class TeamAllocator:
             previous = [self._group_of[m] for m in members]
             planner = previous[0]
             if any(planner is p for p in taken):
-                planner = planner.fork(SimulatorPort(self._sent))
+                planner = planner.fork(SimulatorPort(self._sent, self._ended))
                 self._planners.append((planner, (planner.goals_sent, planner.blacklisted)))
             taken.append(planner)
             others: List[TeamPlanner] = []
@@ -180,6 +187,14 @@ class TeamAllocator:
             out.append(planner)
         self._group_of = group_of
         return out
+
+    def take_over(self, sim, robot: int) -> None:
+        """The robot is about to drive a goal of its own (``comm_return``): the outcome of the
+        planners' goal it has finished is kept for whichever planner hears it next."""
+        if robot in self._sent and robot not in self._ended:
+            status = sim.goal_status(robot)
+            if status in OUTCOMES:
+                self._ended[robot] = status
 
     def conclude(self, decisions: Sequence[Decision]) -> bool:
         """Decentralised: exploration is done when every group's planner says so (and some

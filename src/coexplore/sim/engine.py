@@ -46,6 +46,7 @@ from coexplore.sim.knowledge import TeamKnowledge, check_supported
 from coexplore.sim.params import SimParams
 from coexplore.sim.preparation import (COVERAGE_LEVELS, PreparedRun, footprint_arguments,
                                        prepare_run, prepare_world)
+from coexplore.sim.returning import ReturnToBase
 from coexplore.sim.simulator import Simulator
 
 __all__ = ["Episode", "EpisodeResult", "resolve_strategy"]
@@ -184,6 +185,7 @@ class Episode:
         sim = Simulator(world, self.starts, p, noise_seed=self.seed)
         allocator = TeamAllocator(self.strategy, self.n_robots, self.seed, p)
         knowledge = TeamKnowledge(sim, p, self.base_xy)
+        home = ReturnToBase(sim.frame.to_map(*self.base_xy), sim.n_robots)
         failures = list(self.failures)
         base_reached: Dict[float, Optional[float]] = {0.90: None, 0.99: None}
         base_coverage = 0.0
@@ -209,6 +211,8 @@ class Episode:
             finished = k >= max_steps
             while failures and failures[0][1] <= t + 1e-9:
                 sim.kill(failures.pop(0)[0])
+            if knowledge.base_alive and t >= p.comm_base_failure - 1e-9:
+                knowledge.base_alive = False
             if k % coverage_steps == 0 or finished:
                 coverage = sim.team_map.known_count(explorable) / n_explorable
                 for level in COVERAGE_LEVELS:
@@ -224,6 +228,11 @@ class Episode:
                         base_reached[level] = t
                 result = self._tick(sim, allocator, min_size, stats, knowledge)
                 sim.navigation_maps = knowledge.navigation_maps()
+                if p.comm_return:
+                    home.tick(sim, knowledge, allocator)
+                    if result is None and allocator.decentralised and not home.all_back(
+                            sim, knowledge):
+                        result = stats["frontiers_left"]   # done only once everyone reported
                 cycle_ms.append((time.perf_counter() - tick_start) * 1e3)
                 completed = result is None
                 n_frontiers = 0 if result is None else result
@@ -320,6 +329,8 @@ class Episode:
         share. Returns the number of reachable frontiers (decentralised: the largest group's
         count), or None when exploration is done."""
         stats["ticks"] += 1
+        if not allocator.decentralised and not knowledge.base_alive:
+            return stats["frontiers_left"]   # the planner died with the base station
         if not allocator.decentralised:
             members = [i for i in range(sim.n_robots) if knowledge.contact[i]]
             decision, count = self._plan(sim, allocator, min_size, knowledge, knowledge.base_map(),

@@ -127,6 +127,8 @@ class TeamKnowledge:
         self.pair_fractions: List[float] = []
         #: per robot: whether the base station heard it at the last exchange
         self.contact = np.zeros(self.n, dtype=bool)
+        #: False once the base station died (``comm_base_failure``): it is then no node
+        self.base_alive = True
         #: the live robots in groups that hear each other (sorted tuples, by lowest index)
         self.groups: List[Tuple[int, ...]] = []
         self._base_map: Optional[np.ndarray] = None
@@ -151,9 +153,12 @@ class TeamKnowledge:
                 self.heard[j][j] = Report(j, now, (robot.x, robot.y), goals[j], snapshot, version)
         xy = [(sim.robots[j].x, sim.robots[j].y) if alive[j] else None for j in range(self.n)]
         positions, index = comm.nodes_of(xy, self.base_xy)
+        if not self.base_alive:   # a dead base station is no node
+            positions, index = positions[:-1], index[:-1]
         p = self.params
         adjacency = comm.links(positions, p.comm_range, p.comm_model, sim.caster)
-        fraction = comm.linked_pair_fraction(adjacency[:-1, :-1])
+        live = len(index) - (1 if self.base_alive else 0)   # the robot nodes come first
+        fraction = comm.linked_pair_fraction(adjacency[:live, :live])
         if fraction is not None:
             self.pair_fractions.append(fraction)
         hears = comm.hears(adjacency, p.comm_relay)
@@ -163,11 +168,15 @@ class TeamKnowledge:
             if self.maps and (old is None or best.snapshot is not old.snapshot):
                 self.bytes_exchanged += self.map_bytes
         self.contact = np.zeros(self.n, dtype=bool)
-        base_row = hears[len(nodes) - 1]
-        for b, node in enumerate(nodes[:-1]):
-            self.contact[node] = bool(base_row[b])
-        groups = {tuple(nodes[b] for b in np.flatnonzero(hears[a, :-1]))
-                  for a in range(len(nodes) - 1)}
+        if self.base_alive:
+            base_row = hears[live]
+            for b, node in enumerate(nodes[:live]):
+                self.contact[node] = bool(base_row[b])
+        if p.comm_relay:
+            groups = {tuple(nodes[b] for b in np.flatnonzero(hears[a, :live]))
+                      for a in range(live)}
+        else:   # direct links only: no two robots hold the same reports, each plans alone
+            groups = {(node,) for node in nodes[:live]}
         self.groups = sorted(groups)
         self._base_map = None
         self._held_maps, self._layers = {}, {}

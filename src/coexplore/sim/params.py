@@ -61,7 +61,8 @@ V1_BEHAVIOUR: Dict[str, Any] = {"fidelity": "ideal", "switch_cost": 0.0,
 #: new parameter whose default changes no run goes here, one that changes runs does not.
 DIGEST_NEUTRAL_DEFAULTS: Tuple[str, ...] = ("comm_range", "comm_model", "comm_relay",
                                             "coordination", "claim_timeout", "comm_base",
-                                            "robot_failures")
+                                            "robot_failures", "comm_base_failure",
+                                            "comm_return")
 #: Bounds that keep a run finite: a sub-millisecond step makes an episode take hours of wall
 #: time per simulated second, and the ray caster allocates per beam (1e9 beams: ~24 GB).
 MIN_TIME_STEP = 1e-3
@@ -217,7 +218,7 @@ class SimParams:
     comm_relay: bool = True
     #: One of COORDINATIONS: ``centralised`` (one planner at the base station, on what reached
     #: it) or ``decentralised`` (every connected group of robots plans on its shared knowledge;
-    #: needs ``comm_relay``).
+    #: without ``comm_relay`` every robot is a group of its own).
     coordination: str = "centralised"
     #: The goal of a robot out of contact stays claimed (assigned to nobody else) for this long
     #: after it was last heard (s; 0: no claims). TeamPlanner's step 6.
@@ -228,6 +229,14 @@ class SimParams:
     #: Robots that die during the run: ``"k@t"`` items, comma-separated (robot k stops for good
     #: at t s, as ``Simulator.kill``); ``none``: no failures.
     robot_failures: str = "none"
+    #: The base station stops for good at this time (s; ``inf``: never): it then neither
+    #: listens, relays nor (``centralised``) plans; what it knew stays what it knew.
+    comm_base_failure: float = math.inf
+    #: Regain contact (docs/communication.md: Returning to report): a live robot with no goal
+    #: that is out of contact with the base station drives back towards it until it hears it
+    #: again; ``decentralised`` runs then end only once every live robot is back in contact (or
+    #: has no way back). False: robots out of contact stay where their last goal left them.
+    comm_return: bool = False
 
     def __post_init__(self) -> None:
         self.validate()
@@ -370,9 +379,6 @@ class SimParams:
         if self.coordination not in COORDINATIONS:
             raise ValueError(f"parameter coordination must be one of {', '.join(COORDINATIONS)}, "
                              f"got {self.coordination!r}")
-        if self.coordination == "decentralised" and not self.comm_relay:
-            raise ValueError("parameter coordination decentralised needs comm_relay true (a "
-                             "group plans on the knowledge its members share)")
         if not (values.is_real(self.claim_timeout) and self.claim_timeout >= 0):
             raise ValueError(f"parameter claim_timeout must be a number of seconds >= 0 (0: no "
                              f"claims), got {self.claim_timeout!r}")
@@ -384,6 +390,14 @@ class SimParams:
                              f"{self.comm_relay!r}")
         parse_base_station(self.comm_base)
         self.failures()
+        value = self.comm_base_failure
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or math.isnan(value) \
+                or value < 0:
+            raise ValueError(f"parameter comm_base_failure must be a time in s >= 0 (inf: "
+                             f"never), got {value!r}")
+        if not isinstance(self.comm_return, bool):
+            raise ValueError(f"parameter comm_return must be true or false, got "
+                             f"{self.comm_return!r}")
 
     @property
     def limited_comm(self) -> bool:
@@ -485,7 +499,7 @@ def _coerce(cls, name: str, value: Any) -> Any:
     sign, such as ``1e3`` in a sweep file or ``--param max_time=1e3``, as strings.
     """
     kind = {f.name: f.type for f in dataclasses.fields(cls)}[name]
-    if name == "comm_range" and value is None:   # a stored run's inf (JSON null)
+    if name in ("comm_range", "comm_base_failure") and value is None:   # a stored inf (JSON null)
         return math.inf
     if kind in (float, "float", int, "int") and isinstance(value, str):
         try:
