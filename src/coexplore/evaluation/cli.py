@@ -200,8 +200,9 @@ def bench_main(argv: Optional[Sequence[str]] = None) -> int:
         print(f"  seeds:      {sweep.seeds[0]}..{sweep.seeds[-1]} ({len(sweep.seeds)})")
         print(f"  params:     {sweep.params}")
         if sweep.variants != [{}]:
-            print(f"  variants:   {len(sweep.variants)} (x every run above): "
-                  + "; ".join(str(v) for v in sweep.variants))
+            print(f"  variants:   {len(sweep.variants)} (x every run above)")
+            for variant in sweep.variants:
+                print(f"    {variant}")
         return 0
 
     try:

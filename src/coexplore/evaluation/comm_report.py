@@ -1,0 +1,359 @@
+"""The communication sweep's report (issue 24 item 7; bench/comm.yaml, docs/results/comm/).
+
+``python3 -m coexplore.evaluation.comm_report --db results/comm.sqlite --out docs/results/comm``
+reads the runs of a sweep whose runs differ by their communication settings (``comm_range``,
+``comm_model``, ``coordination``, ``comm_return`` in their overrides) and writes
+
+- ``time_vs_range.png`` / ``time_vs_range.md``: per model, coordination and range, the team's
+  exploration time (``t_99``: 99 % of the explorable cells in the team map) and the time the base
+  station knows 99 % (``t_base_99``), as the mean over instances and its ratio to the same
+  instance at ``comm_range: inf``;
+- ``base_coverage.png``: the base station's coverage over time (mean over instances);
+- ``return.md``: returning to report (``comm_return``) against the plain runs of the same
+  instance, per range, model and coordination;
+- ``runs.csv``: one row per run with its settings and measures.
+
+An *instance* is one world × strategy × robots × seed: the runs of one instance start alike and
+differ only in their communication settings. A time that was never reached (the run ended, or hit
+``max_time``, first) counts as the run's ``max_time``: a censored value, so means and ratios with
+such runs are lower bounds of the truth, and the tables give how many runs reached it. Intervals
+are 95 % percentile bootstraps over instances (``--bootstrap`` resamples, seeded).
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import sys
+from collections import defaultdict
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+__all__ = ["CommRun", "load_runs", "bootstrap_mean", "paired_percent", "main"]
+
+COORDINATIONS = ("centralised", "decentralised")
+MODELS = ("disc", "line_of_sight")
+
+
+class CommRun:
+    """One run's settings and measures (times in s; ``None``: never reached)."""
+
+    def __init__(self, row: Dict[str, Any]) -> None:
+        params = row.get("params") or {}
+        overrides = row.get("overrides") or {}
+        value = overrides.get("comm_range", params.get("comm_range"))
+        self.comm_range = math.inf if value is None else float(value)
+        self.model = str(overrides.get("comm_model", "disc"))
+        self.coordination = str(overrides.get("coordination", "centralised"))
+        self.comm_return = bool(overrides.get("comm_return", False))
+        self.world, self.strategy = row["world"], row["strategy"]
+        self.n_robots, self.seed = int(row["n_robots"]), int(row["seed"])
+        self.max_time = float(params.get("max_time", overrides.get("max_time", 1800.0)))
+        self.t_99 = row.get("t_99")
+        self.t_base_90 = row.get("t_base_90")
+        self.t_base_99 = row.get("t_base_99")
+        self.sim_time = float(row.get("sim_time") or 0.0)
+        self.final_coverage = row.get("final_coverage")
+        self.base_final = row.get("base_coverage_final")
+        self.comm_fraction = row.get("comm_fraction")
+        self.outcome = (row.get("summary") or {}).get("outcome")
+        self.base_series = (row.get("summary") or {}).get("base_coverage_series") or []
+
+    @property
+    def instance(self) -> Tuple[str, str, int, int]:
+        return (self.world, self.strategy, self.n_robots, self.seed)
+
+    def censored(self, key: str) -> float:
+        """``key``'s time, or ``max_time`` when it was never reached."""
+        value = getattr(self, key)
+        return self.max_time if value is None else float(value)
+
+
+def load_runs(db: str, sweep: Optional[str] = None) -> List[CommRun]:
+    """The ``ok`` runs of ``sweep`` (every sweep: None) in the results store ``db``."""
+    from coexplore.evaluation.store import ResultStore
+    with ResultStore(db, readonly=True) as store:
+        return [CommRun(row) for row in store.runs(sweep=sweep)]
+
+
+def bootstrap_mean(values: Sequence[float], n_boot: int = 2000, seed: int = 0
+                   ) -> Tuple[float, float, float]:
+    """(mean, low, high): the 95 % percentile bootstrap interval of the mean of ``values``."""
+    x = np.asarray(values, dtype=np.float64)
+    if len(x) == 0:
+        return math.nan, math.nan, math.nan
+    rng = np.random.default_rng(seed)
+    means = x[rng.integers(0, len(x), size=(n_boot, len(x)))].mean(axis=1)
+    low, high = np.quantile(means, [0.025, 0.975])
+    return float(x.mean()), float(low), float(high)
+
+
+def paired_percent(plain: Sequence[float], option: Sequence[float], n_boot: int = 2000,
+                   seed: int = 0) -> Tuple[float, float, float]:
+    """Mean over pairs of ``100 (plain - option) / plain`` (positive: the option is faster),
+    with its 95 % bootstrap interval over the pairs."""
+    a = np.asarray(plain, dtype=np.float64)
+    b = np.asarray(option, dtype=np.float64)
+    return bootstrap_mean(100.0 * (a - b) / a, n_boot, seed)
+
+
+def _range_label(value: float) -> str:
+    return "inf" if math.isinf(value) else f"{value:g} m"
+
+
+def _ranges(runs: Sequence[CommRun]) -> List[float]:
+    return sorted({r.comm_range for r in runs}, key=lambda v: -v)   # inf first
+
+
+def _setting(run: CommRun) -> Tuple[float, str, str, bool]:
+    return (run.comm_range, run.model, run.coordination, run.comm_return)
+
+
+def _index(runs: Sequence[CommRun]) -> Dict[Tuple, Dict[Tuple, CommRun]]:
+    """setting -> instance -> run; the ``inf`` runs stand for every model and coordination."""
+    table: Dict[Tuple, Dict[Tuple, CommRun]] = defaultdict(dict)
+    for run in runs:
+        if math.isinf(run.comm_range):
+            for model in MODELS:
+                for coordination in COORDINATIONS:
+                    table[(run.comm_range, model, coordination, run.comm_return)][
+                        run.instance] = run
+        else:
+            table[_setting(run)][run.instance] = run
+    return table
+
+
+def _fmt(mean: float, low: float, high: float, digits: int = 0) -> str:
+    if math.isnan(mean):
+        return "–"
+    return f"{mean:.{digits}f} [{low:.{digits}f}, {high:.{digits}f}]"
+
+
+def time_vs_range(runs: Sequence[CommRun], n_boot: int) -> Tuple[List[List[str]], Dict]:
+    """Rows of the time-vs-range table and the plotted means."""
+    table = _index(runs)
+    reference = table[(math.inf, "disc", "centralised", False)]
+    rows, plotted = [], {}
+    for model in MODELS:
+        for coordination in COORDINATIONS:
+            for comm_range in _ranges(runs):
+                for comm_return in (False, True):
+                    cell = table.get((comm_range, model, coordination, comm_return))
+                    if not cell:
+                        continue
+                    pairs = [(run, reference[i]) for i, run in sorted(cell.items())
+                             if i in reference]
+                    out = [model, coordination, _range_label(comm_range),
+                           "yes" if comm_return else "no", str(len(cell))]
+                    for key in ("t_99", "t_base_99"):
+                        values = [run.censored(key) for run in cell.values()]
+                        reached = sum(getattr(run, key) is not None for run in cell.values())
+                        mean = bootstrap_mean(values, n_boot)
+                        ratio = bootstrap_mean([run.censored(key) / ref.censored(key)
+                                                for run, ref in pairs], n_boot)
+                        out += [f"{reached}/{len(cell)}", _fmt(*mean), _fmt(*ratio, digits=2)]
+                        plotted[(model, coordination, comm_return, key, comm_range)] = mean
+                    fractions = [r.comm_fraction for r in cell.values()
+                                 if r.comm_fraction is not None]
+                    out.append(f"{np.mean(fractions):.2f}" if fractions else "–")
+                    rows.append(out)
+    return rows, plotted
+
+
+def return_table(runs: Sequence[CommRun], n_boot: int) -> List[List[str]]:
+    """comm_return against the plain runs of the same instances, where both exist."""
+    table = _index(runs)
+    rows = []
+    for comm_range in _ranges(runs):
+        for model in MODELS:
+            for coordination in COORDINATIONS:
+                plain = table.get((comm_range, model, coordination, False), {})
+                option = table.get((comm_range, model, coordination, True), {})
+                common = sorted(set(plain) & set(option))
+                if not common or math.isinf(comm_range):
+                    continue
+                out = [_range_label(comm_range), model, coordination, str(len(common))]
+                for key in ("t_base_99", "t_base_90", "t_99"):
+                    a = [plain[i].censored(key) for i in common]
+                    b = [option[i].censored(key) for i in common]
+                    reached = (sum(getattr(plain[i], key) is not None for i in common),
+                               sum(getattr(option[i], key) is not None for i in common))
+                    out += [f"{reached[0]} / {reached[1]}", _fmt(*bootstrap_mean(a, n_boot)),
+                            _fmt(*bootstrap_mean(b, n_boot)),
+                            _fmt(*paired_percent(a, b, n_boot), digits=1)]
+                rows.append(out)
+    return rows
+
+
+def per_strategy_return(runs: Sequence[CommRun], n_boot: int) -> List[List[str]]:
+    """comm_return vs plain t_base_99 per strategy, pooled over ranges, models, coordinations
+    with both."""
+    table = _index(runs)
+    pooled: Dict[str, List[Tuple[float, float]]] = defaultdict(list)
+    for (comm_range, model, coordination, comm_return), cell in table.items():
+        if comm_return or math.isinf(comm_range):
+            continue
+        option = table.get((comm_range, model, coordination, True), {})
+        for instance, run in cell.items():
+            if instance in option:
+                pooled[run.strategy].append((run.censored("t_base_99"),
+                                             option[instance].censored("t_base_99")))
+    rows = []
+    for strategy in sorted(pooled):
+        a, b = zip(*pooled[strategy])
+        rows.append([strategy, str(len(a)), _fmt(*bootstrap_mean(a, n_boot)),
+                     _fmt(*bootstrap_mean(b, n_boot)), _fmt(*paired_percent(a, b, n_boot), 1)])
+    return rows
+
+
+def _markdown(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(row) + " |" for row in rows]
+    return "\n".join(lines) + "\n"
+
+
+def plot_time_vs_range(plotted: Dict, ranges: Sequence[float], path: Path) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(2, 2, figsize=(11, 8), sharex=True)
+    xs = list(range(len(ranges)))
+    styles = {("centralised", False): ("C0", "-", "centralised"),
+              ("decentralised", False): ("C1", "-", "decentralised"),
+              ("centralised", True): ("C0", ":", "centralised + comm_return"),
+              ("decentralised", True): ("C1", ":", "decentralised + comm_return")}
+    for col, model in enumerate(MODELS):
+        for row, (key, title) in enumerate((("t_99", "team knows 99 % (t_99)"),
+                                            ("t_base_99", "base station knows 99 % "
+                                                          "(t_base_99)"))):
+            ax = axes[row][col]
+            for (coordination, comm_return), (colour, style, label) in styles.items():
+                pts = [(x, plotted.get((model, coordination, comm_return, key, r)))
+                       for x, r in zip(xs, ranges)]
+                pts = [(x, v) for x, v in pts if v is not None]
+                if not pts:
+                    continue
+                px = [x for x, _ in pts]
+                mean = [v[0] for _, v in pts]
+                ax.plot(px, mean, style, color=colour, marker="o", label=label)
+                ax.fill_between(px, [v[1] for _, v in pts], [v[2] for _, v in pts],
+                                color=colour, alpha=0.12)
+            ax.set_title(f"{model}: {title}")
+            ax.set_ylabel("s (never: max_time)")
+            ax.grid(alpha=0.3)
+            ax.set_xticks(xs)
+            ax.set_xticklabels([_range_label(r) for r in ranges])
+    axes[1][0].set_xlabel("comm_range")
+    axes[1][1].set_xlabel("comm_range")
+    axes[0][0].legend(fontsize=8)
+    fig.suptitle("Exploration time against communication range (mean over instances, 95 % "
+                 "bootstrap band)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_base_coverage(runs: Sequence[CommRun], ranges: Sequence[float], path: Path) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    finite = [r for r in ranges if not math.isinf(r)]
+    t_max = max((r.max_time for r in runs), default=1200.0)
+    grid = np.arange(0.0, t_max + 1e-9, 5.0)
+    fig, axes = plt.subplots(len(MODELS), len(finite), figsize=(4 * len(finite), 7),
+                             sharex=True, sharey=True, squeeze=False)
+    table = _index(runs)
+
+    def curve(cell) -> Optional[np.ndarray]:
+        curves = []
+        for run in cell.values():
+            series = np.asarray(run.base_series, dtype=np.float64).reshape(-1, 2)
+            if len(series) == 0:
+                continue
+            idx = np.searchsorted(series[:, 0], grid, side="right") - 1
+            curves.append(series[np.maximum(idx, 0), 1])   # a finished run keeps its value
+        return np.mean(curves, axis=0) if curves else None
+
+    for row, model in enumerate(MODELS):
+        for col, comm_range in enumerate(finite):
+            ax = axes[row][col]
+            ref = curve(table.get((math.inf, model, "centralised", False), {}))
+            if ref is not None:
+                ax.plot(grid, ref, color="0.5", label="inf")
+            for coordination, colour in zip(COORDINATIONS, ("C0", "C1")):
+                for comm_return, style in ((False, "-"), (True, ":")):
+                    mean = curve(table.get((comm_range, model, coordination, comm_return), {}))
+                    if mean is not None:
+                        ax.plot(grid, mean, style, color=colour,
+                                label=coordination + (" + return" if comm_return else ""))
+            ax.set_title(f"{model}, {_range_label(comm_range)}")
+            ax.grid(alpha=0.3)
+            if col == 0:
+                ax.set_ylabel("base station coverage")
+            if row == len(MODELS) - 1:
+                ax.set_xlabel("sim time (s)")
+    axes[0][0].legend(fontsize=7)
+    fig.suptitle("What the base station knows over time (mean over instances)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def write_runs_csv(runs: Sequence[CommRun], path: Path) -> None:
+    with path.open("w", newline="") as fh:
+        writer = csv.writer(fh)
+        writer.writerow(["world", "strategy", "n_robots", "seed", "comm_range", "comm_model",
+                         "coordination", "comm_return", "outcome", "sim_time", "t_99",
+                         "final_coverage", "t_base_90", "t_base_99", "base_coverage_final",
+                         "comm_fraction"])
+        for r in sorted(runs, key=lambda r: (r.instance, -r.comm_range, r.model,
+                                             r.coordination, r.comm_return)):
+            writer.writerow([r.world, r.strategy, r.n_robots, r.seed,
+                             _range_label(r.comm_range), r.model, r.coordination,
+                             int(r.comm_return), r.outcome, r.sim_time, r.t_99,
+                             r.final_coverage, r.t_base_90, r.t_base_99, r.base_final,
+                             r.comm_fraction])
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--db", required=True)
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--sweep", default="comm")
+    parser.add_argument("--bootstrap", type=int, default=2000)
+    parser.add_argument("--no-plots", action="store_true")
+    args = parser.parse_args(argv)
+    runs = load_runs(args.db, args.sweep)
+    if not runs:
+        print(f"comm_report: no ok runs of sweep {args.sweep!r} in {args.db}", file=sys.stderr)
+        return 1
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    ranges = _ranges(runs)
+    rows, plotted = time_vs_range(runs, args.bootstrap)
+    header = ["model", "coordination", "range", "comm_return", "runs", "t_99 reached",
+              "t_99 mean [95 %]", "t_99 / inf", "t_base_99 reached", "t_base_99 mean [95 %]",
+              "t_base_99 / inf", "comm_fraction"]
+    (out / "time_vs_range.md").write_text(_markdown(header, rows))
+    header = ["range", "model", "coordination", "pairs"]
+    for key in ("t_base_99", "t_base_90", "t_99"):
+        header += [f"{key} reached plain / return", f"{key} plain", f"{key} return",
+                   f"{key}: % faster with return"]
+    text = _markdown(header, return_table(runs, args.bootstrap))
+    text += "\nPer strategy, t_base_99 pooled over the ranges, models and coordinations " \
+            "with both:\n\n"
+    text += _markdown(["strategy", "pairs", "plain", "return", "% faster with return"],
+                      per_strategy_return(runs, args.bootstrap))
+    (out / "return.md").write_text(text)
+    write_runs_csv(runs, out / "runs.csv")
+    if not args.no_plots:
+        plot_time_vs_range(plotted, ranges, out / "time_vs_range.png")
+        plot_base_coverage(runs, ranges, out / "base_coverage.png")
+    print(f"comm_report: {len(runs)} runs -> {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
