@@ -176,11 +176,12 @@ class SimNode:
         self.slam = read_slam_like_params()
         self.episode = episode_from_params("~")
         self.params = self.episode.params
-        if self.params.limited_comm or self.episode.failures:
+        if self.params.limited_comm or self.episode.failures \
+                or not math.isinf(self.params.comm_base_failure):
             # the relay between namespaces and scheduled failures over ROS: issue 24 item 5
-            raise ValueError("~comm_range < inf and ~robot_failures are engine-only so far "
-                             "(coexplore run); sim_node runs a fully linked team (kill a robot "
-                             "with the kill service)")
+            raise ValueError("~comm_range < inf, ~robot_failures and ~comm_base_failure are "
+                             "engine-only so far (coexplore run); sim_node runs a fully linked "
+                             "team (kill a robot with the kill service)")
         p = self.params
         self.world = self.episode.world
         self.realtime_factor = read_number("~realtime_factor", 1.0, minimum=0.0)
