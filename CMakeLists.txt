@@ -35,7 +35,7 @@ find_package(pybind11 CONFIG REQUIRED)
 
 catkin_python_setup()
 
-add_message_files(FILES Frontier.msg FrontierArray.msg Assignment.msg SimStats.msg)
+add_message_files(FILES Frontier.msg FrontierArray.msg Assignment.msg SimStats.msg TeamReport.msg)
 generate_messages(DEPENDENCIES ${COEXPLORE_MSG_DEPS})
 
 # coexplore_core and its headers are ROS-free: downstream packages need only the messages' deps.
@@ -101,7 +101,7 @@ install(FILES ${COEXPLORE_CHECKOUT}/package.xml DESTINATION ${CATKIN_PACKAGE_SHA
 # catkin_lint cannot follow the copies, so it reports scripts/* as executable but not installed;
 # bench/*.py are developer tools run from the checkout (bench/README.md).
 #catkin_lint: ignore uninstalled_script
-set(COEXPLORE_NODE_SCRIPTS allocator_node map_merge_node recorder_node rviz_node sim_node world_frames coexplore)
+set(COEXPLORE_NODE_SCRIPTS allocator_node comm_relay_node map_merge_node recorder_node rviz_node sim_node world_frames coexplore)
 set(COEXPLORE_SCRIPT_DIR ${CMAKE_CURRENT_BINARY_DIR}/coexplore_scripts)
 foreach(script ${COEXPLORE_NODE_SCRIPTS})
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/${script})
@@ -111,6 +111,7 @@ foreach(script ${COEXPLORE_NODE_SCRIPTS})
 endforeach()
 catkin_install_python(PROGRAMS
   ${COEXPLORE_SCRIPT_DIR}/allocator_node
+  ${COEXPLORE_SCRIPT_DIR}/comm_relay_node
   ${COEXPLORE_SCRIPT_DIR}/map_merge_node
   ${COEXPLORE_SCRIPT_DIR}/recorder_node
   ${COEXPLORE_SCRIPT_DIR}/rviz_node
@@ -144,6 +145,11 @@ if(CATKIN_ENABLE_TESTING)
   foreach(launch_file explore.launch frontier_node.launch sim.launch)
     roslaunch_add_file_check(launch/${launch_file} USE_TEST_DEPENDENCIES)
   endforeach()
+  # issue 24: limited communication adds comm_relay_node; decentralised includes
+  # robot_team.launch once per robot (recursively)
+  roslaunch_add_file_check(launch/sim.launch USE_TEST_DEPENDENCIES
+    coordination:=decentralised comm_range:=5 robots:=3)
+  roslaunch_add_file_check(launch/robot_team.launch USE_TEST_DEPENDENCIES robots:=2)
   roslaunch_add_file_check(launch/example_real_team.launch USE_TEST_DEPENDENCIES
     slam:=false move_base:=false map_merge:=coexplore)
   # The real-stack launch files start upstream packages (move_base, slam_gmapping,

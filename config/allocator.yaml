@@ -22,3 +22,8 @@ failures_per_robot: true   # a failed goal counts against its robot; a frontier 
 gain_timeout: 300.0        # s without >= 1 m² newly known in map_topic: exploration done as gave_up (<= 0: off, v1)
 arrival_tolerance: 0.3     # m: move_base's xy_goal_tolerance; a robot that reached a viewpoint goal whose frontier stays is sent on to the point (0: off; set 0 with frontier_node ~footprint_radius 0, v1)
 map_topic: map             # the team map whose known area gain_timeout watches (empty: no fail-safe)
+claim_timeout: 0.0         # s: the goal of a robot out of contact (its report older than robot_timeout) is assigned to nobody else this long after that report (0: no claims: a fully linked team)
+own_robot: ""              # decentralised: the robot this allocator drives (one of robots; teammates' goals are virtual); empty: it drives every robot
+team_reports: ""           # limited communication: topic pattern with {robot} of each teammate's coexplore/TeamReport as it reaches this allocator, e.g. team/{robot}/coexplore/team_report; empty: every robot is heard (tf)
+team_report_topic: coexplore/team_report   # with own_robot: where this allocator's own report goes every tick
+plan_teammates: true       # with own_robot: plan the teammates heard with the own robot (one joint assignment); false: the own robot alone, the teammates' reported goals claimed (comm_relay false)

@@ -6,7 +6,13 @@
      headless:=true runs without rviz, in lockstep and as fast as possible; the recorder writes
      the results and ends the launch (docs/ros_api.md). map_merge_node, frontier_node and
      allocator_node are restarted by roslaunch when they die (respawn_map_merge,
-     respawn_frontier, respawn_allocator). -->
+     respawn_frontier, respawn_allocator).
+     Limited communication (issue 24, docs/communication.md "Over ROS"): comm_range < inf or
+     coordination:=decentralised add comm_relay_node (the radio between the namespaces, as the
+     communication model allows). centralised: the one planner sits at the base station and
+     merges only what reached it (base_station/team/robot_j/...); decentralised: no central
+     frontier_node or allocator_node, but each robot's own knowledge merge, frontier_node and
+     allocator_node in its namespace (launch/robot_team.launch). Both run free (lockstep false). -->
 <launch>
   <arg name="world" default="office" doc="shipped world (maze, office, open) or a world file: map_server YAML, HouseExpo .json, Stage .world"/>
   <arg name="robots" default="3" doc="number of robots robot_0 ... robot_{N-1}"/>
@@ -15,7 +21,18 @@
   <arg name="fidelity" default="stage"
        doc="stage: robots are solid, seen by each other's lidar, maps clear; ideal: v1's ghosts"/>
   <arg name="headless" default="false" doc="true: no rviz"/>
-  <arg name="lockstep" default="$(arg headless)"
+  <arg name="coordination" default="centralised"
+       doc="centralised: one planner (at the base station under limited comm); decentralised: an allocator per robot namespace, each on its own knowledge"/>
+  <arg name="comm_range" default="inf" doc="m: robots (and the base station) farther apart are not linked; inf: every pair (today's team)"/>
+  <arg name="comm_model" default="disc" doc="disc: distance only; line_of_sight: and no wall of the ground truth between"/>
+  <arg name="comm_relay" default="true" doc="true: messages travel through linked teammates (multi-hop); false: direct links only"/>
+  <arg name="comm_base" default="start" doc="the base station: start (robot 0's start) or x,y (map frame, m)"/>
+  <arg name="claim_timeout" default="60.0" doc="s: the goal of a robot out of contact is assigned to nobody else this long after it was last heard"/>
+  <arg name="robot_failures" default="none" doc="k@t items, comma-separated: robot k dies at t s (it stops; its messages stop)"/>
+  <arg name="limited_comm" value="$(eval coordination == 'decentralised' or str(comm_range).strip().lower() not in ('inf', '+inf', 'infinity'))"/>
+  <arg name="decentralised" value="$(eval coordination == 'decentralised')"/>
+  <arg name="base_knowledge" value="$(eval limited_comm and not decentralised)"/>
+  <arg name="lockstep" default="$(eval headless and not limited_comm)"
        doc="true: the clock waits for each planning tick's assignment (deterministic, same goals as coexplore run)"/>
   <arg name="lockstep_timeout" default="30.0"
        doc="wall s a lockstep tick waits for its assignment; ~lockstep_max_missed (3) such ticks in a row end the run as failed"/>
@@ -54,19 +71,36 @@
     <param name="slam_like" value="$(arg slam_like)"/>
     <param name="move_base_start_delay" value="$(arg move_base_start_delay)"/>
     <rosparam param="stuck_robots" subst_value="true">$(arg stuck_robots)</rosparam>
+    <param name="coordination" value="$(arg coordination)"/>
+    <param name="comm_range" value="$(arg comm_range)"/>
+    <param name="comm_model" value="$(arg comm_model)"/>
+    <param name="comm_relay" value="$(arg comm_relay)"/>
+    <param name="comm_base" value="$(arg comm_base)"/>
+    <param name="claim_timeout" value="$(arg claim_timeout)"/>
+    <param name="robot_failures" value="$(arg robot_failures)"/>
+  </node>
+
+  <!-- limited communication: the radio between the namespaces (and the base station) -->
+  <node if="$(arg limited_comm)" pkg="coexplore" type="comm_relay_node" name="comm_relay_node"
+        output="screen" respawn="true" respawn_delay="$(arg respawn_delay)">
+    <rosparam command="load" file="$(find coexplore)/config/comm_relay.yaml"/>
   </node>
 
   <node pkg="coexplore" type="map_merge_node" name="map_merge_node" output="screen"
         respawn="$(arg respawn_map_merge)" respawn_delay="$(arg respawn_delay)">
     <rosparam command="load" file="$(find coexplore)/config/map_merge.yaml"/>
-    <param name="robots" value="$(arg robots)"/>
+    <param unless="$(arg base_knowledge)" name="robots" value="$(arg robots)"/>
+    <!-- centralised under limited comm: the base station's planner merges what reached it -->
+    <rosparam if="$(arg base_knowledge)" param="robots" subst_value="true">$(eval list(map(lambda j: 'base_station/team/robot_%d' % j, range(int(robots)))))</rosparam>
+    <!-- what reaches the base comes when it comes: merge it as it comes -->
+    <rosparam if="$(arg base_knowledge)" param="wait_for">[]</rosparam>
     <!-- lockstep: one /map (so one FrontierArray and one plan) per 2 s planning tick -->
     <param if="$(arg lockstep)" name="publish_period" value="2.0"/>
     <!-- lockstep: every /map is a planning tick; nothing but the ticks' merges -->
     <param if="$(arg lockstep)" name="republish_period" value="0.0"/>
   </node>
 
-  <node pkg="coexplore" type="frontier_node" name="frontier_node" output="screen"
+  <node unless="$(arg decentralised)" pkg="coexplore" type="frontier_node" name="frontier_node" output="screen"
         respawn="$(arg respawn_frontier)" respawn_delay="$(arg respawn_delay)">
     <rosparam command="load" file="$(find coexplore)/config/frontier.yaml"/>
     <param name="robots" value="$(arg robots)"/>
@@ -75,20 +109,38 @@
     <param unless="$(arg slam_like)" name="robot_clear_radius" value="0.0"/>
   </node>
 
-  <node pkg="coexplore" type="allocator_node" name="allocator_node" output="screen"
+  <node unless="$(arg decentralised)" pkg="coexplore" type="allocator_node" name="allocator_node" output="screen"
         respawn="$(arg respawn_allocator)" respawn_delay="$(arg respawn_delay)">
     <rosparam command="load" file="$(find coexplore)/config/allocator.yaml"/>
     <param name="strategy" value="$(arg strategy)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="robots" value="$(arg robots)"/>
+    <!-- centralised under limited comm: robots are heard through what reached the base -->
+    <param if="$(arg base_knowledge)" name="team_reports" value="base_station/team/{robot}/coexplore/team_report"/>
+    <param if="$(arg base_knowledge)" name="claim_timeout" value="$(arg claim_timeout)"/>
+    <param if="$(arg base_knowledge)" name="robot_timeout" value="6.0"/>
   </node>
+
+  <!-- decentralised: every robot's own knowledge merge, frontier_node and allocator_node -->
+  <include if="$(arg decentralised)" file="$(find coexplore)/launch/robot_team.launch">
+    <arg name="robots" value="$(arg robots)"/>
+    <arg name="strategy" value="$(arg strategy)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="claim_timeout" value="$(arg claim_timeout)"/>
+    <arg name="joint" value="$(arg comm_relay)"/>
+    <arg name="respawn" value="$(arg respawn_allocator)"/>
+    <arg name="respawn_delay" value="$(arg respawn_delay)"/>
+  </include>
 
   <node pkg="coexplore" type="recorder_node" name="recorder_node" output="screen"
         required="$(arg required)">
     <rosparam command="load" file="$(find coexplore)/config/recorder.yaml"/>
     <param name="max_time" value="$(arg max_time)"/>
     <param name="results_dir" value="$(arg results_dir)"/>
+    <!-- decentralised: the strategy and allocation parameters are robot_0's allocator's -->
+    <param if="$(arg decentralised)" name="allocator_node" value="robot_0/allocator_node"/>
+    <param if="$(arg decentralised)" name="frontier_node" value="robot_0/frontier_node"/>
   </node>
 
   <!-- bag: RESULTS_DIR/run_<date>.bag, or $ROS_HOME/coexplore_<date>.bag without results_dir -->

@@ -80,7 +80,8 @@ def test_no_link_into_the_checkout(staged):
     links = [str(p) for p in root.rglob("*") if p.is_symlink()]
     assert links == []
     for script in ["bin/coexplore"] + [f"lib/coexplore/{n}" for n in
-                                       ("allocator_node", "map_merge_node", "recorder_node",
+                                       ("allocator_node", "comm_relay_node", "map_merge_node",
+                                        "recorder_node",
                                         "rviz_node", "sim_node", "world_frames", "coexplore")]:
         first = (root / script).read_text().splitlines()[0]
         assert first == "#!/usr/bin/python3", (script, first)

@@ -137,3 +137,30 @@ def test_strategy_params(tmp_path):
         strategy_from_params("nope", "")
     with pytest.raises(ValueError, match="strategy_spec"):
         strategy_from_params("coexplore", 5)
+
+
+def test_team_reports_round_trip_and_malformed_ones_name_the_field():
+    """coexplore/TeamReport (issue 24): what an allocator tells its teammates."""
+    from coexplore.allocation.blacklist import Blacklist
+    from coexplore.allocation.teammates import TeamReport
+    from coexplore.ros.conversions import team_report_message, team_report_of
+    blacklist = Blacklist(0.5, 60.0, 3)
+    blacklist.add((1.0, 2.0), 4.0, "robot_1", need=2)
+    report = TeamReport("robot_1", 12.5, (3.0, 4.0), (5.0, 6.0), "active",
+                        blacklist.to_record(), done=False)
+    msg = team_report_message(report, "map")
+    assert msg.header.frame_id == "map" and msg.header.stamp.to_sec() == 12.5
+    assert team_report_of(msg) == report
+    none = team_report_message(TeamReport("robot_0", 1.0, None), "map")
+    assert math.isnan(none.x) and math.isnan(none.goal_x) and none.blacklist == ""
+    back = team_report_of(none)
+    assert back.xy is None and back.goal is None and back.blacklist is None
+    for field, value, problem in (("robot", "", "robot must name"),
+                                  ("goal_x", math.inf, "goal_x, goal_y must be finite"),
+                                  ("goal_state", "lost", "goal_state must be one of"),
+                                  ("blacklist", "{not json", "blacklist is not JSON"),
+                                  ("blacklist", "[1]", "blacklist must be a JSON object")):
+        bad = team_report_message(report, "map")
+        setattr(bad, field, value)
+        with pytest.raises(ValueError, match=problem):
+            team_report_of(bad)

@@ -64,6 +64,12 @@ def _finish(proc: subprocess.Popen, timeout: float = 240):
     ("world:=nosuch", ("sim_node",), "unknown world 'nosuch'"),
     # the recorder reads the allocator's strategy too: whichever refuses first
     ("strategy:=nosuch", ("allocator_node", "recorder_node"), "unknown strategy 'nosuch'"),
+    # issue 24: the communication model's values, refused by whichever node reads them first
+    # (NaN, an unknown comm_model: test_comm.py, the same one-line errors of SimParams)
+    ("comm_range:=-1", ("sim_node", "recorder_node", "comm_relay_node"),
+     "parameter comm_range must be a number of metres >= 0"),
+    ("coordination:=anarchy", ("sim_node", "recorder_node"),
+     "parameter coordination must be one of centralised, decentralised"),
 ])
 def test_a_node_that_refuses_its_parameters_fails_the_launch(tmp_path, arg, nodes, text):
     results = tmp_path / "results dir"

@@ -248,3 +248,18 @@ def test_republish_is_off_by_default_and_restarts_when_time_goes_back():
     assert m.republish(2 * S) is None                  # the clock restarted: period restarts
     assert m.republish(6 * S) is None
     assert m.republish(7 * S)[0] == 7 * S
+
+
+def test_a_knowledge_merge_waits_for_its_own_robot_only():
+    """``wait_for`` (a robot's knowledge merge, issue 24): merges wait for the own map only;
+    a teammate's map, relayed late with the stamp it was made at, joins the next merge."""
+    m = MapMerger(NAMES[:2], robot_timeout=3.0, wait_timeout=1.0, wait_for=["robot_0"])
+    due = m.feed("robot_0", grid(0, (0, 0)), 1 * S, GEOMETRY, 0.0)
+    assert stamps(due) == [1]                                     # not waiting for robot_1
+    assert m.feed("robot_1", grid(100, (1, 1)), 1 * S, GEOMETRY, 0.1) == []   # already merged
+    due = m.feed("robot_0", grid(0, (0, 0)), 2 * S, GEOMETRY, 0.2)
+    assert stamps(due) == [2] and due[0][1][1, 1] == 100 and due[0][1][0, 0] == 0
+    # without wait_for the same sequence holds the merge for robot_1
+    m = MapMerger(NAMES[:2], robot_timeout=3.0, wait_timeout=1.0)
+    m.feed("robot_1", grid(0), 0, GEOMETRY, 0.0)
+    assert stamps(m.feed("robot_0", grid(0, (0, 0)), 1 * S, GEOMETRY, 0.0)) == [0]   # 1 waits

@@ -177,6 +177,15 @@ def allocator_params(monkeypatch):
     ({"gain_timeout": float("nan")}, "~gain_timeout must be a finite number, got nan"),
     ({"failures_per_robot": "maybe"}, "~failures_per_robot must be true or false"),
     ({"map_topic": "a map"}, "~map_topic must be a topic name"),
+    # issue 24: the allocator of one robot of a team under limited communication
+    ({"claim_timeout": -1.0}, r"~claim_timeout must be >= 0.0, got -1.0"),
+    ({"claim_timeout": float("nan")}, "~claim_timeout must be a finite number, got nan"),
+    ({"robots": 2, "own_robot": "robot_5", "team_reports": "t/{robot}/r"},
+     r"~own_robot must be one of ~robots \(\['robot_0', 'robot_1'\]\) or empty, got 'robot_5'"),
+    ({"robots": 2, "own_robot": "robot_1"}, "~own_robot needs ~team_reports"),
+    ({"robots": 2, "team_reports": "team/report"}, "~team_reports must be a topic pattern "
+     "containing {robot}"),
+    ({"team_reports": "team/{robot}/report"}, "~team_reports needs ~robots"),
 ])
 def test_allocator_node_rejects_bad_parameters(allocator_params, values, message):
     with pytest.raises(ValueError, match=message):
@@ -192,6 +201,9 @@ def test_allocator_node_accepts_what_launch_files_pass(allocator_params):
     assert (params.global_frame, params.robot_base_frame) == ("", "base")
     rules = allocator_params({"drop_after": 2.0, "switch_cost": 0, "gain_timeout": -1}).rules()
     assert (rules.drop_after, rules.switch_cost, rules.gain_timeout) == (2, 0.0, -1.0)
+    params = allocator_params({"robots": 3, "own_robot": "robot_2", "claim_timeout": 60,
+                               "team_reports": "team/{robot}/coexplore/team_report"})
+    assert (params.own_robot, params.rules().claim_timeout) == ("robot_2", 60.0)
 
 
 def test_world_origin_far_beyond_float_precision_is_rejected(tmp_path):

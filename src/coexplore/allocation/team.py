@@ -121,7 +121,9 @@ class RobotObservation:
     (``None``: never); ``placed``: whether the frontier data has this robot (a row of finite
     distances computed from a known pose). ``goal_xy``: the goal the robot itself last said it
     pursues (a teammate out of contact: as last heard; ``None``: not told, the planner's own
-    record stands), for step 6's claims.
+    record stands), for step 6's claims. ``remote``: the robot's goals are another planner's
+    (decentralised over ROS: its own robot's allocator sends them and watches its progress;
+    its stalls reach this planner as blacklist entries), so step 3 does not watch it here.
     """
 
     plan_xy: Optional[np.ndarray]
@@ -129,6 +131,7 @@ class RobotObservation:
     stamp: Optional[float]
     placed: bool
     goal_xy: Optional[np.ndarray] = None
+    remote: bool = False
 
 
 class TeamPort(Protocol):
@@ -363,6 +366,17 @@ class TeamPlanner:
         return decision()
 
     # -- groups of teammates (issue 24: decentralised coordination) --------------------------------
+    def assume_goal(self, robot: Robot, xy: Sequence[float], pending: bool = True) -> int:
+        """Take ``robot``'s goal as its own planner reported it (a teammate's allocator, over
+        ROS: the planner that sent the goal holds its record right, as :meth:`adopt` has it):
+        its record becomes ``xy``, still pursued (``pending``) or reached; returns the record's
+        goal id (a new one)."""
+        state = self._robots.setdefault(robot, _RobotState())
+        state.next_id += 1
+        state.goal = _Goal(np.array(xy, dtype=float), state.next_id, bool(pending))
+        return state.next_id
+
+
     def fork(self, port: TeamPort) -> "TeamPlanner":
         """An independent copy of this planner's whole state (rules, blacklist, goals, progress,
         the generator's state) driven through ``port``; the strategy is shared (it keeps no
@@ -450,6 +464,9 @@ class TeamPlanner:
         """Step 3: blacklist and cancel goals that live robots stopped getting closer to."""
         for robot, obs in observations.items():
             state = self._robots[robot]
+            if obs.remote:
+                self.progress.clear(robot)   # its own planner watches it
+                continue
             xy = obs.live_xy if obs.live_xy is not None else obs.plan_xy
             if state.goal is None and xy is not None and self._is_fresh(obs, now) and \
                     self.rules.progress_across_goals:

@@ -29,10 +29,11 @@ from visualization_msgs.msg import MarkerArray
 from coexplore.allocation import (NO_FRONTIER, Decision, FrontierSet, GoalEvent, GoalOutcome,
                                   PlannerRules, RobotObservation, SHARED_RULES, Strategy,
                                   TeamPlanner, get_strategy)
-from coexplore.msg import Assignment, FrontierArray
+from coexplore.allocation.teammates import Teammates, own_report
+from coexplore.msg import Assignment, FrontierArray, TeamReport
 from coexplore.ros.conversions import (FrontierArrayData, assignment_markers, assignment_message,
                                        frontier_array_to_data, grid_of, move_base_goal,
-                                       numpy_grid_class)
+                                       numpy_grid_class, team_report_message, team_report_of)
 from coexplore.ros.naming import robot_frames, robot_scoped
 from coexplore.ros.node import read_bool, read_int, read_number, run_node, steady_timer
 from coexplore.ros.senders import SenderClock
@@ -67,12 +68,18 @@ class AllocatorParams:
     move_base_action: str = "move_base"
     global_frame: str = ""
     autostart: bool = True
+    claim_timeout: float = 0.0
+    own_robot: str = ""
+    team_reports: str = ""
+    team_report_topic: str = "coexplore/team_report"
+    plan_teammates: bool = True
 
     def rules(self) -> PlannerRules:
         """The TeamPlanner's rules from these parameters."""
         return PlannerRules(**{name: getattr(self, name) for name in SHARED_RULES},
                             robot_timeout=self.robot_timeout,
-                            arrival_tolerance=self.arrival_tolerance)
+                            arrival_tolerance=self.arrival_tolerance,
+                            claim_timeout=self.claim_timeout)
 
 
 def strategy_from_params(name, spec) -> Strategy:
@@ -156,6 +163,18 @@ def read_params() -> AllocatorParams:
     action = rospy.get_param("~move_base_action", "move_base")
     if not isinstance(action, str) or not action.strip("/"):
         raise ValueError(f"~move_base_action must be an action name, got {action!r}")
+    own = rospy.get_param("~own_robot", "")
+    if not isinstance(own, str) or (own and own not in robots):
+        raise ValueError(f"~own_robot must be one of ~robots ({list(robots)}) or empty, "
+                         f"got {own!r}")
+    team_reports = _topic("team_reports", "")
+    if team_reports and not robots:
+        raise ValueError("~team_reports needs ~robots (the teammates whose reports it reads)")
+    if own and not team_reports:
+        raise ValueError("~own_robot needs ~team_reports (how the teammates are heard)")
+    if team_reports and "{robot}" not in team_reports:
+        raise ValueError(f"~team_reports must be a topic pattern containing {{robot}}, "
+                         f"got {team_reports!r}")
     return AllocatorParams(
         strategy=strategy,
         seed=seed,
@@ -179,6 +198,11 @@ def read_params() -> AllocatorParams:
         move_base_action=action,
         global_frame=_frame("global_frame", "", allow_empty=True),
         autostart=read_bool("~autostart", True),
+        claim_timeout=read_number("~claim_timeout", 0.0, minimum=0.0),
+        own_robot=own,
+        team_reports=team_reports,
+        team_report_topic=_topic("team_report_topic", "coexplore/team_report"),
+        plan_teammates=read_bool("~plan_teammates", True),
     )
 
 
@@ -242,6 +266,8 @@ class AllocatorNode:
         self.latest: Optional[FrontierArrayData] = None
         self._data: Optional[FrontierArrayData] = None   # the message being planned on
         self.known_area: Optional[float] = None   # m² known in the latest ~map_topic grid
+        #: limited communication (~team_reports): the teammates as their reports tell
+        self.teammates: Optional[Teammates] = None
         self.planner = self.new_planner()
         #: running | paused | stopped (coexplore/start_exploration, pause_exploration, stop_exploration)
         self.state = "running" if self.params.autostart else "stopped"
@@ -266,7 +292,18 @@ class AllocatorNode:
             self.map_sub = rospy.Subscriber(self.params.map_topic, numpy_grid_class(),
                                             self.on_map, queue_size=1)
         for name in self.params.robots:
-            self.robot(name)
+            if self.drives(name):
+                self.robot(name)
+        self.report_pub = None
+        self.report_subs = []
+        if self.params.team_reports:
+            if self.params.own_robot:
+                self.report_pub = rospy.Publisher(self.params.team_report_topic, TeamReport,
+                                                  queue_size=5)
+            self.report_subs = [
+                rospy.Subscriber(self.params.team_reports.replace("{robot}", name), TeamReport,
+                                 self.on_team_report, queue_size=20)
+                for name in self.params.robots if name != self.params.own_robot]
         self.services = [rospy.Service("coexplore/start_exploration", Trigger, self.on_start),
                          rospy.Service("coexplore/pause_exploration", Trigger, self.on_pause),
                          rospy.Service("coexplore/stop_exploration", Trigger, self.on_stop)]
@@ -289,7 +326,19 @@ class AllocatorNode:
         return self.sim_clock.now() if self.sim_clock is not None else rospy.get_time()
 
     def new_planner(self) -> TeamPlanner:
+        """A fresh planner (and, with ~team_reports, a fresh record of the teammates' virtual
+        goals, whose ids the new planner reuses; their reports are kept)."""
+        if self.params.team_reports:
+            reports = self.teammates.reports if self.teammates is not None else {}
+            self.teammates = Teammates(self.params.robots, self.params.own_robot or None,
+                                       self.params.goal_change_tolerance,
+                                       self.params.plan_teammates)
+            self.teammates.reports.update(reports)
         return TeamPlanner(self.strategy, self, self.params.rules(), seed=self.params.seed)
+
+    def drives(self, name: str) -> bool:
+        """Whether this node sends ``name``'s goals (decentralised: its own robot only)."""
+        return not self.params.own_robot or name == self.params.own_robot
 
     # ---- start / pause / stop (std_srvs/Trigger, as nav2d's exploration services) ----------
 
@@ -392,6 +441,17 @@ class AllocatorNode:
             return
         self.known_area = float(np.count_nonzero(grid >= 0)) * resolution * resolution
 
+    def on_team_report(self, msg: TeamReport) -> None:
+        """A teammate's report as it reached us (limited communication); a malformed one is
+        logged and dropped."""
+        try:
+            report = team_report_of(msg)
+            with self.lock:
+                self.teammates.receive(report)
+        except ValueError as exc:
+            rospy.logwarn_throttle_identical(
+                10.0, f"allocator_node: dropping malformed coexplore/TeamReport: {exc}")
+
     def on_goal_done(self, name: str, goal_id: int, status: int, generation: int = 0) -> None:
         """actionlib done callback: only queue the event (no locks in actionlib's threads);
         outcomes of goals a stopped planner sent are dropped (the new one reuses goal ids)."""
@@ -405,7 +465,8 @@ class AllocatorNode:
         the live tf pose and its stamp; placed: listed in the FrontierArray with a finite pose
         (when poses are given). ``~robot_timeout <= 0`` needs no tf at all."""
         data = self._data
-        self.robot(name)
+        if self.drives(name):
+            self.robot(name)
         tf_xy, stamp = self.tf_pose(name, self.frame(data))
         rows = {n: i for i, n in enumerate(data.robot_names)}
         msg_xy = None
@@ -414,14 +475,22 @@ class AllocatorNode:
             msg_xy = data.robot_xy[rows[name]]
             placed = bool(np.isfinite(msg_xy).all())
             msg_xy = msg_xy if placed else None
-        return RobotObservation(plan_xy=msg_xy if msg_xy is not None else tf_xy, live_xy=tf_xy,
+        seen = RobotObservation(plan_xy=msg_xy if msg_xy is not None else tf_xy, live_xy=tf_xy,
                                 stamp=stamp, placed=placed)
+        if self.teammates is not None and self.teammates.heard(name):
+            return self.teammates.observe(name, seen)
+        return seen
 
     def goal_events(self) -> List[GoalEvent]:
         """The queued actionlib outcomes, as the planner's events."""
         events = []
+        held = []   # outcomes of robots out of contact: handled once they are heard again
         while self._goal_queue:
             name, goal_id, status = self._goal_queue.popleft()
+            if self.teammates is not None and not self.teammates.in_contact(
+                    name, self.now(), self.params.robot_timeout):
+                held.append((name, goal_id, status))
+                continue
             if status in FAILED_STATES:
                 outcome = GoalOutcome.FAILED
             elif status == GoalStatus.SUCCEEDED:
@@ -429,9 +498,15 @@ class AllocatorNode:
             else:
                 outcome = GoalOutcome.CANCELLED
             events.append(GoalEvent(name, goal_id, outcome, FAILED_STATES.get(status, "")))
+        self._goal_queue.extend(held)
+        if self.teammates is not None and self.params.own_robot:
+            events += self.teammates.virtual_goal_events(self.planner)
         return events
 
     def send_goal(self, name: str, goal_id: int, x: float, y: float, yaw: float) -> bool:
+        if not self.drives(name):   # a teammate's goal: its own allocator sends it the same
+            self.teammates.sent_virtually(name, goal_id, self.now())
+            return True
         state = self.robot(name)
         if not state.server_ready.is_set():
             rospy.logwarn_throttle(10.0, f"allocator_node: waiting for {state.action}")
@@ -443,10 +518,17 @@ class AllocatorNode:
         return True
 
     def cancel_goal(self, name: str) -> None:
+        if not self.drives(name):
+            return   # a virtual goal: nothing was sent
+        if self.teammates is not None and not self.teammates.in_contact(
+                name, self.now(), self.params.robot_timeout):
+            return   # out of contact: it cannot be told (it keeps its goal)
         self.robot(name).cancel()
 
     def report(self, level: str, message: str) -> None:
-        (rospy.logwarn if level == "warn" else rospy.loginfo)(f"allocator_node: {message}")
+        who = f"{self.params.own_robot}/allocator_node" if self.params.own_robot \
+            else "allocator_node"
+        (rospy.logwarn if level == "warn" else rospy.loginfo)(f"{who}: {message}")
 
     # ---- robots --------------------------------------------------------------------------
 
@@ -491,8 +573,18 @@ class AllocatorNode:
     def plan(self, data: FrontierArrayData) -> Assignment:
         """One planning tick on ``data``: returns the Assignment (and sends goals)."""
         self._data = data
-        decision = self.planner.tick(self.robot_names(data), self.frontier_set(data),
-                                     self.now())
+        now = self.now()
+        if self.teammates is not None and self.params.own_robot:
+            try:
+                self.teammates.merge_blacklists(self.planner)
+            except ValueError as exc:
+                rospy.logwarn_throttle_identical(10.0, f"allocator_node: {exc}; not merged")
+        decision = self.planner.tick(self.robot_names(data), self.frontier_set(data), now)
+        if self.report_pub is not None:
+            own = decision.observations.get(self.params.own_robot)
+            xy = None if own is None else own.live_xy if own.live_xy is not None else own.plan_xy
+            self.report_pub.publish(team_report_message(
+                own_report(self.planner, self.params.own_robot, now, xy), self.frame(data)))
         if decision.done_changed:   # the status first: a recorder ends the run on done
             self.status_pub.publish(String(data=f"{decision.outcome}: {decision.reason}"
                                            if decision.done else "exploring"))

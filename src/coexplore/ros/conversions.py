@@ -14,7 +14,7 @@ from move_base_msgs.msg import MoveBaseGoal
 from std_msgs.msg import ColorRGBA, Header
 from visualization_msgs.msg import Marker, MarkerArray
 
-from coexplore.msg import Assignment, FrontierArray
+from coexplore.msg import Assignment, FrontierArray, TeamReport
 from coexplore.ros.message_checks import (MAX_COORDINATE_M, grid_geometry_problem,
                                           grid_size_problem)
 
@@ -358,3 +358,46 @@ def assignment_goals(msg: Assignment) -> dict:
         else:
             out[name] = (float(goal.x), float(goal.y))
     return out
+
+
+def team_report_message(report, frame_id: str):
+    """``coexplore/TeamReport`` of a :class:`coexplore.allocation.teammates.TeamReport`."""
+    import json
+    import rospy
+    nan = float("nan")
+    msg = TeamReport(robot=report.robot, goal_state=report.goal_state, done=bool(report.done))
+    msg.header.stamp = rospy.Time.from_sec(max(0.0, report.stamp))
+    msg.header.frame_id = frame_id
+    msg.x, msg.y = report.xy if report.xy is not None else (nan, nan)
+    msg.goal_x, msg.goal_y = report.goal if report.goal is not None else (nan, nan)
+    msg.blacklist = "" if report.blacklist is None else json.dumps(report.blacklist,
+                                                                    separators=(",", ":"))
+    return msg
+
+
+def team_report_of(msg):
+    """The :class:`coexplore.allocation.teammates.TeamReport` of a ``coexplore/TeamReport``;
+    ``ValueError`` naming the field that is malformed."""
+    import json
+    from coexplore.allocation.teammates import TeamReport as Report
+    if not msg.robot:
+        raise ValueError("robot must name the robot, got ''")
+
+    def point(x: float, y: float, field: str):
+        if math.isnan(x) and math.isnan(y):
+            return None
+        if not (math.isfinite(x) and math.isfinite(y)) or \
+                max(abs(x), abs(y)) > MAX_COORDINATE_M:
+            raise ValueError(f"{field} must be finite (both NaN: none), got ({x}, {y})")
+        return float(x), float(y)
+
+    try:
+        blacklist = json.loads(msg.blacklist) if msg.blacklist else None
+    except ValueError as exc:
+        raise ValueError(f"blacklist is not JSON: {exc}") from None
+    if blacklist is not None and not isinstance(blacklist, dict):
+        raise ValueError(f"blacklist must be a JSON object, got {type(blacklist).__name__}")
+    return Report(robot=msg.robot, stamp=msg.header.stamp.to_sec(),
+                  xy=point(msg.x, msg.y, "x, y"), goal=point(msg.goal_x, msg.goal_y,
+                                                             "goal_x, goal_y"),
+                  goal_state=msg.goal_state, blacklist=blacklist, done=bool(msg.done))

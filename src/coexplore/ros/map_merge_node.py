@@ -88,8 +88,12 @@ class MapMerger:
     """
 
     def __init__(self, names: List[str], robot_timeout: float, wait_timeout: float,
-                 publish_period: float = 0.0, republish_period: float = 0.0) -> None:
+                 publish_period: float = 0.0, republish_period: float = 0.0,
+                 wait_for: Optional[List[str]] = None) -> None:
         self.names = list(names)
+        #: the robots a merge waits for (None: every one); the others' maps join the next merge
+        #: (a robot's knowledge merge: teammates' maps come late, with their old stamps)
+        self.wait_for = None if wait_for is None else set(wait_for)
         self.robot_timeout_ns = int(round(float(robot_timeout) * 1e9))
         self.wait_timeout = float(wait_timeout)
         self.publish_period_ns = int(round(float(publish_period) * 1e9))
@@ -140,6 +144,7 @@ class MapMerger:
         time *and* unheard of for ``wait_timeout`` of wall time)."""
         wall = self.wall if wall is None else wall
         return [n for n in self.names if n not in self.silent and
+                (self.wait_for is None or n in self.wait_for) and
                 (n not in self.newest or not self.gone(n, wall))]
 
     def gone(self, name: str, wall: Optional[float] = None) -> bool:
@@ -260,6 +265,16 @@ class MapMerger:
                     del maps[s]
 
 
+def wait_for_param(names: List[str]) -> Optional[List[str]]:
+    """``~wait_for``: the robots of ``~robots`` a merge waits for (default: every one)."""
+    value = rospy.get_param("~wait_for", None)
+    if value is None:
+        return None
+    if not isinstance(value, list) or not all(isinstance(v, str) and v in names for v in value):
+        raise ValueError(f"~wait_for must be a list of robots of ~robots ({names}), got {value!r}")
+    return list(value)
+
+
 def in_frame(geometry: GridGeometry, pose: Tuple[float, float, float]) -> GridGeometry:
     """``geometry`` with its origin expressed in the frame where its own frame sits at ``pose``."""
     x, y, yaw = pose
@@ -298,7 +313,8 @@ class MapMergeNode:
                                 read_number("~robot_timeout", 3.0, positive=True),
                                 read_number("~wait_timeout", 1.0, positive=True),
                                 read_number("~publish_period", 0.0, minimum=0.0),
-                                read_number("~republish_period", 0.0, minimum=0.0))
+                                read_number("~republish_period", 0.0, minimum=0.0),
+                                wait_for_param(self.names))
         self.place_geometry = placement_grid()
         if self.place_geometry is not None:
             if not self.frame_id:

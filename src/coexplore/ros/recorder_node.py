@@ -58,12 +58,13 @@ from std_msgs.msg import Bool, String
 
 from coexplore import atomic
 from coexplore.allocation import SHARED_RULES
+from coexplore.allocation.teammates import team_done
 from coexplore.evaluation.done_check import DoneCheckRules, check_done
 from coexplore.frontiers import min_size_cells
-from coexplore.msg import Assignment, FrontierArray, SimStats
+from coexplore.msg import Assignment, FrontierArray, SimStats, TeamReport
 from coexplore.ros.allocator_node import strategy_from_params
 from coexplore.ros.conversions import (GridGeometry, assignment_goals, grid_geometry, grid_of,
-                                       numpy_grid_class, place_grid, yaw_of)
+                                       numpy_grid_class, place_grid, team_report_of, yaw_of)
 from coexplore.ros.map_merge_node import MapMerger
 from coexplore.ros.node import read_bool, read_number, run_node
 from coexplore.ros.run_setup import episode_from_params
@@ -325,6 +326,17 @@ class RecorderNode:
                                        lambda msg, n=name: self.on_robot_map(n, msg),
                                        queue_size=20)
                       for name in self.names]
+        #: coordination decentralised: no central allocator; the run ends when every live
+        #: robot's allocator that is still heard says it is done (teammates.team_done)
+        self.decentralised = self.params.coordination == "decentralised"
+        self.team_reports: Dict[str, Any] = {}
+        self.team_timeout = read_number("~team_timeout", 3.0 * self.params.planning_period,
+                                        positive=True)
+        if self.decentralised:
+            self.subs += [
+                rospy.Subscriber(f"{name}/coexplore/team_report", TeamReport,
+                                 lambda msg, n=name: self.on_team_report(n, msg), queue_size=20)
+                for name in self.names]
         # Last: sim_node's lockstep start waits for these subscribers (see sim_node).
         self.subs += [
             rospy.Subscriber(f"{name}/base_pose_ground_truth", Odometry,
@@ -470,6 +482,37 @@ class RecorderNode:
             elif not msg.data:
                 self.done_wall = None
 
+    def on_team_report(self, name: str, msg) -> None:
+        """Decentralised: robot ``name``'s allocator's report (whether it is done)."""
+        if not accept_from(msg, resolve_node_name(f"{name}/allocator_node"), "recorder_node",
+                           f"{name}/coexplore/team_report"):
+            return
+        try:
+            report = team_report_of(msg)
+        except ValueError as exc:
+            rospy.logwarn_throttle_identical(10.0, f"recorder_node: dropping a malformed "
+                                             f"{name}/coexplore/team_report: {exc}")
+            return
+        with self.lock:
+            self.team_reports[name] = report
+
+    def team_completion(self) -> Optional[int]:
+        """Decentralised (lock held): the stamp at which every live robot's allocator still
+        heard is done (``teammates.team_done``), else None. Dead robots (their ground truth
+        stopped) do not count."""
+        newest = max((t.distance.stamps[-1] for t in self.tracks if t.distance.stamps),
+                     default=0)
+        live = [n for n, t in zip(self.names, self.tracks)
+                if t.distance.stamps and newest - t.distance.stamps[-1] <= ns(1.0)]
+        done = team_done(self.team_reports, live, self.sim_clock.now(), self.team_timeout)
+        if done is None:
+            return None
+        heard = sorted(n for n in live if n in self.team_reports and
+                       self.sim_clock.now() - self.team_reports[n].stamp <= self.team_timeout)
+        self.status = (f"completed: every live robot's allocator heard is done "
+                       f"({', '.join(heard)})")
+        return ns(done.stamp)
+
     def on_status(self, msg: String) -> None:
         """allocator_node's ``<outcome>: <reason>`` (or ``exploring``), for the summary."""
         if not accept_from(msg, self.allocator_name, "recorder_node",
@@ -589,7 +632,11 @@ class RecorderNode:
                 if self.failure is not None:
                     early = (FAILED, self.failure)
                     break
-                if self.done_wall is not None:
+                if self.decentralised:
+                    stamp = self.team_completion()
+                    if stamp is not None:
+                        break
+                elif self.done_wall is not None:
                     stamp = self.completion_stamp(time.monotonic())
                     if stamp is not None:
                         break

@@ -176,16 +176,25 @@ class SimNode:
         self.slam = read_slam_like_params()
         self.episode = episode_from_params("~")
         self.params = self.episode.params
-        if self.params.limited_comm or self.episode.failures \
-                or not math.isinf(self.params.comm_base_failure):
-            # the relay between namespaces and scheduled failures over ROS: issue 24 item 5
-            raise ValueError("~comm_range < inf, ~robot_failures and ~comm_base_failure are "
-                             "engine-only so far (coexplore run); sim_node runs a fully linked "
-                             "team (kill a robot with the kill service)")
+        if not math.isinf(self.params.comm_base_failure) or \
+                (self.params.comm_return and self.params.limited_comm):
+            # issue 24's engine-only parts: no ROS node stands for the base station's failure,
+            # and allocator_node has no rule to return to report
+            raise ValueError("~comm_base_failure < inf and ~comm_return are engine-only so far "
+                             "(coexplore run); sim_node runs comm_range, coordination and "
+                             "robot_failures over ROS (docs/communication.md, Over ROS)")
         p = self.params
         self.world = self.episode.world
         self.realtime_factor = read_number("~realtime_factor", 1.0, minimum=0.0)
         self.lockstep = read_bool("~lockstep", False)
+        if self.lockstep and (p.limited_comm or p.coordination == "decentralised"):
+            # under limited communication comm_relay_node and the allocators of the robot
+            # namespaces run on sim time; nothing answers a lockstep tick for the whole team
+            raise ValueError("~lockstep needs coordination centralised and comm_range inf (one "
+                             "allocator for the whole team); set lockstep false "
+                             f"(coordination {p.coordination}, comm_range {p.comm_range:g})")
+        #: scheduled failures (robot_failures): (robot, sim s), earliest first
+        self.failures = list(self.episode.failures)
         self.driver_only = read_bool("~driver_only", False)
         if self.driver_only:
             check_driver_params(p, self.lockstep)
@@ -364,6 +373,7 @@ class SimNode:
                 wall_ref, step_ref = time.monotonic(), self.sim.step_count
                 continue
             k = self.sim.step_count
+            self.apply_failures()
             self.publish_state(k)
             if self.lockstep and k % self.tick_steps == 0:
                 self.lockstep_tick(k)
@@ -578,6 +588,14 @@ class SimNode:
         rospy.logwarn(f"sim_node: {robot.name} killed at t = {self.sim.time:.1f} s; it no "
                       "longer moves, publishes or answers")
         return True, f"{robot.name} stopped and silenced"
+
+    def apply_failures(self) -> None:
+        """Scheduled failures (``robot_failures``) due now: the robot stops and its topics go
+        quiet, as ``robot_i/kill`` does (the engine kills at the same instant)."""
+        t = self.sim.time
+        while self.failures and self.failures[0][1] <= t + 1e-9:
+            robot, _ = self.failures.pop(0)
+            self.apply_kill(self.robots[robot])
 
     def report_goal_outcomes(self) -> None:
         """SUCCEEDED / ABORTED results for goals the navigation finished in the last step."""

@@ -1,0 +1,71 @@
+#!/usr/bin/python3
+"""rostest, no single point of failure: ``sim.launch coordination:=decentralised
+comm_range:=8`` with 3 robots in the office and ``respawn_allocator:=false``. At 40 s of sim
+time robot_0's allocator (the lowest index: the one whose planner the engine's groups take) is
+killed with ``rosnode kill``; at 80 s robot_1 dies (``robot_failures:=1@80``: it stops and its
+messages stop). robot_2's allocator explores on to the end: the run ends by itself, completed,
+with the office covered, the end decided by the allocators still alive (robot_2's only)."""
+import os
+import subprocess
+import sys
+import unittest
+
+import rospy
+import rostest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sim_launch_harness import LaunchRun, SimClock, results_dir  # noqa: E402
+
+KILL_ALLOCATOR_AT = 40.0
+ROBOT_DIES_AT = 80.0
+MAX_TIME = 1500.0
+
+
+class CommFaultsTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_comm_faults")
+        cls.clock = SimClock()
+        cls.launch = LaunchRun(results_dir("comm_faults"), world="office", robots=3,
+                               strategy="coexplore", seed=0, max_time=MAX_TIME,
+                               coordination="decentralised", comm_range=8.0,
+                               robot_failures=f"1@{ROBOT_DIES_AT:g}", respawn_allocator="false",
+                               realtime_factor=4.0)
+        cls.reached = cls.clock.wait_until(KILL_ALLOCATOR_AT, timeout=180)
+        cls.killed = None
+        if cls.reached:
+            cls.killed = subprocess.run(["rosnode", "kill", "/robot_0/allocator_node"],
+                                        capture_output=True, text=True, timeout=30)
+            cls.killed_at = cls.clock.now
+        cls.launch.wait(timeout=540)
+
+    def test_the_allocator_was_killed(self):
+        self.assertTrue(self.reached, self.launch.log_tail())
+        self.assertEqual(self.killed.returncode, 0, self.killed.stdout + self.killed.stderr)
+        self.assertIn("killed", self.killed.stdout)
+
+    def test_the_survivor_explores_to_the_end(self):
+        self.assertEqual(self.launch.returncode, 0, self.launch.log_tail())
+        s = self.launch.summary()
+        self.assertTrue(s["completed"], s)
+        self.assertEqual(s["outcome"], "completed", s)
+        self.assertLess(s["t_complete"], MAX_TIME)
+        self.assertGreaterEqual(s["final_coverage"], 0.99)
+        # only robot_2's allocator was alive (and its robot) to declare the end
+        self.assertIn("(robot_2)", s["end_reason"])
+
+    def test_the_failed_ones_stop(self):
+        goals = self.launch.goals()
+        late = [g for g in goals if g[1] == "robot_0" and g[0] > self.killed_at + 2.0]
+        self.assertEqual(late, [], "robot_0 got goals after its allocator was killed")
+        rows = self.launch.series()
+        after = [r for r in rows if float(r["t"]) >= ROBOT_DIES_AT + 1.0]
+        self.assertGreater(len(after), 5)
+        self.assertEqual(len({r["distance_1"] for r in after}), 1, "robot_1 moved after it died")
+        self.assertGreater(float(after[-1]["distance_2"]), float(after[0]["distance_2"]) + 10.0)
+        self.assertTrue(any(g[1] == "robot_2" and g[0] > ROBOT_DIES_AT for g in goals))
+        self.assertIn("robot_1 killed", self.launch.log)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("coexplore", "comm_faults", CommFaultsTest)
