@@ -1,0 +1,111 @@
+#!/usr/bin/python3
+"""rostest, limited communication under ``coordination: centralised``: ``sim.launch
+comm_range:=5`` with 3 robots in the office. The base station (robot_0's start) plans on what
+reached it: ``/map`` (its merge of ``base_station/team/robot_j/map``) never knows a cell no
+robot knew, and ends knowing less than the robots' own maps together; a robot out of the base
+station's contact (``coexplore/comm_status``) gets no goal (it keeps its last); the run ends
+by itself (the plain strategies have no rule to come back: the base gives up on no gain)."""
+import json
+import os
+import sys
+import threading
+import unittest
+
+import numpy as np
+import rospy
+import rostest
+from nav_msgs.msg import OccupancyGrid
+from std_msgs.msg import String
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sim_launch_harness import LaunchRun, SimClock, results_dir  # noqa: E402
+
+ROBOTS = 3
+MAX_TIME = 700.0
+#: s: a robot counts as out of contact at the allocator once its last report is this old
+#: (sim.launch's robot_timeout for the base's allocator) plus an exchange
+OUT_FOR = 6.0 + 2.0
+
+
+def grid_of(msg):
+    return np.asarray(msg.data, dtype=np.int8).reshape(msg.info.height, msg.info.width)
+
+
+class CommBaseTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_comm_base")
+        cls.clock = SimClock()
+        cls.lock = threading.Lock()
+        cls.status = []        # (t, robots in contact with the base)
+        cls.base_map = None
+        cls.robot_maps = {}
+        cls.base_not_team = 0   # cells the base knew while no robot map did (at that time)
+        cls.subs = [rospy.Subscriber("coexplore/comm_status", String, cls.on_status,
+                                     queue_size=100),
+                    rospy.Subscriber("map", OccupancyGrid, cls.on_base_map, queue_size=2)]
+        cls.subs += [rospy.Subscriber(f"robot_{i}/map", OccupancyGrid,
+                                      lambda msg, i=i: cls.on_robot_map(i, msg), queue_size=2)
+                     for i in range(ROBOTS)]
+        cls.launch = LaunchRun(results_dir("comm_base"), world="office", robots=ROBOTS,
+                               strategy="coexplore", seed=0, max_time=MAX_TIME,
+                               comm_range=5.0, realtime_factor=4.0)
+        cls.launch.wait(timeout=360)
+
+    @classmethod
+    def on_status(cls, msg):
+        data = json.loads(msg.data)
+        with cls.lock:
+            cls.status.append((float(data["t"]), set(data["base_contact"])))
+
+    @classmethod
+    def on_robot_map(cls, i, msg):
+        with cls.lock:
+            cls.robot_maps[i] = grid_of(msg) >= 0
+
+    @classmethod
+    def on_base_map(cls, msg):
+        known = grid_of(msg) >= 0
+        with cls.lock:
+            cls.base_map = known
+            if len(cls.robot_maps) == ROBOTS:
+                team = np.logical_or.reduce(list(cls.robot_maps.values()))
+                cls.base_not_team = max(cls.base_not_team, int(np.count_nonzero(known & ~team)))
+
+    def test_the_run_ends_by_itself(self):
+        self.assertEqual(self.launch.returncode, 0, self.launch.log_tail())
+        s = self.launch.summary()
+        self.assertEqual(s["params"]["coordination"], "centralised")
+        self.assertEqual(s["params"]["comm_range"], 5.0)
+        self.assertIn(s["outcome"], ("completed", "gave_up"), s)
+        self.assertLess(s["sim_time"], MAX_TIME)
+
+    def test_the_base_knows_only_what_reached_it(self):
+        self.assertIsNotNone(self.base_map, "no /map")
+        self.assertEqual(self.base_not_team, 0, "the base's /map knew cells no robot knew")
+        team = np.logical_or.reduce(list(self.robot_maps.values()))
+        self.assertLess(np.count_nonzero(self.base_map), 0.98 * np.count_nonzero(team),
+                        "the base station knows what the robots know: nothing was held back")
+
+    def test_robots_out_of_contact_get_no_goals(self):
+        out_since = {}   # robot -> sim t it left the base's contact
+        windows = []     # (robot, from, to): out of contact for the whole stretch
+        for t, contact in self.status:
+            for i in range(ROBOTS):
+                name = f"robot_{i}"
+                if name not in contact:
+                    out_since.setdefault(name, t)
+                elif name in out_since:
+                    windows.append((name, out_since.pop(name), t))
+        end = self.status[-1][0] if self.status else 0.0
+        windows += [(name, since, end) for name, since in out_since.items()]
+        long = [w for w in windows if w[2] - w[1] > OUT_FOR + 10.0]
+        self.assertTrue(long, f"no robot was out of the base's contact for long: {windows}")
+        late = [(t, robot) for t, robot, *_ in self.launch.goals()
+                for name, since, until in long
+                if robot == name and since + OUT_FOR < t < until]
+        self.assertEqual(late, [], f"goals reached robots out of contact; windows {long}")
+
+
+if __name__ == "__main__":
+    rostest.rosrun("coexplore", "comm_base", CommBaseTest)
