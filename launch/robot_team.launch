@@ -8,8 +8,9 @@
          (team/robot_j/coexplore/team_report); it sends goals to its own robot only
          (/robot_i/move_base) and publishes its report, coexplore/team_report.
      In simulation comm_relay_node fills the team/ inboxes as the communication model allows; on
-     real robots a bridge does (the same nodes, unchanged). sim.launch includes this with
-     coordination:=decentralised. -->
+     real robots a bridge does (the same nodes, unchanged). sim.launch includes this under limited
+     communication: with planners:=false (centralised) only the knowledge merges, on which
+     sim_node's navigation plans (~navigation_maps). -->
 <launch>
   <arg name="index" default="0" doc="this robot is robot_INDEX"/>
   <arg name="robots" default="3" doc="team size: robot_0 ... robot_{robots-1}"/>
@@ -21,6 +22,8 @@
        doc="s: a teammate whose last report is older is out of contact (reports come every 2 s, relayed every 2 s)"/>
   <arg name="joint" default="true"
        doc="true: each allocator plans the teammates it hears with its robot (comm_relay true); false: its robot alone, the teammates' goals claimed"/>
+  <arg name="planners" default="true"
+       doc="true: frontier_node and allocator_node per robot (decentralised); false: the knowledge merge only (centralised under limited communication: the robot's navigation plans on it)"/>
   <arg name="inbox" default="team" doc="where teammates maps and reports reach this robot: robot_i/INBOX/robot_j/..."/>
   <arg name="respawn" default="true" doc="true: roslaunch restarts this robot's nodes when they die"/>
   <arg name="respawn_delay" default="1.0" doc="wall s before a dead node is restarted"/>
@@ -40,7 +43,7 @@
       <param name="republish_period" value="0.0"/>
     </node>
 
-    <node pkg="coexplore" type="frontier_node" name="frontier_node" output="screen"
+    <node if="$(arg planners)" pkg="coexplore" type="frontier_node" name="frontier_node" output="screen"
           respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">
       <rosparam command="load" file="$(find coexplore)/config/frontier.yaml"/>
       <param name="robots" value="$(arg robots)"/>
@@ -49,7 +52,7 @@
       <remap from="map_updates" to="knowledge/map_updates"/>
     </node>
 
-    <node pkg="coexplore" type="allocator_node" name="allocator_node" output="screen"
+    <node if="$(arg planners)" pkg="coexplore" type="allocator_node" name="allocator_node" output="screen"
           respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">
       <rosparam command="load" file="$(find coexplore)/config/allocator.yaml"/>
       <param name="strategy" value="$(arg strategy)"/>
@@ -75,6 +78,7 @@
     <arg name="robot_timeout" value="$(arg robot_timeout)"/>
     <arg name="inbox" value="$(arg inbox)"/>
     <arg name="joint" value="$(arg joint)"/>
+    <arg name="planners" value="$(arg planners)"/>
     <arg name="respawn" value="$(arg respawn)"/>
     <arg name="respawn_delay" value="$(arg respawn_delay)"/>
   </include>

@@ -78,6 +78,8 @@
     <param name="comm_base" value="$(arg comm_base)"/>
     <param name="claim_timeout" value="$(arg claim_timeout)"/>
     <param name="robot_failures" value="$(arg robot_failures)"/>
+    <!-- limited communication: each robot navigates on its own knowledge -->
+    <param if="$(arg limited_comm)" name="navigation_maps" value="{robot}/knowledge/map"/>
   </node>
 
   <!-- limited communication: the radio between the namespaces (and the base station) -->
@@ -122,8 +124,10 @@
     <param if="$(arg base_knowledge)" name="robot_timeout" value="6.0"/>
   </node>
 
-  <!-- decentralised: every robot's own knowledge merge, frontier_node and allocator_node -->
-  <include if="$(arg decentralised)" file="$(find coexplore)/launch/robot_team.launch">
+  <!-- limited communication: every robot's own knowledge merge; decentralised: and its own
+       frontier_node and allocator_node -->
+  <include if="$(arg limited_comm)" file="$(find coexplore)/launch/robot_team.launch">
+    <arg name="planners" value="$(arg decentralised)"/>
     <arg name="robots" value="$(arg robots)"/>
     <arg name="strategy" value="$(arg strategy)"/>
     <arg name="seed" value="$(arg seed)"/>

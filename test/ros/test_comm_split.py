@@ -118,10 +118,11 @@ class CommSplitTest(unittest.TestCase):
 
     def test_nothing_crosses_between_groups(self):
         first = self.status[0][0] if self.status else float("inf")
+        last = self.status[-1][0] if self.status else float("-inf")
         crossed = []
         for t, receiver, robot, made in self.deliveries:
-            if t <= first:
-                continue   # latched at the test's subscription
+            if t <= first or t > last + SLACK:
+                continue   # latched at the test's subscription; after the last status heard
             if not any(when <= t + SLACK and receiver in have
                        for when, have in self.holders(robot, made)):
                 crossed.append((t, receiver, robot, made))

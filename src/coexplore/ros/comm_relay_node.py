@@ -158,6 +158,13 @@ class CommRelayNode:
             payloads = [self.payload(j, now) if positions[j] is not None else None
                         for j in range(len(self.names))]
         delivered = self.radio.exchange(now, positions, payloads)
+        # the exchange's status first: who heard whom when what follows was delivered
+        radio = self.radio
+        self.status_pub.publish(String(data=json.dumps({
+            "t": now, "groups": [[self.names[i] for i in g] for g in radio.groups],
+            "base_contact": [self.names[i] for i in range(len(self.names)) if radio.contact[i]],
+            "linked_fraction": radio.linked_fraction,
+            "dead": [self.names[i] for i, xy in enumerate(positions) if xy is None]})))
         for node, robot, held in delivered:
             grid, report = held.payload
             key = (node, robot)
@@ -166,12 +173,6 @@ class CommRelayNode:
                 self.sent_maps[key] = grid
             if report is not None:
                 self.report_pubs[key].publish(report)
-        radio = self.radio
-        self.status_pub.publish(String(data=json.dumps({
-            "t": now, "groups": [[self.names[i] for i in g] for g in radio.groups],
-            "base_contact": [self.names[i] for i in range(len(self.names)) if radio.contact[i]],
-            "linked_fraction": radio.linked_fraction,
-            "dead": [self.names[i] for i, xy in enumerate(positions) if xy is None]})))
 
 
 def main() -> int:

@@ -45,7 +45,7 @@ from std_msgs.msg import Bool, String
 from std_srvs.srv import Trigger, TriggerResponse
 
 from coexplore.msg import Assignment, SimStats
-from coexplore.ros.conversions import (assignment_goals, laser_scan, numpy_grid_class,
+from coexplore.ros.conversions import (assignment_goals, grid_of, laser_scan, numpy_grid_class,
                                        numpy_scan_class, occupancy_grid, odometry, path_message,
                                        pose_stamped, transform_stamped, yaw_of)
 from coexplore.ros.node import guarded, read_bool, read_int, read_number, run_node, steady_timer
@@ -53,7 +53,9 @@ from coexplore.ros.run_setup import episode_from_params
 from coexplore.ros.message_checks import pose_problem
 from coexplore.ros.senders import accept_from, resolve_node_name
 from coexplore.ros.slam_like import MapGate, StuckRecovery, read_slam_like_params
+from coexplore import _core
 from coexplore.sim import GoalStatus, Simulator
+from coexplore.sim.knowledge import NavigationMap
 
 __all__ = ["SimNode", "main"]
 
@@ -241,6 +243,18 @@ class SimNode:
         self.static_tf_pub = tf2_ros.StaticTransformBroadcaster()
         self.robots = [RobotIO(self, i) for i in range(self.sim.n_robots)]
         self.index_by_name = {r.name: r.index for r in self.robots}
+        #: limited communication: each robot's navigation plans on its own knowledge
+        #: (``~navigation_maps``, e.g. ``{robot}/knowledge/map``), as the engine's robots do
+        self.navigation_topic = str(rospy.get_param("~navigation_maps", "")).strip()
+        if self.navigation_topic and "{robot}" not in self.navigation_topic:
+            raise ValueError(f"~navigation_maps must be a topic pattern containing {{robot}} "
+                             f"(empty: the team map), got {self.navigation_topic!r}")
+        self.navigation_layers: List[Optional[object]] = [None] * self.sim.n_robots
+        self.navigation_subs = [
+            rospy.Subscriber(self.navigation_topic.replace("{robot}", r.name), self.grid_class,
+                             lambda msg, i=r.index: self.request("navigation_map", i, msg),
+                             queue_size=1)
+            for r in self.robots] if self.navigation_topic else []
         self.assignment_sub = rospy.Subscriber("coexplore/assignment", Assignment,
                                                self.on_assignment, queue_size=50)
         self.frontier_sub = rospy.Subscriber("coexplore/frontiers", rospy.AnyMsg,
@@ -506,6 +520,8 @@ class SimNode:
             elif kind == "kill":
                 payload["result"] = self.apply_kill(robot)
                 payload["event"].set()
+            elif kind == "navigation_map":
+                self.apply_navigation_map(robot, payload)
         now = self.sim.time
         for robot in self.robots:
             if robot.dead:
@@ -588,6 +604,34 @@ class SimNode:
         rospy.logwarn(f"sim_node: {robot.name} killed at t = {self.sim.time:.1f} s; it no "
                       "longer moves, publishes or answers")
         return True, f"{robot.name} stopped and silenced"
+
+    def apply_navigation_map(self, robot: RobotIO, msg) -> None:
+        """The robot's knowledge map (``~navigation_maps``) becomes the map its navigation
+        plans on (with an inflation layer of its own), until the next one; a map of another
+        size than the world's is logged and dropped (the team map stays)."""
+        try:
+            grid = grid_of(msg)
+        except ValueError as exc:
+            grid, problem = None, str(exc)
+        else:
+            problem = None if grid.shape == self.sim.team_map.shape else \
+                f"{grid.shape[1]} x {grid.shape[0]} cells, the world has " \
+                f"{self.sim.team_map.shape[1]} x {self.sim.team_map.shape[0]}"
+        if problem is not None:
+            rospy.logwarn_throttle_identical(10.0, f"sim_node: dropping {robot.name}'s "
+                                             f"navigation map: {problem}")
+            return
+        if robot.dead:
+            return
+        grid = np.ascontiguousarray(grid, dtype=np.int8).copy()
+        layer = self.navigation_layers[robot.index]
+        if layer is None:
+            p, (height, width) = self.params, grid.shape
+            res = self.sim.team_map.resolution
+            layer = self.navigation_layers[robot.index] = _core.InflationLayer(
+                height, width, p.robot_radius / res, p.inflation_radius / res)
+        layer.rebuild(grid)
+        self.sim.navigation_maps[robot.index] = NavigationMap(grid, layer)
 
     def apply_failures(self) -> None:
         """Scheduled failures (``robot_failures``) due now: the robot stops and its topics go
