@@ -65,3 +65,32 @@ def test_an_exchange_needs_every_robot():
     # a robot with nothing to report yet (no map) sends nothing, but is a node
     out = radio.exchange(2.0, [episode.base_xy, episode.base_xy], ["a", None])
     assert [(n, r) for n, r, _ in out] == [(1, 0), (2, 0)]
+
+
+def test_comm_measures_of_a_ros_run_follow_the_engines_definitions():
+    from coexplore.sim.relay import CommMeasures
+    explorable = np.zeros((4, 5), dtype=bool)
+    explorable[:, :4] = True                     # 16 explorable cells
+    measures = CommMeasures(explorable, 2)
+    unknown = np.full((4, 5), -1, dtype=np.int8)
+    a, b = unknown.copy(), unknown.copy()
+    a[:2, :] = 0                                 # robot 0 knows rows 0-1 (8 explorable)
+    b[1:3, :] = 100                              # robot 1 rows 1-2 (row 1 both)
+    measures.on_own_map(0, a)
+    measures.on_own_map(1, b)
+    measures.on_knowledge_map(0, np.maximum(a, b))
+    measures.on_status(1.0, [], 96)
+    measures.on_status(None, [1], 500)           # one robot left: no pair
+    measures.on_base_map(4.0, a)
+    measures.on_base_map(6.0, unknown)           # nothing new
+    measures.on_base_map(8.0, np.maximum(a, b))
+    out = measures.summary()
+    assert out["comm_fraction"] == 1.0 and out["bytes_exchanged"] == 500
+    assert out["overlap"] == pytest.approx(5 / 15)   # row 1 of 3 known rows of 5 cells
+    assert out["knowledge_coverage"] == [12 / 16, 8 / 16]   # robot 1: its own map
+    assert out["base_coverage_final"] == 12 / 16
+    assert out["t_base_90"] is None and out["t_base_99"] is None
+    assert out["base_coverage_series"] == [[4.0, 0.5], [6.0, 0.5], [8.0, 0.75]]
+    assert out["robots_failed"] == [1]
+    measures.on_base_map(9.0, np.zeros((4, 5), dtype=np.int8))
+    assert measures.summary()["t_base_90"] == 9.0 == measures.summary()["t_base_99"]

@@ -87,6 +87,19 @@ class CommBaseTest(unittest.TestCase):
         self.assertLess(np.count_nonzero(self.base_map), 0.98 * np.count_nonzero(team),
                         "the base station knows what the robots know: nothing was held back")
 
+    def test_the_summary_has_the_communication_measures(self):
+        s = self.launch.summary()
+        self.assertLess(s["base_coverage_final"], s["final_coverage"] - 0.05, s)
+        self.assertGreater(s["base_coverage_final"], 0.05, s)
+        self.assertIsNone(s["t_base_99"])
+        self.assertTrue(0.0 < s["comm_fraction"] < 1.0, s["comm_fraction"])
+        self.assertGreater(s["bytes_exchanged"], 0)
+        self.assertEqual(len(s["knowledge_coverage"]), ROBOTS)
+        self.assertTrue(all(0.0 < k <= s["final_coverage"] + 1e-9
+                            for k in s["knowledge_coverage"]), s["knowledge_coverage"])
+        self.assertTrue(0.0 < s["overlap"] < 1.0)
+        self.assertEqual(s["robots_failed"], [])
+
     def test_robots_out_of_contact_get_no_goals(self):
         out_since = {}   # robot -> sim t it left the base's contact
         windows = []     # (robot, from, to): out of contact for the whole stretch

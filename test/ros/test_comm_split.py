@@ -84,6 +84,8 @@ class CommSplitTest(unittest.TestCase):
         self.assertEqual(s["params"]["coordination"], "decentralised")
         self.assertEqual(s["params"]["comm_range"], 3.0)
         self.assertGreaterEqual(s["final_coverage"], 0.99)
+        self.assertTrue(0.0 < s["comm_fraction"] < 1.0, s["comm_fraction"])   # it split
+        self.assertEqual(len(s["knowledge_coverage"]), ROBOTS)
 
     def test_the_team_splits_and_both_groups_explore(self):
         windows = [w for w in self.split_windows() if w[1] - w[0] >= 10.0]

@@ -33,6 +33,7 @@ from coexplore.ros.conversions import numpy_grid_class, team_report_message
 from coexplore.ros.node import read_number, run_node, steady_timer
 from coexplore.ros.run_setup import episode_from_params
 from coexplore.sim.frame import GridFrame
+from coexplore.sim.knowledge import MAP_HEADER_BYTES, REPORT_BYTES
 from coexplore.sim.relay import Radio, ground_truth_caster
 
 __all__ = ["CommRelayNode", "main"]
@@ -75,6 +76,8 @@ class CommRelayNode:
         self.map_pubs: Dict[Tuple[int, int], rospy.Publisher] = {}
         self.report_pubs: Dict[Tuple[int, int], rospy.Publisher] = {}
         self.sent_maps: Dict[Tuple[int, int], object] = {}
+        #: what was delivered, counted as the engine counts it (knowledge.TeamKnowledge)
+        self.bytes_exchanged = 0
         for r, receiver in enumerate(self.receivers):
             for j, name in enumerate(self.names):
                 if r == j:
@@ -158,13 +161,20 @@ class CommRelayNode:
             payloads = [self.payload(j, now) if positions[j] is not None else None
                         for j in range(len(self.names))]
         delivered = self.radio.exchange(now, positions, payloads)
+        for node, robot, held in delivered:
+            grid = held.payload[0]
+            self.bytes_exchanged += REPORT_BYTES
+            if self.sent_maps.get((node, robot)) is not grid:
+                self.bytes_exchanged += int(grid.info.width) * int(grid.info.height) + \
+                    MAP_HEADER_BYTES
         # the exchange's status first: who heard whom when what follows was delivered
         radio = self.radio
         self.status_pub.publish(String(data=json.dumps({
             "t": now, "groups": [[self.names[i] for i in g] for g in radio.groups],
             "base_contact": [self.names[i] for i in range(len(self.names)) if radio.contact[i]],
             "linked_fraction": radio.linked_fraction,
-            "dead": [self.names[i] for i, xy in enumerate(positions) if xy is None]})))
+            "dead": [self.names[i] for i, xy in enumerate(positions) if xy is None],
+            "bytes_exchanged": self.bytes_exchanged})))
         for node, robot, held in delivered:
             grid, report = held.payload
             key = (node, robot)

@@ -72,6 +72,7 @@ from coexplore.ros.message_checks import pose_problem
 from coexplore.ros.senders import (SenderClock, accept_from, is_from, resolve_node_name,
                                   sender_of)
 from coexplore.sim.engine import EpisodeResult
+from coexplore.sim.relay import CommMeasures
 
 __all__ = ["RecorderNode", "History", "main"]
 
@@ -337,6 +338,22 @@ class RecorderNode:
                 rospy.Subscriber(f"{name}/coexplore/team_report", TeamReport,
                                  lambda msg, n=name: self.on_team_report(n, msg), queue_size=20)
                 for name in self.names]
+        #: limited communication: the engine's communication measures (comm_relay_node's
+        #: status, what reached the base station, each robot's own and knowledge maps)
+        self.comm: Optional[CommMeasures] = None
+        if self.params.limited_comm or self.decentralised:
+            self.comm = CommMeasures(self.explorable, ep.n_robots)
+            self.relay_name = resolve_node_name("comm_relay_node")
+            self.subs.append(rospy.Subscriber("coexplore/comm_status", String,
+                                              self.on_comm_status, queue_size=50))
+            for k, name in enumerate(self.names):
+                self.subs += [
+                    rospy.Subscriber(f"base_station/team/{name}/map", grid_class,
+                                     lambda msg, k=k: self.on_comm_map(k, msg, "base"),
+                                     queue_size=5),
+                    rospy.Subscriber(f"{name}/knowledge/map", grid_class,
+                                     lambda msg, k=k: self.on_comm_map(k, msg, "knowledge"),
+                                     queue_size=1)]
         # Last: sim_node's lockstep start waits for these subscribers (see sim_node).
         self.subs += [
             rospy.Subscriber(f"{name}/base_pose_ground_truth", Odometry,
@@ -398,6 +415,8 @@ class RecorderNode:
             grid = place_grid(grid, geometry, self.world_geometry)
             geometry = self.world_geometry
         with self.lock:
+            if self.comm is not None:
+                self.comm.on_own_map(self.names.index(name), grid)
             self.first_known.add(msg.header.stamp.to_nsec(), grid)
             for stamp, merged in self.merger.feed(name, grid, msg.header.stamp.to_nsec(),
                                                   geometry, wall):
@@ -487,14 +506,46 @@ class RecorderNode:
         if not accept_from(msg, resolve_node_name(f"{name}/allocator_node"), "recorder_node",
                            f"{name}/coexplore/team_report"):
             return
+        report = self.parsed(team_report_of, msg, f"{name}/coexplore/team_report")
+        if report is not None:
+            with self.lock:
+                self.team_reports[name] = report
+
+    @staticmethod
+    def parsed(convert: Callable[[Any], Any], msg, what: str) -> Any:
+        """``convert(msg)``, or None: a malformed message is logged (throttled, naming
+        ``what``) and dropped."""
         try:
-            report = team_report_of(msg)
-        except ValueError as exc:
-            rospy.logwarn_throttle_identical(10.0, f"recorder_node: dropping a malformed "
-                                             f"{name}/coexplore/team_report: {exc}")
+            return convert(msg)
+        except (ValueError, KeyError, TypeError) as exc:
+            rospy.logwarn_throttle_identical(10.0, f"recorder_node: dropping a malformed {what}: "
+                                             f"{exc}")
+            return None
+
+    def on_comm_status(self, msg: String) -> None:
+        """comm_relay_node's account of an exchange (limited communication)."""
+        if not accept_from(msg, self.relay_name, "recorder_node", "coexplore/comm_status"):
             return
+        def status(message):
+            data = json.loads(message.data)
+            return (data["linked_fraction"], [self.names.index(n) for n in data["dead"]],
+                    int(data["bytes_exchanged"]))
+
+        exchange = self.parsed(status, msg, "coexplore/comm_status")
+        if exchange is not None:
+            with self.lock:
+                self.comm.on_status(*exchange)
+
+    def on_comm_map(self, k: int, msg, kind: str) -> None:
+        """A map delivered to the base station (``base``) or robot k's knowledge map."""
+        grid = self.parsed(grid_of, msg, f"{kind} map of {self.names[k]}")
+        if grid is None or grid.shape != self.explorable.shape:
+            return   # not on the world's grid (the relay passes sim_node's maps on)
         with self.lock:
-            self.team_reports[name] = report
+            if kind == "base":
+                self.comm.on_base_map(self.sim_clock.now(), grid)
+            else:
+                self.comm.on_knowledge_map(k, grid)
 
     def team_completion(self) -> Optional[int]:
         """Decentralised (lock held): the stamp at which every live robot's allocator still
@@ -774,6 +825,8 @@ class RecorderNode:
             "lockstep": self.lockstep,
             "realtime_factor": self.realtime_factor,
         }
+        if self.comm is not None:   # limited communication (docs/communication.md, Metrics)
+            summary.update(self.comm.summary())
         return summary, series
 
     def interaction_at(self, end_ns: int) -> Dict[str, Any]:

@@ -27,7 +27,7 @@ from coexplore.sim import comm
 from coexplore.sim.knowledge import take_freshest
 from coexplore.sim.params import SimParams
 
-__all__ = ["Held", "Radio", "ground_truth_caster"]
+__all__ = ["Held", "Radio", "CommMeasures", "ground_truth_caster"]
 
 
 @dataclass(frozen=True)
@@ -99,3 +99,76 @@ class Radio:
             self.groups = [(node,) for node in sorted(nodes[:-1])]
         return [(node, robot, new) for node, robot, _old, new in changes
                 if node != robot]
+
+
+class CommMeasures:
+    """The communication measures of a ROS run under limited communication, with the meaning
+    of the engine's summary keys (docs/communication.md, *Metrics*), from what an observer of
+    the graph (recorder_node) receives: comm_relay_node's status after every exchange, the maps
+    delivered to the base station, each robot's own map and knowledge map. ``explorable``: the
+    run's explorable cells (bool mask, coverage's denominator)."""
+
+    def __init__(self, explorable: np.ndarray, n_robots: int) -> None:
+        self.explorable = np.asarray(explorable, dtype=bool)
+        self.n_explorable = max(1, int(np.count_nonzero(self.explorable)))
+        self.n = int(n_robots)
+        self.fractions: List[float] = []
+        self.bytes_exchanged = 0
+        self.dead: List[int] = []
+        self.base_ever = np.zeros(self.explorable.shape, dtype=bool)
+        self.base_coverage = 0.0
+        self.base_reached = {0.90: None, 0.99: None}
+        self.base_series: List[List[float]] = []
+        self.own: List[Optional[np.ndarray]] = [None] * self.n
+        self.knowledge: List[Optional[np.ndarray]] = [None] * self.n
+
+    def on_status(self, linked_fraction: Optional[float], dead: Sequence[int],
+                  bytes_exchanged: int) -> None:
+        """One exchange: the share of live robot pairs linked (None: fewer than two), the dead
+        robots, what the relay delivered so far (bytes, the engine's count)."""
+        if linked_fraction is not None:
+            self.fractions.append(float(linked_fraction))
+        self.dead = sorted(int(d) for d in dead)
+        self.bytes_exchanged = int(bytes_exchanged)
+
+    def on_base_map(self, t: float, grid: np.ndarray) -> None:
+        """A robot's map reached the base station at sim time ``t``: what the base knows (has
+        ever known, as the engine's ``stage`` count) grows by its known cells."""
+        np.logical_or(self.base_ever, np.asarray(grid) >= 0, out=self.base_ever)
+        self.base_coverage = float(np.count_nonzero(self.base_ever & self.explorable)) \
+            / self.n_explorable
+        for level, reached in self.base_reached.items():
+            if reached is None and self.base_coverage >= level - 1e-12:
+                self.base_reached[level] = float(t)
+        self.base_series.append([float(t), self.base_coverage])
+
+    def on_own_map(self, robot: int, grid: np.ndarray) -> None:
+        self.own[robot] = np.asarray(grid) >= 0
+
+    def on_knowledge_map(self, robot: int, grid: np.ndarray) -> None:
+        self.knowledge[robot] = np.asarray(grid) >= 0
+
+    def summary(self) -> dict:
+        """The summary keys: ``comm_fraction``, ``bytes_exchanged``, ``overlap``,
+        ``knowledge_coverage`` (a robot without a knowledge map: its own map's),
+        ``base_coverage_final``, ``t_base_90``, ``t_base_99``, ``base_coverage_series``,
+        ``robots_failed``."""
+        own = [m for m in self.own if m is not None]
+        count = sum(m.astype(np.int32) for m in own) if own else None
+        seen = int(np.count_nonzero(count)) if count is not None else 0
+        knowledge = []
+        for j in range(self.n):
+            known = self.knowledge[j] if self.knowledge[j] is not None else self.own[j]
+            knowledge.append(0.0 if known is None else
+                             float(np.count_nonzero(known & self.explorable)) / self.n_explorable)
+        return {
+            "comm_fraction": float(np.mean(self.fractions)) if self.fractions else None,
+            "bytes_exchanged": self.bytes_exchanged,
+            "overlap": float(np.count_nonzero(count > 1)) / seen if seen else None,
+            "knowledge_coverage": knowledge,
+            "base_coverage_final": self.base_coverage,
+            "t_base_90": self.base_reached[0.90],
+            "t_base_99": self.base_reached[0.99],
+            "base_coverage_series": self.base_series,
+            "robots_failed": list(self.dead),
+        }
