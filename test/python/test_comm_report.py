@@ -63,3 +63,11 @@ def test_the_report_writes_its_tables_and_plots(tmp_path, monkeypatch):
     for name in ("time_vs_range.md", "return.md", "runs.csv", "time_vs_range.png",
                  "base_coverage.png"):
         assert (tmp_path / name).stat().st_size > 0, name
+
+
+def test_only_instances_with_every_setting_count():
+    runs = [_run("maze", "nearest", 100.0, 110.0),
+            _run("maze", "nearest", 150.0, None, comm_range=5.0),
+            _run("open", "nearest", 80.0, 80.0)]              # open has no 5 m run
+    kept, left_out = comm_report.balanced(runs)
+    assert kept == runs[:2] and left_out == [("open", "nearest", 3, 0)]

@@ -13,6 +13,8 @@ reads the runs of a sweep whose runs differ by their communication settings (``c
   instance, per range, model and coordination;
 - ``runs.csv``: one row per run with its settings and measures.
 
+Only instances with a run of every setting count (:func:`balanced`; the others are named).
+
 An *instance* is one world × strategy × robots × seed: the runs of one instance start alike and
 differ only in their communication settings. A time that was never reached (the run ended, or hit
 ``max_time``, first) counts as the run's ``max_time``: a censored value, so means and ratios with
@@ -31,7 +33,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-__all__ = ["CommRun", "load_runs", "bootstrap_mean", "paired_percent", "main"]
+__all__ = ["CommRun", "load_runs", "balanced", "bootstrap_mean", "paired_percent", "main"]
 
 COORDINATIONS = ("centralised", "decentralised")
 MODELS = ("disc", "line_of_sight")
@@ -97,6 +99,17 @@ def paired_percent(plain: Sequence[float], option: Sequence[float], n_boot: int 
     a = np.asarray(plain, dtype=np.float64)
     b = np.asarray(option, dtype=np.float64)
     return bootstrap_mean(100.0 * (a - b) / a, n_boot, seed)
+
+
+def balanced(runs: Sequence[CommRun]) -> Tuple[List[CommRun], List[Tuple]]:
+    """The runs of the instances that have a run of every setting present (a sweep interrupted
+    mid-world compares nothing partially), and the instances left out."""
+    settings = {_setting(r) for r in runs}
+    by_instance: Dict[Tuple, set] = defaultdict(set)
+    for run in runs:
+        by_instance[run.instance].add(_setting(run))
+    keep = {i for i, s in by_instance.items() if s == settings}
+    return [r for r in runs if r.instance in keep], sorted(set(by_instance) - keep)
 
 
 def _range_label(value: float) -> str:
@@ -329,6 +342,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     if not runs:
         print(f"comm_report: no ok runs of sweep {args.sweep!r} in {args.db}", file=sys.stderr)
         return 1
+    runs, left_out = balanced(runs)
+    if left_out:
+        print(f"comm_report: {len(left_out)} instance(s) without a run of every setting left "
+              f"out: {', '.join('/'.join(map(str, i)) for i in left_out)}", file=sys.stderr)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     ranges = _ranges(runs)
