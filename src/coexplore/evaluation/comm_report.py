@@ -307,7 +307,7 @@ def plot_base_coverage(runs: Sequence[CommRun], ranges: Sequence[float], path: P
                 ax.set_ylabel("base station coverage")
             if row == len(MODELS) - 1:
                 ax.set_xlabel("sim time (s)")
-    axes[0][0].legend(fontsize=7)
+    axes[-1][-1].legend(fontsize=7, loc="lower right")
     fig.suptitle("What the base station knows over time (mean over instances)")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
