@@ -29,6 +29,7 @@
   <arg name="comm_base" default="start" doc="the base station: start (robot 0's start) or x,y (map frame, m)"/>
   <arg name="claim_timeout" default="60.0" doc="s: the goal of a robot out of contact is assigned to nobody else this long after it was last heard"/>
   <arg name="robot_failures" default="none" doc="k@t items, comma-separated: robot k dies at t s (it stops; its messages stop)"/>
+  <arg name="comm_base_failure" default="inf" doc="s: the base station dies then (decentralised: it relays nothing more)"/>
   <arg name="limited_comm" value="$(eval coordination == 'decentralised' or str(comm_range).strip().lower() not in ('inf', '+inf', 'infinity'))"/>
   <arg name="decentralised" value="$(eval coordination == 'decentralised')"/>
   <arg name="base_knowledge" value="$(eval limited_comm and not decentralised)"/>
@@ -78,6 +79,7 @@
     <param name="comm_base" value="$(arg comm_base)"/>
     <param name="claim_timeout" value="$(arg claim_timeout)"/>
     <param name="robot_failures" value="$(arg robot_failures)"/>
+    <param name="comm_base_failure" value="$(arg comm_base_failure)"/>
     <!-- limited communication: each robot navigates on its own knowledge -->
     <param if="$(arg limited_comm)" name="navigation_maps" value="{robot}/knowledge/map"/>
   </node>

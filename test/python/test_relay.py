@@ -13,6 +13,7 @@ from coexplore.sim.relay import Radio, ground_truth_caster
 @pytest.mark.parametrize("overrides", [
     dict(comm_range=4.0, comm_model="line_of_sight", comm_relay=True),
     dict(comm_range=6.0, comm_model="disc", comm_relay=False),
+    dict(comm_range=5.0, comm_model="disc", comm_relay=True, comm_base_failure=30.0),
 ])
 def test_the_radio_delivers_what_the_engine_exchanges(overrides):
     episode = Episode("office", n_robots=3, seed=1, **overrides)
@@ -34,6 +35,8 @@ def test_the_radio_delivers_what_the_engine_exchanges(overrides):
         for _ in range(20):
             sim.step()
         now = sim.time
+        if now >= params.comm_base_failure - 1e-9:   # as the engine's episode does
+            knowledge.base_alive = False
         knowledge.exchange(now, [None] * 3)
         positions = [(sim.robots[j].x, sim.robots[j].y) if sim.alive(j) else None
                      for j in range(3)]
@@ -50,6 +53,7 @@ def test_the_radio_delivers_what_the_engine_exchanges(overrides):
         assert radio.groups == knowledge.groups, tick
         np.testing.assert_array_equal(radio.contact, knowledge.contact)
         split_seen += len(radio.groups) > 1
+        assert radio.base_alive == knowledge.base_alive
         if tick >= 25:
             assert all(2 not in g for g in radio.groups)   # dead: no node
     assert split_seen > 3, "the robots never lost contact: the test proves little"

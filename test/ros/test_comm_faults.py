@@ -3,8 +3,10 @@
 comm_range:=8`` with 3 robots in the office and ``respawn_allocator:=false``. At 40 s of sim
 time robot_0's allocator (the lowest index: the one whose planner the engine's groups take) is
 killed with ``rosnode kill``; at 80 s robot_1 dies (``robot_failures:=1@80``: it stops and its
-messages stop). robot_2's allocator explores on to the end: the run ends by itself, completed,
-with the office covered, the end decided by the allocators still alive (robot_2's only)."""
+messages stop); at 60 s the base station dies too (``comm_base_failure``: it relays nothing
+more and learns nothing more). robot_2's allocator explores on to the end: the run ends by
+itself, completed, with the office covered, the end decided by the allocators still alive
+(robot_2's only)."""
 import os
 import subprocess
 import sys
@@ -18,6 +20,7 @@ from sim_launch_harness import LaunchRun, SimClock, results_dir  # noqa: E402
 
 KILL_ALLOCATOR_AT = 40.0
 ROBOT_DIES_AT = 80.0
+BASE_DIES_AT = 60.0
 MAX_TIME = 1500.0
 
 
@@ -30,6 +33,7 @@ class CommFaultsTest(unittest.TestCase):
                                strategy="coexplore", seed=0, max_time=MAX_TIME,
                                coordination="decentralised", comm_range=8.0,
                                robot_failures=f"1@{ROBOT_DIES_AT:g}", respawn_allocator="false",
+                               comm_base_failure=BASE_DIES_AT,
                                realtime_factor=4.0)
         cls.reached = cls.clock.wait_until(KILL_ALLOCATOR_AT, timeout=180)
         cls.killed = None
@@ -65,6 +69,14 @@ class CommFaultsTest(unittest.TestCase):
         self.assertGreater(float(after[-1]["distance_2"]), float(after[0]["distance_2"]) + 10.0)
         self.assertTrue(any(g[1] == "robot_2" and g[0] > ROBOT_DIES_AT for g in goals))
         self.assertIn("robot_1 killed", self.launch.log)
+
+    def test_the_dead_base_station_learns_nothing_more(self):
+        s = self.launch.summary()
+        late = [c for t, c in s["base_coverage_series"] if t > BASE_DIES_AT + 0.5]
+        early = [c for t, c in s["base_coverage_series"] if t <= BASE_DIES_AT + 0.5]
+        self.assertTrue(early and late == [], (early[-3:], late[:3]))
+        self.assertLess(s["base_coverage_final"], s["final_coverage"] - 0.1, s)
+        self.assertEqual(s["robots_failed"], [1])
 
 
 if __name__ == "__main__":

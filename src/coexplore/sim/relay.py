@@ -69,6 +69,8 @@ class Radio:
         self.groups: List[Tuple[int, ...]] = []
         self.contact = np.zeros(self.n, dtype=bool)
         self.linked_fraction: Optional[float] = None
+        #: False from ``comm_base_failure`` on: the base station is no node (as the engine's)
+        self.base_alive = True
 
     def exchange(self, now: float, positions: Sequence[Optional[Tuple[float, float]]],
                  payloads: Sequence[Any]) -> List[Tuple[int, int, Held]]:
@@ -82,21 +84,27 @@ class Radio:
         for j in range(self.n):
             if positions[j] is not None and payloads[j] is not None:
                 self.heard[j][j] = Held(j, float(now), payloads[j])
-        xy, index = comm.nodes_of(list(positions), self.base_xy)
         p = self.params
+        if self.base_alive and now >= p.comm_base_failure - 1e-9:
+            self.base_alive = False
+        xy, index = comm.nodes_of(list(positions), self.base_xy)
+        if not self.base_alive:
+            xy, index = xy[:-1], index[:-1]
+        live = len(index) - (1 if self.base_alive else 0)   # the robot nodes come first
         adjacency = comm.links(xy, p.comm_range, p.comm_model, self.caster)
-        self.linked_fraction = comm.linked_pair_fraction(adjacency[:-1, :-1])
+        self.linked_fraction = comm.linked_pair_fraction(adjacency[:live, :live])
         hears = comm.hears(adjacency, p.comm_relay)
         nodes = [self.base if i < 0 else i for i in index]
         changes = take_freshest(self.heard, nodes, hears)
         self.contact = np.zeros(self.n, dtype=bool)
-        for b, node in enumerate(nodes[:-1]):
-            self.contact[node] = bool(hears[len(nodes) - 1, b])
+        if self.base_alive:
+            for b, node in enumerate(nodes[:live]):
+                self.contact[node] = bool(hears[live, b])
         if p.comm_relay:
-            self.groups = sorted({tuple(nodes[b] for b in np.flatnonzero(hears[a, :-1]))
-                                  for a in range(len(nodes) - 1)})
+            self.groups = sorted({tuple(nodes[b] for b in np.flatnonzero(hears[a, :live]))
+                                  for a in range(live)})
         else:   # direct links only: no two robots hold the same reports (as the engine's)
-            self.groups = [(node,) for node in sorted(nodes[:-1])]
+            self.groups = [(node,) for node in sorted(nodes[:live])]
         return [(node, robot, new) for node, robot, _old, new in changes
                 if node != robot]
 
