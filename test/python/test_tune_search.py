@@ -64,6 +64,9 @@ def test_tiny_search_is_deterministic_for_a_seed(tiny_split, tmp_path):
     assert record_a["best"]["trial"] == int(best["trial"])
     assert record_a["best"]["train_score"] == pytest.approx(float(best["score"]))
     assert record_a["validation"]["worlds"] == [VALIDATION]
+    assert record_a["validation"]["interval_95"] is None      # one house: no interval
+    low, high = record_a["best"]["train_interval_95"]         # over the two train houses
+    assert low <= record_a["best"]["train_score"] <= high
     assert record_a["train"]["worlds"] == ["he_9ce9ab50", "he_1dfb7bd5"]   # cheapest first
 
 

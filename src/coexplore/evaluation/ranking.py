@@ -146,6 +146,18 @@ def _interval(samples: np.ndarray, confidence: float) -> Tuple[float, float]:
     return float(low), float(high)
 
 
+def bootstrap_mean(values: Sequence[float], n_boot: int = DEFAULT_BOOTSTRAP, seed: int = 0,
+                   confidence: float = CONFIDENCE) -> Tuple[float, float, float]:
+    """(mean, low, high): the mean of ``values`` (one per world) with its percentile bootstrap
+    interval over the worlds."""
+    arr = np.asarray(values, dtype=float)
+    if arr.size == 0:
+        raise ValueError("bootstrap_mean needs at least one value")
+    boot = arr[_resamples(len(arr), n_boot, seed)].mean(axis=1)
+    low, high = _interval(boot, confidence)
+    return float(arr.mean()), low, high
+
+
 def bootstrap_ranking(matrix: np.ndarray, strategies: Sequence[str],
                       n_boot: int = DEFAULT_BOOTSTRAP, seed: int = 0,
                       confidence: float = CONFIDENCE) -> List[RankedStrategy]:
@@ -194,10 +206,8 @@ def percent_vs_baseline(table: Mapping[Instance, Mapping[str, Optional[float]]],
         if not per_world:
             result[s] = (None, None, None, 0)
             continue
-        arr = np.asarray(per_world)
-        boot = arr[_resamples(len(arr), n_boot, seed)].mean(axis=1)
-        low, high = _interval(boot, confidence)
-        result[s] = (float(arr.mean()), low, high, used)
+        mean, low, high = bootstrap_mean(per_world, n_boot, seed, confidence)
+        result[s] = (mean, low, high, used)
     return result
 
 

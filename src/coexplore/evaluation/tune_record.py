@@ -62,9 +62,20 @@ def _round(value: Optional[float], digits: int = 6) -> Optional[float]:
     return None if value is None else round(float(value), digits)
 
 
+def _interval(per_world: Mapping[str, float]) -> Optional[List[float]]:
+    """The 95 % bootstrap interval of the mean over the worlds (seed 0, 2000 resamples)."""
+    from coexplore.evaluation.ranking import bootstrap_mean
+    if len(per_world) < 2:
+        return None
+    _, low, high = bootstrap_mean(list(per_world.values()))
+    return [_round(low), _round(high)]
+
+
 def score_dict(score: Score, instances: Instances) -> Dict[str, Any]:
-    """A score as plain data, with the instances it was measured on."""
+    """A score as plain data, with the instances it was measured on and its 95 % bootstrap
+    interval over the worlds (``interval_95``; every world weighs the same)."""
     return {"score": _round(score.score),
+            "interval_95": _interval(score.per_world),
             "percent_faster_than_reference": _round(100.0 * (1.0 - score.score), 3),
             "per_robots": {int(n): _round(v) for n, v in score.per_robots.items()},
             "per_world": {w: _round(v) for w, v in score.per_world.items()},
@@ -106,7 +117,8 @@ def search_record(command: str, args: Any, family: Family, instances: Instances,
         "train": {"worlds": [label for label, _ in instances.worlds],
                   "robots": list(instances.robots), "seeds": list(instances.seeds)},
         "best": {"trial": found.best.number, "values": dict(found.best.values),
-                 "spec": dict(found.best.spec), "train_score": _round(found.best.score)},
+                 "spec": dict(found.best.spec), "train_score": _round(found.best.score),
+                 "train_interval_95": _interval(found.best.per_world)},
         "validation": score_dict(validation, validation_instances),
         "check": score_dict(check, check_instances),
         **({"weights": dict(weights)} if weights is not None else {}),
