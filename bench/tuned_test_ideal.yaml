@@ -5,11 +5,12 @@
 #   coexplore rank --db results/tune.sqlite --sweep tuned_test_ideal \
 #       --out docs/results/tuned/test_ideal \
 #       --worlds-dir build/floorplans
-# Engine parameters as bench/tuned_test.yaml but fidelity ideal (the search ran under stage).
+# Engine parameters as bench/tuned_test.yaml but fidelity ideal (the search ran under stage),
+# seed 0 only (session 6: CPU for the final test set went first).
 name: tuned_test_ideal
 description: >-
   The 20 test houses of bench/splits.yaml x nearest, minpos, nextfrontier, coexplore, co122,
-  burgard, coexplore_tuned x 2-5 robots x 2 seeds, fidelity ideal.
+  burgard, coexplore_tuned x 2-5 robots x seed 0, fidelity ideal.
 worlds:
   - ../build/floorplans/he_1605d751.yaml
   - ../build/floorplans/he_2b2708ca.yaml
@@ -33,7 +34,7 @@ worlds:
   - ../build/floorplans/he_f841045c.yaml
 strategies: [nearest, minpos, nextfrontier, coexplore, co122, burgard, coexplore_tuned]
 robots: [2, 3, 4, 5]
-seeds: 2
+seeds: 1
 params:
   fidelity: ideal
   max_time: 1200
