@@ -108,19 +108,13 @@ global_costmap:
     cost_scaling_factor: 5.0
 
 local_costmap:
-  # DWA's collision check: well under the 0.18 m body, so that a robot touching a wall is never
-  # "in collision" for DWA and can always drive or turn away. A wall the body touches lies at
-  # 0.18 m from its centre, but the 0.05 m obstacle cell holding it reaches up to a cell (a
-  # diagonal, 0.07 m, at a corner) closer, and the footprint's outline is checked cell by cell:
-  # the footprint plus footprint_padding must stay under 0.18 - 0.07 m. At 0.15 m (+ 0.01) it
-  # did not: on office / 3 robots / seed 1 robot_1 grazed a door jamb at 33 s and stayed
-  # wedged for the rest of the run: every DWA trajectory and
-  # every in-place rotation "in collision" (rotate recovery: cost -1), all 103 of its later
-  # goals aborted after the recoveries. (At 0.18 m, an explore_lite robot had the same fate:
-  # 2900 "DWA planner failed to produce path".) The global costmap keeps the full 0.18 m for
-  # the plans' clearance, and the body still cannot enter a wall (the simulator stops it, a
-  # real robot's planner keeps it 0.18 m off).
-  robot_radius: 0.08
+  # DWA's collision check: a little under the 0.18 m body. A robot that DWA drove past a door
+  # corner at 0.2 m, whose next scan then marked a corner cell within 0.18 m (cell
+  # quantisation), had every trajectory in collision and never moved again (DWA "failed to
+  # produce path" 2900 times, rotate recovery too); the global costmap keeps the full 0.18 m
+  # for the plans' clearance. In simulation, where the body stops flush against a wall,
+  # config/move_base_sim.yaml goes further (it says why).
+  robot_radius: 0.15
   update_frequency: 5.0
   publish_frequency: 0.0
   transform_tolerance: 0.5

@@ -51,6 +51,8 @@
     <arg name="map_half_size" value="$(arg map_half_size)"/>
     <!-- exact simulated odometry: gmapping maps from it (the file says why) -->
     <arg name="gmapping_overrides" value="$(find coexplore)/config/gmapping_sim.yaml"/>
+    <!-- a body the simulator stops flush against a wall: footprints under it (the file says why) -->
+    <arg name="move_base_overrides" value="$(find coexplore)/config/move_base_sim.yaml"/>
   </include>
 
   <node pkg="coexplore" type="recorder_node" name="recorder_node" output="screen" required="true">

@@ -19,6 +19,8 @@
   <arg name="x" default="0.0" doc="m: where ROBOT/map lies in `world` (multirobot_map_merge's init_pose_x)"/>
   <arg name="y" default="0.0"/>
   <arg name="yaw" default="0.0"/>
+  <arg name="move_base_overrides" default=""
+       doc="a YAML file of move_base params loaded after config/move_base.yaml (real_stack_sim.launch: config/move_base_sim.yaml)"/>
   <arg name="gmapping_overrides" default=""
        doc="a YAML file of slam_gmapping params loaded after config/gmapping.yaml (real_stack_sim.launch: config/gmapping_sim.yaml)"/>
 
@@ -56,6 +58,7 @@
 
     <node if="$(arg move_base)" pkg="move_base" type="move_base" name="move_base" output="log">
       <rosparam command="load" file="$(find coexplore)/config/move_base.yaml"/>
+      <rosparam if="$(eval move_base_overrides != '')" command="load" file="$(arg move_base_overrides)"/>
       <param name="global_costmap/global_frame" value="$(arg robot)/map"/>
       <param name="global_costmap/robot_base_frame" value="$(arg robot)/$(arg base_frame)"/>
       <param name="local_costmap/global_frame" value="$(arg robot)/odom"/>
