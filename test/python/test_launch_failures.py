@@ -61,7 +61,8 @@ def _finish(proc: subprocess.Popen, timeout: float = 240):
 
 
 @pytest.mark.parametrize("arg, nodes, text", [
-    ("world:=nosuch", ("sim_node",), "unknown world 'nosuch'"),
+    # sim_node and the recorder both read the world: whichever refuses first
+    ("world:=nosuch", ("sim_node", "recorder_node"), "unknown world 'nosuch'"),
     # the recorder reads the allocator's strategy too: whichever refuses first
     ("strategy:=nosuch", ("allocator_node", "recorder_node"), "unknown strategy 'nosuch'"),
     # issue 24: the communication model's values, refused by whichever node reads them first
