@@ -139,11 +139,35 @@ class AllocatorHarness:
             self.tf_enabled[robot] = enabled
 
     # ---- queries ---------------------------------------------------------------------------
-    def wait_connected(self, timeout=20.0) -> bool:
+    def wait_connected(self, timeout=20.0, publisher="/allocator_node") -> bool:
         """Until every recorder above is connected to the allocator (a goal the allocator sends
-        once, before the connection is up, would never be seen: a race under load)."""
+        once, before the connection is up, would never be seen: a race under load). Both ends
+        must agree: this side counts a connection once the handshake is read, while the
+        publisher adds it to the connections it sends on only when its server thread gets the
+        GIL, up to a second later under load (a goal sent in between was lost in CI)."""
+        topics = {sub.resolved_name for sub in self.subscribers}
         return self.wait_for(lambda: all(sub.get_num_connections() > 0
-                                         for sub in self.subscribers), timeout)
+                                         for sub in self.subscribers) and
+                             topics <= self._topics_sent_to_us(publisher), timeout)
+
+    @staticmethod
+    def _topics_sent_to_us(publisher):
+        """The topics on which ``publisher`` has an outbound connection to this node (its
+        XML-RPC getBusInfo), or nothing while it cannot be asked."""
+        import xmlrpc.client
+        import rosgraph
+        import rosnode
+        me = rospy.get_name()
+        try:
+            uri = rosnode.get_api_uri(rosgraph.Master(me), publisher, skip_cache=True)
+            if not uri:
+                return set()
+            _code, _msg, bus = xmlrpc.client.ServerProxy(uri).getBusInfo(me)
+        except (OSError, rosnode.ROSNodeIOException, rosgraph.MasterException,
+                xmlrpc.client.Error):
+            return set()
+        # each entry: [connection id, the other end's caller id, direction, transport, topic, ...]
+        return {entry[4] for entry in bus or () if entry[1] == me and entry[2] == "o"}
 
     def wait_for(self, predicate, timeout):
         deadline = time.time() + timeout
