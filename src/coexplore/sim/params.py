@@ -277,9 +277,9 @@ class SimParams:
     def digest_dict(self) -> Dict[str, Any]:
         """:meth:`as_dict` without the :data:`DIGEST_NEUTRAL_DEFAULTS` that have their default:
         what the run inputs digest holds of the parameters."""
-        defaults = _DEFAULTS_OF_NEUTRAL
         return {name: value for name, value in self.as_dict().items()
-                if not (name in defaults and _same_value(value, defaults[name]))}
+                if not (name in _DEFAULTS_OF_NEUTRAL and
+                        _same_value(value, _DEFAULTS_OF_NEUTRAL[name]))}
 
     # -- derived values --------------------------------------------------------------------------
     def steps(self, period: float, name: str) -> int:
@@ -537,5 +537,7 @@ def _same_value(value: Any, default: Any) -> bool:
     return type(value) is type(default) and value == default
 
 
-_DEFAULTS_OF_NEUTRAL: Dict[str, Any] = {name: SimParams.defaults()[name]
-                                        for name in DIGEST_NEUTRAL_DEFAULTS}
+#: The declared defaults, read off the fields (building a SimParams here would validate one at
+#: every import of this module).
+_DEFAULTS_OF_NEUTRAL: Dict[str, Any] = {f.name: f.default for f in dataclasses.fields(SimParams)
+                                        if f.name in DIGEST_NEUTRAL_DEFAULTS}
