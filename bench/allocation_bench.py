@@ -13,12 +13,14 @@ import argparse
 import os
 import sys
 import time
+from typing import Optional, Sequence
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "src"))
 
 from coexplore.allocation import get_strategy, strategy_names  # noqa: E402
+from coexplore.errors import main_of
 
 HUNGARIAN = ("coexplore", "co122", "co122_repo", "nextfrontier")
 CASES = ((5, 200, 1.0), (50, 3000, 25.0))
@@ -48,11 +50,11 @@ def time_strategy(name: str, problem, repeats: int, seed: int):
     return float(np.median(samples)), float(np.percentile(samples, 95))
 
 
-def main() -> int:
+def _main(argv: Sequence[str]) -> Optional[int]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=50)
     parser.add_argument("--seed", type=int, default=0)
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     rng = np.random.default_rng(args.seed)
     failed = []
     print(f"{'strategy':<14}{'N':>4}{'M':>6}{'median ms':>11}{'p95 ms':>9}  target")
@@ -70,6 +72,9 @@ def main() -> int:
     if failed:
         print("targets missed:", failed)
     return 0
+
+
+main = main_of("bench/allocation_bench.py", _main)
 
 
 if __name__ == "__main__":

@@ -13,22 +13,27 @@ Run: source <ws>/devel/setup.bash && nice /usr/bin/python3 bench/bound_bench.py
 """
 from __future__ import annotations
 
+import argparse
+import sys
 import time
+from typing import Optional, Sequence
 
 import numpy as np
 
 from coexplore import _core
+from coexplore.errors import main_of
 from coexplore.evaluation.bounds import BLOCK_SIZE, lower_bound, robot_region
 from coexplore.evaluation.reference import reference
 from coexplore.frontiers import distance_field
-from coexplore.sim.preparation import prepare_run
 from coexplore.sim.params import V1_BEHAVIOUR, SimParams
+from coexplore.sim.preparation import prepare_run
 
 PARAMS = {"max_time": 1200, "start_jitter": 0.3, "start_yaw_jitter": 0.5, "range_noise": 0.01,
           **V1_BEHAVIOUR}
 
 
-def main() -> None:
+def _main(argv: Sequence[str]) -> Optional[int]:
+    argparse.ArgumentParser(description=__doc__.splitlines()[0]).parse_args(argv)
     p = SimParams.from_overrides(PARAMS)
     print(f"{'world':8s} {'cells':>7s} {'region':>7s} {'paths':>7s} {'wavefront':>9s} "
           f"{'ratio':>6s} {'sight/cell':>10s} {'t_lb':>6s} {'lower':>6s} {'t_ref':>6s} "
@@ -59,5 +64,8 @@ def main() -> None:
               f"{lb.t_lb:6.1f} {t5 - t4:5.1f}s {ref['t_ref']:6.1f} {t6 - t5:5.1f}s {wall:7.1f}s")
 
 
+main = main_of("bench/bound_bench.py", _main)
+
+
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -40,8 +40,9 @@ import sys
 import tempfile
 import time
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
+from coexplore.errors import main_of
 from coexplore.evaluation.bounds import bound_at
 from coexplore.evaluation.bracket import configuration_bounds
 from coexplore.evaluation.report import write_report
@@ -211,7 +212,7 @@ def write_summary(path: Path, outs: Dict[str, Path]) -> None:
     path.write_text("\n".join(lines))
 
 
-def main() -> int:
+def _main(argv: Sequence[str]) -> Optional[int]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--profile", default="ideal,stage", help="ideal, stage or both (default)")
     parser.add_argument("--ideal-runs", default=str(PROFILES["ideal"][0]),
@@ -234,7 +235,7 @@ def main() -> int:
     parser.add_argument("--descending", action="store_true",
                         help="last seed first (a second process filling the same cache from the "
                              "other end; each configuration is looked up when its turn comes)")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     begin = time.perf_counter()
     profiles = [p.strip() for p in args.profile.split(",") if p.strip()]
     for profile in profiles:
@@ -322,6 +323,9 @@ def main() -> int:
     print(f"wrote {summary}", file=sys.stderr)
     print(f"done in {time.perf_counter() - begin:.0f} s wall; work files in {work}", file=sys.stderr)
     return 1 if failures else 0
+
+
+main = main_of("bench/bound_paper.py", _main)
 
 
 if __name__ == "__main__":

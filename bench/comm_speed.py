@@ -22,9 +22,11 @@ import cProfile
 import io
 import pstats
 import statistics
+import sys
 import time
-from typing import Dict, List, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple
 
+from coexplore.errors import main_of
 from coexplore.sim import Episode
 
 TARGET = 60.0
@@ -48,7 +50,7 @@ def run_once(params: Dict, seed: int, robots: int, world: str) -> Tuple[float, f
     return cpu, float(summary["sim_time"]), summary
 
 
-def main() -> None:
+def _main(argv: Sequence[str]) -> Optional[int]:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--world", default="office")
     parser.add_argument("--robots", type=int, default=5)
@@ -57,7 +59,7 @@ def main() -> None:
     parser.add_argument("--range", type=float, default=10.0, dest="comm_range")
     parser.add_argument("--model", default="disc", choices=("disc", "line_of_sight"))
     parser.add_argument("--profile", action="store_true", help="cProfile one decentralised run")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
 
     configs = configurations(args.comm_range, args.model)
     for _, params in configs:   # warm up: world preparation and achievable coverage are cached
@@ -110,5 +112,8 @@ def main() -> None:
         print(out.getvalue())
 
 
+main = main_of("bench/comm_speed.py", _main)
+
+
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -13,11 +13,14 @@ Run: source build/ws/devel/setup.bash && /usr/bin/python3 bench/frontier_bench.p
 from __future__ import annotations
 
 import argparse
+import sys
 import time
+from typing import Optional, Sequence
 
 import numpy as np
 from scipy import ndimage
 
+from coexplore.errors import main_of
 from coexplore.frontiers import distance_field, find_frontiers, frontiers_with_distances, wavefront_distances
 from coexplore.sim.procedural import free_cells_near, office_grid
 
@@ -63,12 +66,12 @@ def mcp_distances(grid: np.ndarray, sources, targets) -> np.ndarray:
     return out
 
 
-def main() -> None:
+def _main(argv: Sequence[str]) -> Optional[int]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="only 400^2 and 2000^2")
     parser.add_argument("--downsample-only", action="store_true",
                         help="only the distance_downsample accuracy rows")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     sizes = [400, 2000] if args.quick else [400, 2000, 4000]
     if args.downsample_only:
         for n in sizes:
@@ -132,5 +135,8 @@ def downsample_accuracy(n: int, grid: np.ndarray, robots, targets) -> None:
               f" ({excess.max():.1f} cells), min {excess.min():.2f}; reachability differs {differ}/{full.size}")
 
 
+main = main_of("bench/frontier_bench.py", _main)
+
+
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

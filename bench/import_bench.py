@@ -17,16 +17,19 @@ import argparse
 import importlib.util
 import json
 import statistics
+import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Optional, Sequence
 
 import numpy as np
 from matplotlib.path import Path as MplPath
 
+from coexplore.errors import main_of
+from coexplore.sim.importers import load_world
 from coexplore.sim.importers.cli import import_world
 from coexplore.sim.importers.houseexpo import parse_houseexpo
-from coexplore.sim.importers import load_world
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "test" / "data"
@@ -75,12 +78,12 @@ def reference_grid(path: Path, resolution: float) -> np.ndarray:
     return (inside & (dist >= pen - 1e-6 * resolution)).reshape(h, w)   # ties: free inside
 
 
-def main() -> None:
+def _main(argv: Sequence[str]) -> Optional[int]:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=20)
     ap.add_argument("--houseexpo", nargs="*", default=[], help="real HouseExpo JSON files")
     ap.add_argument("--stage", nargs="*", default=[], help="Stage .world files")
-    args = ap.parse_args()
+    args = ap.parse_args(argv)
     tmp = Path(tempfile.mkdtemp(prefix="import_bench_"))
     plans = []
     for rooms in (3, 8, 24):
@@ -116,5 +119,8 @@ def main() -> None:
         print(f"{label:28s} {ms:>14s}")
 
 
+main = main_of("bench/import_bench.py", _main)
+
+
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

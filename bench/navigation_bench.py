@@ -16,8 +16,11 @@ from __future__ import annotations
 import argparse
 import collections
 import functools
+import sys
 import time
+from typing import Optional, Sequence
 
+from coexplore.errors import main_of
 from coexplore.sim import Episode
 from coexplore.sim import navigation, simulator, traffic
 
@@ -59,11 +62,11 @@ class _CountingPlanner:
         return getattr(self.inner, name)
 
 
-def main() -> None:
+def _main(argv: Sequence[str]) -> Optional[int]:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=3)
     ap.add_argument("--repeats", type=int, default=2)
-    args = ap.parse_args()
+    args = ap.parse_args(argv)
     for cls, name in ((traffic.Traffic, "perceive"), (traffic.Traffic, "coordinate"),
                       (navigation.Navigator, "_conflict"), (navigation.Navigator, "find_detour")):
         _timed(cls, name)
@@ -111,5 +114,8 @@ def main() -> None:
               f"({calls // stage[2]} calls)")
 
 
+main = main_of("bench/navigation_bench.py", _main)
+
+
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -31,7 +31,9 @@ import multiprocessing
 import sys
 import time
 from pathlib import Path
-from typing import Any, Dict, List, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+from coexplore.errors import main_of
 
 STRATEGIES = ("coexplore", "nearest")
 
@@ -133,7 +135,7 @@ def document(text: str, rows: List[Dict[str, Any]], args, wall: float) -> str:
         "could see.\n\n" + text)
 
 
-def main() -> None:
+def _main(argv: Sequence[str]) -> Optional[int]:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--maps", type=Path, required=True, help="folder of map_server YAML maps")
     parser.add_argument("--strategies", nargs="+", default=list(STRATEGIES))
@@ -146,7 +148,7 @@ def main() -> None:
     parser.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
                         help="a SimParams override for every run (repeatable), e.g. "
                              "distance_downsample=4")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     maps = find_maps(args.maps)
     if not maps:
         sys.exit(f"no map_server YAML map with its image in {args.maps}")
@@ -176,5 +178,8 @@ def main() -> None:
                 fh.write(json.dumps(s, default=str) + "\n")
 
 
+main = main_of("bench/real_maps.py", _main)
+
+
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

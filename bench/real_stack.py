@@ -39,7 +39,9 @@ import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
-from typing import Dict, List, Optional
+from typing import Dict, List, Optional, Sequence
+
+from coexplore.errors import main_of
 
 #: processes whose CPU time a run reports, by what their command line contains
 NODES = {
@@ -239,7 +241,7 @@ def table(out_dir: Path) -> str:
     return "\n".join(lines) + "\n"
 
 
-def main(argv: Optional[List[str]] = None) -> int:
+def _main(argv: Sequence[str]) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out-dir", type=Path, required=True)
     ap.add_argument("--worlds", nargs="+", default=["office", "maze"])
@@ -304,6 +306,9 @@ def run_all(args) -> None:
                 time.sleep(5.0)   # stagger the first starts: roslaunch's start is the busiest moment
         for future in futures:
             future.result()       # a run's exception ends the batch loudly
+
+
+main = main_of("bench/real_stack.py", _main)
 
 
 if __name__ == "__main__":

@@ -24,7 +24,9 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Optional, Sequence
 
+from coexplore.errors import main_of
 from coexplore.evaluation.summary_check import check_summary
 
 
@@ -66,7 +68,7 @@ def engine_run(args) -> dict:
     return summary
 
 
-def main() -> int:
+def _main(argv: Sequence[str]) -> Optional[int]:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--world", default="office")
     parser.add_argument("--robots", type=int, default=3)
@@ -74,7 +76,7 @@ def main() -> int:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--timeout", type=float, default=600.0, help="wall s per ROS run")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
 
     root = Path(tempfile.mkdtemp(prefix="ros_rtf_bench_"))
     ros = [ros_run(args, root / f"run{k}") for k in range(args.repeats)]
@@ -100,6 +102,9 @@ def main() -> int:
         print(f"ROS planning cycle (map in -> assignment out), median p50: "
               f"{statistics.median(cycles):.1f} ms")
     return 0 if same else 1
+
+
+main = main_of("bench/ros_rtf_bench.py", _main)
 
 
 if __name__ == "__main__":

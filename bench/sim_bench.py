@@ -44,11 +44,12 @@ import subprocess
 import sys
 import time
 from pathlib import Path
-from typing import Any, Dict, List
+from typing import Any, Dict, List, Optional, Sequence
 
 import numpy as np
 
 from coexplore import _core
+from coexplore.errors import main_of
 from coexplore.sim import Episode, load_world
 
 BIG_SIZE = 4000
@@ -418,7 +419,7 @@ def bench_building(sim_time: float, reference: str = "", repeats: int = 1,
                   f"same run (coverage, goals, distance): {same}", flush=True)
 
 
-def main() -> None:
+def _main(argv: Sequence[str]) -> Optional[int]:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--quick", action="store_true", help="fewer scans/seeds, short scale run")
     parser.add_argument("--skip-big", action="store_true", help="skip the 4000^2 scale run")
@@ -448,7 +449,7 @@ def main() -> None:
     parser.add_argument("--reference", default="",
                         help="directory whose coexplore package is an older build: its building "
                              "runs alternate with this code's and the CPU ratio is printed")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     if args.big_child is not None:
         big_child(args.big_child)
         return
@@ -483,5 +484,8 @@ def main() -> None:
                        args.building_repeats, args.building_profile, variants)
 
 
+main = main_of("bench/sim_bench.py", _main)
+
+
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

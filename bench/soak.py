@@ -18,10 +18,12 @@ import time
 import traceback
 from collections import Counter
 from pathlib import Path
+from typing import Optional, Sequence
 
 import numpy as np
 
 from coexplore.allocation import strategy_names
+from coexplore.errors import main_of
 from coexplore.sim import Episode
 from coexplore.sim.procedural import KINDS, random_grid
 from coexplore.sim.world import World, WorldError
@@ -45,13 +47,13 @@ def make_world(kind: str, seed: int, rng: np.random.Generator) -> World:
                  resolution=RESOLUTION)
 
 
-def main() -> int:
+def _main(argv: Sequence[str]) -> Optional[int]:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=int, default=200)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--max-time", type=float, default=900.0)
     parser.add_argument("--json", help="write every episode's outcome to this file")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     rng = np.random.default_rng(args.seed)
     strategies = strategy_names()
     kinds = list(KINDS)
@@ -110,6 +112,9 @@ def main() -> int:
     if args.json:
         Path(args.json).write_text(json.dumps(outcomes, indent=1))
     return 1 if crashes else 0
+
+
+main = main_of("bench/soak.py", _main)
 
 
 if __name__ == "__main__":

@@ -126,7 +126,11 @@ def boundary(prog: str, body: Callable[[Sequence[str]], Optional[int]],
     try:
         return int(body(argv) or 0)
     except SystemExit as exc:          # argparse's --help (0) and usage errors (2, printed)
-        return exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 2)
+        if exc.code is None or isinstance(exc.code, int):
+            return 0 if exc.code is None else exc.code
+        # sys.exit("message"): the interpreter would print it; the boundary must not lose it
+        print(f"{prog}: error: {describe(exc)}", file=sys.stderr)
+        return USAGE_ERROR
     except KeyboardInterrupt:
         print(f"{prog}: interrupted", file=sys.stderr)
         return INTERRUPTED

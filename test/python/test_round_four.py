@@ -225,6 +225,17 @@ def test_boundary_passes_exit_codes_and_interrupts(capsys):
     assert capsys.readouterr().err == "p: interrupted\n"
 
 
+def test_boundary_prints_an_exit_message(capsys):
+    def body(argv):
+        sys.exit("no map in folder x\nsecond line")
+    assert errors.boundary("p", body, []) == 2
+    assert capsys.readouterr().err == "p: error: no map in folder x\n"
+
+    def usage(argv):
+        sys.exit(4)
+    assert errors.boundary("p", usage, []) == 4 and capsys.readouterr().err == ""
+
+
 def test_cli_crash_is_one_line_and_a_saved_traceback(tmp_path, capsys, monkeypatch):
     from coexplore import cli
     monkeypatch.setenv("COEXPLORE_CRASH_DIR", str(tmp_path))
