@@ -2,9 +2,10 @@
 """A strategy's % vs a baseline in a sweep with its *false dones* taken out (issue 25's report).
 
 A false done is a run that ended ``completed`` (the team found no frontier left) while it had
-seen less than ``--share`` (0.9) of what it could see (final coverage below that share of the
-achievable coverage): its ``t_complete`` is not an exploration time, and a mean over ratios
-rewards it. Prints, overall and per robot count, the mean % saving over the worlds with its 95 %
+seen less than ``--share`` (default ``FALSE_DONE_SHARE``, 0.9) of what it could see (final
+coverage below that share of the achievable coverage; coexplore.evaluation.false_done, the rule
+``coexplore rank`` and ``coexplore tune`` apply): its ``t_complete`` is not an exploration time,
+and a mean over ratios rewards it. ("as recorded" below is the comparison without the rule.) Prints, overall and per robot count, the mean % saving over the worlds with its 95 %
 bootstrap interval (as ``coexplore rank``) three ways: as recorded; with every instance in which
 ``--strategy`` false-done left out; with those runs counted at ``--max-time``. Lists the false
 dones of every strategy of the sweep.
@@ -25,7 +26,8 @@ def main(argv=None) -> int:
     parser.add_argument("--sweep", required=True)
     parser.add_argument("--strategy", default="coexplore_tuned")
     parser.add_argument("--baseline", default="nextfrontier")
-    parser.add_argument("--share", type=float, default=0.9)
+    from coexplore.evaluation.false_done import FALSE_DONE_SHARE, is_false_done
+    parser.add_argument("--share", type=float, default=FALSE_DONE_SHARE)
     parser.add_argument("--max-time", type=float, default=1200.0)
     args = parser.parse_args(argv)
     from coexplore.evaluation.ranking import percent_vs_baseline
@@ -38,8 +40,9 @@ def main(argv=None) -> int:
     if not rows:
         print(f"no runs of sweep {args.sweep!r} in {args.db}", file=sys.stderr)
         return 2
-    false_dones: List[Tuple] = [r for r in rows if r[5] and r[6] is not None
-                                and r[6] < args.share * (r[7] or 1.0)]
+    false_dones: List[Tuple] = [
+        r for r in rows if is_false_done({"completed": r[5], "final_coverage": r[6],
+                                          "achievable_coverage": r[7]}, args.share)]
     for r in false_dones:
         print(f"false done: {r[3]} on {r[0]}, {r[1]} robots, seed {r[2]}: t_complete {r[4]:.0f} s "
               f"at coverage {r[6]:.3f} of achievable {r[7]:.3f}")

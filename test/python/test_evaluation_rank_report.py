@@ -20,7 +20,9 @@ FACTOR = {"fast": 1.0, "mid": 1.2, "slow": 1.5, "flaky": 1.1}
 
 
 def build_db(path: Path, strategies=("fast", "mid", "slow", "flaky"), seeds=(0, 1),
-             robots=(2, 3), skip=None, fail=None) -> Path:
+             robots=(2, 3), skip=None, fail=None, false_done=None) -> Path:
+    """``false_done(run)``: that run ends "completed" at 2 s with 20 % of an achievable 95 %
+    seen (the team stopped in its start room)."""
     with ResultStore(path) as store:
         for w, world in enumerate(WORLDS):
             for seed in seeds:
@@ -37,6 +39,10 @@ def build_db(path: Path, strategies=("fast", "mid", "slow", "flaky"), seeds=(0, 
                                    "final_coverage": 1.0 if done else 0.8,
                                    "sim_time": t if done else 600.0,
                                    "params": {"fidelity": "stage"}}
+                        if false_done and false_done(run):
+                            summary = dict(summary, t_complete=2.0, completed=True,
+                                           final_coverage=0.2, achievable_coverage=0.95,
+                                           sim_time=2.0)
                         error = "boom" if fail and fail(run) else None
                         store.record(run, None if error else summary, error=error,
                                      run_wall_time=0.5)
@@ -122,6 +128,33 @@ def test_incomplete_instances_and_failures(tmp_path):
                if r["group"] == "all"}
     assert float(ranking["fast"]["mean_rank"]) == pytest.approx((1 + 1 + 3) / 3)
     assert int(ranking["fast"]["instances"]) == 3 * 3
+
+
+def test_a_false_done_counts_as_not_completed(tmp_path):
+    # "cheat" would be the fastest everywhere it stops at 2 s with the house unseen (world 0,
+    # every instance); counted as not completed there it ranks last in world 0 and between
+    # fast and mid (factor 1.1) elsewhere, and it gets no % vs the baseline in world 0.
+    FACTOR["cheat"] = 1.1
+    try:
+        db = build_db(tmp_path / "r.sqlite", strategies=("fast", "mid", "cheat"),
+                      false_done=lambda r: r.strategy == "cheat" and r.world == WORLDS[0])
+    finally:
+        del FACTOR["cheat"]
+    write_rank_report(db, tmp_path / "out", baseline="mid", n_boot=200, plots=False)
+    ranking = {r["strategy"]: r for r in read_csv(tmp_path / "out" / "ranking.csv")
+               if r["group"] == "all"}
+    assert float(ranking["cheat"]["mean_rank"]) == pytest.approx((3 + 2 + 2) / 3)
+    assert float(ranking["fast"]["mean_rank"]) == 1.0
+    assert float(ranking["cheat"]["completed_share"]) == pytest.approx(2 / 3)
+    # % vs mid over the two worlds where it completed: (1.2 - 1.1) / 1.2 (+ the seed's second)
+    assert float(ranking["cheat"]["pct_vs_baseline"]) == pytest.approx(100 * 0.1 / 1.2, abs=0.5)
+    readme = (tmp_path / "out" / "README.md").read_text()
+    assert "False dones (runs that ended completed below 0.9 of their achievable coverage; " \
+        "counted as not completed): cheat 4." in readme
+    clean = build_db(tmp_path / "clean.sqlite", strategies=("fast", "mid"))
+    write_rank_report(clean, tmp_path / "clean", baseline="mid", n_boot=200, plots=False)
+    assert "achievable coverage; counted as not completed): none." in \
+        (tmp_path / "clean" / "README.md").read_text()
 
 
 def test_nothing_balanced(tmp_path):

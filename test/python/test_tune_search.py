@@ -127,6 +127,45 @@ def test_incomplete_runs_count_with_their_sim_time(tmp_path):
     assert found.best.score == pytest.approx(1.0)
 
 
+def _stopping_early(strategy: str, robots: int):
+    """The synthetic engine, but ``strategy``'s runs with ``robots`` robots end "completed" at
+    4 s with 30 % of an achievable 100 % seen: false dones."""
+    from coexplore.evaluation.synthetic import synthetic_run
+
+    def run_fn(run):
+        summary, series = synthetic_run(run)
+        summary["achievable_coverage"] = 1.0
+        if run.strategy == strategy and run.n_robots == robots:
+            summary.update(t_complete=4.0, completed=True, final_coverage=0.3, sim_time=4.0)
+        return summary, series
+    return run_fn
+
+
+def test_a_false_done_counts_as_a_run_that_ran_out_of_time(tmp_path):
+    from coexplore.evaluation.tuning import reference_times, score_strategy
+    worlds = tuple((n, str(FIXTURES / f"{n}.yaml")) for n in TRAIN)
+    inst = Instances(worlds, (2, 3), (0,), {"max_time": 900})
+    db = tmp_path / "f.sqlite"
+    score = score_strategy("coexplore", inst, db, "fd", workers=1,
+                           run_fn=_stopping_early("coexplore", 2))
+    reference, new, baseline_false = reference_times(("nextfrontier",), inst, db, "fd",
+                                                     workers=1, tag="validation",
+                                                     run_fn=_stopping_early("coexplore", 2))
+    assert (new, baseline_false) == (0, 0)                 # stored by score_strategy
+    assert (score.false_dones, score.incomplete, score.failed) == (2, 2, 0)
+    # Stopping at 4 s counts 900 s (max_time), not a 4 s "exploration": the worst, not the best.
+    assert score.per_robots[2] == pytest.approx(
+        sum(900.0 / reference[(ref, 2, 0)] for _, ref in worlds) / 2)
+    assert score.per_robots[2] > 1.0 > 4.0 / min(reference.values())
+    # The baseline's own false dones: its reference time is max_time in those instances.
+    times, _, baseline_false = reference_times(("nextfrontier",), inst, tmp_path / "g.sqlite",
+                                               "fd", workers=1,
+                                               run_fn=_stopping_early("nextfrontier", 3))
+    assert baseline_false == 2
+    assert [times[(ref, 3, 0)] for _, ref in worlds] == [900.0, 900.0]
+    assert all(times[(ref, 2, 0)] < 900.0 for _, ref in worlds)
+
+
 def test_held_out_worlds_and_bad_arguments_are_refused(tiny_split, tmp_path, capsys):
     worlds = tmp_path / "worlds"
     worlds.mkdir()

@@ -31,6 +31,7 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from coexplore import atomic, paths
+from coexplore.evaluation.false_done import FALSE_DONE_SHARE, as_counted
 from coexplore.evaluation.features import FEATURE_LABELS, MapFeatures, map_features
 from coexplore.evaluation.floorplan_manifest import read_manifest_rows
 from coexplore.evaluation.metrics import Metric, get_metric
@@ -65,13 +66,15 @@ def load_instances(db: Union[str, os.PathLike], metric: Metric, sweep: Optional[
     it or a failed run). Only instances in which every strategy of the database has a run (ok or
     failed) are kept, and of those only the (robots, seed) pairs complete in every world (a
     balanced design), so an interrupted sweep gives no partial comparisons; ``info`` counts what
-    was left out and holds the runs' wall-time figures.
+    was left out and holds the runs' wall-time figures. A *false done* (a run that ended completed
+    below ``FALSE_DONE_SHARE`` of its achievable coverage, :mod:`.false_done`) counts as not
+    completed: no ``t_complete``; ``info["false_dones"]`` counts them per strategy.
     """
     db = Path(db)
     if not paths.is_file(db):
         raise RankReportError(f"no such results database: {db}")
     with ResultStore(db, readonly=True) as store:
-        runs = store.runs(status=None, sweep=sweep)
+        runs = [as_counted(r) for r in store.runs(status=None, sweep=sweep)]
         ok_ids = [r["id"] for r in runs if r["status"] == STATUS_OK]
         samples = {} if metric.name in SUMMARY_METRICS else store.samples(ok_ids)
     if not runs:
@@ -114,6 +117,8 @@ def load_instances(db: Union[str, os.PathLike], metric: Metric, sweep: Optional[
                             for r in runs if r["status"] == STATUS_OK}),
         "missing_values": {s: sum(1 for v in table.values() if v[s] is None)
                            for s in strategies},
+        "false_dones": {s: sum(1 for r in runs if r["false_done"] and r["strategy"] == s)
+                        for s in strategies},
     }
     if not complete:
         raise RankReportError(f"{db}: no instance (world, robots, seed) has a run of every "
@@ -582,9 +587,15 @@ def _write_index(out, db, metric, baseline, overall, per_robots, order, wins, sp
         lines += [f"Runs finished between {info['first_finished']} and "
                   f"{info['last_finished']}; their wall times sum to "
                   f"{info['run_wall_time_sum']:.0f} s.", ""]
+    false_dones = {s: n for s, n in info["false_dones"].items() if n}
+    lines += [f"False dones (runs that ended completed below {FALSE_DONE_SHARE:g} of their "
+              "achievable coverage; counted as not completed): "
+              + (", ".join(f"{s} {n}" for s, n in false_dones.items()) if false_dones
+                 else "none") + ".", ""]
     missing = {s: n for s, n in info["missing_values"].items() if n}
     if missing:
-        lines += ["Runs without the metric (not completed by `max_time`, or failed) rank last "
+        lines += ["Runs without the metric (not completed by `max_time`, false dones, or "
+                  "failed) rank last "
                   "in their instance: " + ", ".join(f"{s} {n}" for s, n in missing.items())
                   + ".", ""]
     if notes is not None:

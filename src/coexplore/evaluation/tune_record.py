@@ -12,6 +12,7 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 import yaml
 
 from coexplore import atomic
+from coexplore.evaluation.false_done import FALSE_DONE_SHARE
 from coexplore.evaluation.families import Family
 from coexplore.evaluation.tuning import Instances, Score, SearchResult, TrialRecord
 
@@ -19,7 +20,8 @@ __all__ = ["TrialLog", "search_record", "write_yaml", "write_strategy", "score_l
            "summary_line", "score_dict", "plot_learning_curve", "OBJECTIVE"]
 
 OBJECTIVE = ("mean over worlds of the mean over their instances (robots x seeds) of "
-             "T / T_ref; T = t_complete (sim_time if not completed, max_time if failed), "
+             "T / T_ref; T = t_complete (sim_time if not completed, max_time if failed or a "
+             f"false done: completed below {FALSE_DONE_SHARE:g} of the achievable coverage), "
              "T_ref = the lowest T of the baselines in the instance; lower is better")
 
 
@@ -45,7 +47,8 @@ class TrialLog:
             self.best = trial.score
         row = {"trial": trial.number, "state": trial.state, "score": _round(trial.score),
                "best_so_far": _round(self.best), "worlds_done": trial.worlds_done,
-               "new_runs": trial.new_runs, "wall_time_s": round(trial.wall_time, 2),
+               "new_runs": trial.new_runs, "false_dones": trial.false_dones,
+               "wall_time_s": round(trial.wall_time, 2),
                "strategy": trial.spec["name"], "anchor": trial.anchor}
         row.update(trial.values)
         self.rows.append(row)
@@ -82,7 +85,7 @@ def score_dict(score: Score, instances: Instances) -> Dict[str, Any]:
             "worlds": [label for label, _ in instances.worlds],
             "robots": list(instances.robots), "seeds": list(instances.seeds),
             "instances": score.instances, "incomplete": score.incomplete,
-            "failed": score.failed}
+            "failed": score.failed, "false_dones": score.false_dones}
 
 
 def search_record(command: str, args: Any, family: Family, instances: Instances,
@@ -100,6 +103,10 @@ def search_record(command: str, args: Any, family: Family, instances: Instances,
         "anchors": [name for name, _ in family.anchors],
         "objective": OBJECTIVE,
         "baselines": list(baselines),
+        # completed runs below this share of the achievable coverage count as not completed
+        "false_done_share": FALSE_DONE_SHARE,
+        "false_dones": {"baselines_train": found.reference_false_dones,
+                        "trials": sum(t.false_dones for t in found.trials)},
         "split": str(args.split),
         "engine_params": dict(instances.params),
         "sampler": {"name": "optuna TPESampler", "seed": args.seed,
@@ -148,8 +155,8 @@ def score_line(label: str, on: str, score: Score) -> str:
     """One line for ``coexplore tune --score``."""
     per = ", ".join(f"{n} robots {v:.4f}" for n, v in score.per_robots.items())
     return (f"{label} on {on}: score {score.score:.4f} (T / T_ref; {per}); "
-            f"{score.instances} instances, {score.incomplete} incomplete, {score.failed} failed, "
-            f"{score.new_runs} new runs")
+            f"{score.instances} instances, {score.incomplete} incomplete ({score.false_dones} of "
+            f"them false dones), {score.failed} failed, {score.new_runs} new runs")
 
 
 def summary_line(found: SearchResult, validation: Score) -> str:

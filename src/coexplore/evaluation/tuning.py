@@ -5,7 +5,10 @@ The objective (docs/tuning.md) of a strategy on a set of worlds, robot counts an
     score = mean over worlds w of  mean over the instances (w, robots, seed) of  T / T_ref
 
 ``T`` is the run's ``t_complete``; a run that did not complete counts with the time it ran
-(``sim_time``, i.e. ``max_time``) and a failed run with ``max_time``. ``T_ref`` is the best
+(``sim_time``, i.e. ``max_time``) and a failed run with ``max_time``. A *false done* (a run that
+ended completed below ``FALSE_DONE_SHARE`` = 0.9 of its achievable coverage,
+:mod:`coexplore.evaluation.false_done`) did not complete: it counts with ``max_time`` too, so
+stopping early with the house unseen is the worst a trial can do, not the best. ``T_ref`` is the best
 (lowest) time of the *baselines* in the same instance (default: nextfrontier alone, the best
 baseline of the floor-plan ranking; several baselines make it the per-instance best of them).
 Every building weighs the same, as in ``coexplore rank``. Lower is better; 0.95 reads "5 % faster
@@ -35,6 +38,7 @@ from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
+from coexplore.evaluation.false_done import is_false_done
 from coexplore.evaluation.families import Family
 from coexplore.evaluation.runner import run_sweep
 from coexplore.evaluation.store import STATUS_FAILED, ResultStore
@@ -75,9 +79,10 @@ class Score:
     per_world: Dict[str, float]
     per_robots: Dict[int, float]
     instances: int
-    incomplete: int
+    incomplete: int           #: runs that did not complete, false dones included
     failed: int
     new_runs: int = 0
+    false_dones: int = 0      #: completed runs counted as not completed (false_done.py)
 
 
 @dataclass
@@ -94,6 +99,7 @@ class TrialRecord:
     wall_time: float
     anchor: str = ""          # the family's anchor this trial is (tried first), if any
     per_world: Dict[str, float] = field(default_factory=dict)   # over the worlds done
+    false_dones: int = 0      # its runs counted as not completed (false_done.py)
 
 
 @dataclass
@@ -104,6 +110,7 @@ class SearchResult:
     best: TrialRecord
     reference_new_runs: int
     wall_time: float
+    reference_false_dones: int = 0   #: the baselines' train runs counted as not completed
 
 
 def _max_time(params: Mapping[str, Any]) -> float:
@@ -113,36 +120,48 @@ def _max_time(params: Mapping[str, Any]) -> float:
     return float(SimParams.defaults()["max_time"])
 
 
+@dataclass
+class _Times:
+    """What :func:`_run` read back: instance -> T, and the counts behind it."""
+
+    times: Dict[Instance, float]
+    new_runs: int = 0
+    incomplete: int = 0       #: false dones included
+    failed: int = 0
+    false_dones: int = 0
+
+
 def _run(spec: StrategySpec, label: str, instances: Instances, sweep_name: str, db,
-         workers: Optional[int], scheduler: Optional[str], run_fn) -> Tuple[Dict[Instance, float],
-                                                                             int, int, int]:
-    """Run ``spec`` on ``instances`` (what is not stored yet) and read back its times:
-    (instance -> T, new runs, incomplete, failed)."""
+         workers: Optional[int], scheduler: Optional[str], run_fn) -> _Times:
+    """Run ``spec`` on ``instances`` (what is not stored yet) and read back its times."""
     sweep = Sweep(name=sweep_name, worlds=list(instances.worlds), strategies=[(label, spec)],
                   robots=list(instances.robots), seeds=list(instances.seeds),
                   params=dict(instances.params))
     outcome = run_sweep(sweep, db, workers=workers, scheduler=scheduler, run_fn=run_fn,
                         progress=False)
     cap = _max_time(instances.params)
-    times: Dict[Instance, float] = {}
-    incomplete = failed = 0
+    out = _Times({}, new_runs=outcome.done + outcome.failed)
     with ResultStore(db, readonly=True) as store:
         rows = store.runs(status=None, sweep=sweep_name)
     for row in rows:
         key = (row["world_ref"], int(row["n_robots"]), int(row["seed"]))
         if row["status"] == STATUS_FAILED:
-            failed += 1
-            times[key] = cap
+            out.failed += 1
+            out.times[key] = cap
+        elif is_false_done(row):     # stopped early: counts as having run out of time
+            out.false_dones += 1
+            out.incomplete += 1
+            out.times[key] = cap
         elif row.get("completed") and row.get("t_complete") is not None:
-            times[key] = float(row["t_complete"])
+            out.times[key] = float(row["t_complete"])
         else:
-            incomplete += 1
-            times[key] = float(row.get("sim_time") or cap)
-    missing = [k for k in instances.keys() if k not in times]
+            out.incomplete += 1
+            out.times[key] = float(row.get("sim_time") or cap)
+    missing = [k for k in instances.keys() if k not in out.times]
     if missing:   # cannot happen unless the store was changed under us
         raise RuntimeError(f"sweep {sweep_name}: {len(missing)} runs missing from {db} after "
                            f"running, e.g. {missing[0]}")
-    return times, outcome.done + outcome.failed, incomplete, failed
+    return out
 
 
 def _baseline_label(spec: StrategySpec) -> str:
@@ -151,23 +170,26 @@ def _baseline_label(spec: StrategySpec) -> str:
 
 def reference_times(baselines: Sequence[StrategySpec], instances: Instances, db, study: str,
                     workers: Optional[int] = None, scheduler: Optional[str] = None,
-                    run_fn=None, tag: str = "train") -> Tuple[Dict[Instance, float], int]:
-    """Per instance the lowest T of the ``baselines`` (run when not stored); (times, new runs).
-    Their sweeps are ``tune/<study>/baselines/<tag>/<name>`` (``tag``: which instances)."""
+                    run_fn=None, tag: str = "train") -> Tuple[Dict[Instance, float], int, int]:
+    """Per instance the lowest T of the ``baselines`` (run when not stored); (times, new runs,
+    false dones among the baselines' runs). Their sweeps are
+    ``tune/<study>/baselines/<tag>/<name>`` (``tag``: which instances)."""
     best: Dict[Instance, float] = {}
-    new = 0
+    new = false_dones = 0
     for spec in baselines:
         label = _baseline_label(spec)
-        times, made, _, _ = _run(spec, label, instances, f"tune/{study}/baselines/{tag}/{label}", db,
-                                 workers, scheduler, run_fn)
-        new += made
-        for key, value in times.items():
+        got = _run(spec, label, instances, f"tune/{study}/baselines/{tag}/{label}", db,
+                   workers, scheduler, run_fn)
+        new += got.new_runs
+        false_dones += got.false_dones
+        for key, value in got.times.items():
             best[key] = min(best.get(key, math.inf), value)
-    return best, new
+    return best, new, false_dones
 
 
 def _score(times: Mapping[Instance, float], reference: Mapping[Instance, float],
-           instances: Instances, incomplete: int = 0, failed: int = 0, new_runs: int = 0) -> Score:
+           instances: Instances, incomplete: int = 0, failed: int = 0, new_runs: int = 0,
+           false_dones: int = 0) -> Score:
     per_world: Dict[str, float] = {}
     by_robots: Dict[int, List[float]] = {n: [] for n in instances.robots}
     for label, ref in instances.worlds:
@@ -181,7 +203,7 @@ def _score(times: Mapping[Instance, float], reference: Mapping[Instance, float],
     return Score(score=float(np.mean(list(per_world.values()))), per_world=per_world,
                  per_robots={n: float(np.mean(v)) for n, v in by_robots.items()},
                  instances=len(instances.keys()), incomplete=incomplete, failed=failed,
-                 new_runs=new_runs)
+                 new_runs=new_runs, false_dones=false_dones)
 
 
 def score_strategy(spec: StrategySpec, instances: Instances, db, study: str,
@@ -189,14 +211,16 @@ def score_strategy(spec: StrategySpec, instances: Instances, db, study: str,
                    workers: Optional[int] = None, scheduler: Optional[str] = None,
                    run_fn=None, tag: str = "validation") -> Score:
     """The score of ``spec`` on ``instances`` against the ``baselines`` (all runs through the
-    store ``db``; sweeps ``tune/<study>/score/<tag>/<name>`` and ``.../baselines/<tag>/...``)."""
-    reference, new = reference_times(baselines, instances, db, study, workers, scheduler,
-                                     run_fn, tag=tag)
+    store ``db``; sweeps ``tune/<study>/score/<tag>/<name>`` and ``.../baselines/<tag>/...``).
+    Its ``false_dones`` counts those of ``spec``'s runs (the baselines' are counted in their
+    reference times too)."""
+    reference, new, _ = reference_times(baselines, instances, db, study, workers, scheduler,
+                                        run_fn, tag=tag)
     label = _baseline_label(spec)
-    times, made, incomplete, failed = _run(spec, label, instances,
-                                           f"tune/{study}/score/{tag}/{label}", db, workers,
-                                           scheduler, run_fn)
-    return _score(times, reference, instances, incomplete, failed, new + made)
+    got = _run(spec, label, instances, f"tune/{study}/score/{tag}/{label}", db, workers,
+               scheduler, run_fn)
+    return _score(got.times, reference, instances, got.incomplete, got.failed,
+                  new + got.new_runs, got.false_dones)
 
 
 def study_cost(db, study: str) -> Dict[str, Any]:
@@ -253,8 +277,8 @@ def search(family: Family, instances: Instances, db, study: str, trials: int, se
         raise ValueError(f"trials must be >= 1, got {trials}")
     started = time.perf_counter()
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    reference, reference_new = reference_times(baselines, instances, db, study, workers,
-                                               scheduler, run_fn)
+    reference, reference_new, reference_false = reference_times(baselines, instances, db, study,
+                                                                workers, scheduler, run_fn)
     sampler = optuna.samplers.TPESampler(seed=seed, n_startup_trials=startup_trials)
     pruner = optuna.pruners.MedianPruner(n_startup_trials=startup_trials, n_warmup_steps=0)
     optuna_study = optuna.create_study(direction="minimize", sampler=sampler, pruner=pruner,
@@ -270,17 +294,16 @@ def search(family: Family, instances: Instances, db, study: str, trials: int, se
         spec = family.spec(values)
         anchor = family.anchors[trial.number][0] if trial.number < len(family.anchors) else ""
         times: Dict[Instance, float] = {}
-        new = incomplete = failed = 0
+        new = false_dones = 0
         start = 0
         done = 0
         running = math.nan
         for step, end in enumerate(ends):
             part = instances.subset(instances.worlds[start:end])
-            part_times, made, inc, fail = _run(
-                spec, spec["name"], part, f"tune/{study}/{trial.number:04d}/{step}", db,
-                workers, scheduler, run_fn)
-            times.update(part_times)
-            new, incomplete, failed = new + made, incomplete + inc, failed + fail
+            got = _run(spec, spec["name"], part, f"tune/{study}/{trial.number:04d}/{step}", db,
+                       workers, scheduler, run_fn)
+            times.update(got.times)
+            new, false_dones = new + got.new_runs, false_dones + got.false_dones
             start = done = end
             partial = _score(times, reference, instances.subset(instances.worlds[:end]))
             running = partial.score
@@ -288,12 +311,13 @@ def search(family: Family, instances: Instances, db, study: str, trials: int, se
             if end < len(instances.worlds) and trial.should_prune():
                 records.append(TrialRecord(trial.number, "pruned", values, spec, running, done,
                                            new, time.perf_counter() - t0, anchor,
-                                           partial.per_world))
+                                           partial.per_world, false_dones))
                 if on_trial:
                     on_trial(records[-1])
                 raise optuna.TrialPruned()
         records.append(TrialRecord(trial.number, "complete", values, spec, running, done, new,
-                                   time.perf_counter() - t0, anchor, partial.per_world))
+                                   time.perf_counter() - t0, anchor, partial.per_world,
+                                   false_dones))
         if on_trial:
             on_trial(records[-1])
         return running
@@ -303,4 +327,5 @@ def search(family: Family, instances: Instances, db, study: str, trials: int, se
     complete = [r for r in records if r.state == "complete"]
     best = min(complete, key=lambda r: (r.score, r.number))
     return SearchResult(trials=records, best=best, reference_new_runs=reference_new,
-                        wall_time=time.perf_counter() - started)
+                        wall_time=time.perf_counter() - started,
+                        reference_false_dones=reference_false)
