@@ -9,11 +9,18 @@ and move_base's missed control loops in run.json say whether they did). Configur
 ``--robots``, ``--explorers`` and ``--seeds``, seed-major (every configuration gets seed 0 before
 any gets seed 1, so a table cut short by time has the same seeds everywhere). Each run leaves
 the recorder's ``summary.json`` (coverage against the world's ground truth) in
-``--out-dir/<world>_<explorer>_<N>robots_seed<S>/``; the script adds ``run.json`` there: the
+``--out-dir/<world>_<explorer>_<N>robots_seed<S>/`` (``_<slam>`` / ``_merge_<map_merge>``
+appended off the default stack, gmapping + multirobot_map_merge); the script adds ``run.json`` there: the
 command, the wall time, move_base's aborted goals and missed control loops (from rosout.log),
 the jobs that ran alongside, and the CPU
 seconds of each of our nodes (sim_node, map_merge_node, frontier_node, allocator_node,
 recorder_node) and of the upstream ones (sampled from /proc while the run goes).
+
+Timing rule: a run below ``--min-sim-wall`` (0.92) or whose move_base missed more than
+``--max-missed`` (5 %) of its control loops did not keep up with the clock; it is moved to
+``--out-dir/rejected/`` and rerun (``--reruns``; a last attempt that still breaks the rule stays,
+its ``timing_fault`` shown in the table). The table's false done is the recorder's
+(``summary.json``'s ``false_done``).
 
 A configuration already present in ``--out-dir`` (a ``run.json``) is not run again, so the
 script resumes. ``--table FILE`` writes the Markdown table of every run found in ``--out-dir``.
@@ -42,6 +49,8 @@ from pathlib import Path
 from typing import Dict, List, Optional, Sequence
 
 from coexplore.errors import main_of
+
+from coexplore.evaluation import false_done
 
 #: processes whose CPU time a run reports, by what their command line contains
 NODES = {
@@ -78,6 +87,22 @@ def process_cpu(pids_seen: Dict[int, tuple], run_mark: str) -> None:
                 cpu = (int(fields[11]) + int(fields[12])) / CLK_TCK
                 pids_seen[int(entry.name)] = (name, cpu)
                 break
+
+
+#: the stack of the table's main runs; a run on another SLAM or merge has them in its folder name
+DEFAULT_SLAM, DEFAULT_MAP_MERGE = "gmapping", "multirobot_map_merge"
+
+
+def run_name(world: str, robots: int, explorer: str, seed: int, args) -> str:
+    """A run's folder: ``<world>_<explorer>_<N>robots_seed<S>``, with ``_<slam>`` and
+    ``_merge_<map_merge>`` appended when they are not the defaults (so a slam_toolbox run never
+    takes, or is skipped for, the gmapping run of the same configuration)."""
+    name = f"{world}_{explorer}_{robots}robots_seed{seed}"
+    if args.slam != DEFAULT_SLAM:
+        name += f"_{args.slam}"
+    if args.map_merge != DEFAULT_MAP_MERGE:
+        name += f"_merge_{args.map_merge}"
+    return name
 
 
 def run_one(world: str, robots: int, explorer: str, seed: int, args, out: Path) -> dict:
@@ -141,6 +166,26 @@ def missed_control_loops(run_dir: Path) -> Optional[int]:
     return move_base_count(run_dir, "Control loop missed its desired rate")
 
 
+#: move_base's controller_frequency (config/move_base.yaml), Hz of sim time
+CONTROLLER_HZ = 10.0
+
+
+def timing_fault(rec: dict, summary: dict, min_sim_wall: float, max_missed: float) -> Optional[str]:
+    """Why a run did not keep up with the clock (None if it did): sim/wall below
+    ``min_sim_wall``, or move_base missing more than ``max_missed`` of its control loops (the
+    robots' loops over the run's sim time). Such a run measures the machine, not the explorer."""
+    sim, wall = summary.get("sim_time"), rec.get("wall_time")
+    if not sim or not wall:
+        return None     # no summary: the run failed, which is the table's to show
+    if sim / wall < min_sim_wall:
+        return f"sim/wall {sim / wall:.2f} < {min_sim_wall}"
+    missed = rec.get("missed_control_loops") or 0
+    loops = rec["robots"] * sim * CONTROLLER_HZ
+    if missed > max_missed * loops:
+        return f"{missed} missed control loops > {max_missed:.0%} of {loops:.0f}"
+    return None
+
+
 def explorer_cpu(rec: dict) -> Optional[float]:
     """CPU s of the exploration decisions: frontier_node + allocator_node, or every explore_lite."""
     cpu = rec.get("cpu_s") or {}
@@ -151,15 +196,20 @@ def explorer_cpu(rec: dict) -> Optional[float]:
     return cpu.get("frontier_node", 0.0) + cpu.get("allocator_node", 0.0)
 
 
-#: a coexplore run that ended ``completed`` below this ground-truth coverage is a false done: the
-#: team map had no frontier left but covers less of the building than the maps of a correct run
-#: (the robots' maps disagree with the truth, e.g. SLAM misregistration; docs/real_stack.md)
-FALSE_DONE_BELOW = 0.95
+def is_false_done(s: dict) -> bool:
+    """The recorder's ground-truth verdict on the run's declared end (its summary's
+    ``false_done``); a summary written before the recorder had it is judged by the same rule
+    (coexplore.evaluation.false_done) at its default share."""
+    if "false_done" in s:
+        return bool(s["false_done"])
+    return false_done.is_false_done(s)
 
 
-def false_done(s: dict) -> bool:
-    """Whether a run's ``completed`` is one the ground truth does not bear out."""
-    return s.get("outcome") == "completed" and (s.get("final_coverage") or 0.0) < FALSE_DONE_BELOW
+def stack_name(rec: dict) -> str:
+    """The SLAM and team-map merge a run ran on, as the table's section names them."""
+    merge = rec.get("map_merge", DEFAULT_MAP_MERGE)
+    return (f"{rec.get('slam', DEFAULT_SLAM)} + "
+            f"{'map_merge_node' if merge == 'coexplore' else merge}")
 
 
 def median(values):
@@ -184,21 +234,16 @@ def level_median(reached: List[Optional[float]]) -> str:
     return f"{m:.0f}" + ("" if missing == 0 else f" ({len(hit)}/{n} reached)")
 
 
-def table(out_dir: Path) -> str:
-    rows = []
-    for run in sorted(out_dir.glob("*/run.json")):
-        rec = json.loads(run.read_text())
-        summary_path = run.parent / "summary.json"
-        s = json.loads(summary_path.read_text()) if summary_path.exists() else {}
-        rows.append((rec, s))
-    rows.sort(key=lambda r: (r[0]["world"], r[0]["robots"], r[0]["explorer"], r[0]["seed"]))
+def fmt(v, spec="{:.0f}"):
+    return "—" if v is None else spec.format(v)
+
+
+def run_rows(rows) -> List[str]:
+    """The table of single runs."""
     lines = ["| world | robots | explorer | seed | t_90 (s) | t_95 (s) | end | final coverage | "
              "false done | distance (m) | least by one robot (m) | aborted goals | missed control loops | jobs | "
              "CPU ours (s) | CPU explorer (s) | CPU move_base (s) | CPU SLAM (s) | sim/wall |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-
-    def fmt(v, spec="{:.0f}"):
-        return "—" if v is None else spec.format(v)
     for rec, s in rows:
         cpu = rec.get("cpu_s", {})
         sim_wall = s.get("sim_time", 0) / rec["wall_time"] if rec.get("wall_time") else None
@@ -206,20 +251,23 @@ def table(out_dir: Path) -> str:
             rec["world"], rec["robots"], rec["explorer"], rec["seed"],
             fmt(s.get("t_90")), fmt(s.get("t_95")),
             s.get("outcome", "no summary"), fmt(s.get("final_coverage"), "{:.3f}"),
-            "**yes**" if false_done(s) else "no",
+            "**yes**" if is_false_done(s) else "no",
             fmt(s.get("distance_total")), fmt(min(s.get("distance_per_robot") or [None])),
             fmt(rec.get("aborted_goals")),
             fmt(rec.get("missed_control_loops")), rec.get("jobs", 1),
             fmt(rec.get("cpu_ours_s"), "{:.1f}"), fmt(explorer_cpu(rec), "{:.1f}"),
             fmt(cpu.get("move_base"), "{:.0f}"),
             fmt(cpu.get("slam", cpu.get("slam_toolbox")), "{:.0f}"),
-            fmt(sim_wall, "{:.2f}"))) + " |")
-    lines += ["", "Per configuration (medians over its runs; a run that never reached a level counts "
-              "as later than any that did, and the median is undefined when half the runs never "
-              "reached it):", "",
-              "| world | robots | explorer | runs | t_90 (s) | t_95 (s) | ends | false dones | "
-              "runs ≥ 95 % | distance (m) | aborted goals (median / total) | CPU explorer (s) |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+            fmt(sim_wall, "{:.2f}") + (" (timing: " + rec["timing_fault"] + ")"
+                                       if rec.get("timing_fault") else ""))) + " |")
+    return lines
+
+
+def config_rows(rows) -> List[str]:
+    """The per-configuration medians, with the seeds each configuration has."""
+    lines = ["| world | robots | explorer | runs | seeds | t_90 (s) | t_95 (s) | ends | false dones | "
+             "runs ≥ 95 % | distance (m) | aborted goals (median / total) | CPU explorer (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     groups: Dict[tuple, list] = {}
     for rec, s in rows:
         groups.setdefault((rec["world"], rec["robots"], rec["explorer"]), []).append((rec, s))
@@ -229,15 +277,38 @@ def table(out_dir: Path) -> str:
             ends[s.get("outcome", "no summary")] = ends.get(s.get("outcome", "no summary"), 0) + 1
         aborted = [r.get("aborted_goals") for r, _ in runs]
         lines.append("| " + " | ".join(str(c) for c in (
-            world, robots, explorer, len(runs),
+            world, robots, explorer, len(runs), " ".join(str(r["seed"]) for r, _ in runs),
             level_median([s.get("t_90") for _, s in runs]),
             level_median([s.get("t_95") for _, s in runs]),
             ", ".join(f"{k} {v}" for k, v in sorted(ends.items())),
-            sum(false_done(s) for _, s in runs),
+            sum(is_false_done(s) for _, s in runs),
             sum((s.get("final_coverage") or 0.0) >= 0.95 for _, s in runs),
             fmt(median(s.get("distance_total") for _, s in runs)),
             f"{fmt(median(aborted))} / {sum(a or 0 for a in aborted)}",
             fmt(median(explorer_cpu(r) for r, _ in runs), "{:.1f}"))) + " |")
+    return lines
+
+
+def table(out_dir: Path) -> str:
+    """The Markdown tables of every run in ``out_dir``: the runs and the per-configuration
+    medians, one section per stack (SLAM + merge), the default stack first."""
+    stacks: Dict[str, list] = {}
+    for run in sorted(out_dir.glob("*/run.json")):
+        rec = json.loads(run.read_text())
+        summary_path = run.parent / "summary.json"
+        s = json.loads(summary_path.read_text()) if summary_path.exists() else {}
+        stacks.setdefault(stack_name(rec), []).append((rec, s))
+    default = stack_name({})
+    lines: List[str] = []
+    for stack in sorted(stacks, key=lambda name: (name != default, name)):
+        rows = sorted(stacks[stack], key=lambda r: (r[0]["world"], r[0]["robots"],
+                                                     r[0]["explorer"], r[0]["seed"]))
+        if lines:
+            lines.append("")
+        lines += [f"### {stack}", ""] + run_rows(rows)
+        lines += ["", "Per configuration (medians over its runs; a run that never reached a level "
+                  "counts as later than any that did, and the median is undefined when half the "
+                  "runs never reached it):", ""] + config_rows(rows)
     return "\n".join(lines) + "\n"
 
 
@@ -248,8 +319,8 @@ def _main(argv: Sequence[str]) -> int:
     ap.add_argument("--robots", nargs="+", type=int, default=[2, 3])
     ap.add_argument("--explorers", nargs="+", default=["coexplore", "explore_lite"])
     ap.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2, 3, 4])
-    ap.add_argument("--slam", default="gmapping")
-    ap.add_argument("--map-merge", default="multirobot_map_merge")
+    ap.add_argument("--slam", default=DEFAULT_SLAM, choices=["gmapping", "slam_toolbox"])
+    ap.add_argument("--map-merge", default=DEFAULT_MAP_MERGE, choices=["multirobot_map_merge", "coexplore"])
     ap.add_argument("--max-time", type=float, default=900.0, help="sim s per run")
     ap.add_argument("--idle-timeout", type=float, default=60.0, help="sim s (recorder ~idle_timeout)")
     ap.add_argument("--realtime-factor", type=float, default=1.0)
@@ -257,6 +328,11 @@ def _main(argv: Sequence[str]) -> int:
     ap.add_argument("--until", default="", help="UTC HH:MM: start no run after this")
     ap.add_argument("--jobs", type=int, default=1,
                     help="runs at once (each its own ROS master); check sim/wall and missed control loops")
+    ap.add_argument("--min-sim-wall", type=float, default=0.92,
+                    help="timing rule: a run below this sim/wall is set aside (rejected/) and rerun")
+    ap.add_argument("--max-missed", type=float, default=0.05,
+                    help="timing rule: fraction of move_base's control loops a run may miss")
+    ap.add_argument("--reruns", type=int, default=1, help="reruns of a run that broke the timing rule")
     ap.add_argument("--table", type=Path, help="write the Markdown table of every run in --out-dir")
     ap.add_argument("--table-only", action="store_true")
     args = ap.parse_args(argv)
@@ -275,7 +351,7 @@ def run_all(args) -> None:
     todo = [(world, robots, explorer, seed)
             for seed in args.seeds for world in args.worlds for robots in args.robots
             for explorer in args.explorers
-            if not (args.out_dir / f"{world}_{explorer}_{robots}robots_seed{seed}" / "run.json").exists()]
+            if not (args.out_dir / run_name(world, robots, explorer, seed, args) / "run.json").exists()]
 
     def job(config) -> None:
         world, robots, explorer, seed = config
@@ -283,14 +359,23 @@ def run_all(args) -> None:
             print(f"{args.until} UTC reached: {world}/{robots}/{explorer}/seed {seed} not run",
                   flush=True)
             return
-        out = args.out_dir / f"{world}_{explorer}_{robots}robots_seed{seed}"
-        rec = run_one(world, robots, explorer, seed, args, out)
-        rec["jobs"] = args.jobs
-        rec["aborted_goals"] = aborted_goals(out)
-        rec["missed_control_loops"] = missed_control_loops(out)
-        (out / "run.json").write_text(json.dumps(rec, indent=1))
-        summary_path = out / "summary.json"
-        summary = json.loads(summary_path.read_text()) if summary_path.exists() else {}
+        out = args.out_dir / run_name(world, robots, explorer, seed, args)
+        for attempt in range(args.reruns + 1):
+            rec = run_one(world, robots, explorer, seed, args, out)
+            rec["jobs"] = args.jobs
+            rec["aborted_goals"] = aborted_goals(out)
+            rec["missed_control_loops"] = missed_control_loops(out)
+            summary_path = out / "summary.json"
+            summary = json.loads(summary_path.read_text()) if summary_path.exists() else {}
+            fault = timing_fault(rec, summary, args.min_sim_wall, args.max_missed)
+            rec["timing_fault"] = fault
+            (out / "run.json").write_text(json.dumps(rec, indent=1))
+            if fault is None or attempt == args.reruns:
+                break
+            aside = args.out_dir / "rejected" / f"{out.name}_{time.strftime('%H%M%S', time.gmtime())}"
+            aside.parent.mkdir(parents=True, exist_ok=True)
+            out.rename(aside)
+            print(f"{out.name}: {fault}; set aside in {aside}, rerun", flush=True)
         print(json.dumps({k: summary.get(k) for k in (
             "world", "strategy", "n_robots", "seed", "t_90", "t_95", "outcome",
             "final_coverage", "distance_total", "sim_time")}

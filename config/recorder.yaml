@@ -9,3 +9,4 @@ wait_timeout: 1.0          # s (wall): as map_merge_node's
 place_maps: false          # true: robot maps on another grid (SLAM's own size and origin, in a frame that coincides with the world's) are resampled onto the world's grid; false: they are dropped with an error
 idle_timeout: 0.0          # s (sim), > 0: the run ends (outcome idle) once the team's known area has not grown and no robot moved 0.1 m for this long (an explorer that stops silently: explore_lite); 0 = off
 strategy_name: ""          # the summary's strategy; empty: allocator_node's (set it for another explorer, e.g. explore_lite)
+false_done_share: 0.9     # the summary's false_done: a run that ended completed (done declared) below this share of its achievable ground-truth coverage (coexplore.evaluation.false_done's FALSE_DONE_SHARE)

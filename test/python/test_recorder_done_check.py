@@ -1,10 +1,14 @@
 """recorder_node's check of an exploration_done claim (issue 11) without ROS: it decides
 reachability as frontier_node does (the robot's disc, issue 16) and waits, however long, for the
 done tick's own robot maps."""
+from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
 import pytest
+import yaml
+
+from coexplore.evaluation.false_done import FALSE_DONE_SHARE
 
 pytest.importorskip("rospy")
 from coexplore.ros.map_merge_node import MapMerger  # noqa: E402
@@ -94,3 +98,27 @@ def test_a_gone_robot_is_not_waited_for():
     node = _recorder([[open_], [open_]], [[STAMP], [STAMP - 10 * SEC]])
     assert node.completion_stamp(wall=1.5) is None
     assert "not confirmed" in node.failure
+
+
+def test_the_summary_says_whether_the_declared_end_is_true_of_the_world():
+    node = RecorderNode.__new__(RecorderNode)
+    node.false_done_share = 0.9
+    summary = {"outcome": "completed", "completed": True, "final_coverage": 0.734,
+               "achievable_coverage": 1.0}         # slam_toolbox's office run, issue 21
+    assert node.ground_truth_verdict(summary) == {"false_done": True, "false_done_share": 0.9}
+    summary["final_coverage"] = 0.999
+    assert node.ground_truth_verdict(summary)["false_done"] is False
+    # of the achievable coverage: 0.85 where the sensor can see 0.88 of the cells is a true done
+    assert node.ground_truth_verdict(dict(summary, final_coverage=0.85,
+                                          achievable_coverage=0.88))["false_done"] is False
+    node.false_done_share = 0.7         # the parameter decides
+    assert node.ground_truth_verdict(dict(summary, final_coverage=0.734))["false_done"] is False
+    # an end that declares no done is never a false done
+    assert node.ground_truth_verdict({"outcome": "max_time", "completed": False,
+                                      "final_coverage": 0.2, "achievable_coverage": 1.0}
+                                     )["false_done"] is False
+
+
+def test_the_recorders_default_share_is_the_evaluations():
+    config = Path(__file__).resolve().parents[2] / "config" / "recorder.yaml"
+    assert yaml.safe_load(config.read_text())["false_done_share"] == FALSE_DONE_SHARE

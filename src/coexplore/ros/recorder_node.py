@@ -60,6 +60,7 @@ from coexplore import atomic
 from coexplore.allocation import SHARED_RULES
 from coexplore.allocation.teammates import team_done
 from coexplore.evaluation.done_check import DoneCheckRules, check_done
+from coexplore.evaluation.false_done import FALSE_DONE_SHARE, is_false_done
 from coexplore.frontiers import min_size_cells
 from coexplore.msg import Assignment, FrontierArray, SimStats, TeamReport
 from coexplore.ros.allocator_node import strategy_from_params
@@ -268,6 +269,11 @@ class RecorderNode:
         #: robot moved 0.1 m for this long (sim s): a navigation stack's explorer that stopped
         #: (explore_lite ends so, with no message)
         self.idle_timeout = read_number("~idle_timeout", 0.0, minimum=0.0)
+        #: a completed run below this share of its achievable coverage is a false done (the
+        #: summary's ``false_done``: the team's declared end is not true of the world)
+        self.false_done_share = read_number("~false_done_share", FALSE_DONE_SHARE, positive=True)
+        if self.false_done_share > 1.0:
+            raise ValueError(f"~false_done_share must be in (0, 1], got {self.false_done_share!r}")
         self.last_growth_ns = 0
         self.last_known = 0.0
 
@@ -746,6 +752,7 @@ class RecorderNode:
             summary, series = self.summarise(end_ns, completed)
             if early is not None:
                 summary["outcome"], summary["end_reason"] = early
+            summary.update(self.ground_truth_verdict(summary))
             self.outcome = summary.get("outcome")
             result = EpisodeResult(
                 summary_data=summary, series=series,
@@ -828,6 +835,14 @@ class RecorderNode:
         if self.comm is not None:   # limited communication (docs/communication.md, Metrics)
             summary.update(self.comm.summary())
         return summary, series
+
+    def ground_truth_verdict(self, summary: Dict[str, Any]) -> Dict[str, Any]:
+        """``false_done``: whether the run's declared end (``completed``: no frontier left, or
+        gave up) is false of the world's ground truth, by the evaluation's rule
+        (:func:`coexplore.evaluation.false_done.is_false_done` at ``~false_done_share``), and
+        the ``false_done_share`` it was decided with, for the summary."""
+        return {"false_done": is_false_done(summary, self.false_done_share),
+                "false_done_share": self.false_done_share}
 
     def interaction_at(self, end_ns: int) -> Dict[str, Any]:
         """``proximity_fraction`` and ``robot_blocks`` from sim_node's statistics of the step at
