@@ -1,5 +1,8 @@
 # frontier_node defaults (loaded by launch/*.launch into the node's private namespace)
 min_frontier_size: 0.5     # m: frontiers spanning fewer cells than this length are dropped
+end_unknown_area: 1.0      # m²: with no frontier of min_frontier_size left, a smaller one a robot reaches and sees past
+                           # is still explored when this much open unknown (not a wall's unseen cells) lies behind it
+                           # (a doorway seen at a grazing angle); .inf: off (v1: done once none of min_frontier_size is left)
 occupied_threshold: 65     # OccupancyGrid values >= this are occupied
 publish_cells: false       # include every frontier cell in coexplore/frontiers
 publish_markers: true      # publish coexplore/frontier_markers (only when someone subscribes)

@@ -64,7 +64,7 @@ std::vector<Cell> robotCellsFromArray(const py::array& a)
 
 /** Validated options of a frontier cycle (radii in cells). */
 FrontierCycleOptions cycleOptions(std::size_t min_size, int occupied_threshold, int downsample, double footprint_radius,
-                                  double view_distance)
+                                  double view_distance, std::size_t end_open_unknown)
 {
   checkThreshold(occupied_threshold);
   if (downsample < 1)
@@ -80,6 +80,7 @@ FrontierCycleOptions cycleOptions(std::size_t min_size, int occupied_threshold, 
   o.distance_downsample = downsample;
   o.footprint_radius = footprint_radius;
   o.view_distance = view_distance;
+  o.end_open_unknown = end_open_unknown;
   return o;
 }
 
@@ -183,25 +184,30 @@ void bindFrontiers(py::module_& m)
   m.def(
       "frontiers_with_distances",
       [](const py::array& grid, const py::array& robot_cells, std::size_t min_size, int occupied_threshold,
-         int downsample, double footprint_radius, double view_distance, py::object inflation) {
-        FrontierCycle cycle(cycleOptions(min_size, occupied_threshold, downsample, footprint_radius, view_distance));
+         int downsample, double footprint_radius, double view_distance, py::object inflation,
+         std::size_t end_open_unknown) {
+        FrontierCycle cycle(
+            cycleOptions(min_size, occupied_threshold, downsample, footprint_radius, view_distance, end_open_unknown));
         return runCycle(cycle, grid, robot_cells, inflation);
       },
       py::arg("grid"), py::arg("robot_cells"), py::arg("min_size"),
       py::arg("occupied_threshold") = kDefaultOccupiedThreshold, py::arg("downsample") = 1,
       py::arg("footprint_radius") = 0.0, py::arg("view_distance") = 40.0, py::arg("inflation") = py::none(),
+      py::arg("end_open_unknown") = std::numeric_limits<std::size_t>::max(),
       "One planning tick: (frontiers, D) with frontiers no robot reaches dropped; D in cells. "
-      "footprint_radius > 0 (cells) works in the configuration space (goals = viewpoints).");
+      "footprint_radius > 0 (cells) works in the configuration space (goals = viewpoints). "
+      "end_open_unknown: with no frontier of min_size left, those of any size with this many open unknown cells behind.");
 
   // A FrontierCycle kept across ticks (the engine's): its buffers are reused.
   py::class_<FrontierCycle>(m, "FrontierCycle")
       .def(py::init([](std::size_t min_size, int occupied_threshold, int downsample, double footprint_radius,
-                       double view_distance) {
+                       double view_distance, std::size_t end_open_unknown) {
              return FrontierCycle(
-                 cycleOptions(min_size, occupied_threshold, downsample, footprint_radius, view_distance));
+                 cycleOptions(min_size, occupied_threshold, downsample, footprint_radius, view_distance, end_open_unknown));
            }),
            py::arg("min_size"), py::arg("occupied_threshold") = kDefaultOccupiedThreshold, py::arg("downsample") = 1,
-           py::arg("footprint_radius") = 0.0, py::arg("view_distance") = 40.0)
+           py::arg("footprint_radius") = 0.0, py::arg("view_distance") = 40.0,
+           py::arg("end_open_unknown") = std::numeric_limits<std::size_t>::max())
       .def("run", &runCycle, py::arg("grid"), py::arg("robot_cells"), py::arg("inflation") = py::none(),
            "(frontiers, D) as frontiers_with_distances, with this cycle's options and buffers.")
       .def(

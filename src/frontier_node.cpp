@@ -222,6 +222,13 @@ FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     ROS_WARN("~min_frontier_size must be a non-negative length in metres, got %f; using 0.5", min_frontier_size_m_);
     min_frontier_size_m_ = 0.5;
   }
+  end_unknown_area_m2_ = readParam(pnh, "end_unknown_area", 1.0, "an area in square metres (inf: off)");
+  if (!(end_unknown_area_m2_ >= 0.0))
+  {
+    ROS_WARN("~end_unknown_area must be a non-negative area in square metres (inf: off), got %f; using 1",
+             end_unknown_area_m2_);
+    end_unknown_area_m2_ = 1.0;
+  }
   footprint_radius_m_ = readParam(pnh, "footprint_radius", 0.18, "a length in metres");
   if (!(footprint_radius_m_ >= 0.0) || !std::isfinite(footprint_radius_m_))
   {
@@ -264,10 +271,10 @@ FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   std::string names;
   for (std::size_t i = 0; i < robots_.size(); ++i)
     names += (i ? ", " : "") + (robots_[i].empty() ? std::string("''") : robots_[i]) + " (" + robot_frames_[i] + ")";
-  ROS_INFO("frontier_node: robots [%s], min_frontier_size %g m, distance_downsample %d, footprint_radius %g m, "
-           "view_distance %g m, robot_clear_radius %g m",
-           names.c_str(), min_frontier_size_m_, options_.distance_downsample, footprint_radius_m_, view_distance_m_,
-           robot_clear_radius_m_);
+  ROS_INFO("frontier_node: robots [%s], min_frontier_size %g m (at the end: smaller ones before %g m2 of unknown), "
+           "distance_downsample %d, footprint_radius %g m, view_distance %g m, robot_clear_radius %g m",
+           names.c_str(), min_frontier_size_m_, end_unknown_area_m2_, options_.distance_downsample,
+           footprint_radius_m_, view_distance_m_, robot_clear_radius_m_);
 }
 
 namespace
@@ -375,6 +382,11 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
   // otherwise overflow the conversion to size_t (undefined behaviour).
   const double cells = static_cast<double>(map->data.size());
   options_.min_size = static_cast<std::size_t>(std::min(std::ceil(min_frontier_size_m_ / res - 1e-9), cells + 1.0));
+  // As the engine (SimParams.end_unknown_cells); inf is off.
+  options_.end_open_unknown =
+      std::isinf(end_unknown_area_m2_)
+          ? std::numeric_limits<std::size_t>::max()
+          : static_cast<std::size_t>(std::min(std::ceil(end_unknown_area_m2_ / (res * res) - 1e-9), cells + 1.0));
   // In cells, computed as the engine does (coexplore.sim.preparation.footprint_arguments), so a
   // lockstep run is bit-identical.
   options_.footprint_radius = footprint_radius_m_ / res;

@@ -66,6 +66,9 @@ private:
   std::vector<std::string> robots_;
   std::vector<std::string> robot_frames_;  ///< tf frame of each robot, same order as robots_
   double min_frontier_size_m_;
+  /// ~end_unknown_area (m²): with no frontier of min_frontier_size left, the smaller ones with this
+  /// much open unknown behind them (FrontierCycleOptions::end_open_unknown); inf: off
+  double end_unknown_area_m2_;
   double footprint_radius_m_;  ///< ~footprint_radius (m); 0 = v1 (no configuration space)
   double view_distance_m_;     ///< ~view_distance (m)
   double robot_clear_radius_m_;  ///< ~robot_clear_radius (m): robots' mapped bodies freed; 0 = off

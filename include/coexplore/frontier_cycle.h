@@ -14,10 +14,21 @@
  * k > 1 the reachability flood and the distances come from a BlockGraph of the same grid
  * (block_graph.h), kept across runs and updated where the grid changed: the same reachable
  * cells, so the same frontiers and goals as k = 1; only the distances are approximate.
+ *
+ * The end of an exploration (end_open_unknown): when no frontier of min_size cells is left after
+ * those filters, the cycle runs again on the frontiers of any size and keeps those with at
+ * least end_open_unknown cells of *open unknown* behind them: unknown cells farther than
+ * open_unknown_clearance cells (Chebyshev) from every occupied cell, 4-connected to an unknown
+ * 4-neighbour of the frontier. A doorway seen only at a grazing angle leaves a frontier of a
+ * few cells (below min_size) with the unseen rooms behind it; the few-cell fragments every
+ * finished map has (a wall cell no beam hit, a speckle between beams) have a wall or known
+ * cells behind them. With no other frontier left the team would stop with those rooms unseen;
+ * such a frontier, when a robot reaches a viewpoint of it, is explored first.
  */
 #ifndef COEXPLORE_FRONTIER_CYCLE_H
 #define COEXPLORE_FRONTIER_CYCLE_H
 
+#include <limits>
 #include <vector>
 
 #include "coexplore/block_graph.h"
@@ -32,6 +43,13 @@ namespace coexplore
 struct FrontierCycleOptions
 {
   std::size_t min_size = 10;                           ///< frontiers with fewer cells are dropped
+  /** With no frontier of min_size left (after the reachability and viewpoint filters), the
+   * frontiers of any size with at least this many cells of open unknown behind them are kept
+   * (see the file comment); the maximum: off (v1: the cycle then reports no frontier). */
+  std::size_t end_open_unknown = std::numeric_limits<std::size_t>::max();
+  /** Cells: unknown cells within this (Chebyshev) distance of an occupied cell are not open
+   * unknown (a wall's unseen cells, and the cells next to them). */
+  int open_unknown_clearance = 2;
   int occupied_threshold = kDefaultOccupiedThreshold;  ///< values >= this are occupied
   int distance_downsample = 1;                         ///< 1 = full resolution, k > 1: block_graph.h
   double footprint_radius = 0.0;  ///< cells; 0 = v1 (no configuration space, goal = frontier cell)
@@ -117,6 +135,15 @@ public:
 private:
   /** Moves @p f's goal to a viewpoint (see the file comment); false when there is none. */
   bool placeViewpoint(const GridView& grid, GridFrontier& f);
+  /** run() with frontiers of at least @p min_size cells; @p end: only those with
+   * end_open_unknown cells of open unknown behind them. */
+  void runPass(const GridView& map, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,
+               const InflationLayer* layer, std::size_t min_size, bool end);
+  /** Marks the cells within open_unknown_clearance of an occupied cell of @p map (near_). */
+  void markNearOccupied(const GridView& map);
+  /** True when at least end_open_unknown open unknown cells are 4-connected to an unknown
+   * 4-neighbour of @p f (a search that stops there; markNearOccupied() first). */
+  bool hasOpenUnknownBehind(const GridView& map, const GridFrontier& f);
 
   FrontierCycleOptions options_;
   FrontierSearch search_;
@@ -128,6 +155,10 @@ private:
   std::vector<int8_t> cleared_;  ///< clearRobots()' copy of the grid
   std::vector<Cell> clear_offsets_;  ///< cell offsets within robot_clear_radius
   bool complete_wave_ = false;  ///< this run's wavefront_ holds the first robot's complete wave
+  std::vector<uint8_t> near_;        ///< the end pass: 1 within the clearance of an occupied cell
+  std::vector<uint32_t> seen_;       ///< the end pass: search marks (== seen_mark_: visited)
+  uint32_t seen_mark_ = 0;
+  std::vector<std::size_t> queue_;   ///< the end pass: search queue
   FrontierCycleTimings timings_;
 };
 

@@ -1,5 +1,6 @@
 #include "coexplore/frontier_cycle.h"
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <limits>
@@ -109,10 +110,77 @@ bool FrontierCycle::placeViewpoint(const GridView& grid, GridFrontier& f)
 void FrontierCycle::run(const GridView& map, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,
                         const InflationLayer* layer)
 {
+  ++timings_.runs;
+  runPass(map, robot_cells, result, layer, options_.min_size, false);
+  // The end of an exploration: no frontier of min_size left; the small ones with unknown space
+  // behind them (the file comment of frontier_cycle.h).
+  if (result.frontiers.empty() && options_.end_open_unknown != std::numeric_limits<std::size_t>::max())
+    runPass(map, robot_cells, result, layer, 1, true);
+}
+
+void FrontierCycle::markNearOccupied(const GridView& map)
+{
+  const int k = std::max(0, options_.open_unknown_clearance);
+  near_.assign(map.size(), 0);
+  for (int r = 0; r < map.height; ++r)
+    for (int c = 0; c < map.width; ++c)
+    {
+      if (!isOccupied(map.at(r, c), options_.occupied_threshold))
+        continue;
+      for (int rr = std::max(0, r - k); rr <= std::min(map.height - 1, r + k); ++rr)
+        for (int cc = std::max(0, c - k); cc <= std::min(map.width - 1, c + k); ++cc)
+          near_[map.index(rr, cc)] = 1;
+    }
+  seen_.assign(map.size(), 0);
+  seen_mark_ = 0;
+}
+
+bool FrontierCycle::hasOpenUnknownBehind(const GridView& map, const GridFrontier& f)
+{
+  const std::size_t need = options_.end_open_unknown;
+  if (need == 0)
+    return true;
+  ++seen_mark_;
+  queue_.clear();
+  const int dr[4] = { 1, -1, 0, 0 };
+  const int dc[4] = { 0, 0, 1, -1 };
+  auto visit = [&](int r, int c) {
+    if (!map.contains(r, c))
+      return;
+    const std::size_t i = map.index(r, c);
+    if (seen_[i] == seen_mark_ || near_[i] || !isUnknown(map.data[i]))
+      return;
+    seen_[i] = seen_mark_;
+    queue_.push_back(i);
+  };
+  for (const Cell& cell : f.cells)
+    for (int d = 0; d < 4; ++d)
+      visit(cell.row + dr[d], cell.col + dc[d]);
+  for (std::size_t head = 0; head < queue_.size() && queue_.size() < need; ++head)
+  {
+    const int r = static_cast<int>(queue_[head] / static_cast<std::size_t>(map.width));
+    const int c = static_cast<int>(queue_[head] % static_cast<std::size_t>(map.width));
+    for (int d = 0; d < 4; ++d)
+      visit(r + dr[d], c + dc[d]);
+  }
+  return queue_.size() >= need;
+}
+
+void FrontierCycle::runPass(const GridView& map, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,
+                            const InflationLayer* layer, std::size_t min_size, bool end)
+{
   const double inf = std::numeric_limits<double>::infinity();
   double clock = threadSeconds();
-  ++timings_.runs;
-  std::vector<GridFrontier> all = search_.find(map, options_.min_size);
+  std::vector<GridFrontier> all = search_.find(map, min_size);
+  if (end)
+  {
+    markNearOccupied(map);
+    std::vector<GridFrontier> open;
+    for (GridFrontier& f : all)
+      if (hasOpenUnknownBehind(map, f))
+        open.push_back(std::move(f));
+    all.swap(open);
+  }
   // Everything after the extraction plans on the map without the robots' mapped bodies.
   const GridView grid = clearRobots(map, robot_cells);
   if (grid.data != map.data)

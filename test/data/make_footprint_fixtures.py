@@ -8,6 +8,12 @@
   the niche is first seen at a grazing angle and its end is a frontier the disc cannot reach.
 - ``detour``: a corridor behind a wall with a 0.25 m slit right next to the start: through the
   slit it is 1 m away in free space, around the wall 12 m for the disc.
+- ``grazing_doorway`` (issue 25's false done): a 9 x 8.3 m room whose only exit is a 0.45 m
+  doorway at the left end of its bottom wall, and a 6.3 x 3.25 m room behind it; four robots
+  start near the top-right, facing down-left, so the doorway is seen only at a grazing angle and
+  leaves a 9-cell diagonal frontier, one cell below ``min_frontier_size`` (10 cells). The layout
+  is the start room and doorway of the HouseExpo plan he_c4513f5d (bench/splits.yaml, a test
+  house) drawn as rectangles, with its reproducer's starts (4 robots, seed 0).
 
 Run: /usr/bin/python3 test/data/make_footprint_fixtures.py (deterministic; rewrites the files).
 """
@@ -47,6 +53,15 @@ def detour() -> tuple:
     return g, [(1.1, 2.55, 1.5708)]
 
 
+def grazing_doorway() -> tuple:
+    g = np.full((241, 189), 100, dtype=np.int8)   # 9.45 x 12.05 m of wall
+    g[70:236, 5:186] = 0                # the start room (rows 70..235: 8.3 m, cols 5..185: 9 m)
+    g[67:70, 59:68] = 0                 # a 0.15 m wall with a 0.45 m doorway at its left end
+    g[2:67, 59:186] = 0                 # the room behind it
+    yaw = -1.1539877056062018
+    return g, [(8.225, 7.625, yaw), (8.225, 6.625, yaw), (8.225, 8.625, yaw), (7.225, 7.625, yaw)]
+
+
 def write(name: str, grid: np.ndarray, starts) -> None:
     h, w = grid.shape
     # map_server convention: row 0 of the image is the top of the map (the grid's last row).
@@ -62,5 +77,6 @@ def write(name: str, grid: np.ndarray, starts) -> None:
 
 
 if __name__ == "__main__":
-    for name, make in (("gap_room", gap_room), ("niche", niche), ("detour", detour)):
+    for name, make in (("gap_room", gap_room), ("niche", niche), ("detour", detour),
+                       ("grazing_doorway", grazing_doorway)):
         write(name, *make())

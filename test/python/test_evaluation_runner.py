@@ -245,12 +245,16 @@ def test_a_parameter_outside_the_neutral_list_is_in_the_digest_at_its_default():
     assert SimParams.from_overrides({"comm_relay": False}).digest_dict()["comm_relay"] is False
 
 
-#: inputs_digest of _office_run() on main 8f578bb, the last commit before issue 24's parameters.
-DIGEST_BEFORE_ISSUE_24 = "85d06d70083ccbefe0489d4f76bb1b0ed2907a0272fbff1d837c6bd87838837c"
+#: inputs_digest of _office_run() since issue 25's end rule (end_unknown_area, default 1 m²),
+#: which changes runs at its default and so made every stored run stale on purpose; before it
+#: (main 8f578bb, the last commit before issue 24's parameters, to f2fd1c5) the pin was
+#: 85d06d70083ccbefe0489d4f76bb1b0ed2907a0272fbff1d837c6bd87838837c.
+DIGEST_BEFORE_ISSUE_24 = "2b8376bc35eb0ab92dc1034614e40367e4cf4f17ebbdb63c9ae94d0985c60968"
 
 
 def test_stores_made_before_issue_24_stay_current():
-    """The digest of a default office run is still the one stored before issue 24. When this
+    """The digest of a default office run is still the one pinned above (issue 24's parameters
+    did not change it; issue 25's end rule did, on purpose). When this
     fails, a change made every stored run stale (a default, the office world, the coexplore
     spec or ENGINE_VERSION changed): if that is meant, say so in the commit and update the pin
     and its commit; if not, put the new parameter in SimParams' DIGEST_NEUTRAL_DEFAULTS."""

@@ -121,12 +121,18 @@ def test_runs_end_by_themselves_at_their_achievable_coverage(name, params, slack
     assert 1.0 - slack - 1e-9 <= ratio <= 1.0 + slack + 1e-9
 
 
-def test_a_niche_narrower_than_min_frontier_size_is_left_unseen():
-    """With the default min_frontier_size (0.5 m) the 0.25 m niche never is a frontier: the run
-    completes below its achievable coverage (a limit of the frontier filter, not of reach)."""
+def test_a_niche_narrower_than_min_frontier_size_is_seen_at_the_end():
+    """With the default min_frontier_size (0.5 m) the 0.25 m niche never is a frontier of that
+    size: without the end rule (end_unknown_area inf, the engine before issue 25's fix) the run
+    completes below its achievable coverage (a limit of the frontier filter, not of reach). With
+    it (default) the niche's mouth, a small frontier with the niche's open unknown behind it, is
+    looked into before the run is done."""
+    old = run("niche", end_unknown_area=float("inf"))
+    assert old["outcome"] == "completed" and old["achievable_coverage"] == pytest.approx(1.0)
+    assert 0.97 < old["final_coverage"] < 0.99
     s = run("niche")
-    assert s["outcome"] == "completed" and s["achievable_coverage"] == pytest.approx(1.0)
-    assert 0.97 < s["final_coverage"] < 0.99
+    assert s["outcome"] == "completed" and s["final_coverage"] > 0.999
+    assert s["t_complete"] > old["t_complete"] and s["goals_aborted"] == 0
 
 
 @pytest.mark.parametrize("enter, status", [(True, "SUCCEEDED"), (False, "ABORTED")])

@@ -363,6 +363,7 @@ class Episode:
             arguments = footprint_arguments(p, res)
             arguments.pop("inflation", None)
             self._cycle = FrontierCycle(min_size=min_size, downsample=p.distance_downsample,
+                                        end_open_unknown=p.end_unknown_cells(res),
                                         **arguments)
         frontiers, dist_cells = self._cycle.run(
             grid, cells, knowledge.inflation_of(grid) if p.footprint_reachability else None)

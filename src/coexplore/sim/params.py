@@ -10,7 +10,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
-from typing import Any, Dict, Iterable, Mapping, Tuple
+from typing import Any, Dict, Iterable, Mapping, Optional, Tuple
 
 import yaml
 
@@ -52,7 +52,8 @@ COORDINATIONS = ("centralised", "decentralised")
 V1_BEHAVIOUR: Dict[str, Any] = {"fidelity": "ideal", "switch_cost": 0.0,
                                  "progress_across_goals": False, "drop_after": 0,
                                  "gain_timeout": 0.0, "footprint_reachability": False,
-                                 "enter_goal_cell": False, "failures_per_robot": False}
+                                 "enter_goal_cell": False, "failures_per_robot": False,
+                                 "end_unknown_area": math.inf}
 #: Parameters added after results stores existed whose defaults leave every run exactly as it was
 #: before them (issue 24's communication model: ``comm_range: inf`` links every pair, so the other
 #: communication values and the claims never act; no scheduled failure). The run inputs digest
@@ -74,6 +75,7 @@ MAX_LIDAR_BEAMS = 100_000
 MAX_LENGTH_M = 1e4           #: any length (m): radius, ranges, tolerances, jitter, frontier size
 MAX_SPEED = 1e3              #: m/s and rad/s
 MAX_DURATION_S = 1e9         #: any time (s): periods, timeouts, max_time
+MAX_AREA_M2 = 1e8            #: any area (m²)
 MAX_NOISE = 1e3              #: range noise (m) / actuation noise (fraction)
 MAX_DETOUR = 1e3             #: teammate_detour (a factor)
 MAX_DOWNSAMPLE = 1024        #: coarse wavefront blocks are at most this many cells wide
@@ -179,6 +181,14 @@ class SimParams:
     yield_timeout: float = 10.0
     # -- frontiers and allocation ----------------------------------------------------------------
     min_frontier_size: float = 0.5     #: frontiers shorter than this many metres of cells dropped
+    #: The end of an exploration (include/coexplore/frontier_cycle.h): when no frontier of
+    #: min_frontier_size is left, a smaller one that a robot reaches and sees past is still
+    #: explored when at least this much *open unknown* (m²: unknown cells more than 2 cells from
+    #: every wall cell of the map, connected to the frontier's unknown side) lies behind it: a
+    #: doorway seen at a grazing angle, not a wall cell no beam hit. inf: off, done as soon as
+    #: no frontier of min_frontier_size is left (v1, and the engine before issue 25's fix).
+    #: frontier_node's ~end_unknown_area.
+    end_unknown_area: float = 1.0
     distance_downsample: int = 1       #: distances on a k-times coarser layer, exact reachability (big maps)
     #: Frontier reachability, distances and goals in the robot's configuration space (the cells
     #: where its disc fits, as the navigation plans): goals are viewpoints. False: v1 (free cells,
@@ -291,6 +301,13 @@ class SimParams:
                              f"({self.time_step} s)")
         return k
 
+    def end_unknown_cells(self, resolution: float) -> Optional[int]:
+        """``end_unknown_area`` in cells at ``resolution`` (the frontier core's
+        ``end_open_unknown``), or None when it is off (inf)."""
+        if math.isinf(self.end_unknown_area):
+            return None
+        return int(math.ceil(self.end_unknown_area / (resolution * resolution) - 1e-9))
+
     @property
     def inflation_radius(self) -> float:
         """Radius (m) of the penalised band around obstacles."""
@@ -316,6 +333,11 @@ class SimParams:
             value = getattr(self, name)
             if not (values.is_real(value) and value >= 0):
                 raise ValueError(f"parameter {name} must be a number >= 0, got {value!r}")
+        value = self.end_unknown_area
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or math.isnan(value) \
+                or value < 0 or (math.isfinite(value) and value > MAX_AREA_M2):
+            raise ValueError(f"parameter end_unknown_area must be an area in m² in "
+                             f"0..{MAX_AREA_M2:g}, or inf (off), got {value!r}")
         for name in ("progress_timeout", "blacklist_timeout", "gain_timeout"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
@@ -499,7 +521,8 @@ def _coerce(cls, name: str, value: Any) -> Any:
     sign, such as ``1e3`` in a sweep file or ``--param max_time=1e3``, as strings.
     """
     kind = {f.name: f.type for f in dataclasses.fields(cls)}[name]
-    if name in ("comm_range", "comm_base_failure") and value is None:   # a stored inf (JSON null)
+    if name in ("comm_range", "comm_base_failure", "end_unknown_area") and value is None:
+        # a stored inf (JSON null)
         return math.inf
     if kind in (float, "float", int, "int") and isinstance(value, str):
         try:
