@@ -27,6 +27,8 @@
   <arg name="inbox" default="team" doc="where teammates maps and reports reach this robot: robot_i/INBOX/robot_j/..."/>
   <arg name="respawn" default="true" doc="true: roslaunch restarts this robot's nodes when they die"/>
   <arg name="respawn_delay" default="1.0" doc="wall s before a dead node is restarted"/>
+  <arg name="lockstep" default="false"
+       doc="true (sim_node's lockstep, comm_range inf): every merge waits for every teammate's map of the tick, and each allocator plans each tick once its teammates' tick reports of it are in"/>
 
   <arg name="robot" value="robot_$(arg index)"/>
   <group ns="$(arg robot)">
@@ -38,8 +40,11 @@
       <!-- its own map first, then each teammate's as it reached it (robot_i/INBOX/robot_j/map) -->
       <rosparam param="robots" subst_value="true">$(eval ['/' + robot] + list(map(lambda j, b='/' + robot + '/' + inbox: b + '/robot_%d' % j, filter(lambda j, i=int(index): j != i, range(int(robots))))))</rosparam>
       <!-- teammates' maps come every exchange (2 s) with the stamp they were made at: merges
-           wait for the robot's own map only, the teammates' join the next one -->
-      <rosparam param="wait_for" subst_value="true">[/$(arg robot)]</rosparam>
+           wait for the robot's own map only, the teammates' join the next one; in lockstep
+           the exchange is the tick's: one merge per tick, of every map of the tick -->
+      <rosparam unless="$(arg lockstep)" param="wait_for" subst_value="true">[/$(arg robot)]</rosparam>
+      <param if="$(arg lockstep)" name="publish_period" value="2.0"/>
+      <param if="$(arg lockstep)" name="wait_timeout" value="10.0"/>
       <param name="republish_period" value="0.0"/>
     </node>
 
@@ -57,10 +62,14 @@
       <rosparam command="load" file="$(find coexplore)/config/allocator.yaml"/>
       <param name="strategy" value="$(arg strategy)"/>
       <param name="seed" value="$(arg seed)"/>
-      <param name="lockstep" value="false"/>
+      <param name="lockstep" value="$(arg lockstep)"/>
+      <param name="tick_reports" value="$(arg lockstep)"/>
       <param name="robots" value="$(arg robots)"/>
       <param name="own_robot" value="$(arg robot)"/>
-      <param name="team_reports" value="$(arg inbox)/{robot}/coexplore/team_report"/>
+      <param unless="$(arg lockstep)" name="team_reports" value="$(arg inbox)/{robot}/coexplore/team_report"/>
+      <!-- lockstep: the teammates' reports made at the tick, before planning -->
+      <param if="$(arg lockstep)" name="team_reports" value="$(arg inbox)/{robot}/coexplore/tick_report"/>
+      <remap from="coexplore/comm_status" to="/coexplore/comm_status"/>
       <param name="move_base_action" value="/{robot}/move_base"/>
       <param name="map_topic" value="knowledge/map"/>
       <param name="claim_timeout" value="$(arg claim_timeout)"/>
@@ -79,6 +88,7 @@
     <arg name="inbox" value="$(arg inbox)"/>
     <arg name="joint" value="$(arg joint)"/>
     <arg name="planners" value="$(arg planners)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="respawn" value="$(arg respawn)"/>
     <arg name="respawn_delay" value="$(arg respawn_delay)"/>
   </include>

@@ -12,7 +12,8 @@
      communication model allows). centralised: the one planner sits at the base station and
      merges only what reached it (base_station/team/robot_j/...); decentralised: no central
      frontier_node or allocator_node, but each robot's own knowledge merge, frontier_node and
-     allocator_node in its namespace (launch/robot_team.launch). Both run free (lockstep false). -->
+     allocator_node in its namespace (launch/robot_team.launch). At comm_range inf decentralised
+     runs in lockstep too (headless): every robot's allocator answers each tick. -->
 <launch>
   <arg name="world" default="office" doc="shipped world (maze, office, open) or a world file: map_server YAML, HouseExpo .json, Stage .world"/>
   <arg name="robots" default="3" doc="number of robots robot_0 ... robot_{N-1}"/>
@@ -30,11 +31,14 @@
   <arg name="claim_timeout" default="60.0" doc="s: the goal of a robot out of contact is assigned to nobody else this long after it was last heard"/>
   <arg name="robot_failures" default="none" doc="k@t items, comma-separated: robot k dies at t s (it stops; its messages stop)"/>
   <arg name="comm_base_failure" default="inf" doc="s: the base station dies then (decentralised: it relays nothing more)"/>
-  <arg name="limited_comm" value="$(eval coordination == 'decentralised' or str(comm_range).strip().lower() not in ('inf', '+inf', 'infinity'))"/>
+  <arg name="finite_range" value="$(eval str(comm_range).strip().lower() not in ('inf', '+inf', 'infinity'))"/>
+  <arg name="limited_comm" value="$(eval coordination == 'decentralised' or finite_range)"/>
   <arg name="decentralised" value="$(eval coordination == 'decentralised')"/>
   <arg name="base_knowledge" value="$(eval limited_comm and not decentralised)"/>
-  <arg name="lockstep" default="$(eval headless and not limited_comm)"
-       doc="true: the clock waits for each planning tick's assignment (deterministic, same goals as coexplore run)"/>
+  <!-- lockstep reproduces the engine at comm_range inf: centralised, and decentralised with the
+       relay and no robot failures (sim_node refuses the rest, saying why) -->
+  <arg name="lockstep" default="$(eval headless and not finite_range and (not decentralised or (str(comm_relay).lower() == 'true' and str(robot_failures).strip() == 'none')))"
+       doc="true: the clock waits for each planning tick's assignment(s) (deterministic, same goals as coexplore run)"/>
   <arg name="lockstep_timeout" default="30.0"
        doc="wall s a lockstep tick waits for its assignment; ~lockstep_max_missed (3) such ticks in a row end the run as failed"/>
   <arg name="realtime_factor" default="$(eval 0.0 if headless else 1.0)"
@@ -80,8 +84,9 @@
     <param name="claim_timeout" value="$(arg claim_timeout)"/>
     <param name="robot_failures" value="$(arg robot_failures)"/>
     <param name="comm_base_failure" value="$(arg comm_base_failure)"/>
-    <!-- limited communication: each robot navigates on its own knowledge -->
-    <param if="$(arg limited_comm)" name="navigation_maps" value="{robot}/knowledge/map"/>
+    <!-- limited communication: each robot navigates on its own knowledge (at comm_range inf it
+         holds every current map: the team map, as the engine's robots) -->
+    <param if="$(arg finite_range)" name="navigation_maps" value="{robot}/knowledge/map"/>
   </node>
 
   <!-- limited communication: the radio between the namespaces (and the base station) -->
@@ -135,6 +140,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="claim_timeout" value="$(arg claim_timeout)"/>
     <arg name="joint" value="$(arg comm_relay)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="respawn" value="$(arg respawn_allocator)"/>
     <arg name="respawn_delay" value="$(arg respawn_delay)"/>
   </include>

@@ -8,6 +8,6 @@ float64 x            # NaN: pose unknown
 float64 y
 float64 goal_x       # NaN: no goal
 float64 goal_y
-string goal_state    # none | active | reached
+string goal_state    # none | active | reached | failed (a tick report: it failed since the last tick)
 string blacklist     # JSON of coexplore.allocation.blacklist.Blacklist.to_record(); "": none
 bool done            # its allocator declared exploration done

@@ -13,7 +13,8 @@ import pytest
 
 from coexplore.allocation import (FrontierSet, GoalEvent, GoalOutcome, PlannerRules,
                                   RobotObservation, TeamPlanner, get_strategy)
-from coexplore.allocation.teammates import TeamReport, Teammates, own_report, team_done
+from coexplore.allocation.teammates import (TeamReport, Teammates, own_report, team_done,
+                                           tick_report)
 
 ROBOTS = ("robot_0", "robot_1", "robot_2")
 
@@ -89,9 +90,9 @@ class ReportPort:
     sent (and their outcomes scripted), the teammates' are virtual and their outcomes come
     from their reports."""
 
-    def __init__(self, own):
+    def __init__(self, own, synchronous=False):
         self.own = own
-        self.teammates = Teammates(ROBOTS, own, 0.5)
+        self.teammates = Teammates(ROBOTS, own, 0.5, synchronous=synchronous)
         self.planner = None
         self.now = 0.0
         self.poses = {}
@@ -100,11 +101,12 @@ class ReportPort:
 
     def observe(self, robot):
         obs = seen(self.poses[robot], stamp=self.now)
-        return obs if robot == self.own else self.teammates.observe(robot, obs)
+        return obs if robot == self.own else self.teammates.observe(robot, obs, self.now)
 
     def goal_events(self):
         events, self.events = self.events, []
-        return events + self.teammates.virtual_goal_events(self.planner)
+        events += self.teammates.virtual_goal_events(self.planner)
+        return sorted(events, key=lambda e: ROBOTS.index(e.robot))   # as allocator_node does
 
     def send_goal(self, robot, goal_id, x, y, yaw):
         if robot != self.own:
@@ -120,9 +122,9 @@ class ReportPort:
         pass
 
 
-def team_of_planners(seed=3):
+def team_of_planners(seed=3, synchronous=False):
     rules = PlannerRules(claim_timeout=60.0, robot_timeout=6.0)
-    ports = [ReportPort(r) for r in ROBOTS]
+    ports = [ReportPort(r, synchronous) for r in ROBOTS]
     for port in ports:
         port.planner = TeamPlanner(get_strategy("coexplore"), port, rules, seed=seed)
     return ports
@@ -137,15 +139,34 @@ def random_frontiers(rng, poses, goals):
                        {r: k for k, r in enumerate(ROBOTS)}, None)
 
 
-def run_ticks(ports, rng, ticks, fail_at=None):
-    """Identical frontier data for every planner; reports exchanged after each tick. Returns
-    each tick's assignments (one per planner) and the ticks at which some planner blacklisted
-    a goal of its own robot (a failure, a stall: its teammates learn it one exchange later)."""
+def exchange_tick_reports(ports, now, poses):
+    """Lockstep (allocator_node's ``~tick_reports``): every planner's report of its own robot at
+    the tick, before planning, with its robot's outcome due at this tick."""
+    reports = []
+    for port in ports:
+        pending = port.planner.pending_goal_id(port.own)
+        outcome = next((e.outcome for e in port.events if e.goal_id == pending), None)
+        reports.append(tick_report(port.planner, port.own, now, port.poses[port.own], outcome))
+    for port in ports:
+        for report in reports:
+            port.teammates.receive(report)
+
+
+def run_ticks(ports, rng, ticks, fail_at=None, tick_reports=False, stuck=None):
+    """Identical frontier data for every planner; reports exchanged after each tick (with
+    ``tick_reports``: at each tick, before planning). Returns each tick's assignments (one per
+    planner) and the ticks at which some planner blacklisted a goal of its own robot (a
+    failure, a stall: its teammates learn it one exchange later, unless by tick reports).
+    ``stuck``: a robot that never moves from its first pose (its goals stall)."""
     history, news = [], set()
+    stuck_pose = None
     goals = rng.uniform(0.0, 20.0, size=(int(rng.integers(4, 9)), 2))
     for k in range(ticks):
         now = 2.0 * (k + 1)
         poses = {r: rng.uniform(0.0, 20.0, size=2) for r in ROBOTS}
+        if stuck is not None:
+            stuck_pose = poses[stuck] if stuck_pose is None else stuck_pose
+            poses[stuck] = stuck_pose
         if k % 7 == 6:   # frontiers come and go
             goals = np.vstack([goals[1:], rng.uniform(0.0, 20.0, size=(1, 2))])
         frontiers = random_frontiers(rng, poses, goals)
@@ -157,15 +178,19 @@ def run_ticks(ports, rng, ticks, fail_at=None):
         decisions = []
         for port in ports:
             port.now, port.poses = now, poses
+        if tick_reports:
+            exchange_tick_reports(ports, now, poses)
+        for port in ports:
             port.teammates.merge_blacklists(port.planner)
             before = port.planner.blacklisted
             decisions.append(port.planner.tick(ROBOTS, frontiers, now).frontier_indices.copy())
             if port.planner.blacklisted > before:
                 news.add(k)
-        reports = [own_report(p.planner, p.own, now, poses[p.own]) for p in ports]
-        for port in ports:
-            for report in reports:
-                port.teammates.receive(report)
+        if not tick_reports:
+            reports = [own_report(p.planner, p.own, now, poses[p.own]) for p in ports]
+            for port in ports:
+                for report in reports:
+                    port.teammates.receive(report)
         history.append(decisions)
     return history, news
 
@@ -209,6 +234,53 @@ def test_without_the_blacklist_merge_the_planners_would_not_agree_again():
     history, news = run_ticks(ports, rng, 40, fail_at=10)
     assert disagreements(history) - ({0} | news), \
         "the blacklist did not matter: the test above proves nothing"
+
+
+def test_with_tick_reports_the_planners_agree_at_every_tick_failures_and_stalls_included():
+    """Lockstep: the reports made at the tick before planning carry the own robot's outcome of
+    that tick (a failure as ``failed``) and teammates heard at the tick are watched for progress
+    as the own robot is, so the planners never disagree, not even at the tick of a failure or a
+    stall (above: one tick later)."""
+    rng = np.random.default_rng(5)
+    ports = team_of_planners(synchronous=True)
+    history, news = run_ticks(ports, rng, 60, fail_at=10, tick_reports=True, stuck="robot_2")
+    assert 10 in news and len(news) >= 2, news   # the failure and a stall at least
+    assert disagreements(history) == set()
+    failed = ports[1].planner.blacklist.entries(30.0, for_robot="robot_1")
+    for port in ports:
+        np.testing.assert_array_equal(port.planner.blacklist.entries(30.0, for_robot="robot_1"),
+                                      failed)
+
+
+def test_tick_reports_without_the_synchronous_watch_would_disagree_at_stalls():
+    """The check above can fail: with the teammates' progress left to their own planners (the
+    free-running rule) the group disagrees at the ticks of a stall."""
+    rng = np.random.default_rng(5)
+    ports = team_of_planners(synchronous=False)
+    history, _ = run_ticks(ports, rng, 60, fail_at=10, tick_reports=True, stuck="robot_2")
+    assert disagreements(history), "the synchronous watch did not matter"
+
+
+def test_a_tick_report_tells_the_outcome_step_1_will_apply():
+    port = ReportPort("robot_0")
+    planner = port.planner = TeamPlanner(get_strategy("nearest"), port, PlannerRules(), seed=0)
+    assert tick_report(planner, "robot_0", 1.0, (0, 0), None).goal_state == "none"
+    goal_id = planner.assume_goal("robot_0", (3.0, 4.0), True)
+    assert goal_id == planner.pending_goal_id("robot_0")
+    states = {outcome: tick_report(planner, "robot_0", 2.0, (0, 0), outcome)
+              for outcome in (None, GoalOutcome.SUCCEEDED, GoalOutcome.FAILED,
+                              GoalOutcome.CANCELLED)}
+    assert {k: (r.goal_state, r.goal) for k, r in states.items()} == {
+        None: ("active", (3.0, 4.0)), GoalOutcome.SUCCEEDED: ("reached", (3.0, 4.0)),
+        GoalOutcome.FAILED: ("failed", (3.0, 4.0)), GoalOutcome.CANCELLED: ("none", None)}
+    # a teammate's planner turns "failed" into the FAILED event of its own record of the goal
+    other = ReportPort("robot_1")
+    theirs = other.planner = TeamPlanner(get_strategy("nearest"), other, PlannerRules(), seed=0)
+    record = theirs.assume_goal("robot_0", (3.0, 4.0), True)
+    other.teammates.receive(states[GoalOutcome.FAILED])
+    assert [(e.robot, e.goal_id, e.outcome) for e in
+            other.teammates.virtual_goal_events(theirs)] == [("robot_0", record,
+                                                              GoalOutcome.FAILED)]
 
 
 def test_virtual_goals_end_by_the_teammates_reports():

@@ -26,8 +26,9 @@ MAX_TIME = 900.0
 CASES = [("open", 3, "coexplore", 0), ("office", 2, "co122", 1), ("open", 3, "nearest", 0)]
 
 
-def engine_run(world, robots, strategy, seed, results_dir):
-    """The in-process episode with every navigation goal logged as (t, robot, x, y, yaw)."""
+def engine_run(world, robots, strategy, seed, results_dir, **params):
+    """The in-process episode with every navigation goal logged as (t, robot, x, y, yaw);
+    ``params``: engine parameters (``coordination``, ...)."""
     goals = []
 
     class LoggingSimulator(Simulator):
@@ -38,7 +39,7 @@ def engine_run(world, robots, strategy, seed, results_dir):
     engine_module.Simulator = LoggingSimulator
     try:
         result = Episode(world, strategy=strategy, n_robots=robots, seed=seed,
-                         max_time=MAX_TIME).run()
+                         max_time=MAX_TIME, **params).run()
     finally:
         engine_module.Simulator = Simulator
     path = results_dir.parent / "engine_series.csv"
@@ -56,12 +57,16 @@ class LockstepIdentityTest(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node("test_lockstep_identity")
 
-    def check(self, world, robots, strategy, seed, meet=False):
-        launch = run_sim_launch(f"identity_{world}", timeout=180, world=world, robots=robots,
-                                strategy=strategy, seed=seed, max_time=MAX_TIME)
+    def check(self, world, robots, strategy, seed, meet=False, timeout=180, **params):
+        """One configuration; ``params``: sim.launch arguments that are engine parameters too
+        (the same for both runs)."""
+        launch = run_sim_launch(f"identity_{world}", timeout=timeout, world=world, robots=robots,
+                                strategy=strategy, seed=seed, max_time=MAX_TIME, **params)
         self.assertEqual(launch.returncode, 0, launch.log_tail())
         ros = launch.summary()
-        eng, eng_series, eng_goals = engine_run(world, robots, strategy, seed, launch.results_dir)
+        self.assertTrue(ros["lockstep"], ros)
+        eng, eng_series, eng_goals = engine_run(world, robots, strategy, seed, launch.results_dir,
+                                                **params)
         self.assertTrue(eng["completed"] and ros["completed"], (eng, ros))
         self.assertEqual(eng["params"]["fidelity"], "stage")
         if meet:     # the robots demonstrably meet (and the ROS run agrees below)

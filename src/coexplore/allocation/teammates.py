@@ -30,7 +30,7 @@ into :class:`TeamReport`.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
@@ -38,10 +38,12 @@ import numpy as np
 from coexplore.allocation.blacklist import Blacklist
 from coexplore.allocation.team import (GoalEvent, GoalOutcome, RobotObservation, TeamPlanner)
 
-__all__ = ["TeamReport", "Teammates", "GOAL_STATES", "own_report", "team_done"]
+__all__ = ["TeamReport", "Teammates", "GOAL_STATES", "own_report", "tick_report", "team_done"]
 
-#: ``TeamReport.goal_state``: no goal, driving to ``goal``, or ``goal`` reached.
-GOAL_STATES = ("none", "active", "reached")
+#: ``TeamReport.goal_state``: no goal, driving to ``goal``, ``goal`` reached, or (a tick
+#: report only, :func:`tick_report`) ``goal`` failed since the last tick (move_base ABORTED or
+#: REJECTED).
+GOAL_STATES = ("none", "active", "reached", "failed")
 
 
 @dataclass(frozen=True)
@@ -82,6 +84,24 @@ def own_report(planner: TeamPlanner, robot: str, stamp: float,
                       done=bool(planner.done))
 
 
+def tick_report(planner: TeamPlanner, robot: str, stamp: float, xy: Optional[Sequence[float]],
+                outcome: Optional[GoalOutcome]) -> TeamReport:
+    """The report an allocator sends about the robot it drives at a tick, *before* it plans
+    (lockstep, ``~tick_reports``): its goal as its planner's step 1 will find it, given
+    ``outcome``, the navigation's outcome of the pending goal since the last tick (None: none
+    came). So teammates that plan at the same tick apply the same outcome in their own step 1
+    (:meth:`Teammates.virtual_goal_events`) instead of one tick later, when the blacklist of a
+    failure or the record of a reached goal would come with the post-plan report."""
+    report = own_report(planner, robot, stamp, xy)
+    if outcome is None or report.goal_state != "active":
+        return report
+    if outcome == GoalOutcome.SUCCEEDED:
+        return replace(report, goal_state="reached")
+    if outcome == GoalOutcome.FAILED:
+        return replace(report, goal_state="failed")
+    return replace(report, goal=None, goal_state="none")   # cancelled: forgotten
+
+
 class Teammates:
     """The latest report of each teammate that reached an allocator (see the module
     docstring). ``robots``: the team (the planner's robots); ``own``: the robot the allocator
@@ -89,11 +109,16 @@ class Teammates:
     ``tolerance``: ``goal_change_tolerance`` (a reported goal this close is the same goal);
     ``joint``: decentralised, the teammates heard are planned with the own robot (one joint
     assignment); ``False`` (``comm_relay: false``, as the engine's decentralised without the
-    relay): the own robot is planned alone and the teammates count only by their claimed goals."""
+    relay): the own robot is planned alone and the teammates count only by their claimed goals.
+    ``synchronous`` (lockstep, tick reports): a teammate whose report was made at the tick being
+    planned (its stamp is the tick's) is watched as the own robot is (its progress too: every
+    allocator of the group sees the same poses and goals at the same tick, so they blacklist the
+    same stalls at the same tick); otherwise a teammate's progress is its own allocator's."""
 
     def __init__(self, robots: Sequence[str], own: Optional[str], tolerance: float,
-                 joint: bool = True) -> None:
+                 joint: bool = True, synchronous: bool = False) -> None:
         self.joint = bool(joint) or own is None
+        self.synchronous = bool(synchronous)
         self.robots = tuple(robots)
         self.own = own
         if own is not None and own not in self.robots:
@@ -130,11 +155,13 @@ class Teammates:
         report = self.reports.get(robot)
         return report is not None and (timeout <= 0 or now - report.stamp <= timeout)
 
-    def observe(self, robot: str, seen: RobotObservation) -> RobotObservation:
+    def observe(self, robot: str, seen: RobotObservation,
+                now: Optional[float] = None) -> RobotObservation:
         """The planner's observation of a teammate: where the frontier data (``seen``, the
         driver's observation of the robot) placed it, with the freshness of its last report
         (so a teammate out of contact is not live), its reported pose when the frontier data
-        has none, and its reported goal while it drives to it (the claims of step 6)."""
+        has none, and its reported goal while it drives to it (the claims of step 6). ``now``:
+        the tick's time (``synchronous``: a report of this very tick is not remote)."""
         report = self.reports.get(robot)
         if report is None:
             return RobotObservation(plan_xy=None, live_xy=None, stamp=None, placed=False,
@@ -143,9 +170,10 @@ class Teammates:
         plan_xy = seen.plan_xy if seen.placed and seen.plan_xy is not None else xy
         live_xy = seen.live_xy if seen.live_xy is not None else xy
         goal = np.array(report.goal, dtype=np.float64) if report.goal_state == "active" else None
+        current = self.synchronous and now is not None and abs(report.stamp - now) < 1e-6
         return RobotObservation(plan_xy=plan_xy, live_xy=live_xy, stamp=report.stamp,
                                 placed=seen.placed and self.joint, goal_xy=goal,
-                                remote=self.own is not None)
+                                remote=self.own is not None and not current)
 
     # -- decentralised: the teammates' goals are the planner's computation of them --------------
     def sent_virtually(self, robot: str, goal_id: int, now: float) -> None:
@@ -159,7 +187,8 @@ class Teammates:
         record right, as :meth:`TeamPlanner.adopt` has it): a goal it drives to becomes the
         record (:meth:`TeamPlanner.assume_goal`) unless the record is that goal already; the
         record's goal reached is SUCCEEDED; no goal while the record is pending is CANCELLED
-        (its own allocator dropped it; a failure comes with its blacklist). Returns the events
+        (its own allocator dropped it; a failure comes with its blacklist, or, in a tick report,
+        as ``failed``: FAILED, the planner blacklists it as the teammate's does). Returns the events
         for the planner's step 1 (call it from the port's ``goal_events``)."""
         events = []
         for robot, report in sorted(self.reports.items()):
@@ -176,6 +205,12 @@ class Teammates:
             elif report.goal_state == "reached" and same and pending is not None:
                 events.append(GoalEvent(robot, pending, GoalOutcome.SUCCEEDED,
                                         "reached (teammate's report)"))
+            elif report.goal_state == "failed":   # a tick report: its goal failed since
+                if not (same and pending is not None):
+                    pending = planner.assume_goal(robot, report.goal, True)
+                    self._virtual[robot] = (pending, report.stamp)
+                events.append(GoalEvent(robot, pending, GoalOutcome.FAILED,
+                                        "FAILED (teammate's tick report)"))
             elif report.goal_state == "reached" and not same:
                 planner.assume_goal(robot, report.goal, False)
             elif report.goal_state == "none" and pending is not None:

@@ -9,6 +9,7 @@ its decisions into an ``coexplore/assignment`` message, markers and
 from __future__ import annotations
 
 import collections
+import json
 import math
 import os
 import threading
@@ -29,7 +30,7 @@ from visualization_msgs.msg import MarkerArray
 from coexplore.allocation import (NO_FRONTIER, Decision, FrontierSet, GoalEvent, GoalOutcome,
                                   PlannerRules, RobotObservation, SHARED_RULES, Strategy,
                                   TeamPlanner, get_strategy)
-from coexplore.allocation.teammates import Teammates, own_report
+from coexplore.allocation.teammates import Teammates, own_report, tick_report
 from coexplore.msg import Assignment, FrontierArray, TeamReport
 from coexplore.ros.conversions import (FrontierArrayData, assignment_markers, assignment_message,
                                        frontier_array_to_data, grid_of, move_base_goal,
@@ -73,6 +74,7 @@ class AllocatorParams:
     team_reports: str = ""
     team_report_topic: str = "coexplore/team_report"
     plan_teammates: bool = True
+    tick_reports: bool = False
 
     def rules(self) -> PlannerRules:
         """The TeamPlanner's rules from these parameters."""
@@ -175,11 +177,16 @@ def read_params() -> AllocatorParams:
     if team_reports and "{robot}" not in team_reports:
         raise ValueError(f"~team_reports must be a topic pattern containing {{robot}}, "
                          f"got {team_reports!r}")
+    lockstep = read_bool("~lockstep", False)
+    tick_reports = read_bool("~tick_reports", False)
+    if tick_reports and not (lockstep and own):
+        raise ValueError("~tick_reports needs ~lockstep and ~own_robot (a decentralised "
+                         "allocator planning once per FrontierArray of the simulator's ticks)")
     return AllocatorParams(
         strategy=strategy,
         seed=seed,
         rate=read_number("~rate", 0.5, positive=True),
-        lockstep=read_bool("~lockstep", False),
+        lockstep=lockstep,
         robots=robots,
         goal_change_tolerance=read_number("~goal_change_tolerance", 0.5, minimum=0.0),
         progress_timeout=read_number("~progress_timeout", 30.0),
@@ -203,6 +210,7 @@ def read_params() -> AllocatorParams:
         team_reports=team_reports,
         team_report_topic=_topic("team_report_topic", "coexplore/team_report"),
         plan_teammates=read_bool("~plan_teammates", True),
+        tick_reports=tick_reports,
     )
 
 
@@ -304,6 +312,19 @@ class AllocatorNode:
                 rospy.Subscriber(self.params.team_reports.replace("{robot}", name), TeamReport,
                                  self.on_team_report, queue_size=20)
                 for name in self.params.robots if name != self.params.own_robot]
+        #: ~tick_reports (lockstep, decentralised): the own robot's report at each tick before
+        #: planning, the group of each exchange (comm_relay_node's coexplore/comm_status, by
+        #: stamp in ns), and the FrontierArray waiting for its group's tick reports
+        self.tick_report_pub = None
+        self.status_sub = None
+        self._groups: Dict[int, Tuple[str, ...]] = {}
+        self._waiting: Optional[FrontierArrayData] = None
+        self._tick_events: Optional[int] = None
+        if self.params.tick_reports:
+            self.tick_report_pub = rospy.Publisher("coexplore/tick_report", TeamReport,
+                                                   queue_size=5, latch=True)
+            self.status_sub = rospy.Subscriber("coexplore/comm_status", String,
+                                               self.on_comm_status, queue_size=20)
         self.services = [rospy.Service("coexplore/start_exploration", Trigger, self.on_start),
                          rospy.Service("coexplore/pause_exploration", Trigger, self.on_pause),
                          rospy.Service("coexplore/stop_exploration", Trigger, self.on_stop)]
@@ -332,7 +353,8 @@ class AllocatorNode:
             reports = self.teammates.reports if self.teammates is not None else {}
             self.teammates = Teammates(self.params.robots, self.params.own_robot or None,
                                        self.params.goal_change_tolerance,
-                                       self.params.plan_teammates)
+                                       self.params.plan_teammates,
+                                       synchronous=self.params.tick_reports)
             self.teammates.reports.update(reports)
         return TeamPlanner(self.strategy, self, self.params.rules(), seed=self.params.seed)
 
@@ -409,11 +431,89 @@ class AllocatorNode:
         with self.lock:
             self.latest = data
             if self.params.lockstep:
-                if self.state == "running":
+                if self.state == "running" and self.params.tick_reports:
+                    self.start_tick(data)
+                elif self.state == "running":
                     self.publish(self.plan_safely(data))
                 else:   # the simulator still waits for one assignment per FrontierArray
                     self.publish(assignment_message(msg.header, self.strategy.name, [],
                                                     np.zeros((0, 2)), []))
+
+    # ---- ~tick_reports: a decentralised group plans at the same tick on the same inputs ------
+
+    def start_tick(self, data: FrontierArrayData) -> None:
+        """Lockstep, decentralised (lock held): the tick of ``data`` begins. The own robot's
+        tick report goes out first (its goal as step 1 will find it, with the navigation's
+        outcomes queued now; later ones wait for the next tick, so the report and the plan
+        agree), then the plan waits until the tick report of this stamp of every teammate of
+        the own robot's group (comm_relay_node's exchange of the stamp) has come."""
+        if self._waiting is not None:   # the last tick's reports never all came: plan anyway
+            rospy.logwarn(f"{self.params.own_robot}/allocator_node: planning t = "
+                          f"{self._waiting.header.stamp.to_sec():.1f} s without "
+                          f"{', '.join(self.missing_tick_reports(self._waiting)) or 'its group'}"
+                          " (a newer FrontierArray came)")
+            self.plan_waiting(force=True)
+        own = self.params.own_robot
+        stamp = data.header.stamp.to_sec()
+        pending = self.planner.pending_goal_id(own)
+        outcome = None
+        self._tick_events = len(self._goal_queue)
+        for name, goal_id, status in list(self._goal_queue):
+            if name == own and goal_id == pending:
+                outcome = self.outcome_of(status)
+        xy, _ = self.tf_pose(own, self.frame(data))
+        self.tick_report_pub.publish(team_report_message(
+            tick_report(self.planner, own, stamp, xy, outcome), self.frame(data)))
+        self._waiting = data
+        self.plan_waiting()
+
+    def missing_tick_reports(self, data: FrontierArrayData) -> List[str]:
+        """The teammates of the own robot's group at the tick of ``data`` whose tick report of
+        that stamp has not come (``['the exchange']`` while the group is unknown)."""
+        group = self._groups.get(data.header.stamp.to_nsec())
+        if group is None:
+            return ["the exchange (coexplore/comm_status)"]
+        stamp = data.header.stamp.to_sec()
+        reports = self.teammates.reports
+        return [n for n in group if n != self.params.own_robot and
+                (n not in reports or abs(reports[n].stamp - stamp) >= 1e-6)]
+
+    def plan_waiting(self, force: bool = False) -> None:
+        """Plan the waiting FrontierArray once its group's tick reports are in (lock held)."""
+        data = self._waiting
+        if data is None or (not force and self.missing_tick_reports(data)):
+            return
+        self._waiting = None
+        if self.state == "running":
+            self.publish(self.plan_safely(data))
+        else:
+            self.publish(assignment_message(data.header, self.strategy.name, [],
+                                            np.zeros((0, 2)), []))
+        self._tick_events = None
+        for stamp in [s for s in self._groups if s <= data.header.stamp.to_nsec()]:
+            del self._groups[stamp]
+
+    def on_comm_status(self, msg: String) -> None:
+        """comm_relay_node's account of an exchange: the own robot's group at its stamp."""
+        try:
+            status = json.loads(msg.data)
+            stamp = int(status["stamp_ns"]) if "stamp_ns" in status else \
+                rospy.Time.from_sec(float(status["t"])).to_nsec()
+            group = next((tuple(g) for g in status["groups"] if self.params.own_robot in g), ())
+        except (ValueError, KeyError, TypeError) as exc:
+            rospy.logwarn_throttle_identical(
+                10.0, f"allocator_node: dropping malformed coexplore/comm_status: {exc}")
+            return
+        with self.lock:
+            self._groups[stamp] = group
+            self.plan_waiting()
+
+    @staticmethod
+    def outcome_of(status: int) -> GoalOutcome:
+        """A move_base goal's terminal state as the planner's outcome."""
+        if status in FAILED_STATES:
+            return GoalOutcome.FAILED
+        return GoalOutcome.SUCCEEDED if status == GoalStatus.SUCCEEDED else GoalOutcome.CANCELLED
 
     def on_timer(self, _event) -> None:
         """A planning tick on the latest FrontierArray, new or not. On the real stack frontier
@@ -448,6 +548,8 @@ class AllocatorNode:
             report = team_report_of(msg)
             with self.lock:
                 self.teammates.receive(report)
+                if self._waiting is not None:
+                    self.plan_waiting()
         except ValueError as exc:
             rospy.logwarn_throttle_identical(
                 10.0, f"allocator_node: dropping malformed coexplore/TeamReport: {exc}")
@@ -478,29 +580,29 @@ class AllocatorNode:
         seen = RobotObservation(plan_xy=msg_xy if msg_xy is not None else tf_xy, live_xy=tf_xy,
                                 stamp=stamp, placed=placed)
         if self.teammates is not None and self.teammates.heard(name):
-            return self.teammates.observe(name, seen)
+            return self.teammates.observe(name, seen, data.header.stamp.to_sec())
         return seen
 
     def goal_events(self) -> List[GoalEvent]:
         """The queued actionlib outcomes, as the planner's events."""
         events = []
         held = []   # outcomes of robots out of contact: handled once they are heard again
-        while self._goal_queue:
+        # ~tick_reports: only the outcomes the tick report told (later ones: the next tick's)
+        count = len(self._goal_queue) if self._tick_events is None else self._tick_events
+        for _ in range(min(count, len(self._goal_queue))):
             name, goal_id, status = self._goal_queue.popleft()
             if self.teammates is not None and not self.teammates.in_contact(
                     name, self.now(), self.params.robot_timeout):
                 held.append((name, goal_id, status))
                 continue
-            if status in FAILED_STATES:
-                outcome = GoalOutcome.FAILED
-            elif status == GoalStatus.SUCCEEDED:
-                outcome = GoalOutcome.SUCCEEDED
-            else:
-                outcome = GoalOutcome.CANCELLED
-            events.append(GoalEvent(name, goal_id, outcome, FAILED_STATES.get(status, "")))
-        self._goal_queue.extend(held)
+            events.append(GoalEvent(name, goal_id, self.outcome_of(status),
+                                    FAILED_STATES.get(status, "")))
+        self._goal_queue.extendleft(reversed(held))
         if self.teammates is not None and self.params.own_robot:
             events += self.teammates.virtual_goal_events(self.planner)
+            # in the team's order, as one planner of the whole team handles them (the engine's)
+            order = {name: k for k, name in enumerate(self.params.robots)}
+            events.sort(key=lambda e: order.get(e.robot, len(order)))
         return events
 
     def send_goal(self, name: str, goal_id: int, x: float, y: float, yaw: float) -> bool:

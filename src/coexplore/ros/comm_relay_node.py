@@ -13,6 +13,14 @@ blacklist, done; forwarded unchanged, so its stamp tells its allocator's age) an
 learns who is in contact). A robot whose ground truth stopped (killed, a scheduled failure) is
 no node of the graph. ``coexplore/comm_status`` tells the groups and contacts of each exchange.
 
+Lockstep (sim_node's ``~lockstep``; decentralised at ``comm_range: inf``): an exchange is
+synchronous with the simulator's tick instead of a timer: it runs as soon as every live robot's
+map of the tick's stamp (and its ground truth of that instant) is in, at that stamp, so each
+robot's knowledge merge of the tick holds every map of the tick, as the engine's exchange does.
+The allocators' tick reports (``robot_j/coexplore/tick_report``, made at the tick before
+planning) are then passed on at once to the robots that hear robot j at that exchange
+(``robot_i/<~inbox>/robot_j/coexplore/tick_report``).
+
 On real robots there is no relay: the network decides, and a bridge (multimaster_fkie,
 nimbro_network) carries the same topics (docs/communication.md, *Over ROS*).
 """
@@ -30,7 +38,7 @@ from std_msgs.msg import String
 from coexplore.allocation.teammates import TeamReport as Report
 from coexplore.msg import TeamReport
 from coexplore.ros.conversions import numpy_grid_class, team_report_message
-from coexplore.ros.node import read_number, run_node, steady_timer
+from coexplore.ros.node import read_bool, read_number, run_node, steady_timer
 from coexplore.ros.run_setup import episode_from_params
 from coexplore.sim.frame import GridFrame
 from coexplore.sim.knowledge import MAP_HEADER_BYTES, REPORT_BYTES
@@ -68,6 +76,7 @@ class CommRelayNode:
         self.names = [f"robot_{i}" for i in range(n)]
         self.lock = threading.Lock()
         self.truth: List[Optional[Tuple[float, float, float]]] = [None] * n   # stamp, x, y
+        self.truth_ns = [-1] * n
         self.maps: List[Optional[object]] = [None] * n
         self.reports: List[Optional[TeamReport]] = [None] * n
         self.receivers = self.names + [self.base_ns]
@@ -89,6 +98,20 @@ class CommRelayNode:
                                                          TeamReport, queue_size=5, latch=True)
         self.status_pub = rospy.Publisher("coexplore/comm_status", String, queue_size=20,
                                           latch=True)
+        self.lockstep = read_bool(f"{sim_ns}/lockstep", False)   # as sim_node reads it
+        #: lockstep: the last exchange's stamp (ns), the tick reports waiting for their exchange
+        self.exchanged_ns: Optional[int] = None
+        self.tick_ns = int(round(p.planning_period * 1e9))
+        self.exchange_lock = threading.Lock()
+        self.tick_reports: Dict[int, List[TeamReport]] = {}
+        self.tick_pubs: Dict[Tuple[int, int], rospy.Publisher] = {}
+        if self.lockstep and self.decentralised:
+            for i, receiver in enumerate(self.names):
+                for j, name in enumerate(self.names):
+                    if i != j:
+                        self.tick_pubs[i, j] = rospy.Publisher(
+                            f"{receiver}/{self.inbox}/{name}/coexplore/tick_report", TeamReport,
+                            queue_size=5, latch=True)
         self.subs = []
         for j, name in enumerate(self.names):
             self.subs += [
@@ -100,8 +123,13 @@ class CommRelayNode:
                 self.subs.append(rospy.Subscriber(f"{name}/coexplore/team_report", TeamReport,
                                                   lambda msg, j=j: self.on_report(j, msg),
                                                   queue_size=5))
-        self.timer = steady_timer(rospy.Duration(p.planning_period), self.on_tick,
-                                  "comm_relay_node: exchange")
+            if self.tick_pubs:
+                self.subs.append(rospy.Subscriber(f"{name}/coexplore/tick_report", TeamReport,
+                                                  lambda msg, j=j: self.on_tick_report(j, msg),
+                                                  queue_size=5))
+        self.timer = None if self.lockstep else \
+            steady_timer(rospy.Duration(p.planning_period), self.on_tick,
+                         "comm_relay_node: exchange")
         rospy.loginfo("comm_relay_node: %d robots, comm_range %g m, %s, relay %s, %s, base "
                       "station at (%.2f, %.2f)", n, p.comm_range, p.comm_model,
                       "on" if p.comm_relay else "off", p.coordination,
@@ -117,10 +145,61 @@ class CommRelayNode:
             return
         with self.lock:
             self.truth[j] = (msg.header.stamp.to_sec(), x, y)
+            self.truth_ns[j] = msg.header.stamp.to_nsec()
+            stamps = [m.header.stamp.to_nsec() for m in self.maps if m is not None]
+        if self.lockstep and stamps:   # the last ground truth of a tick may come after its maps
+            self.exchange_when_complete(max(stamps))
 
     def on_map(self, j: int, msg) -> None:
         with self.lock:
             self.maps[j] = msg
+        if self.lockstep:
+            self.exchange_when_complete(msg.header.stamp.to_nsec())
+
+    def exchange_when_complete(self, stamp_ns: int) -> None:
+        """Lockstep: the exchange of the tick ``stamp_ns`` once every robot that is alive has
+        sent its map and ground truth of that instant (a robot whose ground truth stopped more
+        than ``~alive_timeout`` before is dead and not waited for)."""
+        if stamp_ns % self.tick_ns:
+            return   # a map between ticks (sim_node's ~map_update_interval): no exchange
+        with self.exchange_lock:
+            if self.exchanged_ns is not None and stamp_ns <= self.exchanged_ns:
+                return
+            with self.lock:
+                for j in range(len(self.names)):
+                    truth, grid = self.truth[j], self.maps[j]
+                    if truth is not None and stamp_ns * 1e-9 - truth[0] > self.alive_timeout:
+                        continue   # dead
+                    if truth is None or grid is None or grid.header.stamp.to_nsec() != stamp_ns \
+                            or self.truth_ns[j] < stamp_ns:
+                        return   # not all in yet
+            self.exchange(rospy.Time(0, stamp_ns).to_sec(), stamp_ns)
+            self.exchanged_ns = stamp_ns
+            for msg in self.tick_reports.pop(stamp_ns, []):
+                self.forward_tick_report(msg)
+            for old in [s for s in self.tick_reports if s < stamp_ns]:
+                del self.tick_reports[old]
+
+    def on_tick_report(self, j: int, msg: TeamReport) -> None:
+        """Lockstep: robot j's allocator's tick report, passed on at once to the robots that
+        hear j at the exchange of its stamp (kept until that exchange has run)."""
+        if msg.robot != self.names[j]:
+            rospy.logwarn_throttle_identical(
+                10.0, f"comm_relay_node: {self.names[j]}/coexplore/tick_report dropped: it "
+                f"reports robot {msg.robot!r}")
+            return
+        stamp_ns = msg.header.stamp.to_nsec()
+        with self.exchange_lock:
+            if self.exchanged_ns is not None and stamp_ns == self.exchanged_ns:
+                self.forward_tick_report(msg)
+            elif self.exchanged_ns is None or stamp_ns > self.exchanged_ns:
+                self.tick_reports.setdefault(stamp_ns, []).append(msg)
+
+    def forward_tick_report(self, msg: TeamReport) -> None:
+        j = self.names.index(msg.robot)
+        for node in self.radio.hearers.get(j, []):
+            if node != j and (node, j) in self.tick_pubs:
+                self.tick_pubs[node, j].publish(msg)
 
     def on_report(self, j: int, msg: TeamReport) -> None:
         if msg.robot != self.names[j]:
@@ -155,7 +234,10 @@ class CommRelayNode:
         return self.maps[j], report
 
     def on_tick(self, _event) -> None:
-        now = rospy.get_time()
+        self.exchange(rospy.get_time())
+
+    def exchange(self, now: float, stamp_ns: Optional[int] = None) -> None:
+        """One exchange at sim time ``now`` (lockstep: the tick's ``stamp_ns`` too)."""
         with self.lock:
             positions = self.positions()
             payloads = [self.payload(j, now) if positions[j] is not None else None
@@ -169,12 +251,15 @@ class CommRelayNode:
                     MAP_HEADER_BYTES
         # the exchange's status first: who heard whom when what follows was delivered
         radio = self.radio
-        self.status_pub.publish(String(data=json.dumps({
+        status = {
             "t": now, "groups": [[self.names[i] for i in g] for g in radio.groups],
             "base_contact": [self.names[i] for i in range(len(self.names)) if radio.contact[i]],
             "linked_fraction": radio.linked_fraction,
             "dead": [self.names[i] for i, xy in enumerate(positions) if xy is None],
-            "bytes_exchanged": self.bytes_exchanged})))
+            "bytes_exchanged": self.bytes_exchanged}
+        if stamp_ns is not None:
+            status["stamp_ns"] = stamp_ns
+        self.status_pub.publish(String(data=json.dumps(status)))
         for node, robot, held in delivered:
             grid, report = held.payload
             key = (node, robot)

@@ -48,7 +48,7 @@ import tempfile
 import threading
 import time
 from pathlib import Path
-from typing import Any, Callable, Dict, List, Optional, Tuple
+from typing import Any, Callable, Dict, List, Optional, Set, Tuple
 
 import numpy as np
 import rospy
@@ -291,6 +291,7 @@ class RecorderNode:
         self.map_wall: Dict[int, float] = {}
         self.cycle_ms: List[float] = []
         self.n_ticks = 0
+        self.tick_stamps: Set[int] = set()   # decentralised: the ticks already counted
         self.goals: List[Tuple[int, str, float, float, float]] = []
         self.assignments: List[Tuple[int, bool, float]] = []   # stamp, no goals at all, wall
         self.last_grid: Optional[np.ndarray] = None
@@ -343,6 +344,17 @@ class RecorderNode:
             self.subs += [
                 rospy.Subscriber(f"{name}/coexplore/team_report", TeamReport,
                                  lambda msg, n=name: self.on_team_report(n, msg), queue_size=20)
+                for name in self.names]
+            # the ticks: every robot's allocator plans each one (counted once per stamp); the
+            # frontiers: the most any robot's frontier_node found at a tick (the engine: the
+            # largest group's count)
+            self.subs += [
+                rospy.Subscriber(f"{name}/coexplore/assignment", Assignment,
+                                 lambda msg, n=name: self.on_assignment(msg, n), queue_size=100)
+                for name in self.names]
+            self.subs += [
+                rospy.Subscriber(f"{name}/coexplore/frontiers", FrontierArray,
+                                 lambda msg, n=name: self.on_frontiers(msg, n), queue_size=100)
                 for name in self.names]
         #: limited communication: the engine's communication measures (comm_relay_node's
         #: status, what reached the base station, each robot's own and knowledge maps)
@@ -449,8 +461,12 @@ class RecorderNode:
                 "n_frontiers": self.frontiers.at(stamp), "distance_total": float(sum(distances)),
                 "distance_per_robot": distances})))
 
-    def on_frontiers(self, msg: FrontierArray) -> None:
-        if not accept_from(msg, self.frontier_name, "recorder_node", "coexplore/frontiers"):
+    def on_frontiers(self, msg: FrontierArray, planner: str = "") -> None:
+        """frontier_node's FrontierArray (decentralised: robot ``planner``'s; the most of any
+        robot's at a stamp count)."""
+        node = resolve_node_name(f"{planner}/frontier_node") if planner else self.frontier_name
+        if not accept_from(msg, node, "recorder_node",
+                           f"{planner}/coexplore/frontiers" if planner else "coexplore/frontiers"):
             return
         n, m = len(msg.robot_names), len(msg.frontiers)
         reachable = 0
@@ -462,6 +478,9 @@ class RecorderNode:
                 reachable = int(np.count_nonzero((np.isfinite(d) & (d >= 0)).any(axis=0)))
         stamp = msg.header.stamp.to_nsec()
         with self.lock:
+            if planner and self.frontiers.stamps and self.frontiers.stamps[-1] == stamp:
+                m = max(m, self.frontiers.values[-1])
+                reachable = max(reachable, self.reachable.values[-1])
             self.frontiers.add(stamp, m)
             self.reachable.add(stamp, reachable)
             # by exact stamp too: a completion is checked against the FrontierArray of its own
@@ -470,11 +489,21 @@ class RecorderNode:
             if len(self.reachable_by_stamp) > 1000:
                 del self.reachable_by_stamp[next(iter(self.reachable_by_stamp))]
 
-    def on_assignment(self, msg: Assignment) -> None:
+    def on_assignment(self, msg: Assignment, planner: str = "") -> None:
+        """An allocator's assignment: one planning tick (decentralised: ``planner``'s, each
+        robot's allocator; a stamp counts once)."""
         wall = time.monotonic()
         stamp = msg.header.stamp.to_nsec()
-        if not accept_from(msg, self.allocator_name, "recorder_node", "coexplore/assignment"):
+        node = resolve_node_name(f"{planner}/allocator_node") if planner else self.allocator_name
+        if not accept_from(msg, node, "recorder_node",
+                           f"{planner}/coexplore/assignment" if planner else
+                           "coexplore/assignment"):
             return
+        if planner:
+            with self.lock:
+                if stamp in self.tick_stamps:
+                    return
+                self.tick_stamps.add(stamp)
         try:
             no_goals = all(g is None for g in assignment_goals(msg).values())
         except (ValueError, IndexError) as exc:

@@ -106,6 +106,36 @@ def check_driver_params(params, lockstep: bool) -> None:
                          "move_base server whose goals a lockstep tick could wait for")
 
 
+def check_lockstep_params(params) -> None:
+    """What a lockstep run can reproduce of the engine (``ValueError`` naming the parameter):
+    centralised at ``comm_range: inf``, and decentralised at ``comm_range: inf`` with the relay
+    and without robot failures (each robot's allocator then plans at every tick on the same
+    inputs as its teammates': docs/communication.md, *Over ROS*, Lockstep)."""
+    p = params
+    if p.limited_comm:
+        raise ValueError(
+            f"~lockstep needs comm_range inf (got {p.comm_range:g} m): under limited "
+            "communication a lockstep run could not make the engine's decisions. The engine's "
+            "decentralised groups share one planner that, when groups split or meet, is the "
+            "lowest-index member's (forked or adopting the others': generator, goal ids, "
+            "progress watches, failure streaks, gain fail-safe), which independent allocators "
+            "exchanging reports do not hold; its centralised planner knows who is in contact "
+            "from the tick's links, the base's allocator from report ages (~robot_timeout); "
+            "set lockstep false")
+    if p.coordination != "decentralised":
+        return
+    if not p.comm_relay:
+        raise ValueError("~lockstep under coordination decentralised needs comm_relay true: "
+                         "without the relay the engine plans every robot alone on a planner "
+                         "forked at the first tick, which the allocators do not reproduce; set "
+                         "lockstep false")
+    if p.failures():
+        raise ValueError(f"~lockstep under coordination decentralised needs robot_failures none "
+                         f"(got {p.robot_failures!r}): over ROS a dead robot's teammates learn "
+                         "of it by its silence (its reports age past ~robot_timeout), the "
+                         "engine's planner drops it at once; set lockstep false")
+
+
 class RobotIO:
     """One robot's topics, action server, services and the node's view of its goal."""
 
@@ -192,12 +222,10 @@ class SimNode:
         self.world = self.episode.world
         self.realtime_factor = read_number("~realtime_factor", 1.0, minimum=0.0)
         self.lockstep = read_bool("~lockstep", False)
-        if self.lockstep and (p.limited_comm or p.coordination == "decentralised"):
-            # under limited communication comm_relay_node and the allocators of the robot
-            # namespaces run on sim time; nothing answers a lockstep tick for the whole team
-            raise ValueError("~lockstep needs coordination centralised and comm_range inf (one "
-                             "allocator for the whole team); set lockstep false "
-                             f"(coordination {p.coordination}, comm_range {p.comm_range:g})")
+        if self.lockstep:
+            check_lockstep_params(p)
+        #: decentralised: every robot's allocator (robot_i/allocator_node) answers each tick
+        self.decentralised = p.coordination == "decentralised"
         #: scheduled failures (robot_failures): (robot, sim s), earliest first
         self.failures = list(self.episode.failures)
         self.driver_only = read_bool("~driver_only", False)
@@ -258,14 +286,26 @@ class SimNode:
                              lambda msg, i=r.index: self.request("navigation_map", i, msg),
                              queue_size=1)
             for r in self.robots] if self.navigation_topic else []
-        self.assignment_sub = rospy.Subscriber("coexplore/assignment", Assignment,
-                                               self.on_assignment, queue_size=50)
-        self.frontier_sub = rospy.Subscriber("coexplore/frontiers", rospy.AnyMsg,
-                                             lambda _msg: None, queue_size=1)
+        # the planners: the one allocator_node, or (decentralised) every robot's own, in its
+        # namespace (robot_i/allocator_node), each answering every tick for its robot
+        planners = [r.name for r in self.robots] if self.decentralised else [""]
+        self.planner_names = {name: resolve_node_name(f"{name}/allocator_node") if name
+                              else self.allocator_name for name in planners}
+        prefix = {name: f"{name}/" if name else "" for name in planners}
+        self.assignment_subs = [
+            rospy.Subscriber(f"{prefix[n]}coexplore/assignment", Assignment,
+                             lambda msg, n=n: self.on_assignment(msg, n), queue_size=50)
+            for n in planners]
+        self.frontier_subs = [
+            rospy.Subscriber(f"{prefix[n]}coexplore/frontiers", rospy.AnyMsg,
+                             lambda _msg: None, queue_size=1) for n in planners]
         self.stats_pub = rospy.Publisher("coexplore/sim_stats", SimStats, queue_size=50)
-        self.exploration_done = False
-        self.done_sub = rospy.Subscriber("coexplore/exploration_done", Bool, self.on_done,
-                                         queue_size=1)
+        #: per planner: whether it declared exploration done
+        self.done_by: Dict[str, bool] = {n: False for n in planners}
+        self.done_subs = [
+            rospy.Subscriber(f"{prefix[n]}coexplore/exploration_done", Bool,
+                             lambda msg, n=n: self.on_done(msg, n), queue_size=1)
+            for n in planners]
         self.failed_pub = rospy.Publisher("coexplore/run_failed", String, queue_size=1,
                                           latch=True)
         rospy.loginfo("sim_node: %s, %d robots, seed %d, %s, realtime_factor %g%s",
@@ -345,19 +385,31 @@ class SimNode:
             self._requests.append((kind, index, payload))
             self._wake.notify_all()
 
-    def on_assignment(self, msg: Assignment) -> None:
-        if not accept_from(msg, self.allocator_name, "sim_node", "coexplore/assignment"):
+    def on_assignment(self, msg: Assignment, planner: str = "") -> None:
+        topic = f"{planner}/coexplore/assignment" if planner else "coexplore/assignment"
+        if not accept_from(msg, self.planner_names[planner], "sim_node", topic):
             return   # a lockstep tick waits for the allocator's
         with self._wake:
-            self._assignments[msg.header.stamp.to_nsec()] = msg
+            self._assignments.setdefault(msg.header.stamp.to_nsec(), {})[planner] = msg
             self._wake.notify_all()
 
-    def on_done(self, msg: Bool) -> None:
-        if not accept_from(msg, self.allocator_name, "sim_node", "coexplore/exploration_done",
-                           f"only {self.allocator_name} ends a run"):
+    def on_done(self, msg: Bool, planner: str = "") -> None:
+        node = self.planner_names[planner]
+        topic = f"{planner}/coexplore/exploration_done" if planner else \
+            "coexplore/exploration_done"
+        if not accept_from(msg, node, "sim_node", topic, f"only {node} ends a run"):
             return
-        self.exploration_done = bool(msg.data)
+        self.done_by[planner] = bool(msg.data)
         self.wake()
+
+    @property
+    def exploration_done(self) -> bool:
+        """Whether the team is done: the allocator says so, or (decentralised) the allocator of
+        every live robot (the engine: every group's planner at the same tick)."""
+        if not self.decentralised:
+            return self.done_by[""]
+        live = [r.name for r in self.robots if not r.dead]
+        return bool(live) and all(self.done_by[n] for n in live)
 
     def on_kill(self, index: int) -> TriggerResponse:
         reply = {"event": threading.Event()}
@@ -686,10 +738,14 @@ class SimNode:
                         server.goal_sub, server.cancel_sub, server.status_pub, server.result_pub,
                         server.feedback_pub)):
                     missing.append(f"a {robot.name}/move_base client (allocator_node)")
-            if not self.assignment_sub.get_num_connections():
-                missing.append("a coexplore/assignment publisher (allocator_node)")
-            if not self.frontier_sub.get_num_connections():
-                missing.append("a coexplore/frontiers publisher (frontier_node)")
+            for sub, name in zip(self.assignment_subs, self.planner_names):
+                if not sub.get_num_connections():
+                    missing.append(f"a {name}{'/' if name else ''}coexplore/assignment "
+                                   "publisher (allocator_node)")
+            for sub, name in zip(self.frontier_subs, self.planner_names):
+                if not sub.get_num_connections():
+                    missing.append(f"a {name}{'/' if name else ''}coexplore/frontiers "
+                                   "publisher (frontier_node)")
             now = time.monotonic()
             if not missing or now >= deadline:
                 break
@@ -758,11 +814,24 @@ class SimNode:
         missing. allocator_node sends a robot its assigned goal unless it already pursues (or
         reached) a goal within ``goal_change_tolerance`` of it."""
         with self._wake:
-            msg = self._assignments.get(stamp.to_nsec())
-        if msg is None:
-            return "coexplore/assignment"
+            by_planner = dict(self._assignments.get(stamp.to_nsec(), {}))
+        if not self.decentralised:
+            msg = by_planner.get("")
+            if msg is None:
+                return "coexplore/assignment"
+            goals = assignment_goals(msg)
+        else:   # each robot's allocator sends its own robot's goal
+            goals = {}
+            for robot in self.robots:
+                msg = by_planner.get(robot.name)
+                if robot.dead:
+                    continue
+                if msg is None:
+                    return f"{robot.name}/coexplore/assignment"
+                goals[robot.name] = assignment_goals(msg).get(robot.name)
+            self.check_agreement(stamp, by_planner)
         tolerance = self.params.goal_change_tolerance + SAME_GOAL
-        for name, goal in assignment_goals(msg).items():
+        for name, goal in goals.items():
             index = self.index_by_name.get(name)
             if goal is None or index is None or self.robots[index].dead:
                 continue
@@ -776,6 +845,18 @@ class SimNode:
                 continue
             return f"goal ({goal[0]:.2f}, {goal[1]:.2f}) at {name}/move_base"
         return None
+
+
+    def check_agreement(self, stamp: rospy.Time, by_planner: Dict[str, Assignment]) -> None:
+        """Decentralised lockstep: the allocators of one group compute one assignment; a tick at
+        which two of them differ is logged (the run goes on, each robot on its own's)."""
+        rows = {name: assignment_goals(msg) for name, msg in by_planner.items()}
+        names = sorted(rows)
+        differ = [n for n in names[1:] if rows[n] != rows[names[0]]]
+        if differ:
+            rospy.logwarn_throttle(10.0, f"sim_node: lockstep tick t = {stamp.to_sec():.1f} s: "
+                                   f"the assignments of {names[0]} and {', '.join(differ)}'s "
+                                   "allocators differ")
 
 
 def main() -> int:

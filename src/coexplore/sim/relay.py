@@ -18,7 +18,7 @@ heard it.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -69,6 +69,8 @@ class Radio:
         self.groups: List[Tuple[int, ...]] = []
         self.contact = np.zeros(self.n, dtype=bool)
         self.linked_fraction: Optional[float] = None
+        #: after the last exchange: per live robot, the nodes that hear it (itself included)
+        self.hearers: Dict[int, List[int]] = {}
         #: False from ``comm_base_failure`` on: the base station is no node (as the engine's)
         self.base_alive = True
 
@@ -96,6 +98,8 @@ class Radio:
         hears = comm.hears(adjacency, p.comm_relay)
         nodes = [self.base if i < 0 else i for i in index]
         changes = take_freshest(self.heard, nodes, hears)
+        self.hearers = {nodes[b]: [nodes[a] for a in np.flatnonzero(hears[:, b])]
+                        for b in range(live)}
         self.contact = np.zeros(self.n, dtype=bool)
         if self.base_alive:
             for b, node in enumerate(nodes[:live]):
