@@ -27,3 +27,5 @@ own_robot: ""              # decentralised: the robot this allocator drives (one
 team_reports: ""           # limited communication: topic pattern with {robot} of each teammate's coexplore/TeamReport as it reaches this allocator, e.g. team/{robot}/coexplore/team_report; empty: every robot is heard (tf)
 team_report_topic: coexplore/team_report   # with own_robot: where this allocator's own report goes every tick
 plan_teammates: true       # with own_robot: plan the teammates heard with the own robot (one joint assignment); false: the own robot alone, the teammates' reported goals claimed (comm_relay false)
+tick_reports: false        # lockstep, with own_robot: publish the own robot's report at each tick before planning (coexplore/tick_report) and plan once the group's tick reports of the tick are in
+# fails_at (default inf): sim s at which the station this allocator runs at fails (simulation of comm_base_failure): it plans nothing more

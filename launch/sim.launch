@@ -30,7 +30,7 @@
   <arg name="comm_base" default="start" doc="the base station: start (robot 0's start) or x,y (map frame, m)"/>
   <arg name="claim_timeout" default="60.0" doc="s: the goal of a robot out of contact is assigned to nobody else this long after it was last heard"/>
   <arg name="robot_failures" default="none" doc="k@t items, comma-separated: robot k dies at t s (it stops; its messages stop)"/>
-  <arg name="comm_base_failure" default="inf" doc="s: the base station dies then (decentralised: it relays nothing more)"/>
+  <arg name="comm_base_failure" default="inf" doc="s: the base station dies then: it relays nothing more; centralised: its planner (allocator_node's ~fails_at) is gone, the robots keep their last goals"/>
   <arg name="finite_range" value="$(eval str(comm_range).strip().lower() not in ('inf', '+inf', 'infinity'))"/>
   <arg name="limited_comm" value="$(eval coordination == 'decentralised' or finite_range)"/>
   <arg name="decentralised" value="$(eval coordination == 'decentralised')"/>
@@ -129,6 +129,8 @@
     <param if="$(arg base_knowledge)" name="team_reports" value="base_station/team/{robot}/coexplore/team_report"/>
     <param if="$(arg base_knowledge)" name="claim_timeout" value="$(arg claim_timeout)"/>
     <param if="$(arg base_knowledge)" name="robot_timeout" value="6.0"/>
+    <!-- the planner sits at the base station: it dies with it -->
+    <param name="fails_at" value="$(arg comm_base_failure)"/>
   </node>
 
   <!-- limited communication: every robot's own knowledge merge; decentralised: and its own

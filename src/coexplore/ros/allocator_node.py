@@ -75,6 +75,7 @@ class AllocatorParams:
     team_report_topic: str = "coexplore/team_report"
     plan_teammates: bool = True
     tick_reports: bool = False
+    fails_at: float = math.inf
 
     def rules(self) -> PlannerRules:
         """The TeamPlanner's rules from these parameters."""
@@ -179,6 +180,15 @@ def read_params() -> AllocatorParams:
                          f"got {team_reports!r}")
     lockstep = read_bool("~lockstep", False)
     tick_reports = read_bool("~tick_reports", False)
+    fails_at = rospy.get_param("~fails_at", math.inf)
+    if isinstance(fails_at, str):   # roslaunch passes value="inf" as a string
+        try:
+            fails_at = float(fails_at.strip())
+        except ValueError:
+            pass
+    if isinstance(fails_at, bool) or not isinstance(fails_at, (int, float)) or \
+            math.isnan(fails_at) or fails_at < 0:
+        raise ValueError(f"~fails_at must be a time in s >= 0 (inf: never), got {fails_at!r}")
     if tick_reports and not (lockstep and own):
         raise ValueError("~tick_reports needs ~lockstep and ~own_robot (a decentralised "
                          "allocator planning once per FrontierArray of the simulator's ticks)")
@@ -211,6 +221,7 @@ def read_params() -> AllocatorParams:
         team_report_topic=_topic("team_report_topic", "coexplore/team_report"),
         plan_teammates=read_bool("~plan_teammates", True),
         tick_reports=tick_reports,
+        fails_at=float(fails_at),
     )
 
 
@@ -280,6 +291,7 @@ class AllocatorNode:
         #: running | paused | stopped (coexplore/start_exploration, pause_exploration, stop_exploration)
         self.state = "running" if self.params.autostart else "stopped"
         self.done_published = False
+        self._failure_logged = False   # ~fails_at reached and said so
         self.generation = 0   # planners made so far - 1: a stopped planner's late goal events are dropped
 
         #: on sim time, the time of the graph's /clock publisher only (a foreign /clock must not
@@ -430,7 +442,11 @@ class AllocatorNode:
             return
         with self.lock:
             self.latest = data
-            if self.params.lockstep:
+            if self.params.lockstep and self.has_failed():
+                # gone; the simulator still waits for one assignment per FrontierArray
+                self.publish(assignment_message(msg.header, self.strategy.name, [],
+                                                np.zeros((0, 2)), []))
+            elif self.params.lockstep:
                 if self.state == "running" and self.params.tick_reports:
                     self.start_tick(data)
                 elif self.state == "running":
@@ -515,13 +531,26 @@ class AllocatorNode:
             return GoalOutcome.FAILED
         return GoalOutcome.SUCCEEDED if status == GoalStatus.SUCCEEDED else GoalOutcome.CANCELLED
 
+    def has_failed(self) -> bool:
+        """``~fails_at`` (simulation, the base station's failure ``comm_base_failure``): from
+        that time the planner is gone with the station it runs at: no plans, no goals, no
+        cancels (the robots keep their last goals), no exploration_done; logged once."""
+        if self.now() < self.params.fails_at - 1e-9:
+            return False
+        if not self._failure_logged:
+            self._failure_logged = True
+            rospy.logwarn(f"allocator_node: the station it runs at failed at t = "
+                          f"{self.params.fails_at:g} s (~fails_at): it plans nothing more; "
+                          "the robots keep their last goals")
+        return True
+
     def on_timer(self, _event) -> None:
         """A planning tick on the latest FrontierArray, new or not. On the real stack frontier
         data can stop coming for long (SLAM publishes maps only after motion, so a team standing
         still gets one map): a goal that could not be sent then (move_base not up yet) or a
         robot that joined later would otherwise wait for a map that never comes."""
         with self.lock:
-            if self.latest is None or self.state != "running":
+            if self.latest is None or self.state != "running" or self.has_failed():
                 return
             self.publish(self.plan_safely(self.latest))
 

@@ -208,16 +208,11 @@ class SimNode:
         self.slam = read_slam_like_params()
         self.episode = episode_from_params("~")
         self.params = self.episode.params
-        if (not math.isinf(self.params.comm_base_failure) and
-                self.params.coordination != "decentralised") or \
-                (self.params.comm_return and self.params.limited_comm):
-            # issue 24's engine-only parts: the centralised planner does not die with the base
-            # station over ROS (comm_relay_node only stops relaying through it), and
-            # allocator_node has no rule to return to report
-            raise ValueError("~comm_base_failure < inf under coordination centralised and "
-                             "~comm_return are engine-only so far (coexplore run); sim_node "
-                             "runs comm_range, coordination, robot_failures and, decentralised, "
-                             "comm_base_failure over ROS (docs/communication.md, Over ROS)")
+        if self.params.comm_return and self.params.limited_comm:
+            # issue 24's engine-only part: allocator_node has no rule to return to report
+            raise ValueError("~comm_return is engine-only so far (coexplore run); sim_node runs "
+                             "comm_range, coordination, robot_failures and comm_base_failure "
+                             "over ROS (docs/communication.md, Over ROS)")
         p = self.params
         self.world = self.episode.world
         self.realtime_factor = read_number("~realtime_factor", 1.0, minimum=0.0)
