@@ -84,6 +84,7 @@ def check_explored(s: dict, robots: int) -> None:
     assert all(d > 5.0 for d in s["distance_per_robot"]), s["distance_per_robot"]
     assert s["t_90"] is not None and s["t_95"] is not None, s
     assert s["final_coverage"] >= 0.95, s
+    assert s["false_done"] is False, s      # the recorder's ground-truth verdict on the end
 
 
 def test_gmapping_multirobot_map_merge_coexplore_ends_by_itself(tmp_path):
@@ -108,9 +109,11 @@ def test_gmapping_map_merge_node_coexplore_ends_by_itself(tmp_path):
     assert s["completed"] and s["outcome"] == "completed", s
 
 
-@pytest.mark.xfail(strict=False, reason="measured once (issue 21): the run ended 'completed' "
-                   "(no frontier left) at 0.85 of the office, robot_1 stuck after 26 m, the "
-                   "maps of the upper rooms doubled by slam_toolbox's registration: open")
+@pytest.mark.xfail(strict=False, reason="measured twice (issue 21): the run ended 'completed' "
+                   "(no frontier left) at 0.85 and 0.73 of the office, robot_1 stuck after "
+                   "26 m / 20 m (the second: no goal from 86 s, in an upper room), the walls of "
+                   "the upper rooms doubled by slam_toolbox's registration "
+                   "(docs/results/real_stack.md): open")
 def test_slam_toolbox_map_merge_node_coexplore(tmp_path):
     """slam_toolbox's growing maps, placed on one grid by map_merge_node and the recorder."""
     require("move_base", "slam_toolbox", "navfn", "dwa_local_planner")
