@@ -101,7 +101,7 @@ install(FILES ${COEXPLORE_CHECKOUT}/package.xml DESTINATION ${CATKIN_PACKAGE_SHA
 # catkin_lint cannot follow the copies, so it reports scripts/* as executable but not installed;
 # bench/*.py are developer tools run from the checkout (bench/README.md).
 #catkin_lint: ignore uninstalled_script
-set(COEXPLORE_NODE_SCRIPTS allocator_node comm_relay_node map_merge_node recorder_node rviz_node sim_node world_frames coexplore)
+set(COEXPLORE_NODE_SCRIPTS allocator_node comm_relay_node map_merge_node recorder_node return_node rviz_node sim_node world_frames coexplore)
 set(COEXPLORE_SCRIPT_DIR ${CMAKE_CURRENT_BINARY_DIR}/coexplore_scripts)
 foreach(script ${COEXPLORE_NODE_SCRIPTS})
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/${script})
@@ -114,6 +114,7 @@ catkin_install_python(PROGRAMS
   ${COEXPLORE_SCRIPT_DIR}/comm_relay_node
   ${COEXPLORE_SCRIPT_DIR}/map_merge_node
   ${COEXPLORE_SCRIPT_DIR}/recorder_node
+  ${COEXPLORE_SCRIPT_DIR}/return_node
   ${COEXPLORE_SCRIPT_DIR}/rviz_node
   ${COEXPLORE_SCRIPT_DIR}/sim_node
   ${COEXPLORE_SCRIPT_DIR}/world_frames
@@ -146,9 +147,9 @@ if(CATKIN_ENABLE_TESTING)
     roslaunch_add_file_check(launch/${launch_file} USE_TEST_DEPENDENCIES)
   endforeach()
   # issue 24: limited communication adds comm_relay_node; decentralised includes
-  # robot_team.launch once per robot (recursively)
+  # robot_team.launch once per robot (recursively), comm_return a return_node per robot
   roslaunch_add_file_check(launch/sim.launch USE_TEST_DEPENDENCIES
-    coordination:=decentralised comm_range:=5 robots:=3)
+    coordination:=decentralised comm_range:=5 robots:=3 comm_return:=true)
   roslaunch_add_file_check(launch/robot_team.launch USE_TEST_DEPENDENCIES robots:=2)
   roslaunch_add_file_check(launch/example_real_team.launch USE_TEST_DEPENDENCIES
     slam:=false move_base:=false map_merge:=coexplore)

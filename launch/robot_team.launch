@@ -27,6 +27,8 @@
   <arg name="inbox" default="team" doc="where teammates maps and reports reach this robot: robot_i/INBOX/robot_j/..."/>
   <arg name="respawn" default="true" doc="true: roslaunch restarts this robot's nodes when they die"/>
   <arg name="respawn_delay" default="1.0" doc="wall s before a dead node is restarted"/>
+  <arg name="comm_return" default="false"
+       doc="true: return_node: the robot drives back to the base station when it is idle out of its contact (returning to report)"/>
   <arg name="lockstep" default="false"
        doc="true (sim_node's lockstep, comm_range inf): every merge waits for every teammate's map of the tick, and each allocator plans each tick once its teammates' tick reports of it are in"/>
 
@@ -76,6 +78,12 @@
       <param name="robot_timeout" value="$(arg robot_timeout)"/>
       <param name="plan_teammates" value="$(arg joint)"/>
     </node>
+
+    <node if="$(arg comm_return)" pkg="coexplore" type="return_node" name="return_node" output="screen"
+          respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">
+      <param name="robot" value="$(arg robot)"/>
+      <remap from="coexplore/comm_status" to="/coexplore/comm_status"/>
+    </node>
   </group>
 
   <include if="$(eval int(index) + 1 &lt; int(robots))" file="$(find coexplore)/launch/robot_team.launch">
@@ -89,6 +97,7 @@
     <arg name="joint" value="$(arg joint)"/>
     <arg name="planners" value="$(arg planners)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="comm_return" value="$(arg comm_return)"/>
     <arg name="respawn" value="$(arg respawn)"/>
     <arg name="respawn_delay" value="$(arg respawn_delay)"/>
   </include>

@@ -31,6 +31,7 @@
   <arg name="claim_timeout" default="60.0" doc="s: the goal of a robot out of contact is assigned to nobody else this long after it was last heard"/>
   <arg name="robot_failures" default="none" doc="k@t items, comma-separated: robot k dies at t s (it stops; its messages stop)"/>
   <arg name="comm_base_failure" default="inf" doc="s: the base station dies then: it relays nothing more; centralised: its planner (allocator_node's ~fails_at) is gone, the robots keep their last goals"/>
+  <arg name="comm_return" default="false" doc="true: returning to report: an idle robot out of the base station's contact drives back until it hears it (return_node per robot; comm_range finite)"/>
   <arg name="finite_range" value="$(eval str(comm_range).strip().lower() not in ('inf', '+inf', 'infinity'))"/>
   <arg name="limited_comm" value="$(eval coordination == 'decentralised' or finite_range)"/>
   <arg name="decentralised" value="$(eval coordination == 'decentralised')"/>
@@ -84,6 +85,7 @@
     <param name="claim_timeout" value="$(arg claim_timeout)"/>
     <param name="robot_failures" value="$(arg robot_failures)"/>
     <param name="comm_base_failure" value="$(arg comm_base_failure)"/>
+    <param name="comm_return" value="$(arg comm_return)"/>
     <!-- limited communication: each robot navigates on its own knowledge (at comm_range inf it
          holds every current map: the team map, as the engine's robots) -->
     <param if="$(arg finite_range)" name="navigation_maps" value="{robot}/knowledge/map"/>
@@ -143,6 +145,7 @@
     <arg name="claim_timeout" value="$(arg claim_timeout)"/>
     <arg name="joint" value="$(arg comm_relay)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="comm_return" value="$(eval comm_return and finite_range)"/>
     <arg name="respawn" value="$(arg respawn_allocator)"/>
     <arg name="respawn_delay" value="$(arg respawn_delay)"/>
   </include>

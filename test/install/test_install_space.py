@@ -81,7 +81,7 @@ def test_no_link_into_the_checkout(staged):
     assert links == []
     for script in ["bin/coexplore"] + [f"lib/coexplore/{n}" for n in
                                        ("allocator_node", "comm_relay_node", "map_merge_node",
-                                        "recorder_node",
+                                        "recorder_node", "return_node",
                                         "rviz_node", "sim_node", "world_frames", "coexplore")]:
         first = (root / script).read_text().splitlines()[0]
         assert first == "#!/usr/bin/python3", (script, first)

@@ -256,6 +256,7 @@ class CommRelayNode:
             "base_contact": [self.names[i] for i in range(len(self.names)) if radio.contact[i]],
             "linked_fraction": radio.linked_fraction,
             "dead": [self.names[i] for i, xy in enumerate(positions) if xy is None],
+            "base_alive": bool(radio.base_alive),
             "bytes_exchanged": self.bytes_exchanged}
         if stamp_ns is not None:
             status["stamp_ns"] = stamp_ns

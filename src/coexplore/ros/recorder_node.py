@@ -313,6 +313,9 @@ class RecorderNode:
         self.samples_written = 0
         self.outcome: Optional[str] = None
 
+        #: limited communication: the engine's communication measures (set below, before the
+        #: subscribers that feed it; None until then: a robot map may come in between)
+        self.comm: Optional[CommMeasures] = None
         self.metrics_pub = rospy.Publisher("coexplore/metrics", String, queue_size=10, latch=True)
         self.subs = [
             rospy.Subscriber(f"{name}/move_base/goal", MoveBaseActionGoal,
@@ -356,9 +359,18 @@ class RecorderNode:
                 rospy.Subscriber(f"{name}/coexplore/frontiers", FrontierArray,
                                  lambda msg, n=name: self.on_frontiers(msg, n), queue_size=100)
                 for name in self.names]
+        #: comm_return under decentralised (the engine's rule): the run is done only once every
+        #: live robot hears the base station or its way back failed (robot_i/coexplore/returned
+        #: of its return_node: the value, and since when, sim ns)
+        self.returned: Optional[Dict[str, Tuple[bool, int]]] = None
+        if self.decentralised and self.params.comm_return and self.params.limited_comm:
+            self.returned = {}
+            self.subs += [
+                rospy.Subscriber(f"{name}/coexplore/returned", Bool,
+                                 lambda msg, n=name: self.on_returned(n, msg), queue_size=10)
+                for name in self.names]
         #: limited communication: the engine's communication measures (comm_relay_node's
         #: status, what reached the base station, each robot's own and knowledge maps)
-        self.comm: Optional[CommMeasures] = None
         if self.params.limited_comm or self.decentralised:
             self.comm = CommMeasures(self.explorable, ep.n_robots)
             self.relay_name = resolve_node_name("comm_relay_node")
@@ -536,6 +548,17 @@ class RecorderNode:
             elif not msg.data:
                 self.done_wall = None
 
+    def on_returned(self, name: str, msg: Bool) -> None:
+        """comm_return: robot ``name``'s return_node says whether it is back (hears the base
+        station, or its way back failed)."""
+        if not accept_from(msg, resolve_node_name(f"{name}/return_node"), "recorder_node",
+                           f"{name}/coexplore/returned"):
+            return
+        with self.lock:
+            held = self.returned.get(name)
+            if held is None or held[0] != bool(msg.data):
+                self.returned[name] = (bool(msg.data), ns(self.sim_clock.now()))
+
     def on_team_report(self, name: str, msg) -> None:
         """Decentralised: robot ``name``'s allocator's report (whether it is done)."""
         if not accept_from(msg, resolve_node_name(f"{name}/allocator_node"), "recorder_node",
@@ -593,11 +616,19 @@ class RecorderNode:
         done = team_done(self.team_reports, live, self.sim_clock.now(), self.team_timeout)
         if done is None:
             return None
+        back_since = ns(done.stamp)
+        if self.returned is not None:   # comm_return: and every live robot is back
+            held = [self.returned.get(n) for n in live]
+            if not all(h is not None and h[0] for h in held):
+                return None
+            back_since = max([back_since] + [h[1] for h in held])
         heard = sorted(n for n in live if n in self.team_reports and
                        self.sim_clock.now() - self.team_reports[n].stamp <= self.team_timeout)
         self.status = (f"completed: every live robot's allocator heard is done "
-                       f"({', '.join(heard)})")
-        return ns(done.stamp)
+                       f"({', '.join(heard)})" + (" and every live robot is back in the base "
+                                                  "station's contact (comm_return)"
+                                                  if self.returned is not None else ""))
+        return back_since
 
     def on_status(self, msg: String) -> None:
         """allocator_node's ``<outcome>: <reason>`` (or ``exploring``), for the summary."""

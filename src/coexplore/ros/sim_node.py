@@ -208,11 +208,6 @@ class SimNode:
         self.slam = read_slam_like_params()
         self.episode = episode_from_params("~")
         self.params = self.episode.params
-        if self.params.comm_return and self.params.limited_comm:
-            # issue 24's engine-only part: allocator_node has no rule to return to report
-            raise ValueError("~comm_return is engine-only so far (coexplore run); sim_node runs "
-                             "comm_range, coordination, robot_failures and comm_base_failure "
-                             "over ROS (docs/communication.md, Over ROS)")
         p = self.params
         self.world = self.episode.world
         self.realtime_factor = read_number("~realtime_factor", 1.0, minimum=0.0)
