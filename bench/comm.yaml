@@ -9,7 +9,9 @@
 # Sized for the shared 2-core machine (load average 13-16 when it ran): the three shipped worlds
 # and two HouseExpo plans (the 80th and 90th percentile of the suite's free area: 204 and
 # 294 m^2), 3 robots, one seed (start jitter and lidar noise as the paper protocol, so a seed
-# is one draw): 500 runs. Growing it (robots: [3, 5], seeds: [0, 1]) runs only the new runs.
+# is one draw): 500 runs, made with the engine of d34cef2: since the end rule of fdf5566 every
+# run's digest differs, so a rerun on main runs all 500 (docs/results/comm/README.md). Team size:
+# bench/comm_robots.yaml.
 # The base station is robot 0's start.
 name: comm
 description: >-
