@@ -140,9 +140,18 @@ def run_one(world: str, robots: int, explorer: str, seed: int, args, out: Path) 
     record = {"command": " ".join(cmd), "wall_time": wall, "returncode": proc.returncode,
               "cpu_s": per_node, "cpu_ours_s": sum(per_node.get(n, 0.0) for n in OURS),
               "world": world, "robots": robots, "explorer": explorer, "seed": seed,
-              "slam": args.slam, "map_merge": args.map_merge}
+              "slam": args.slam, "map_merge": args.map_merge, "code": code_version()}
     (out / "run.json").write_text(json.dumps(record, indent=1))
     return record
+
+
+def code_version() -> Optional[str]:
+    """The checkout's commit (``git describe --always --dirty``) the run ran from, if known."""
+    try:
+        return subprocess.run(["git", "describe", "--always", "--dirty"], cwd=Path(__file__).parent,
+                              capture_output=True, text=True, check=True, timeout=10).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return None
 
 
 def move_base_count(run_dir: Path, words: str) -> Optional[int]:
