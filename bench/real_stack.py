@@ -251,8 +251,8 @@ def run_rows(rows) -> List[str]:
     """The table of single runs."""
     lines = ["| world | robots | explorer | seed | t_90 (s) | t_95 (s) | end | final coverage | "
              "false done | distance (m) | least by one robot (m) | aborted goals | missed control loops | jobs | "
-             "CPU ours (s) | CPU explorer (s) | CPU move_base (s) | CPU SLAM (s) | sim/wall |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "CPU ours (s) | CPU explorer (s) | CPU move_base (s) | CPU SLAM (s) | sim/wall | code |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for rec, s in rows:
         cpu = rec.get("cpu_s", {})
         sim_wall = s.get("sim_time", 0) / rec["wall_time"] if rec.get("wall_time") else None
@@ -268,7 +268,8 @@ def run_rows(rows) -> List[str]:
             fmt(cpu.get("move_base"), "{:.0f}"),
             fmt(cpu.get("slam", cpu.get("slam_toolbox")), "{:.0f}"),
             fmt(sim_wall, "{:.2f}") + (" (timing: " + rec["timing_fault"] + ")"
-                                       if rec.get("timing_fault") else ""))) + " |")
+                                       if rec.get("timing_fault") else ""),
+            rec.get("code") or "—")) + " |")
     return lines
 
 
