@@ -11,6 +11,9 @@ reads the runs of a sweep whose runs differ by their communication settings (``c
 - ``base_coverage.png``: the base station's coverage over time (mean over instances);
 - ``return.md``: returning to report (``comm_return``) against the plain runs of the same
   instance, per range, model and coordination;
+- ``team_size.md`` / ``team_size.png``: the same per team size (robots): every setting's times
+  and their ratios to full contact, and ``comm_return`` against the plain runs, with how many
+  pairs it made sooner, equal or later;
 - ``runs.csv``: one row per run with its settings and measures.
 
 Only instances with a run of every setting count (:func:`balanced`; the others are named).
@@ -19,7 +22,8 @@ An *instance* is one world × strategy × robots × seed: the runs of one instan
 differ only in their communication settings. A time that was never reached (the run ended, or hit
 ``max_time``, first) counts as the run's ``max_time``: a censored value, so means and ratios with
 such runs are lower bounds of the truth, and the tables give how many runs reached it. Intervals
-are 95 % percentile bootstraps over instances (``--bootstrap`` resamples, seeded).
+are 95 % percentile bootstraps over instances (``--bootstrap`` resamples, seeded), given only for
+a cell of at least :data:`MIN_INTERVAL_INSTANCES` instances (fewer: the mean alone).
 """
 from __future__ import annotations
 
@@ -33,10 +37,14 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-__all__ = ["CommRun", "load_runs", "balanced", "bootstrap_mean", "paired_percent", "main"]
+__all__ = ["CommRun", "load_runs", "balanced", "bootstrap_mean", "paired_percent",
+           "team_size_table", "team_size_return_table", "MIN_INTERVAL_INSTANCES", "main"]
 
 COORDINATIONS = ("centralised", "decentralised")
 MODELS = ("disc", "line_of_sight")
+#: A cell of fewer instances gets its mean without a bootstrap interval (a percentile interval
+#: over 2-5 resampled values says little but how few they are).
+MIN_INTERVAL_INSTANCES = 6
 
 
 class CommRun:
@@ -138,9 +146,13 @@ def _index(runs: Sequence[CommRun]) -> Dict[Tuple, Dict[Tuple, CommRun]]:
     return table
 
 
-def _fmt(mean: float, low: float, high: float, digits: int = 0) -> str:
+def _fmt(mean: float, low: float, high: float, digits: int = 0,
+         n: Optional[int] = None) -> str:
+    """``mean [low, high]``; the mean alone for a cell of ``n`` < MIN_INTERVAL_INSTANCES."""
     if math.isnan(mean):
         return "–"
+    if n is not None and n < MIN_INTERVAL_INSTANCES:
+        return f"{mean:.{digits}f}"
     return f"{mean:.{digits}f} [{low:.{digits}f}, {high:.{digits}f}]"
 
 
@@ -166,7 +178,8 @@ def time_vs_range(runs: Sequence[CommRun], n_boot: int) -> Tuple[List[List[str]]
                         mean = bootstrap_mean(values, n_boot)
                         ratio = bootstrap_mean([run.censored(key) / ref.censored(key)
                                                 for run, ref in pairs], n_boot)
-                        out += [f"{reached}/{len(cell)}", _fmt(*mean), _fmt(*ratio, digits=2)]
+                        out += [f"{reached}/{len(cell)}", _fmt(*mean, n=len(cell)),
+                                _fmt(*ratio, digits=2, n=len(pairs))]
                         plotted[(model, coordination, comm_return, key, comm_range)] = mean
                     fractions = [r.comm_fraction for r in cell.values()
                                  if r.comm_fraction is not None]
@@ -193,9 +206,10 @@ def return_table(runs: Sequence[CommRun], n_boot: int) -> List[List[str]]:
                     b = [option[i].censored(key) for i in common]
                     reached = (sum(getattr(plain[i], key) is not None for i in common),
                                sum(getattr(option[i], key) is not None for i in common))
-                    out += [f"{reached[0]} / {reached[1]}", _fmt(*bootstrap_mean(a, n_boot)),
-                            _fmt(*bootstrap_mean(b, n_boot)),
-                            _fmt(*paired_percent(a, b, n_boot), digits=1)]
+                    n = len(common)
+                    out += [f"{reached[0]} / {reached[1]}", _fmt(*bootstrap_mean(a, n_boot), n=n),
+                            _fmt(*bootstrap_mean(b, n_boot), n=n),
+                            _fmt(*paired_percent(a, b, n_boot), digits=1, n=n)]
                 rows.append(out)
     return rows
 
@@ -216,8 +230,119 @@ def per_strategy_return(runs: Sequence[CommRun], n_boot: int) -> List[List[str]]
     rows = []
     for strategy in sorted(pooled):
         a, b = zip(*pooled[strategy])
-        rows.append([strategy, str(len(a)), _fmt(*bootstrap_mean(a, n_boot)),
-                     _fmt(*bootstrap_mean(b, n_boot)), _fmt(*paired_percent(a, b, n_boot), 1)])
+        n = len(a)
+        rows.append([strategy, str(n), _fmt(*bootstrap_mean(a, n_boot), n=n),
+                     _fmt(*bootstrap_mean(b, n_boot), n=n),
+                     _fmt(*paired_percent(a, b, n_boot), 1, n=n)])
+    return rows
+
+
+def _settings(runs: Sequence[CommRun]) -> List[Tuple[float, str, str, bool]]:
+    """The sweep's settings in table order: ``inf`` once, then per range (longest first) every
+    model, coordination and comm_return present."""
+    present = {_setting(r) for r in runs if not math.isinf(r.comm_range)}
+    ordered = [(math.inf, "disc", "centralised", False)] if any(
+        math.isinf(r.comm_range) for r in runs) else []
+    for comm_range in _ranges(runs):
+        for model in MODELS:
+            for coordination in COORDINATIONS:
+                for comm_return in (False, True):
+                    if (comm_range, model, coordination, comm_return) in present:
+                        ordered.append((comm_range, model, coordination, comm_return))
+    return ordered
+
+
+def _setting_label(setting: Tuple[float, str, str, bool]) -> str:
+    comm_range, model, coordination, comm_return = setting
+    if math.isinf(comm_range):
+        return "inf"
+    return f"{_range_label(comm_range)} {model} {coordination}" + (
+        " + return" if comm_return else "")
+
+
+def _teams(runs: Sequence[CommRun]) -> List[int]:
+    return sorted({r.n_robots for r in runs})
+
+
+def _of_team(cell: Dict[Tuple, CommRun], n_robots: int) -> Dict[Tuple, CommRun]:
+    return {i: r for i, r in cell.items() if r.n_robots == n_robots}
+
+
+def team_size_table(runs: Sequence[CommRun], n_boot: int) -> Tuple[List[List[str]], Dict]:
+    """Per team size and setting: runs, how many reached ``t_99`` / ``t_base_99``, the mean
+    (censored) and the mean of the per-instance ratios to the same instance at ``inf``, the base
+    station's final coverage and ``comm_fraction``; and the ratios per (team size, setting) as
+    plotted (mean, low, high)."""
+    table = _index(runs)
+    reference = table[(math.inf, "disc", "centralised", False)]
+    rows, plotted = [], {}
+    for n_robots in _teams(runs):
+        for setting in _settings(runs):
+            cell = _of_team(table.get(setting, {}), n_robots)
+            if not cell:
+                continue
+            pairs = [(run, reference[i]) for i, run in sorted(cell.items()) if i in reference]
+            n = len(cell)
+            out = [str(n_robots), _setting_label(setting), str(n)]
+            for key in ("t_99", "t_base_99"):
+                reached = sum(getattr(run, key) is not None for run in cell.values())
+                mean = bootstrap_mean([run.censored(key) for run in cell.values()], n_boot)
+                out += [f"{reached}/{n}", _fmt(*mean, n=n)]
+                if math.isinf(setting[0]):
+                    out.append("1")
+                    continue
+                ratio = bootstrap_mean([run.censored(key) / ref.censored(key)
+                                        for run, ref in pairs], n_boot)
+                out.append(_fmt(*ratio, digits=2, n=len(pairs)))
+                plotted[(n_robots, setting, key)] = ratio
+            finals = [r.base_final for r in cell.values() if r.base_final is not None]
+            out.append(_fmt(*bootstrap_mean(finals, n_boot), digits=2, n=len(finals))
+                       if finals else "–")
+            fractions = [r.comm_fraction for r in cell.values() if r.comm_fraction is not None]
+            out.append(f"{np.mean(fractions):.2f}" if fractions else "–")
+            rows.append(out)
+    return rows, plotted
+
+
+def _signs(plain: Sequence[float], option: Sequence[float]) -> str:
+    """``sooner / equal / later``: how many pairs the option made earlier, equal, later."""
+    sooner = sum(b < a for a, b in zip(plain, option))
+    later = sum(b > a for a, b in zip(plain, option))
+    return f"{sooner} / {len(plain) - sooner - later} / {later}"
+
+
+def team_size_return_table(runs: Sequence[CommRun], n_boot: int) -> List[List[str]]:
+    """Per team size, range, model and coordination with both: ``comm_return`` against the
+    plain runs of the same instances on ``t_base_99`` (reached, means, % sooner, and how many
+    pairs sooner / equal / later) and on ``t_99`` (pairs earlier / equal / later)."""
+    table = _index(runs)
+    rows = []
+    for n_robots in _teams(runs):
+        for comm_range in _ranges(runs):
+            if math.isinf(comm_range):
+                continue
+            for model in MODELS:
+                for coordination in COORDINATIONS:
+                    plain = _of_team(table.get((comm_range, model, coordination, False), {}),
+                                     n_robots)
+                    option = _of_team(table.get((comm_range, model, coordination, True), {}),
+                                      n_robots)
+                    common = sorted(set(plain) & set(option))
+                    if not common:
+                        continue
+                    n = len(common)
+                    a = [plain[i].censored("t_base_99") for i in common]
+                    b = [option[i].censored("t_base_99") for i in common]
+                    reached = (sum(plain[i].t_base_99 is not None for i in common),
+                               sum(option[i].t_base_99 is not None for i in common))
+                    team_a = [plain[i].censored("t_99") for i in common]
+                    team_b = [option[i].censored("t_99") for i in common]
+                    rows.append([str(n_robots), _range_label(comm_range), model, coordination,
+                                 str(n), f"{reached[0]} / {reached[1]}",
+                                 _fmt(*bootstrap_mean(a, n_boot), n=n),
+                                 _fmt(*bootstrap_mean(b, n_boot), n=n),
+                                 _fmt(*paired_percent(a, b, n_boot), digits=1, n=n),
+                                 _signs(a, b), _signs(team_a, team_b)])
     return rows
 
 
@@ -314,6 +439,48 @@ def plot_base_coverage(runs: Sequence[CommRun], ranges: Sequence[float], path: P
     plt.close(fig)
 
 
+def plot_team_size(plotted: Dict, runs: Sequence[CommRun], path: Path) -> None:
+    """Ratio to full contact against range, one line per team size and coordination."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    ranges = [r for r in _ranges(runs) if not math.isinf(r)]
+    teams = _teams(runs)
+    xs = list(range(len(ranges)))
+    fig, axes = plt.subplots(2, len(MODELS), figsize=(11, 8), sharex=True, squeeze=False)
+    for col, model in enumerate(MODELS):
+        for row, (key, title) in enumerate((("t_99", "team: t_99 / inf"),
+                                            ("t_base_99", "base station: t_base_99 / inf"))):
+            ax = axes[row][col]
+            for k, n_robots in enumerate(teams):
+                for coordination, comm_return, style in (("centralised", False, "--"),
+                                                         ("decentralised", False, "-"),
+                                                         ("decentralised", True, ":")):
+                    pts = [(x, plotted.get((n_robots, (r, model, coordination, comm_return),
+                                            key))) for x, r in zip(xs, ranges)]
+                    pts = [(x, v) for x, v in pts if v is not None]
+                    if not pts:
+                        continue
+                    label = f"{n_robots} robots, {coordination}" + (
+                        " + return" if comm_return else "")
+                    ax.plot([x for x, _ in pts], [v[0] for _, v in pts], style,
+                            color=f"C{k}", marker="o", label=label)
+            ax.set_yscale("log")
+            ax.axhline(1.0, color="0.5", lw=0.8)
+            ax.set_title(f"{model}: {title}")
+            ax.grid(alpha=0.3, which="both")
+            ax.set_xticks(xs)
+            ax.set_xticklabels([_range_label(r) for r in ranges])
+    for ax in axes[-1]:
+        ax.set_xlabel("comm_range")
+    axes[0][0].legend(fontsize=6, ncol=2)
+    fig.suptitle("Time against range per team size: mean ratio to the same instance at inf "
+                 "(never reached: max_time; log scale)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def write_runs_csv(runs: Sequence[CommRun], path: Path) -> None:
     with path.open("w", newline="") as fh:
         writer = csv.writer(fh)
@@ -364,10 +531,24 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     text += _markdown(["strategy", "pairs", "plain", "return", "% faster with return"],
                       per_strategy_return(runs, args.bootstrap))
     (out / "return.md").write_text(text)
+    team_rows, team_plotted = team_size_table(runs, args.bootstrap)
+    text = _markdown(["robots", "setting", "runs", "t_99 reached", "t_99 mean [95 %]",
+                      "t_99 / inf", "t_base_99 reached", "t_base_99 mean [95 %]",
+                      "t_base_99 / inf", "base_coverage_final", "comm_fraction"], team_rows)
+    text += "\ncomm_return against the plain runs of the same instances, per team size " \
+            "(sooner / equal / later: pairs in which the option's time is smaller, the same, " \
+            "larger):\n\n"
+    text += _markdown(["robots", "range", "model", "coordination", "pairs",
+                       "t_base_99 reached plain / return", "t_base_99 plain",
+                       "t_base_99 return", "t_base_99: % sooner with return",
+                       "t_base_99 sooner / equal / later", "t_99 sooner / equal / later"],
+                      team_size_return_table(runs, args.bootstrap))
+    (out / "team_size.md").write_text(text)
     write_runs_csv(runs, out / "runs.csv")
     if not args.no_plots:
         plot_time_vs_range(plotted, ranges, out / "time_vs_range.png")
         plot_base_coverage(runs, ranges, out / "base_coverage.png")
+        plot_team_size(team_plotted, runs, out / "team_size.png")
     print(f"comm_report: {len(runs)} runs -> {out}")
     return 0
 
