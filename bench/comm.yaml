@@ -8,18 +8,21 @@
 # {disc, line_of_sight} x coordination {centralised, decentralised}; returning to report
 # (comm_return, docs/communication.md) at 5 and 2 m, disc, decentralised. 20 m is left out (a
 # 20 m disc links 99 % of the pairs in these buildings: today's team; line of sight at 20 m
-# behaves as at 10 m: the 500-run sweep of the engine of d34cef2, git show d34cef2:bench/comm.yaml).
-# Sized for about 50 CPU-minutes on the shared 2-core machine: 15 settings x 40 instances
-# (5 worlds x 4 team sizes x 2 seeds) of one strategy, coexplore, = 600 runs. The worlds are the
+# behaves as at 10 m: the 500-run sweep of the engine of d34cef2, git show 2718061:bench/comm.yaml).
+# docs/results/comm/ holds 900 of the 1200 runs (nearest seed 1 not yet run: rerunning resumes).
+# Sized for about 50 CPU-minutes on the shared 2-core machine: 15 settings x 80 instances
+# (5 worlds x 2 strategies x 4 team sizes x 2 seeds) = 1200 runs. The strategies: coexplore and
+# nearest (the plain greedy baseline; the 500-run sweep found minpos and nextfrontier in between
+# and comm_return helping all four alike). The worlds are the
 # three shipped ones and two small floor plans of the test split (bench/splits.yaml): he_1605d751
 # (72 m^2) and he_5cd3a21a (98 m^2). Worlds and team sizes are listed cheapest first and seeds are
 # outermost (Sweep.runs), so a sweep cut off early still leaves whole instances.
 # The base station is robot 0's start. A cheaper 126-run look at nearest and coexplore on the
-# shipped worlds at 2, 3, 5 robots: bench/comm_robots.yaml (its coexplore runs are this sweep's
+# shipped worlds at 2, 3, 5 robots: bench/comm_robots.yaml (its coexplore and nearest runs are this sweep's
 # where the settings agree: the same keys and inputs, stored once).
 name: comm
 description: >-
-  open, 2 floor plans, office, maze x coexplore x 2, 3, 4, 5 robots x seeds 0, 1 x 15
+  open, 2 floor plans, office, maze x coexplore, nearest x 2, 3, 4, 5 robots x seeds 0, 1 x 15
   communication settings (comm_range inf; 10, 5, 2 m x disc, line_of_sight x centralised,
   decentralised; comm_return at 5 and 2 m disc decentralised), fidelity stage.
 worlds:
@@ -28,7 +31,7 @@ worlds:
   - ../build/floorplans/he_5cd3a21a.yaml
   - office
   - maze
-strategies: [coexplore]
+strategies: [coexplore, nearest]
 robots: [2, 3, 4, 5]
 seeds: [0, 1]
 params:
