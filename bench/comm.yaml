@@ -7,8 +7,9 @@
 # coordination change nothing, test_comm_engine / engine_identity); 10, 5, 2 m x comm_model
 # {disc, line_of_sight} x coordination {centralised, decentralised}; returning to report
 # (comm_return, docs/communication.md) at 5 and 2 m, disc, decentralised. 20 m is left out (a
-# 20 m disc links 99 % of the pairs in these buildings: today's team; line of sight at 20 m
-# behaves as at 10 m: the 500-run sweep of the engine of d34cef2, git show 2718061:bench/comm.yaml).
+# 20 m disc links 99 % of the pairs in these buildings: today's team, run for run; line of sight
+# at 20 m behaves as at 10 m: bench/comm_20m.yaml on this engine, and the 500-run sweep of the
+# engine of d34cef2, git show 2718061:bench/comm.yaml).
 # docs/results/comm/ holds 900 of the 1200 runs (nearest seed 1 not yet run: rerunning resumes).
 # Sized for about 50 CPU-minutes on the shared 2-core machine: 15 settings x 80 instances
 # (5 worlds x 2 strategies x 4 team sizes x 2 seeds) = 1200 runs. The strategies: coexplore and
