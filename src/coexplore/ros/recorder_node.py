@@ -774,7 +774,12 @@ class RecorderNode:
         while time.monotonic() < deadline and not rospy.is_shutdown():
             with self.lock:   # queued poses up to the end still count
                 stats_in = bool(self.sim_stats.stamps) and self.sim_stats.stamps[-1] >= end_ns
-                if stats_in and all(t.caught_up(end_ns, time.monotonic()) for t in self.tracks):
+                # decentralised, the end comes from the allocators' reports, which can overtake
+                # the completing tick's assignment: n_ticks must count that tick too
+                tick_in = stamp is None or not self.decentralised or \
+                    any(s >= end_ns for s, _, _ in self.assignments[-4:])
+                if stats_in and tick_in and \
+                        all(t.caught_up(end_ns, time.monotonic()) for t in self.tracks):
                     break
             time.sleep(0.01)
         self.finish(stamp)
