@@ -16,6 +16,7 @@ from pathlib import Path
 
 import rospy
 from rosgraph_msgs.msg import Clock
+from std_msgs.msg import String
 
 #: Keys every summary must have (docs/evaluation.md: The run summary).
 SUMMARY_KEYS = ("world", "strategy", "n_robots", "seed", "t_90", "t_95", "t_99", "t_complete",
@@ -116,3 +117,29 @@ class SimClock:
                     return True
             time.sleep(0.005)
         return False
+
+
+class CommStatusLog:
+    """Every ``coexplore/comm_status`` heard (comm_relay_node's JSON on std_msgs/String), as
+    ``(sim t, set of robots in the base station's contact)`` in arrival order."""
+
+    def __init__(self, topic="coexplore/comm_status"):
+        self._lock = threading.Lock()
+        self._entries = []
+        self._sub = rospy.Subscriber(topic, String, self._on_status, queue_size=100)
+
+    def _on_status(self, msg):
+        data = json.loads(msg.data)
+        with self._lock:
+            self._entries.append((float(data["t"]), set(data["base_contact"])))
+
+    def entries(self):
+        """What was heard so far (a copy)."""
+        with self._lock:
+            return list(self._entries)
+
+    def drain(self):
+        """What was heard so far, forgetting it (one log across several launches in a row)."""
+        with self._lock:
+            entries, self._entries = self._entries, []
+            return entries

@@ -5,7 +5,6 @@ reached it: ``/map`` (its merge of ``base_station/team/robot_j/map``) never know
 robot knew, and ends knowing less than the robots' own maps together; a robot out of the base
 station's contact (``coexplore/comm_status``) gets no goal (it keeps its last); the run ends
 by itself (the plain strategies have no rule to come back: the base gives up on no gain)."""
-import json
 import os
 import sys
 import threading
@@ -15,10 +14,9 @@ import numpy as np
 import rospy
 import rostest
 from nav_msgs.msg import OccupancyGrid
-from std_msgs.msg import String
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sim_launch_harness import LaunchRun, SimClock, results_dir  # noqa: E402
+from sim_launch_harness import CommStatusLog, LaunchRun, SimClock, results_dir  # noqa: E402
 
 ROBOTS = 3
 MAX_TIME = 700.0
@@ -37,13 +35,11 @@ class CommBaseTest(unittest.TestCase):
         rospy.init_node("test_comm_base")
         cls.clock = SimClock()
         cls.lock = threading.Lock()
-        cls.status = []        # (t, robots in contact with the base)
+        cls.comm_status = CommStatusLog()
         cls.base_map = None
         cls.robot_maps = {}
         cls.base_not_team = 0   # cells the base knew while no robot map did (at that time)
-        cls.subs = [rospy.Subscriber("coexplore/comm_status", String, cls.on_status,
-                                     queue_size=100),
-                    rospy.Subscriber("map", OccupancyGrid, cls.on_base_map, queue_size=2)]
+        cls.subs = [rospy.Subscriber("map", OccupancyGrid, cls.on_base_map, queue_size=2)]
         cls.subs += [rospy.Subscriber(f"robot_{i}/map", OccupancyGrid,
                                       lambda msg, i=i: cls.on_robot_map(i, msg), queue_size=2)
                      for i in range(ROBOTS)]
@@ -51,12 +47,7 @@ class CommBaseTest(unittest.TestCase):
                                strategy="coexplore", seed=0, max_time=MAX_TIME,
                                comm_range=5.0, realtime_factor=4.0)
         cls.launch.wait(timeout=360)
-
-    @classmethod
-    def on_status(cls, msg):
-        data = json.loads(msg.data)
-        with cls.lock:
-            cls.status.append((float(data["t"]), set(data["base_contact"])))
+        cls.status = cls.comm_status.entries()   # (t, robots in contact with the base)
 
     @classmethod
     def on_robot_map(cls, i, msg):

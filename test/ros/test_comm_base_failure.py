@@ -6,7 +6,6 @@ allocator's ``~fails_at``), nothing reaches the base station any more (the relay
 the graph: no robot is in its contact, its ``/map`` stops where it was), exploration is never
 declared done (a planner that outlived its station would give up on no coverage gain) and the
 run ends at ``max_time`` with the base knowing less than the robots."""
-import json
 import os
 import sys
 import threading
@@ -16,10 +15,9 @@ import numpy as np
 import rospy
 import rostest
 from nav_msgs.msg import OccupancyGrid
-from std_msgs.msg import String
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sim_launch_harness import LaunchRun, SimClock, results_dir  # noqa: E402
+from sim_launch_harness import CommStatusLog, LaunchRun, SimClock, results_dir  # noqa: E402
 
 #: beyond the failure plus the allocator's gain_timeout (300 s): a planner that outlived its
 #: station would see the base's /map stop growing and give up (gave_up at ~362 s) instead
@@ -33,21 +31,14 @@ class CommBaseFailureTest(unittest.TestCase):
         rospy.init_node("test_comm_base_failure")
         cls.clock = SimClock()
         cls.lock = threading.Lock()
-        cls.status = []     # (t, robots in contact with the base)
+        cls.comm_status = CommStatusLog()
         cls.base_maps = []  # (sim t received, known cells of the base's /map)
-        cls.subs = [rospy.Subscriber("coexplore/comm_status", String, cls.on_status,
-                                     queue_size=100),
-                    rospy.Subscriber("map", OccupancyGrid, cls.on_base_map, queue_size=5)]
+        cls.subs = [rospy.Subscriber("map", OccupancyGrid, cls.on_base_map, queue_size=5)]
         cls.launch = LaunchRun(results_dir("comm_base_failure"), world="office", robots=3,
                                strategy="coexplore", seed=0, max_time=MAX_TIME,
                                comm_range=8.0, comm_base_failure=FAILS_AT, realtime_factor=8.0)
         cls.launch.wait(timeout=300)
-
-    @classmethod
-    def on_status(cls, msg):
-        data = json.loads(msg.data)
-        with cls.lock:
-            cls.status.append((float(data["t"]), set(data["base_contact"])))
+        cls.status = cls.comm_status.entries()   # (t, robots in contact with the base)
 
     @classmethod
     def on_base_map(cls, msg):

@@ -7,19 +7,16 @@ station (robot_0's start) ends knowing the building (at 5 m without the rule it 
 it and the centralised planner gives up: test/ros/comm_base.test), every goal home goes to a
 robot out of the base's contact, which hears the base again later, and the run ends by itself,
 under ``decentralised`` only once every robot is back."""
-import json
 import math
 import os
 import sys
-import threading
 import unittest
 
 import rospy
 import rostest
-from std_msgs.msg import String
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sim_launch_harness import LaunchRun, results_dir  # noqa: E402
+from sim_launch_harness import CommStatusLog, LaunchRun, results_dir  # noqa: E402
 
 MAX_TIME = 600.0
 COORDINATIONS = ("centralised", "decentralised")
@@ -29,26 +26,17 @@ class CommReturnTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_comm_return")
-        cls.lock = threading.Lock()
-        cls.status = {c: [] for c in COORDINATIONS}   # (t, robots in the base's contact)
-        cls.current = None
-        cls.sub = rospy.Subscriber("coexplore/comm_status", String, cls.on_status,
-                                   queue_size=100)
+        comm_status = CommStatusLog()
+        cls.status = {}   # coordination: [(t, robots in the base's contact)]
         cls.launches = {}
         for coordination in COORDINATIONS:
-            cls.current = coordination
+            comm_status.drain()   # what a previous launch's relay sent after its run ended
             cls.launches[coordination] = LaunchRun(
                 results_dir(f"comm_return_{coordination}"), world="office", robots=3,
                 strategy="coexplore", seed=0, max_time=MAX_TIME, comm_range=5.0,
                 comm_return="true", coordination=coordination, realtime_factor=8.0)
             cls.launches[coordination].wait(timeout=240)
-
-    @classmethod
-    def on_status(cls, msg):
-        data = json.loads(msg.data)
-        with cls.lock:
-            if cls.current is not None:
-                cls.status[cls.current].append((float(data["t"]), set(data["base_contact"])))
+            cls.status[coordination] = comm_status.drain()
 
     def summary(self, coordination):
         launch = self.launches[coordination]
