@@ -13,7 +13,7 @@ from coexplore.evaluation.families import FAMILIES, get_family
 from coexplore.evaluation.splits import SplitManifest, image_sha256, write_split
 from coexplore.evaluation.store import ResultStore
 from coexplore.evaluation.tune_cli import tune_main
-from coexplore.evaluation.tuning import Instances, _score, search
+from coexplore.evaluation.tuning import RATIO_CLIP, Instances, _score, clipped_ratio, search
 
 ROOT = Path(__file__).resolve().parents[2]
 FIXTURES = ROOT / "test" / "data" / "floorplans"
@@ -116,6 +116,25 @@ def test_score_is_the_mean_over_worlds_of_the_mean_ratio():
     assert score.per_robots == pytest.approx({2: (0.9 + 1.5) / 2, 3: 1.0})
 
 
+def test_one_bad_instance_is_clipped_not_allowed_to_decide():
+    """he_34112309 seed 0 in the end-rule rerun: one false done counted at max_time (1200 s
+    against a 45 s reference, 27x) outweighed every other difference between the trials."""
+    inst = Instances((("a", "A"), ("b", "B")), (2, 3), (0,), {})
+    ref = {k: 45.0 for k in (("A", 2, 0), ("A", 3, 0), ("B", 2, 0), ("B", 3, 0))}
+    steady = {("A", 2, 0): 50.0, ("A", 3, 0): 50.0, ("B", 2, 0): 50.0, ("B", 3, 0): 50.0}
+    lucky = {("A", 2, 0): 1200.0, ("A", 3, 0): 30.0, ("B", 2, 0): 30.0, ("B", 3, 0): 30.0}
+    assert RATIO_CLIP == 4.0
+    assert _score(lucky, ref, inst).per_world["a"] == pytest.approx((4.0 + 30 / 45) / 2)
+    # Unclipped, the one bad instance (27x) would make "lucky" the worse of the two by far
+    # (7.17 against 1.11); clipped, it still loses (1.50 vs 1.11), by a bounded amount.
+    assert _score(lucky, ref, inst).score == pytest.approx((4.0 + 3 * 30 / 45) / 4)
+    assert _score(steady, ref, inst).score == pytest.approx(50 / 45)
+    # The clip is symmetric: a run far faster than the reference (its false done) gains at most 4x.
+    assert clipped_ratio(1.0, 45.0) == pytest.approx(0.25)
+    assert clipped_ratio(45.0, 0.0) == pytest.approx(4.0)
+    assert clipped_ratio(60.0, 45.0) == pytest.approx(60 / 45)
+
+
 def test_incomplete_runs_count_with_their_sim_time(tmp_path):
     worlds = tuple((n, str(FIXTURES / f"{n}.yaml")) for n in TRAIN)
     inst = Instances(worlds, (2,), (0,), {"max_time": 30})
@@ -155,7 +174,7 @@ def test_a_false_done_counts_as_a_run_that_ran_out_of_time(tmp_path):
     assert (score.false_dones, score.incomplete, score.failed) == (2, 2, 0)
     # Stopping at 4 s counts 900 s (max_time), not a 4 s "exploration": the worst, not the best.
     assert score.per_robots[2] == pytest.approx(
-        sum(900.0 / reference[(ref, 2, 0)] for _, ref in worlds) / 2)
+        sum(clipped_ratio(900.0, reference[(ref, 2, 0)]) for _, ref in worlds) / 2)
     assert score.per_robots[2] > 1.0 > 4.0 / min(reference.values())
     # The baseline's own false dones: its reference time is max_time in those instances.
     times, _, baseline_false = reference_times(("nextfrontier",), inst, tmp_path / "g.sqlite",

@@ -14,13 +14,14 @@ import yaml
 from coexplore import atomic
 from coexplore.evaluation.false_done import FALSE_DONE_SHARE
 from coexplore.evaluation.families import Family
-from coexplore.evaluation.tuning import Instances, Score, SearchResult, TrialRecord
+from coexplore.evaluation.tuning import RATIO_CLIP, Instances, Score, SearchResult, TrialRecord
 
 __all__ = ["TrialLog", "search_record", "write_yaml", "write_strategy", "score_line",
            "summary_line", "score_dict", "plot_learning_curve", "OBJECTIVE"]
 
 OBJECTIVE = ("mean over worlds of the mean over their instances (robots x seeds) of "
-             "T / T_ref; T = t_complete (sim_time if not completed, max_time if failed or a "
+             f"T / T_ref clipped to [1/{RATIO_CLIP:g}, {RATIO_CLIP:g}]; T = t_complete "
+             "(sim_time if not completed, max_time if failed or a "
              f"false done: completed below {FALSE_DONE_SHARE:g} of the achievable coverage), "
              "T_ref = the lowest T of the baselines in the instance; lower is better")
 

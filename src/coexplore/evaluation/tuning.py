@@ -2,7 +2,7 @@
 
 The objective (docs/tuning.md) of a strategy on a set of worlds, robot counts and seeds:
 
-    score = mean over worlds w of  mean over the instances (w, robots, seed) of  T / T_ref
+    score = mean over worlds w of  mean over the instances (w, robots, seed) of  clip(T / T_ref)
 
 ``T`` is the run's ``t_complete``; a run that did not complete counts with the time it ran
 (``sim_time``, i.e. ``max_time``) and a failed run with ``max_time``. A *false done* (a run that
@@ -13,6 +13,11 @@ stopping early with the house unseen is the worst a trial can do, not the best. 
 baseline of the floor-plan ranking; several baselines make it the per-instance best of them).
 Every building weighs the same, as in ``coexplore rank``. Lower is better; 0.95 reads "5 % faster
 than the reference on average"; the reference itself scores 1 (or more, with several baselines).
+``clip`` bounds each instance's ratio to [1 / ``RATIO_CLIP``, ``RATIO_CLIP``] (4): one instance
+where a run (or the reference) stopped early or ran to ``max_time`` would otherwise outweigh
+every other difference (a false done counted at 1200 s against a 45 s reference is a ratio of
+27, as many as 26 other instances' worth of being twice as slow); beyond 4x faster or slower the
+objective only asks "much better" or "much worse".
 
 The search (:func:`search`) is Optuna's TPE sampler with a fixed seed. Each trial runs the
 strategy of its point on the worlds *cheapest first* (ascending free area) in ``rungs`` chunks;
@@ -45,9 +50,12 @@ from coexplore.evaluation.store import STATUS_FAILED, ResultStore
 from coexplore.evaluation.sweep import Sweep
 
 __all__ = ["Instances", "Score", "TrialRecord", "SearchResult", "score_strategy",
-           "reference_times", "search", "cheapest_first", "study_cost", "DEFAULT_BASELINES"]
+           "reference_times", "search", "cheapest_first", "study_cost", "DEFAULT_BASELINES",
+           "RATIO_CLIP", "clipped_ratio"]
 
 DEFAULT_BASELINES = ("nextfrontier",)
+#: Each instance's T / T_ref is clipped to [1 / RATIO_CLIP, RATIO_CLIP] (the module docstring).
+RATIO_CLIP = 4.0
 Instance = Tuple[str, int, int]          # world_ref, robots, seed
 StrategySpec = Union[str, Dict[str, Any]]
 
@@ -187,6 +195,11 @@ def reference_times(baselines: Sequence[StrategySpec], instances: Instances, db,
     return best, new, false_dones
 
 
+def clipped_ratio(t: float, t_ref: float) -> float:
+    """An instance's term of the objective: ``t / t_ref`` clipped to [1 / RATIO_CLIP, RATIO_CLIP]."""
+    return min(max(t / max(t_ref, 1e-9), 1.0 / RATIO_CLIP), RATIO_CLIP)
+
+
 def _score(times: Mapping[Instance, float], reference: Mapping[Instance, float],
            instances: Instances, incomplete: int = 0, failed: int = 0, new_runs: int = 0,
            false_dones: int = 0) -> Score:
@@ -195,7 +208,7 @@ def _score(times: Mapping[Instance, float], reference: Mapping[Instance, float],
     for label, ref in instances.worlds:
         ratios = []
         for n in instances.robots:
-            world_n = [times[(ref, n, s)] / max(reference[(ref, n, s)], 1e-9)
+            world_n = [clipped_ratio(times[(ref, n, s)], reference[(ref, n, s)])
                        for s in instances.seeds]
             ratios.extend(world_n)
             by_robots[n].append(float(np.mean(world_n)))
