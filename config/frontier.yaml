@@ -11,6 +11,9 @@ footprint_radius: 0.18     # m: the robot's (move_base: its inscribed radius); r
 robot_clear_radius: 0.25   # m: occupied cells this near a robot's tf pose are free for planning (SLAM maps the
                            # teammates as obstacles); below sqrt(2) x footprint_radius; 0 = off (sim.launch: its maps have no robots)
 view_distance: 2.0         # m: farthest a frontier's goal (viewpoint) may be from the unknown cell it looks at
+end_view_distance: 5.3     # m: at the end (no frontier of min_frontier_size left), a frontier without a viewpoint is retried
+                           # on every cell, within view_distance, then within this (used as view_distance: half the lidar's
+                           # range, so what the viewpoint reveals is within the range); 0: off
 distance_downsample: 1     # >1: distances on a k-times coarser layer (very large maps; reachability stays exact)
 robot_base_frame: base_link   # robots are looked up as <robot>/<robot_base_frame> (<robot_base_frame> for robot ''), or a pattern with {robot}
 # robot_base_frames: [tb3_0/base_footprint, tb3_1/base_footprint]   # full frame per robot (wins)

@@ -64,7 +64,7 @@ std::vector<Cell> robotCellsFromArray(const py::array& a)
 
 /** Validated options of a frontier cycle (radii in cells). */
 FrontierCycleOptions cycleOptions(std::size_t min_size, int occupied_threshold, int downsample, double footprint_radius,
-                                  double view_distance, std::size_t end_open_unknown)
+                                  double view_distance, std::size_t end_open_unknown, double end_view_distance)
 {
   checkThreshold(occupied_threshold);
   if (downsample < 1)
@@ -74,6 +74,9 @@ FrontierCycleOptions cycleOptions(std::size_t min_size, int occupied_threshold, 
                           std::to_string(footprint_radius));
   if (!(view_distance >= 0.0) || !std::isfinite(view_distance))
     throw py::value_error("view_distance must be a finite number of cells >= 0, got " + std::to_string(view_distance));
+  if (!(end_view_distance >= 0.0) || !std::isfinite(end_view_distance))
+    throw py::value_error("end_view_distance must be a finite number of cells >= 0, got " +
+                          std::to_string(end_view_distance));
   FrontierCycleOptions o;
   o.min_size = min_size;
   o.occupied_threshold = occupied_threshold;
@@ -81,7 +84,27 @@ FrontierCycleOptions cycleOptions(std::size_t min_size, int occupied_threshold, 
   o.footprint_radius = footprint_radius;
   o.view_distance = view_distance;
   o.end_open_unknown = end_open_unknown;
+  o.end_view_distance = end_view_distance;
   return o;
+}
+
+/** Builds @p cs on @p grid for a disc of @p radius cells and floods it from @p seeds (each
+ * moved to its start cell); returns the start cells, (-1, -1) for a seed without one. */
+std::vector<Cell> buildAndFlood(ConfigurationSpace& cs, const GridView& grid, double radius,
+                                const std::vector<Cell>& seeds)
+{
+  cs.build(grid, radius);
+  std::vector<Cell> starts, valid;
+  for (const Cell& c : seeds)
+  {
+    Cell out{ -1, -1 };
+    cs.seed(c, out);
+    starts.push_back(out);
+    if (out.row >= 0)
+      valid.push_back(out);
+  }
+  cs.flood(valid);
+  return starts;
 }
 
 /** One run of @p cycle as (frontiers, D); @p inflation: an InflationLayer of the grid or None. */
@@ -185,29 +208,31 @@ void bindFrontiers(py::module_& m)
       "frontiers_with_distances",
       [](const py::array& grid, const py::array& robot_cells, std::size_t min_size, int occupied_threshold,
          int downsample, double footprint_radius, double view_distance, py::object inflation,
-         std::size_t end_open_unknown) {
-        FrontierCycle cycle(
-            cycleOptions(min_size, occupied_threshold, downsample, footprint_radius, view_distance, end_open_unknown));
+         std::size_t end_open_unknown, double end_view_distance) {
+        FrontierCycle cycle(cycleOptions(min_size, occupied_threshold, downsample, footprint_radius, view_distance,
+                                         end_open_unknown, end_view_distance));
         return runCycle(cycle, grid, robot_cells, inflation);
       },
       py::arg("grid"), py::arg("robot_cells"), py::arg("min_size"),
       py::arg("occupied_threshold") = kDefaultOccupiedThreshold, py::arg("downsample") = 1,
       py::arg("footprint_radius") = 0.0, py::arg("view_distance") = 40.0, py::arg("inflation") = py::none(),
-      py::arg("end_open_unknown") = std::numeric_limits<std::size_t>::max(),
+      py::arg("end_open_unknown") = std::numeric_limits<std::size_t>::max(), py::arg("end_view_distance") = 0.0,
       "One planning tick: (frontiers, D) with frontiers no robot reaches dropped; D in cells. "
       "footprint_radius > 0 (cells) works in the configuration space (goals = viewpoints). "
-      "end_open_unknown: with no frontier of min_size left, those of any size with this many open unknown cells behind.");
+      "end_open_unknown: with no frontier of min_size left, those of any size with this many open unknown cells behind; "
+      "end_view_distance (cells, 0 = off): their viewpoints are then sought on every cell, out to this.");
 
   // A FrontierCycle kept across ticks (the engine's): its buffers are reused.
   py::class_<FrontierCycle>(m, "FrontierCycle")
       .def(py::init([](std::size_t min_size, int occupied_threshold, int downsample, double footprint_radius,
-                       double view_distance, std::size_t end_open_unknown) {
-             return FrontierCycle(
-                 cycleOptions(min_size, occupied_threshold, downsample, footprint_radius, view_distance, end_open_unknown));
+                       double view_distance, std::size_t end_open_unknown, double end_view_distance) {
+             return FrontierCycle(cycleOptions(min_size, occupied_threshold, downsample, footprint_radius,
+                                               view_distance, end_open_unknown, end_view_distance));
            }),
            py::arg("min_size"), py::arg("occupied_threshold") = kDefaultOccupiedThreshold, py::arg("downsample") = 1,
            py::arg("footprint_radius") = 0.0, py::arg("view_distance") = 40.0,
-           py::arg("end_open_unknown") = std::numeric_limits<std::size_t>::max())
+           py::arg("end_open_unknown") = std::numeric_limits<std::size_t>::max(),
+           py::arg("end_view_distance") = 0.0)
       .def("run", &runCycle, py::arg("grid"), py::arg("robot_cells"), py::arg("inflation") = py::none(),
            "(frontiers, D) as frontiers_with_distances, with this cycle's options and buffers.")
       .def(
@@ -243,18 +268,7 @@ void bindFrontiers(py::module_& m)
           std::vector<Cell> starts_cells;
           {
             py::gil_scoped_release release;
-            cs.build(g, radius);
-            for (const Cell& c : s)
-            {
-              Cell out{ -1, -1 };
-              cs.seed(c, out);
-              starts_cells.push_back(out);
-            }
-            std::vector<Cell> valid;
-            for (const Cell& c : starts_cells)
-              if (c.row >= 0)
-                valid.push_back(c);
-            cs.flood(valid);
+            starts_cells = buildAndFlood(cs, g, radius, s);
             const GridView v = cs.view();
             std::copy(v.data, v.data + v.size(), cells.mutable_data());
             bool* r = reached.mutable_data();
@@ -268,6 +282,41 @@ void bindFrontiers(py::module_& m)
       },
       py::arg("grid"), py::arg("radius"), py::arg("seeds"), py::arg("occupied_threshold") = kDefaultOccupiedThreshold,
       "(cspace int8 grid with inscribed cells set to 100, reachable bool mask, start cell per seed or (-1, -1)).");
+
+  m.def(
+      "viewpoints",
+      [](const py::array& grid, double radius, const py::array& seeds, const py::array& targets, double view_distance,
+         int occupied_threshold) {
+        checkThreshold(occupied_threshold);
+        if (!(radius > 0.0) || !std::isfinite(radius))
+          throw py::value_error("radius must be a finite number of cells > 0, got " + std::to_string(radius));
+        if (!(view_distance >= 0.0) || !std::isfinite(view_distance))
+          throw py::value_error("view_distance must be a finite number of cells >= 0, got " +
+                                std::to_string(view_distance));
+        const GridView g = gridFromArray(grid);
+        const std::vector<Cell> s = cellsFromArray(seeds, g, "seeds");
+        const std::vector<Cell> t = cellsFromArray(targets, g, "targets");
+        py::array_t<int64_t> out({ static_cast<py::ssize_t>(t.size()), static_cast<py::ssize_t>(2) });
+        {
+          py::gil_scoped_release release;
+          ConfigurationSpace cs(occupied_threshold);
+          buildAndFlood(cs, g, radius, s);
+          int64_t* o = out.mutable_data();
+          for (std::size_t k = 0; k < t.size(); ++k)
+          {
+            Cell view{ -1, -1 };
+            if (!cs.viewpoint(g, t[k], view_distance, view))
+              view = Cell{ -1, -1 };
+            o[2 * k] = view.row;
+            o[2 * k + 1] = view.col;
+          }
+        }
+        return out;
+      },
+      py::arg("grid"), py::arg("radius"), py::arg("seeds"), py::arg("targets"), py::arg("view_distance"),
+      py::arg("occupied_threshold") = kDefaultOccupiedThreshold,
+      "(K, 2) viewpoint of each target cell (ConfigurationSpace::viewpoint on the space of a disc of radius "
+      "(cells) flooded from seeds), (-1, -1) where it has none within view_distance (cells).");
 
   m.def(
       "visible_from_reachable",

@@ -241,6 +241,12 @@ FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     ROS_WARN("~view_distance must be a non-negative length in metres, got %f; using 2.0", view_distance_m_);
     view_distance_m_ = 2.0;
   }
+  end_view_distance_m_ = readParam(pnh, "end_view_distance", 5.3, "a length in metres");
+  if (!(end_view_distance_m_ >= 0.0) || !std::isfinite(end_view_distance_m_))
+  {
+    ROS_WARN("~end_view_distance must be a non-negative length in metres, got %f; using 5.3", end_view_distance_m_);
+    end_view_distance_m_ = 5.3;
+  }
   robot_clear_radius_m_ = readParam(pnh, "robot_clear_radius", 0.0, "a length in metres");
   if (!(robot_clear_radius_m_ >= 0.0) || !std::isfinite(robot_clear_radius_m_))
   {
@@ -272,9 +278,10 @@ FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   for (std::size_t i = 0; i < robots_.size(); ++i)
     names += (i ? ", " : "") + (robots_[i].empty() ? std::string("''") : robots_[i]) + " (" + robot_frames_[i] + ")";
   ROS_INFO("frontier_node: robots [%s], min_frontier_size %g m (at the end: smaller ones before %g m2 of unknown), "
-           "distance_downsample %d, footprint_radius %g m, view_distance %g m, robot_clear_radius %g m",
+           "distance_downsample %d, footprint_radius %g m, view_distance %g m (at the end: %g m), "
+           "robot_clear_radius %g m",
            names.c_str(), min_frontier_size_m_, end_unknown_area_m2_, options_.distance_downsample,
-           footprint_radius_m_, view_distance_m_, robot_clear_radius_m_);
+           footprint_radius_m_, view_distance_m_, end_view_distance_m_, robot_clear_radius_m_);
 }
 
 namespace
@@ -391,6 +398,7 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
   // lockstep run is bit-identical.
   options_.footprint_radius = footprint_radius_m_ / res;
   options_.view_distance = view_distance_m_ / res;
+  options_.end_view_distance = end_view_distance_m_ / res;
   // v1 (no configuration space) passes any gap: a robot at a wall would clear a way through it
   options_.robot_clear_radius = footprint_radius_m_ > 0.0 ? robot_clear_radius_m_ / res : 0.0;
   cycle_ = FrontierCycle(options_);

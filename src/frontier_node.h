@@ -71,6 +71,9 @@ private:
   double end_unknown_area_m2_;
   double footprint_radius_m_;  ///< ~footprint_radius (m); 0 = v1 (no configuration space)
   double view_distance_m_;     ///< ~view_distance (m)
+  /// ~end_view_distance (m): the end pass retries viewpoints on every cell out to this
+  /// (FrontierCycleOptions::end_view_distance); 0: off
+  double end_view_distance_m_;
   double robot_clear_radius_m_;  ///< ~robot_clear_radius (m): robots' mapped bodies freed; 0 = off
   double transform_timeout_;
   bool publish_cells_;

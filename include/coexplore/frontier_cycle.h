@@ -24,6 +24,18 @@
  * finished map has (a wall cell no beam hit, a speckle between beams) have a wall or known
  * cells behind them. With no other frontier left the team would stop with those rooms unseen;
  * such a frontier, when a robot reaches a viewpoint of it, is explored first.
+ *
+ * The end pass's viewpoints (end_view_distance): a frontier of the end pass whose sampled cells
+ * (the one nearest the centroid and extra_view_targets more) have no viewpoint within
+ * view_distance is tried on every one of its cells, within view_distance and then within
+ * end_view_distance (used as view_distance is: half the lidar's range, so that what the
+ * viewpoint reveals lies within the range) before it is dropped. A doorway narrower than the
+ * robot, or seen only at a grazing angle, leaves a long strip of free cells behind it whose
+ * frontier (hundreds of cells) has viewpoints only at the few cells by the doorway, or only from
+ * far away in front of it, through the gap: none of the 17 sampled cells has one within 2 m,
+ * the frontier was dropped and, being the last one, the team stopped with the rooms behind the
+ * doorway unseen (issue 25's second kind of false done) although the lidar sees them from there,
+ * as the achievable coverage counts.
  */
 #ifndef COEXPLORE_FRONTIER_CYCLE_H
 #define COEXPLORE_FRONTIER_CYCLE_H
@@ -54,6 +66,9 @@ struct FrontierCycleOptions
   int distance_downsample = 1;                         ///< 1 = full resolution, k > 1: block_graph.h
   double footprint_radius = 0.0;  ///< cells; 0 = v1 (no configuration space, goal = frontier cell)
   double view_distance = 40.0;    ///< cells: farthest a viewpoint may be from what it sees
+  /** Cells: the end pass retries a frontier without a viewpoint on all its cells, within
+   * view_distance and then within this (see the file comment); 0: no retry (the cycle before). */
+  double end_view_distance = 0.0;
   /** Other frontier cells tried (evenly spread over the frontier) when the one nearest the
    * centroid has no viewpoint. */
   std::size_t extra_view_targets = 16;
@@ -133,8 +148,12 @@ public:
   GridView clearRobots(const GridView& grid, const std::vector<Cell>& robot_cells);
 
 private:
-  /** Moves @p f's goal to a viewpoint (see the file comment); false when there is none. */
-  bool placeViewpoint(const GridView& grid, GridFrontier& f);
+  /** Moves @p f's goal to a viewpoint (see the file comment); false when there is none.
+   * @p end: the end pass (its retries on every cell, end_view_distance). */
+  bool placeViewpoint(const GridView& grid, GridFrontier& f, bool end);
+  /** The first cell of @p f, in its order, with a viewpoint within @p view_distance: @p f's
+   * target and goal become it and its viewpoint; false when none has one. */
+  bool viewpointOfAnyCell(const GridView& grid, GridFrontier& f, double view_distance);
   /** run() with frontiers of at least @p min_size cells; @p end: only those with
    * end_open_unknown cells of open unknown behind them. */
   void runPass(const GridView& map, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,

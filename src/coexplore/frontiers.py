@@ -141,23 +141,25 @@ def distance_field(grid: np.ndarray, sources, *, occupied_threshold: int = DEFAU
                                 bool(unknown_is_traversable))
 
 
-def _end_rule(end_open_unknown: Optional[int]) -> dict:
-    """The core's ``end_open_unknown`` keyword (``None``: off, the core's default)."""
+def _end_rule(end_open_unknown: Optional[int], end_view_distance: float) -> dict:
+    """The core's ``end_open_unknown`` (``None``: off, the core's default) and
+    ``end_view_distance`` keywords."""
+    rule = {"end_view_distance": float(end_view_distance)}
     if end_open_unknown is None:
-        return {}
+        return rule
     if isinstance(end_open_unknown, (bool, np.bool_)) or \
             not isinstance(end_open_unknown, (int, np.integer)) or not 0 <= end_open_unknown <= _SIZE_MAX:
         raise ValueError("end_open_unknown must be a non-negative number of cells or None (off), got "
                          f"{end_open_unknown!r}")
-    return {"end_open_unknown": int(end_open_unknown)}
+    return {**rule, "end_open_unknown": int(end_open_unknown)}
 
 
 def frontiers_with_distances(grid: np.ndarray, robot_cells, *, min_size: int,
                              occupied_threshold: int = DEFAULT_OCCUPIED_THRESHOLD,
                              downsample: int = 1, footprint_radius: float = 0.0,
                              view_distance: float = 40.0,
-                             inflation=None, end_open_unknown: Optional[int] = None
-                             ) -> Tuple[List[Frontier], np.ndarray]:
+                             inflation=None, end_open_unknown: Optional[int] = None,
+                             end_view_distance: float = 0.0) -> Tuple[List[Frontier], np.ndarray]:
     """One planning tick's frontier work, exactly as ``frontier_node`` does it.
 
     Returns the frontiers and the ``(N, M)`` distance matrix in cells. Robots outside the grid or
@@ -177,13 +179,16 @@ def frontiers_with_distances(grid: np.ndarray, robot_cells, *, min_size: int,
     of *open unknown* behind them (unknown cells more than 2 cells from every occupied one,
     4-connected to the frontier's unknown side) are returned instead
     (``include/coexplore/frontier_cycle.h``: the end of an exploration); ``None``: off (v1).
+    ``end_view_distance`` (cells): a frontier of that end pass without a viewpoint at its sampled
+    cells is tried on every cell, within ``view_distance`` and then within this, before it is
+    dropped (a strip seen through a doorway; frontier_cycle.h); ``0``: no retry.
     """
     raw, dist = _core.frontiers_with_distances(_as_grid(grid), _as_cells(robot_cells, "robot_cells"),
                                                _check_min_size(min_size),
                                                _check_int(occupied_threshold, "occupied_threshold", 1, 101),
                                                _check_int(downsample, "downsample", 1),
                                                float(footprint_radius), float(view_distance), inflation,
-                                               **_end_rule(end_open_unknown))
+                                               **_end_rule(end_open_unknown, end_view_distance))
     return [_frontier(f) for f in raw], dist
 
 
@@ -193,10 +198,12 @@ class FrontierCycle:
 
     def __init__(self, *, min_size: int, occupied_threshold: int = DEFAULT_OCCUPIED_THRESHOLD,
                  downsample: int = 1, footprint_radius: float = 0.0,
-                 view_distance: float = 40.0, end_open_unknown: Optional[int] = None) -> None:
+                 view_distance: float = 40.0, end_open_unknown: Optional[int] = None,
+                 end_view_distance: float = 0.0) -> None:
         self._cycle = _core.FrontierCycle(_check_min_size(min_size), int(occupied_threshold),
                                           int(downsample), float(footprint_radius),
-                                          float(view_distance), **_end_rule(end_open_unknown))
+                                          float(view_distance),
+                                          **_end_rule(end_open_unknown, end_view_distance))
 
     def run(self, grid: np.ndarray, robot_cells, inflation=None) -> Tuple[List[Frontier], np.ndarray]:
         """Frontiers and the ``(N, M)`` distances in cells, as :func:`frontiers_with_distances`."""

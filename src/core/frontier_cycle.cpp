@@ -41,6 +41,8 @@ FrontierCycle::FrontierCycle(FrontierCycleOptions options)
     throw std::invalid_argument("footprint_radius must be a finite number of cells >= 0");
   if (!(options.view_distance >= 0.0) || !std::isfinite(options.view_distance))
     throw std::invalid_argument("view_distance must be a finite number of cells >= 0");
+  if (!(options.end_view_distance >= 0.0) || !std::isfinite(options.end_view_distance))
+    throw std::invalid_argument("end_view_distance must be a finite number of cells >= 0");
   if (options.distance_downsample < 1)
     throw std::invalid_argument("distance_downsample must be >= 1, got " + std::to_string(options.distance_downsample));
   if (!(options.robot_clear_radius >= 0.0) || !std::isfinite(options.robot_clear_radius))
@@ -81,7 +83,20 @@ bool FrontierCycle::usableRobotCell(const GridView& grid, const Cell& cell) cons
   return grid.contains(cell) && !isOccupied(grid.at(cell.row, cell.col), options_.occupied_threshold);
 }
 
-bool FrontierCycle::placeViewpoint(const GridView& grid, GridFrontier& f)
+bool FrontierCycle::viewpointOfAnyCell(const GridView& grid, GridFrontier& f, double view_distance)
+{
+  Cell view;
+  for (const Cell& c : f.cells)
+    if (cspace_.viewpoint(grid, c, view_distance, view))
+    {
+      f.target = c;
+      f.goal = view;
+      return true;
+    }
+  return false;
+}
+
+bool FrontierCycle::placeViewpoint(const GridView& grid, GridFrontier& f, bool end)
 {
   Cell view;
   if (cspace_.viewpoint(grid, f.target, options_.view_distance, view))
@@ -104,7 +119,13 @@ bool FrontierCycle::placeViewpoint(const GridView& grid, GridFrontier& f)
       return true;
     }
   }
-  return false;
+  // The end pass: the last frontiers are not dropped for want of a near viewpoint at the few
+  // sampled cells (the file comment of frontier_cycle.h).
+  if (!end || options_.end_view_distance <= 0.0)
+    return false;
+  return viewpointOfAnyCell(grid, f, options_.view_distance) ||
+         (options_.end_view_distance > options_.view_distance &&
+          viewpointOfAnyCell(grid, f, options_.end_view_distance));
 }
 
 void FrontierCycle::run(const GridView& map, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,
@@ -244,7 +265,7 @@ void FrontierCycle::runPass(const GridView& map, const std::vector<Cell>& robot_
       std::vector<GridFrontier> seen;
       seen.reserve(all.size());
       for (GridFrontier& f : all)
-        if (placeViewpoint(grid, f))
+        if (placeViewpoint(grid, f, end))
           seen.push_back(std::move(f));
       all.swap(seen);
     }

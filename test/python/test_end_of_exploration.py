@@ -203,3 +203,181 @@ def test_bad_values_get_the_one_line_error(value):
     assert "\n" not in message
     assert message.startswith("parameter end_unknown_area must be an area in m² in "
                               "0..1e+08, or inf (off), got ")
+
+
+# -- the second kind of false done: a frontier without a viewpoint at its sampled cells ---------
+#
+# HouseExpo he_f65c82a9 (burgard, 3 robots, seed 0) and he_4e7034e3 (nextfrontier, 4 robots,
+# seed 1), train houses of bench/splits.yaml (test/data/floorplans_false_done). At the done tick
+# the map's only frontier is a strip of free cells the beams left through a doorway, hundreds
+# of cells long, whose viewpoints within view_distance lie at a few cells by the doorway
+# (he_f65c82a9: 26 of its 281 cells; he_4e7034e3: 4 of 665): none of the 17 sampled cells has
+# one, the frontier is dropped and the team stops with most of the house unseen. end_view_distance
+# retries every cell of such a frontier, within view_distance and then within end_view_distance;
+# he_4e7034e3's doorway is narrower than the robot, and the strips it leaves after that first
+# look have viewpoints only farther than 2 m, in front of the doorway.
+
+FALSE_DONE_PLANS = DATA / "floorplans_false_done"
+END_VIEW = SimParams().end_view_distance / RES
+
+
+def _plan_episode(plan: str, strategy: str, robots: int, seed: int, **params) -> Episode:
+    return Episode(load_world(str(FALSE_DONE_PLANS / f"{plan}.yaml")), strategy, robots, seed,
+                   fidelity="stage", max_time=1200, **params)
+
+
+@pytest.fixture(scope="module")
+def strip_done_ticks():
+    """The old rule's (end_view_distance 0) false dones and their done-tick maps."""
+    out = {}
+    for case in (("he_f65c82a9", "burgard", 3, 0), ("he_4e7034e3", "nextfrontier", 4, 1)):
+        episode = _plan_episode(*case, end_view_distance=0.0)
+        out[case[0]] = (episode, episode.run(), case)
+    return out
+
+
+def test_without_the_retry_the_team_stops_before_the_strip(strip_done_ticks):
+    for plan, (_, result, _) in strip_done_ticks.items():
+        s = result.summary()
+        assert s["outcome"] == "completed" and s["end_reason"] == "no frontier left", plan
+        assert is_false_done(s), (plan, s["final_coverage"], s["achievable_coverage"])
+        assert s["t_complete"] <= 10.0
+
+
+def test_at_the_done_tick_the_strip_has_viewpoints_only_at_unsampled_or_far_cells(strip_done_ticks):
+    from coexplore import _core
+    expected = {"he_f65c82a9": (281, 26), "he_4e7034e3": (665, 4)}
+    for plan, (episode, result, _) in strip_done_ticks.items():
+        grid = np.ascontiguousarray(result.merged_map, dtype=np.int8)
+        robots = _cells(episode, result)
+        size, near = expected[plan]       # the strip's cells, those with a viewpoint within 2 m
+        options = dict(min_size=10, footprint_radius=RADIUS, view_distance=VIEW,
+                       end_open_unknown=400)
+        assert frontiers_with_distances(grid, robots, **options)[0] == []      # the false done
+        strips = [f for f in find_frontiers(grid, min_size=10)]
+        assert [f.size for f in strips] == [size], plan
+        strip = strips[0]
+        assert _open_unknown_behind(grid, strip) >= 400                        # the end rule's
+        cells = np.asarray(strip.cells, dtype=np.int64)
+        at_view = _core.viewpoints(grid, RADIUS, robots, cells, VIEW)
+        at_end = _core.viewpoints(grid, RADIUS, robots, cells, END_VIEW)
+        with_view = np.flatnonzero(at_view[:, 0] >= 0)
+        # within 2 m at a few cells (by the doorway), none of them sampled ...
+        assert len(with_view) == near, plan
+        # ... and within end_view_distance at more of them
+        assert np.count_nonzero(at_end[:, 0] >= 0) > len(with_view)
+        # the retry keeps the strip: its goal the viewpoint of its first cell that has one
+        kept, d = frontiers_with_distances(grid, robots, end_view_distance=END_VIEW, **options)
+        assert kept and np.isfinite(d).any(axis=0).all()
+        assert [f.size for f in kept].count(size) == 1      # (he_4e7034e3: and an 8-cell fragment)
+        kept_strip = next(f for f in kept if f.size == size)
+        assert tuple(kept_strip.target) == tuple(cells[with_view[0]])
+        assert tuple(kept_strip.goal) == tuple(at_view[with_view[0]])
+
+
+def test_with_the_retry_the_team_sees_the_house():
+    for case in (("he_f65c82a9", "burgard", 3, 0), ("he_4e7034e3", "nextfrontier", 4, 1)):
+        s = _plan_episode(*case).run().summary()              # the default: 5.3 m
+        assert s["params"]["end_view_distance"] == pytest.approx(5.3)
+        assert not is_false_done(s), (case, s["final_coverage"], s["achievable_coverage"])
+        assert s["final_coverage"] >= 0.95 * s["achievable_coverage"]
+    # he_4e7034e3's doorway is narrower than the robot: every cell retried within 2 m is not
+    # enough, the far viewpoints in front of the doorway are needed
+    s = _plan_episode("he_4e7034e3", "nextfrontier", 4, 1, end_view_distance=2.0).run().summary()
+    assert is_false_done(s)
+
+
+def _reference_end_pass(grid, robots, min_size, need, view, end_view, footprint):
+    """The end pass composed from simpler pieces: the frontiers of min_size if any; else those of
+    any size with ``need`` open unknown cells behind (scipy), each with its sampled viewpoint
+    (the cycle without the retry) or else the viewpoint of its first cell that has one within
+    ``view``, else within ``end_view`` (``_core.viewpoints``), dropped without one."""
+    from coexplore import _core
+    options = dict(footprint_radius=footprint, view_distance=view)
+    big, _ = frontiers_with_distances(grid, robots, min_size=min_size, **options)
+    if big:
+        return [(tuple(f.goal), tuple(f.target)) for f in big], "big"
+    sampled = {tuple(map(tuple, f.cells)): f
+               for f in frontiers_with_distances(grid, robots, min_size=1, **options)[0]}
+    out, how = [], []
+    for f in find_frontiers(grid, min_size=1):
+        if _open_unknown_behind(grid, f) < need:
+            continue
+        key = tuple(map(tuple, f.cells))
+        if key in sampled:
+            out.append((tuple(sampled[key].goal), tuple(sampled[key].target)))
+            how.append("sampled")
+            continue
+        cells = np.asarray(f.cells, dtype=np.int64)
+        for label, distance in (("view", view), ("end_view", end_view)):
+            found = np.flatnonzero(_core.viewpoints(grid, footprint, robots, cells, distance)[:, 0] >= 0)
+            if len(found):
+                k = found[0]
+                goal = _core.viewpoints(grid, footprint, robots, cells[k:k + 1], distance)[0]
+                out.append((tuple(goal), tuple(cells[k])))
+                how.append(label)
+                break
+        else:
+            how.append("dropped")
+    return out, how
+
+
+def _strip_grid(rng: np.random.Generator) -> np.ndarray:
+    """A known room (robots at its top left) and an unknown one below a wall with a doorway of
+    2-7 cells (mostly narrower than the disc) at the head of a known corridor 0-14 cells deep,
+    then a strip of known free cells running into the unknown at an angle (what beams through a
+    doorway leave), unknown speckle."""
+    h, w = int(rng.integers(48, 72)), int(rng.integers(40, 64))
+    g = np.zeros((h, w), dtype=np.int8)
+    g[0, :] = g[-1, :] = g[:, 0] = g[:, -1] = 100
+    wall = int(rng.integers(h // 4, h // 3))
+    gap, width, deep = int(rng.integers(4, w - 10)), int(rng.integers(2, 8)), int(rng.integers(0, 15))
+    g[wall:wall + deep + 1, :] = 100
+    g[wall:wall + deep + 1, gap:gap + width] = 0
+    wall += deep
+    g[wall + 1:-1, 1:-1] = -1
+    slope, thick = rng.uniform(-1.5, 1.5), int(rng.integers(1, 4))
+    for r in range(wall + 1, h - 1):
+        c = int(round(gap + width / 2 + slope * (r - wall)))
+        g[r, max(1, c - thick // 2):min(w - 1, c + thick - thick // 2)] = 0
+    speckle = (rng.random((h, w)) < 0.01) & (g == 0)
+    speckle[:wall // 2, :] = False
+    g[speckle] = -1
+    return g
+
+
+@pytest.mark.parametrize("footprint", [2.5, 3.6])
+def test_the_retry_equals_its_reference_on_random_maps(footprint):
+    rng = np.random.default_rng(2525)
+    min_size, need, view, end_view = 12, 8, 6.0, 30.0
+    cycle = FrontierCycle(min_size=min_size, footprint_radius=footprint, view_distance=view,
+                          end_open_unknown=need, end_view_distance=end_view)
+    counts = {"big": 0, "sampled": 0, "view": 0, "end_view": 0, "dropped": 0}
+    for _ in range(100):
+        grid = _strip_grid(rng)
+        robots = np.array([[2, 2], [3, 6]], dtype=np.int64)
+        expected, how = _reference_end_pass(grid, robots, min_size, need, view, end_view, footprint)
+        for label in ([how] if isinstance(how, str) else how):
+            counts[label] += 1
+        got, d = cycle.run(grid, robots)
+        assert [(tuple(f.goal), tuple(f.target)) for f in got] == expected
+        assert d.shape == (2, len(got)) and (np.isfinite(d).any(axis=0) | (d.size == 0)).all()
+        # never fewer frontiers than without the retry, the same goals for those it had
+        before, _ = frontiers_with_distances(grid, robots, min_size=min_size, footprint_radius=footprint,
+                                             view_distance=view, end_open_unknown=need)
+        assert {(tuple(f.goal), tuple(f.target)) for f in before} <= set(expected)
+    assert min(counts.values()) >= 3, counts     # every branch was exercised
+
+
+def test_end_view_distance_is_recorded_checked_and_off_in_v1():
+    assert SimParams().end_view_distance == pytest.approx(SimParams().lidar_range_max / 2)
+    assert V1_BEHAVIOUR["end_view_distance"] == 0.0
+    from coexplore.sim.params import DIGEST_NEUTRAL_DEFAULTS
+    assert "end_view_distance" not in DIGEST_NEUTRAL_DEFAULTS   # it changes runs
+    for bad in (-1.0, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="parameter end_view_distance must be a number >= 0"):
+            SimParams.from_overrides({"end_view_distance": bad})
+    with pytest.raises(ValueError, match="parameter end_view_distance .* spans"):
+        SimParams(end_view_distance=200.0).check_resolution(0.05)
+    with pytest.raises(ValueError, match="end_view_distance must be a finite number of cells"):
+        FrontierCycle(min_size=1, footprint_radius=2.0, end_view_distance=-1.0)

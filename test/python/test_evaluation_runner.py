@@ -245,16 +245,17 @@ def test_a_parameter_outside_the_neutral_list_is_in_the_digest_at_its_default():
     assert SimParams.from_overrides({"comm_relay": False}).digest_dict()["comm_relay"] is False
 
 
-#: inputs_digest of _office_run() since issue 25's end rule (end_unknown_area, default 1 m²),
-#: which changes runs at its default and so made every stored run stale on purpose; before it
-#: (main 8f578bb, the last commit before issue 24's parameters, to f2fd1c5) the pin was
-#: 85d06d70083ccbefe0489d4f76bb1b0ed2907a0272fbff1d837c6bd87838837c.
-DIGEST_BEFORE_ISSUE_24 = "2b8376bc35eb0ab92dc1034614e40367e4cf4f17ebbdb63c9ae94d0985c60968"
+#: inputs_digest of _office_run() since issue 25's end-pass viewpoints (end_view_distance,
+#: default 5.3 m), which change runs at their default and so made every stored run stale on
+#: purpose (before it, since the end rule end_unknown_area: 2b8376bc35eb0ab92dc1034614e40367e4cf4f
+#: 17ebbdb63c9ae94d0985c60968; before that, main 8f578bb, the last commit before issue 24's
+#: parameters, to f2fd1c5: 85d06d70083ccbefe0489d4f76bb1b0ed2907a0272fbff1d837c6bd87838837c).
+DIGEST_BEFORE_ISSUE_24 = "dbe1d15128bf7fc8afc536f030a7a3c4496cec65c919b9c54d376d7109528d94"
 
 
 def test_stores_made_before_issue_24_stay_current():
     """The digest of a default office run is still the one pinned above (issue 24's parameters
-    did not change it; issue 25's end rule did, on purpose). When this
+    did not change it; issue 25's end rule and end-pass viewpoints did, on purpose). When this
     fails, a change made every stored run stale (a default, the office world, the coexplore
     spec or ENGINE_VERSION changed): if that is meant, say so in the commit and update the pin
     and its commit; if not, put the new parameter in SimParams' DIGEST_NEUTRAL_DEFAULTS."""

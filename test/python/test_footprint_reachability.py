@@ -100,8 +100,11 @@ def test_a_frontier_in_a_niche_narrower_than_the_robot_gets_a_viewpoint_outside(
     ("niche", {"min_frontier_size": 0.2}, 0.0),
     # the room behind the gap: achievable counts cells whose centre a reachable cell centre sees
     # (rays sampled every half cell), the lidar maps every cell a beam crosses, so the run may
-    # see slightly more (or the few cells of a line no beam falls on, less)
-    ("gap_room", {}, 0.01),
+    # see slightly more (or the few cells of a line no beam falls on, less); the end pass's
+    # viewpoints out to end_view_distance look through the gap from farther poses too, and see
+    # 2.3 % more than the achievable's fan of 720 rays per boundary cell counts, 16 s later
+    # (with end_view_distance 0: 1.002, 34 s)
+    ("gap_room", {}, 0.03),
 ])
 def test_runs_end_by_themselves_at_their_achievable_coverage(name, params, slack, monkeypatch):
     reasons = []

@@ -79,7 +79,7 @@ __all__ = ["RecorderNode", "History", "main"]
 
 #: allocator_node / frontier_node parameters that are also engine parameters (same names).
 ALLOCATOR_KEYS = SHARED_RULES
-FRONTIER_KEYS = ("min_frontier_size", "end_unknown_area", "distance_downsample")
+FRONTIER_KEYS = ("min_frontier_size", "end_unknown_area", "end_view_distance", "distance_downsample")
 #: How long (wall s) after exploration_done to wait for the assignment of the deciding tick.
 DONE_GRACE = 2.0
 #: A done claim is checked against the merge of its own tick's robot maps: it waits until every

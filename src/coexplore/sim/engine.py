@@ -364,6 +364,7 @@ class Episode:
             arguments.pop("inflation", None)
             self._cycle = FrontierCycle(min_size=min_size, downsample=p.distance_downsample,
                                         end_open_unknown=p.end_unknown_cells(res),
+                                        end_view_distance=p.end_view_distance / res,
                                         **arguments)
         frontiers, dist_cells = self._cycle.run(
             grid, cells, knowledge.inflation_of(grid) if p.footprint_reachability else None)

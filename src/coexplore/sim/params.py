@@ -53,7 +53,7 @@ V1_BEHAVIOUR: Dict[str, Any] = {"fidelity": "ideal", "switch_cost": 0.0,
                                  "progress_across_goals": False, "drop_after": 0,
                                  "gain_timeout": 0.0, "footprint_reachability": False,
                                  "enter_goal_cell": False, "failures_per_robot": False,
-                                 "end_unknown_area": math.inf}
+                                 "end_unknown_area": math.inf, "end_view_distance": 0.0}
 #: Parameters added after results stores existed whose defaults leave every run exactly as it was
 #: before them (issue 24's communication model: ``comm_range: inf`` links every pair, so the other
 #: communication values and the claims never act; no scheduled failure). The run inputs digest
@@ -92,7 +92,7 @@ MAX_VIEW_CELLS = 2000
 _LENGTHS = ("robot_radius", "lidar_range_min", "lidar_range_max", "integration_distance",
             "goal_tolerance", "inflation_margin", "lookahead", "min_frontier_size",
             "goal_change_tolerance", "blacklist_radius", "start_jitter", "obstacle_range",
-            "teammate_margin", "yield_radius", "switch_cost", "view_distance")
+            "teammate_margin", "yield_radius", "switch_cost", "view_distance", "end_view_distance")
 _DURATIONS = ("time_step", "planning_period", "sample_period", "coverage_period", "max_time",
               "scan_period", "replan_period", "stuck_timeout", "progress_timeout",
               "blacklist_timeout", "gain_timeout", "integration_angle", "goal_yaw_tolerance",
@@ -196,6 +196,16 @@ class SimParams:
     footprint_reachability: bool = True
     #: Farthest a frontier's viewpoint may be from the unknown cell it looks at (m).
     view_distance: float = 2.0
+    #: The end of an exploration's viewpoints (include/coexplore/frontier_cycle.h): a frontier of
+    #: the end pass (end_unknown_area) without a viewpoint at its sampled cells within
+    #: view_distance is tried on every one of its cells, within view_distance and then within
+    #: this (m, used as view_distance is: the viewpoint at most this far from the frontier cell,
+    #: the unknown it reveals at most this far beyond; default half of lidar_range_max's
+    #: default, so what it reveals lies within the lidar's range, as the achievable coverage
+    #: counts) before it is dropped: a strip of free cells the beams left through a doorway has
+    #: viewpoints only by the doorway or far in front of it. 0: no retry (the engine before
+    #: issue 25's second fix). frontier_node's ~end_view_distance.
+    end_view_distance: float = 5.3
     # allocator_node's rules (config/allocator.yaml): see coexplore.sim.allocator
     goal_change_tolerance: float = 0.5  #: a goal is re-sent only if it moved farther than this (m)
     progress_timeout: float = 30.0      #: no 0.05 m closer for this long: goal blacklisted (<= 0 off)
@@ -328,7 +338,8 @@ class SimParams:
         non_negative = ("actuation_noise", "range_noise", "lidar_range_min", "integration_distance",
                         "integration_angle", "inflation_margin", "min_frontier_size",
                         "start_jitter", "start_yaw_jitter", "goal_change_tolerance",
-                        "blacklist_radius", "teammate_margin", "switch_cost", "view_distance")
+                        "blacklist_radius", "teammate_margin", "switch_cost", "view_distance",
+                        "end_view_distance")
         for name in non_negative:
             value = getattr(self, name)
             if not (values.is_real(value) and value >= 0):
@@ -477,10 +488,11 @@ class SimParams:
             raise ValueError(f"parameters robot_radius + inflation_margin ({self.inflation_radius:g} m)"
                              f" span {cells:.3g} cells of {resolution:g} m; at most "
                              f"{MAX_FOOTPRINT_CELLS} (use a coarser world or a smaller robot)")
-        view = self.view_distance / resolution
-        if not view <= MAX_VIEW_CELLS:
-            raise ValueError(f"parameter view_distance ({self.view_distance:g} m) spans {view:.3g} "
-                             f"cells of {resolution:g} m; at most {MAX_VIEW_CELLS}")
+        for name in ("view_distance", "end_view_distance"):
+            view = getattr(self, name) / resolution
+            if not view <= MAX_VIEW_CELLS:
+                raise ValueError(f"parameter {name} ({getattr(self, name):g} m) spans {view:.3g} "
+                                 f"cells of {resolution:g} m; at most {MAX_VIEW_CELLS}")
 
     def _validate_log_odds(self) -> None:
         names = ("map_log_odds_hit", "map_log_odds_miss", "map_log_odds_min", "map_log_odds_max",
