@@ -18,6 +18,9 @@ namespace coexplore
 
 namespace
 {
+/// s (ROS time) between the trails' tf lookups (~trail_spacing): 0.045 m at the robots' 0.45 m/s
+constexpr double kTrailPeriod = 0.1;
+
 // XML-RPC type checks for readParam: roscpp's param() silently falls back to the default for a
 // value of the wrong type (and rounds doubles given for ints), which hides typos in launch files.
 bool hasType(const XmlRpc::XmlRpcValue& v, int)
@@ -259,6 +262,16 @@ FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     ROS_WARN("~robot_clear_radius %g m is not below sqrt(2) x ~footprint_radius (%g m): a robot touching a wall "
              "may clear a gap in it wide enough for its disc",
              robot_clear_radius_m_, std::sqrt(2.0) * footprint_radius_m_);
+  trail_spacing_m_ = readParam(pnh, "trail_spacing", 0.0, "a length in metres");
+  if (!(trail_spacing_m_ >= 0.0) || !std::isfinite(trail_spacing_m_))
+  {
+    ROS_WARN("~trail_spacing must be a non-negative length in metres, got %f; using 0 (off)", trail_spacing_m_);
+    trail_spacing_m_ = 0.0;
+  }
+  trails_.assign(robots_.size(), {});
+  // The paths between maps: a map comes every second or so, a robot drives 0.45 m in that time.
+  if (trail_spacing_m_ > 0.0 && robot_clear_radius_m_ > 0.0 && footprint_radius_m_ > 0.0)
+    trail_timer_ = nh_.createTimer(ros::Duration(kTrailPeriod), &FrontierNode::trailTimerCallback, this);
   transform_timeout_ = readParam(pnh, "transform_timeout", 0.2, "a time in seconds");
   if (!(transform_timeout_ >= 0.0) || !std::isfinite(transform_timeout_))
   {
@@ -279,9 +292,10 @@ FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     names += (i ? ", " : "") + (robots_[i].empty() ? std::string("''") : robots_[i]) + " (" + robot_frames_[i] + ")";
   ROS_INFO("frontier_node: robots [%s], min_frontier_size %g m (at the end: smaller ones before %g m2 of unknown), "
            "distance_downsample %d, footprint_radius %g m, view_distance %g m (at the end: %g m), "
-           "robot_clear_radius %g m",
+           "robot_clear_radius %g m, trail_spacing %g m%s",
            names.c_str(), min_frontier_size_m_, end_unknown_area_m2_, options_.distance_downsample,
-           footprint_radius_m_, view_distance_m_, end_view_distance_m_, robot_clear_radius_m_);
+           footprint_radius_m_, view_distance_m_, end_view_distance_m_, robot_clear_radius_m_, trail_spacing_m_,
+           trail_timer_ ? "" : " (trails off)");
 }
 
 namespace
@@ -366,6 +380,33 @@ bool FrontierNode::lookupRobot(std::size_t index, const std::string& map_frame, 
   }
 }
 
+void FrontierNode::extendTrail(std::size_t index, double x, double y)
+{
+  std::vector<std::array<double, 2>>& trail = trails_[index];
+  if (!std::isfinite(x) || !std::isfinite(y))
+    return;
+  if (trail.empty() || std::hypot(x - trail.back()[0], y - trail.back()[1]) >= trail_spacing_m_)
+    trail.push_back({ x, y });
+}
+
+void FrontierNode::trailTimerCallback(const ros::TimerEvent&)
+{
+  if (trail_frame_.empty())
+    return;  // no map yet: its frame is the trails'
+  for (std::size_t i = 0; i < robots_.size(); ++i)
+  {
+    try
+    {
+      const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(trail_frame_, robot_frames_[i], ros::Time(0));
+      extendTrail(i, t.transform.translation.x, t.transform.translation.y);
+    }
+    catch (const tf2::TransformException&)
+    {
+      // no pose now: the map callback reports it; the trail waits for the next one
+    }
+  }
+}
+
 void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
 {
   const std::string problem = occupancyGridProblem(*map);
@@ -384,6 +425,12 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
   if (map != last_map_)
     last_map_ = boost::make_shared<nav_msgs::OccupancyGrid>(*map);  // what updates apply to
   const GridView grid = gridView(*map);
+  if (map->header.frame_id != trail_frame_)
+  {
+    trail_frame_ = map->header.frame_id;  // points in another frame would be somewhere else
+    for (std::vector<std::array<double, 2>>& points : trails_)
+      points.clear();
+  }
   const double res = map->info.resolution;
   // Capped at the number of cells: a tiny resolution (or a huge ~min_frontier_size) would
   // otherwise overflow the conversion to size_t (undefined behaviour).
@@ -424,11 +471,26 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
                                 "distances",
                            robots_[i].c_str(), pose.position.x, pose.position.y);
       robot_cells_[i] = c;
+      if (trail_timer_)
+        extendTrail(i, pose.position.x, pose.position.y);
     }
     out.robot_poses.push_back(pose);
   }
 
-  cycle_.run(grid, robot_cells_, result_);
+  const std::vector<Cell>* trail = nullptr;
+  if (trail_timer_)
+  {
+    trail_cells_.clear();
+    for (const std::vector<std::array<double, 2>>& points : trails_)
+      for (const std::array<double, 2>& p : points)
+      {
+        const Cell c = pointToCell(map->info, p[0], p[1]);
+        if (grid.contains(c) && (trail_cells_.empty() || !(trail_cells_.back() == c)))
+          trail_cells_.push_back(c);
+      }
+    trail = &trail_cells_;
+  }
+  cycle_.run(grid, robot_cells_, result_, nullptr, trail);
   if (options_.footprint_radius > 0.0)
     for (std::size_t i = 0; i < robots_.size(); ++i)
     {

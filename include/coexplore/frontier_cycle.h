@@ -79,7 +79,8 @@ struct FrontierCycleOptions
    * holds the teammates its lidar saw as obstacles, which the simulator's robot filter keeps
    * out (filter_teammates): a robot standing in its own or a teammate's mapped disc had no cell
    * where its disc fits. Keep it below sqrt(2) x footprint_radius: a robot touching a wall then
-   * clears a stretch of it narrower than its own disc, which stays closed to it.
+   * clears a stretch of it narrower than its own disc, which stays closed to it. The same
+   * radius frees the cells around a run's trail cells (run()'s @p trail): where robots were.
    */
   double robot_clear_radius = 0.0;
 };
@@ -126,9 +127,14 @@ public:
    *        configuration space (its inscribed radius must be footprint_radius); without it one
    *        is built from the grid. Ignored when footprint_radius is 0, and when
    *        robot_clear_radius frees cells (the layer is of the grid before that).
+   * @param trail optional cells where robots' bodies were before (their paths): freed as the
+   *        robots' own cells are (robot_clear_radius), since a teammate's lidar maps a robot
+   *        where it stood and nothing sees that place again (a SLAM map's stale body: it can
+   *        close a corridor for good, issue 21). Starts no wave. In a static world a cell a
+   *        body passed through holds no wall; a door shut behind a robot is opened again.
    */
   void run(const GridView& grid, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,
-           const InflationLayer* layer = nullptr);
+           const InflationLayer* layer = nullptr, const std::vector<Cell>* trail = nullptr);
 
   /** @brief True when a robot at @p cell can start a wave on @p grid (v1 rule: not occupied). */
   bool usableRobotCell(const GridView& grid, const Cell& cell) const;
@@ -142,10 +148,12 @@ public:
   const FrontierCycleTimings& timings() const { return timings_; }
 
   /**
-   * @brief @p grid with the occupied cells within robot_clear_radius of @p robot_cells freed (a
-   * view of a reused buffer), or @p grid itself when that clears nothing. What run() plans on.
+   * @brief @p grid with the occupied cells within robot_clear_radius of @p robot_cells (and of
+   * the cells of @p trail, if given) freed (a view of a reused buffer), or @p grid itself when
+   * that clears nothing. What run() plans on.
    */
-  GridView clearRobots(const GridView& grid, const std::vector<Cell>& robot_cells);
+  GridView clearRobots(const GridView& grid, const std::vector<Cell>& robot_cells,
+                       const std::vector<Cell>* trail = nullptr);
 
 private:
   /** Moves @p f's goal to a viewpoint (see the file comment); false when there is none.
@@ -157,7 +165,10 @@ private:
   /** run() with frontiers of at least @p min_size cells; @p end: only those with
    * end_open_unknown cells of open unknown behind them. */
   void runPass(const GridView& map, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,
-               const InflationLayer* layer, std::size_t min_size, bool end);
+               const InflationLayer* layer, const std::vector<Cell>* trail, std::size_t min_size, bool end);
+  /** Frees the occupied cells within robot_clear_radius of @p centre in cleared_ (copied from
+   * @p grid first, once: @p copied). */
+  void clearAround(const GridView& grid, const Cell& centre, bool& copied);
   /** Marks the cells within open_unknown_clearance of an occupied cell of @p map (near_). */
   void markNearOccupied(const GridView& map);
   /** True when at least end_open_unknown open unknown cells are 4-connected to an unknown

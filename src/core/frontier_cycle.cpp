@@ -55,26 +55,36 @@ FrontierCycle::FrontierCycle(FrontierCycleOptions options)
         clear_offsets_.push_back(Cell{ dr, dc });
 }
 
-GridView FrontierCycle::clearRobots(const GridView& grid, const std::vector<Cell>& robot_cells)
+void FrontierCycle::clearAround(const GridView& grid, const Cell& centre, bool& copied)
+{
+  if (!grid.contains(centre))
+    return;
+  for (const Cell& d : clear_offsets_)
+  {
+    const int r = centre.row + d.row, c = centre.col + d.col;
+    if (!grid.contains(r, c))
+      continue;
+    const std::size_t i = grid.index(r, c);
+    if (!isOccupied(copied ? cleared_[i] : grid.data[i], options_.occupied_threshold))
+      continue;
+    if (!copied)
+    {
+      cleared_.assign(grid.data, grid.data + grid.size());
+      copied = true;
+    }
+    cleared_[i] = 0;
+  }
+}
+
+GridView FrontierCycle::clearRobots(const GridView& grid, const std::vector<Cell>& robot_cells,
+                                    const std::vector<Cell>* trail)
 {
   bool copied = false;
   for (const Cell& robot : robot_cells)
-  {
-    if (!grid.contains(robot))
-      continue;
-    for (const Cell& d : clear_offsets_)
-    {
-      const int r = robot.row + d.row, c = robot.col + d.col;
-      if (!grid.contains(r, c) || !isOccupied(grid.at(r, c), options_.occupied_threshold))
-        continue;
-      if (!copied)
-      {
-        cleared_.assign(grid.data, grid.data + grid.size());
-        copied = true;
-      }
-      cleared_[grid.index(r, c)] = 0;
-    }
-  }
+    clearAround(grid, robot, copied);
+  if (trail)
+    for (const Cell& cell : *trail)
+      clearAround(grid, cell, copied);
   return copied ? GridView(cleared_.data(), grid.height, grid.width) : grid;
 }
 
@@ -129,14 +139,14 @@ bool FrontierCycle::placeViewpoint(const GridView& grid, GridFrontier& f, bool e
 }
 
 void FrontierCycle::run(const GridView& map, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,
-                        const InflationLayer* layer)
+                        const InflationLayer* layer, const std::vector<Cell>* trail)
 {
   ++timings_.runs;
-  runPass(map, robot_cells, result, layer, options_.min_size, false);
+  runPass(map, robot_cells, result, layer, trail, options_.min_size, false);
   // The end of an exploration: no frontier of min_size left; the small ones with unknown space
   // behind them (the file comment of frontier_cycle.h).
   if (result.frontiers.empty() && options_.end_open_unknown != std::numeric_limits<std::size_t>::max())
-    runPass(map, robot_cells, result, layer, 1, true);
+    runPass(map, robot_cells, result, layer, trail, 1, true);
 }
 
 void FrontierCycle::markNearOccupied(const GridView& map)
@@ -188,7 +198,8 @@ bool FrontierCycle::hasOpenUnknownBehind(const GridView& map, const GridFrontier
 }
 
 void FrontierCycle::runPass(const GridView& map, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,
-                            const InflationLayer* layer, std::size_t min_size, bool end)
+                            const InflationLayer* layer, const std::vector<Cell>* trail, std::size_t min_size,
+                            bool end)
 {
   const double inf = std::numeric_limits<double>::infinity();
   double clock = threadSeconds();
@@ -203,7 +214,7 @@ void FrontierCycle::runPass(const GridView& map, const std::vector<Cell>& robot_
     all.swap(open);
   }
   // Everything after the extraction plans on the map without the robots' mapped bodies.
-  const GridView grid = clearRobots(map, robot_cells);
+  const GridView grid = clearRobots(map, robot_cells, trail);
   if (grid.data != map.data)
     layer = nullptr;
   timings_.frontiers += lap(clock);

@@ -160,6 +160,86 @@ TEST(FrontierCycleRobots, EqualsTheNaivelyClearedMap)
   }
 }
 
+// A robot's body mapped by a teammate where the robot stood on its way (a SLAM map's stale body,
+// issue 21: maze / 3 robots / seed 1 of the real stack) closes the only corridor back from a
+// dead end: the robot beyond it reaches nothing. With its path given as the trail, the body is
+// freed and the robot plans as on the map without it; the trail starts no wave of its own.
+TEST(FrontierCycleRobots, AStaleBodyOnARobotsTrailIsFreed)
+{
+  const int h = 40, w = 60;
+  std::vector<int8_t> clean = room(h, w);
+  for (int c = 1; c < 40; ++c)  // a corridor of rows 16..24 from the robot's dead end to the frontier
+    for (int r : { 15, 25 })
+      clean[static_cast<std::size_t>(r * w + c)] = kOccupied;
+  for (int r = 1; r < h - 1; ++r)
+    if (r < 15 || r > 25)
+      for (int c = 1; c < 40; ++c)
+        clean[static_cast<std::size_t>(r * w + c)] = kOccupied;
+  std::vector<int8_t> mapped = clean;
+  mapRobotBody(mapped, h, w, Cell{ 20, 20 }, 3.6);  // where the robot was at an earlier scan
+  const std::vector<Cell> robot = { Cell{ 20, 6 } };
+  std::vector<Cell> trail;
+  for (int c = 30; c >= 7; --c)  // it came from the frontier's side through the corridor
+    trail.push_back(Cell{ 20 + (c % 3) - 1, c });
+  FrontierCycleOptions o;
+  o.min_size = 3;
+  o.footprint_radius = 3.6;
+  o.view_distance = 20.0;
+  o.robot_clear_radius = 5.0;  // frontier.yaml: 0.25 m on a 0.05 m map
+  FrontierCycle cycle(o), reference(o);
+  FrontierCycleResult without_trail, with_trail, expected;
+  reference.run(GridView(clean.data(), h, w), robot, expected);
+  ASSERT_FALSE(expected.frontiers.empty());
+  ASSERT_TRUE(std::isfinite(expected.distances[0]));
+  cycle.run(GridView(mapped.data(), h, w), robot, without_trail);
+  // the only robot reaches nothing: every frontier is dropped (FrontierCycle's rule)
+  EXPECT_TRUE(without_trail.frontiers.empty()) << "the stale body does not close the corridor";
+  cycle.run(GridView(mapped.data(), h, w), robot, with_trail, nullptr, &trail);
+  expectSameResult(with_trail, expected, 0);
+  EXPECT_EQ(with_trail.distances.size(), expected.frontiers.size()) << "a trail cell got a row";
+}
+
+// Random rooms, robots and trails: clearing robots and trails equals planning on the map with
+// both naively cleared, from the robots alone.
+TEST(FrontierCycleRobots, TrailsEqualTheNaivelyClearedMap)
+{
+  std::mt19937 rng(2121);
+  for (int trial = 0; trial < 30; ++trial)
+  {
+    const int h = 30 + static_cast<int>(rng() % 30), w = 40 + static_cast<int>(rng() % 30);
+    std::vector<int8_t> g = room(h, w);
+    for (int b = 0; b < 30; ++b)  // wall stubs and mapped bodies where robots were
+    {
+      const Cell at{ 1 + static_cast<int>(rng() % (h - 2)), 1 + static_cast<int>(rng() % (w - 8)) };
+      if (b % 2 == 0)
+        mapRobotBody(g, h, w, at, 1.0 + (rng() % 30) / 10.0);
+      else
+        g[static_cast<std::size_t>(at.row * w + at.col)] = kOccupied;
+    }
+    const std::vector<Cell> robots = { Cell{ 1 + static_cast<int>(rng() % (h - 2)), 1 + static_cast<int>(rng() % (w - 14)) } };
+    std::vector<Cell> trail, both = robots;
+    for (int k = 0; k < static_cast<int>(rng() % 60); ++k)
+      // some outside the map; none where a freed cell would touch the unknown (the extraction
+      // sees the map as it is, the reference the cleared one)
+      trail.push_back(Cell{ static_cast<int>(rng() % (h + 4)) - 2, static_cast<int>(rng() % (w - 12)) - 2 });
+    both.insert(both.end(), trail.begin(), trail.end());
+    const double radius = 1.0 + (rng() % 40) / 10.0;
+    FrontierCycleOptions o;
+    o.min_size = 2;
+    o.footprint_radius = trial % 4 == 0 ? 0.0 : 1.0 + (rng() % 20) / 10.0;
+    o.view_distance = 15.0;
+    o.distance_downsample = trial % 3 == 0 ? 3 : 1;
+    FrontierCycle reference(o);
+    o.robot_clear_radius = radius;
+    FrontierCycle clearing(o);
+    const std::vector<int8_t> cleared = naivelyCleared(g, h, w, both, radius);
+    FrontierCycleResult a, b;
+    clearing.run(GridView(g.data(), h, w), robots, a, nullptr, &trail);
+    reference.run(GridView(cleared.data(), h, w), robots, b);
+    expectSameResult(a, b, trial);
+  }
+}
+
 // A robot pressed against a one-cell wall, clearing below sqrt(2) x footprint_radius: the gap it
 // clears in the wall is narrower than its disc, so the room behind stays closed to it.
 TEST(FrontierCycleRobots, ClearingAtAWallOpensNoPassage)
