@@ -495,10 +495,23 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
     for (std::size_t i = 0; i < robots_.size(); ++i)
     {
       Cell start;
-      if (grid.contains(robot_cells_[i]) && !cycle_.configurationSpace().seed(robot_cells_[i], start))
+      if (!grid.contains(robot_cells_[i]))
+        continue;
+      if (!cycle_.configurationSpace().seed(robot_cells_[i], start))
         ROS_ERROR_THROTTLE(5.0, "frontier_node: no cell near %s where a disc of ~footprint_radius %g m fits; it gets "
                                 "infinite distances",
                            robots_[i].c_str(), footprint_radius_m_);
+      else if (!result_.frontiers.empty())
+      {
+        // The frontiers kept are reached by some robot: this one's disc is closed in (a mapped
+        // obstacle across its only way out, say); the allocator then has no goal for it.
+        const std::size_t m = result_.frontiers.size();
+        const auto row = result_.distances.begin() + static_cast<std::ptrdiff_t>(i * m);
+        if (std::none_of(row, row + static_cast<std::ptrdiff_t>(m), [](double d) { return std::isfinite(d); }))
+          ROS_WARN_THROTTLE(10.0, "frontier_node: %s at (%.2f, %.2f) reaches none of the %zu frontiers its team "
+                                  "reaches: its disc is closed in on the map",
+                            robots_[i].c_str(), out.robot_poses[i].position.x, out.robot_poses[i].position.y, m);
+      }
     }
   out.frontiers.reserve(result_.frontiers.size());
   for (const GridFrontier& f : result_.frontiers)
