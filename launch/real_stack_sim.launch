@@ -25,6 +25,8 @@
   <arg name="max_time" default="1200" doc="sim s after which an unfinished run is recorded and ends"/>
   <arg name="idle_timeout" default="60" doc="sim s without new known cells and without motion after which the run ends (idle)"/>
   <arg name="results_dir" default="" doc="where the recorder writes its results (empty: $ROS_HOME/coexplore_results/...)"/>
+  <arg name="range_noise" default="$(eval 0.02 if slam == 'slam_toolbox' else 0.0)"
+       doc="m: std of the simulated lidar's range noise (0: exact); slam_toolbox: 0.02, else karto leaves the farthest walls out of its maps (docs/real_stack.md)"/>
   <arg name="map_half_size" default="25.6"
        doc="m: gmapping's map spans -half .. +half about the world's origin: must hold the world (the shipped ones: 23 x 19 m at most), and 2 x half / 0.05 m a multiple of 32 cells (gmapping's patches)"/>
 
@@ -38,6 +40,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="realtime_factor" value="$(arg realtime_factor)"/>
     <param name="max_time" value="$(arg max_time)"/>
+    <param name="range_noise" value="$(arg range_noise)"/>
   </node>
 
   <include file="$(find coexplore)/launch/team_real.launch">
@@ -51,6 +54,8 @@
     <arg name="map_half_size" value="$(arg map_half_size)"/>
     <!-- exact simulated odometry: gmapping maps from it (the file says why) -->
     <arg name="gmapping_overrides" value="$(find coexplore)/config/gmapping_sim.yaml"/>
+    <!-- the same for slam_toolbox: scans placed at the exact odometry, no scan matching (the file says why) -->
+    <arg name="slam_toolbox_overrides" value="$(find coexplore)/config/slam_toolbox_sim.yaml"/>
     <!-- a body the simulator stops flush against a wall: footprints under it (the file says why) -->
     <arg name="move_base_overrides" value="$(find coexplore)/config/move_base_sim.yaml"/>
   </include>

@@ -23,6 +23,8 @@
        doc="a YAML file of move_base params loaded after config/move_base.yaml (real_stack_sim.launch: config/move_base_sim.yaml)"/>
   <arg name="gmapping_overrides" default=""
        doc="a YAML file of slam_gmapping params loaded after config/gmapping.yaml (real_stack_sim.launch: config/gmapping_sim.yaml)"/>
+  <arg name="slam_toolbox_overrides" default=""
+       doc="a YAML file of slam_toolbox params loaded after config/slam_toolbox.yaml (real_stack_sim.launch: config/slam_toolbox_sim.yaml)"/>
 
   <group ns="$(arg robot)">
     <param name="map_merge/init_pose_x" value="$(arg x)"/>
@@ -47,6 +49,7 @@
     <node if="$(eval slam == 'slam_toolbox')" pkg="slam_toolbox" type="async_slam_toolbox_node"
           name="slam_toolbox" output="log">
       <rosparam command="load" file="$(find coexplore)/config/slam_toolbox.yaml"/>
+      <rosparam if="$(eval slam_toolbox_overrides != '')" command="load" file="$(arg slam_toolbox_overrides)"/>
       <param name="base_frame" value="$(arg robot)/$(arg base_frame)"/>
       <param name="odom_frame" value="$(arg robot)/odom"/>
       <param name="map_frame" value="$(arg robot)/map"/>

@@ -17,6 +17,7 @@
   <arg name="seed" default="0" doc="the allocation's random fallback"/>
   <arg name="map_half_size" default="25.6" doc="m: gmapping's map spans -half .. +half about the world's origin"/>
   <arg name="gmapping_overrides" default="" doc="YAML of slam_gmapping params loaded after config/gmapping.yaml"/>
+  <arg name="slam_toolbox_overrides" default="" doc="YAML of slam_toolbox params loaded after config/slam_toolbox.yaml"/>
   <arg name="move_base_overrides" default="" doc="YAML of move_base params loaded after config/move_base.yaml"/>
   <arg name="world_frame" default="world" doc="frame of the team map /map and of the goals"/>
 
@@ -30,24 +31,28 @@
     <arg name="robot" value="$(arg r0)"/> <arg name="slam" value="$(arg slam)"/>
     <arg name="move_base" value="$(arg move_base)"/> <arg name="map_half_size" value="$(arg map_half_size)"/>
     <arg name="gmapping_overrides" value="$(arg gmapping_overrides)"/>
+    <arg name="slam_toolbox_overrides" value="$(arg slam_toolbox_overrides)"/>
     <arg name="move_base_overrides" value="$(arg move_base_overrides)"/>
   </include>
   <include if="$(eval int(robots) > 1)" file="$(find coexplore)/launch/robot_real.launch">
     <arg name="robot" value="$(arg r1)"/> <arg name="slam" value="$(arg slam)"/>
     <arg name="move_base" value="$(arg move_base)"/> <arg name="map_half_size" value="$(arg map_half_size)"/>
     <arg name="gmapping_overrides" value="$(arg gmapping_overrides)"/>
+    <arg name="slam_toolbox_overrides" value="$(arg slam_toolbox_overrides)"/>
     <arg name="move_base_overrides" value="$(arg move_base_overrides)"/>
   </include>
   <include if="$(eval int(robots) > 2)" file="$(find coexplore)/launch/robot_real.launch">
     <arg name="robot" value="$(arg r2)"/> <arg name="slam" value="$(arg slam)"/>
     <arg name="move_base" value="$(arg move_base)"/> <arg name="map_half_size" value="$(arg map_half_size)"/>
     <arg name="gmapping_overrides" value="$(arg gmapping_overrides)"/>
+    <arg name="slam_toolbox_overrides" value="$(arg slam_toolbox_overrides)"/>
     <arg name="move_base_overrides" value="$(arg move_base_overrides)"/>
   </include>
   <include if="$(eval int(robots) > 3)" file="$(find coexplore)/launch/robot_real.launch">
     <arg name="robot" value="$(arg r3)"/> <arg name="slam" value="$(arg slam)"/>
     <arg name="move_base" value="$(arg move_base)"/> <arg name="map_half_size" value="$(arg map_half_size)"/>
     <arg name="gmapping_overrides" value="$(arg gmapping_overrides)"/>
+    <arg name="slam_toolbox_overrides" value="$(arg slam_toolbox_overrides)"/>
     <arg name="move_base_overrides" value="$(arg move_base_overrides)"/>
   </include>
 

@@ -8,6 +8,8 @@ which package is missing. A run takes 3-6 minutes of wall time.
 Run them alone:
   source /work/realstack/ws/devel/setup.bash; source build/ws/devel/setup.bash --extend
   /usr/bin/python3 -m pytest -q test/python/test_real_stack.py
+On a loaded machine, where move_base and SLAM would not keep up in real time, set
+COEXPLORE_REAL_STACK_RTF (the launch's realtime_factor, e.g. 0.5; the wall limit grows with it).
 """
 from __future__ import annotations
 
@@ -21,7 +23,9 @@ from typing import List
 
 import pytest
 
-WALL_LIMIT = 900.0   # s: a run that has not ended by itself by then fails
+#: sim s per wall s of every run (COEXPLORE_REAL_STACK_RTF; the launch's realtime_factor)
+REALTIME_FACTOR = float(os.environ.get("COEXPLORE_REAL_STACK_RTF", "1.0"))
+WALL_LIMIT = 900.0 / min(1.0, REALTIME_FACTOR)   # s: a run that has not ended by then fails
 
 
 def missing(packages: List[str]) -> List[str]:
@@ -60,7 +64,7 @@ def run_launch(tmp_path: Path, *launch_args: str) -> dict:
     env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}",
                ROS_LOG_DIR=str(tmp_path / "logs"))
     cmd = ["roslaunch", "-p", str(port), "coexplore", "real_stack_sim.launch",
-           f"results_dir:={results}", *launch_args]
+           f"results_dir:={results}", f"realtime_factor:={REALTIME_FACTOR}", *launch_args]
     with open(tmp_path / "launch.log", "wb") as log:
         proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env,
                                 start_new_session=True)
@@ -109,16 +113,15 @@ def test_gmapping_map_merge_node_coexplore_ends_by_itself(tmp_path):
     assert s["completed"] and s["outcome"] == "completed", s
 
 
-@pytest.mark.xfail(strict=False, reason="measured twice (issue 21): the run ended 'completed' "
-                   "(no frontier left) at 0.85 and 0.73 of the office, robot_1 stuck after "
-                   "26 m / 20 m (the second: no goal from 86 s, in an upper room), the walls of "
-                   "the upper rooms doubled by slam_toolbox's registration "
-                   "(docs/results/real_stack.md): open")
 def test_slam_toolbox_map_merge_node_coexplore(tmp_path):
-    """slam_toolbox's growing maps, placed on one grid by map_merge_node and the recorder."""
+    """slam_toolbox's growing maps, placed on one grid by map_merge_node and the recorder, with
+    the simulation's config/slam_toolbox_sim.yaml and range noise (until session 8 this ended
+    false dones at 0.85, 0.73 and 0.86 of the office: doubled walls from scan matching, then the
+    right and top outer walls left out of karto's maps; docs/real_stack.md)."""
     require("move_base", "slam_toolbox", "navfn", "dwa_local_planner")
     s = run_launch(tmp_path, "world:=office", "robots:=2", "slam:=slam_toolbox",
                    "map_merge:=coexplore", "max_time:=700")
+    assert s["params"]["range_noise"] == pytest.approx(0.02), s["params"]   # the launch's default
     check_explored(s, 2)
     assert s["completed"] and s["outcome"] == "completed", s
 
