@@ -179,15 +179,17 @@ def missed_control_loops(run_dir: Path) -> Optional[int]:
 CONTROLLER_HZ = 10.0
 
 
-def timing_fault(rec: dict, summary: dict, min_sim_wall: float, max_missed: float) -> Optional[str]:
+def timing_fault(rec: dict, summary: dict, min_sim_wall: float, max_missed: float,
+                 realtime_factor: float = 1.0) -> Optional[str]:
     """Why a run did not keep up with the clock (None if it did): sim/wall below
-    ``min_sim_wall``, or move_base missing more than ``max_missed`` of its control loops (the
-    robots' loops over the run's sim time). Such a run measures the machine, not the explorer."""
+    ``min_sim_wall`` of the ``realtime_factor`` it was asked to run at, or move_base missing
+    more than ``max_missed`` of its control loops (the robots' loops over the run's sim time).
+    Such a run measures the machine, not the explorer."""
     sim, wall = summary.get("sim_time"), rec.get("wall_time")
     if not sim or not wall:
         return None     # no summary: the run failed, which is the table's to show
-    if sim / wall < min_sim_wall:
-        return f"sim/wall {sim / wall:.2f} < {min_sim_wall}"
+    if sim / wall < min_sim_wall * realtime_factor:
+        return f"sim/wall {sim / wall:.2f} < {min_sim_wall} x realtime factor {realtime_factor:g}"
     missed = rec.get("missed_control_loops") or 0
     loops = rec["robots"] * sim * CONTROLLER_HZ
     if missed > max_missed * loops:
@@ -339,7 +341,8 @@ def _main(argv: Sequence[str]) -> int:
     ap.add_argument("--jobs", type=int, default=1,
                     help="runs at once (each its own ROS master); check sim/wall and missed control loops")
     ap.add_argument("--min-sim-wall", type=float, default=0.92,
-                    help="timing rule: a run below this sim/wall is set aside (rejected/) and rerun")
+                    help="timing rule: a run below this share of --realtime-factor (its sim/wall over the "
+                         "factor) is set aside (rejected/) and rerun")
     ap.add_argument("--max-missed", type=float, default=0.05,
                     help="timing rule: fraction of move_base's control loops a run may miss")
     ap.add_argument("--reruns", type=int, default=1, help="reruns of a run that broke the timing rule")
@@ -377,7 +380,8 @@ def run_all(args) -> None:
             rec["missed_control_loops"] = missed_control_loops(out)
             summary_path = out / "summary.json"
             summary = json.loads(summary_path.read_text()) if summary_path.exists() else {}
-            fault = timing_fault(rec, summary, args.min_sim_wall, args.max_missed)
+            fault = timing_fault(rec, summary, args.min_sim_wall, args.max_missed,
+                                 args.realtime_factor)
             rec["timing_fault"] = fault
             (out / "run.json").write_text(json.dumps(rec, indent=1))
             if fault is None or attempt == args.reruns:

@@ -39,6 +39,14 @@ def test_the_timing_rule_rejects_a_slow_or_starved_run():
     starved = dict(rec, missed_control_loops=391)
     assert "391 missed control loops" in bench.timing_fault(starved, {"sim_time": 390.0}, 0.92, 0.05)
     assert bench.timing_fault(rec, {}, 0.92, 0.05) is None      # no summary: not a timing fault
+    # at half real time the rule asks for 0.92 of 0.5: 0.49 keeps up, 0.44 does not
+    half = dict(rec, missed_control_loops=0)
+    assert bench.timing_fault(half, {"sim_time": 196.0}, 0.92, 0.05, realtime_factor=0.5) is None
+    assert "sim/wall 0.44" in bench.timing_fault(half, {"sim_time": 176.0}, 0.92, 0.05,
+                                                 realtime_factor=0.5)
+    # and at 2x real time a run at 1.5 falls behind although it beats real time
+    assert "sim/wall 1.50" in bench.timing_fault(half, {"sim_time": 600.0}, 0.92, 0.05,
+                                                 realtime_factor=2.0)
 
 
 def _run(tmp_path: Path, name: str, summary: dict, **rec) -> None:
