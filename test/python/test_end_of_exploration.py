@@ -208,11 +208,11 @@ def test_bad_values_get_the_one_line_error(value):
 # -- the second kind of false done: a frontier without a viewpoint at its sampled cells ---------
 #
 # HouseExpo he_f65c82a9 (burgard, 3 robots, seed 0) and he_4e7034e3 (nextfrontier, 4 robots,
-# seed 1), train houses of bench/splits.yaml (test/data/floorplans_false_done). At the done tick
-# the map's only frontier is a strip of free cells the beams left through a doorway, hundreds
-# of cells long, whose viewpoints within view_distance lie at a few cells by the doorway
-# (he_f65c82a9: 26 of its 281 cells; he_4e7034e3: 4 of 665): none of the 17 sampled cells has
-# one, the frontier is dropped and the team stops with most of the house unseen. end_view_distance
+# seed 1), a validation and a train house of bench/splits.yaml (test/data/floorplans_false_done).
+# At the done tick the map's only frontier is a strip of free cells the beams left through a
+# doorway, hundreds of cells long, whose viewpoints within view_distance lie at a few cells by
+# the doorway (he_f65c82a9: 26 of its 281 cells; he_4e7034e3: 4 of 665): none of the 17 sampled
+# cells has one, the frontier is dropped and the team stops with most of the house unseen. end_view_distance
 # retries every cell of such a frontier, within view_distance and then within end_view_distance;
 # he_4e7034e3's doorway is narrower than the robot, and the strips it leaves after that first
 # look have viewpoints only farther than 2 m, in front of the doorway.
