@@ -38,10 +38,16 @@ class CommBaseTest(unittest.TestCase):
         cls.comm_status = CommStatusLog()
         cls.base_map = None
         cls.robot_maps = {}
-        cls.base_not_team = 0   # cells the base knew while no robot map did (at that time)
-        cls.subs = [rospy.Subscriber("map", OccupancyGrid, cls.on_base_map, queue_size=2)]
+        # every cell ever known, by the base and by any robot: compared at the end, because the
+        # base's /map (relay, then merge) and the robots' maps (direct) reach this node on
+        # separate threads, and under load a base map can be handled before the robot map it
+        # came from; a robot's known cell can also fall back to unknown (log-odds), which is
+        # why it is "ever known" and not the robots' last maps
+        cls.base_ever = None
+        cls.robots_ever = None
+        cls.subs = [rospy.Subscriber("map", OccupancyGrid, cls.on_base_map, queue_size=20)]
         cls.subs += [rospy.Subscriber(f"robot_{i}/map", OccupancyGrid,
-                                      lambda msg, i=i: cls.on_robot_map(i, msg), queue_size=2)
+                                      lambda msg, i=i: cls.on_robot_map(i, msg), queue_size=20)
                      for i in range(ROBOTS)]
         cls.launch = LaunchRun(results_dir("comm_base"), world="office", robots=ROBOTS,
                                strategy="coexplore", seed=0, max_time=MAX_TIME,
@@ -51,17 +57,17 @@ class CommBaseTest(unittest.TestCase):
 
     @classmethod
     def on_robot_map(cls, i, msg):
+        known = grid_of(msg) >= 0
         with cls.lock:
-            cls.robot_maps[i] = grid_of(msg) >= 0
+            cls.robot_maps[i] = known
+            cls.robots_ever = known.copy() if cls.robots_ever is None else cls.robots_ever | known
 
     @classmethod
     def on_base_map(cls, msg):
         known = grid_of(msg) >= 0
         with cls.lock:
             cls.base_map = known
-            if len(cls.robot_maps) == ROBOTS:
-                team = np.logical_or.reduce(list(cls.robot_maps.values()))
-                cls.base_not_team = max(cls.base_not_team, int(np.count_nonzero(known & ~team)))
+            cls.base_ever = known.copy() if cls.base_ever is None else cls.base_ever | known
 
     def test_the_run_ends_by_itself(self):
         self.assertEqual(self.launch.returncode, 0, self.launch.log_tail())
@@ -73,7 +79,9 @@ class CommBaseTest(unittest.TestCase):
 
     def test_the_base_knows_only_what_reached_it(self):
         self.assertIsNotNone(self.base_map, "no /map")
-        self.assertEqual(self.base_not_team, 0, "the base's /map knew cells no robot knew")
+        self.assertIsNotNone(self.robots_ever, "no robot_i/map")
+        base_not_team = int(np.count_nonzero(self.base_ever & ~self.robots_ever))
+        self.assertEqual(base_not_team, 0, "the base's /map knew cells no robot knew")
         team = np.logical_or.reduce(list(self.robot_maps.values()))
         self.assertLess(np.count_nonzero(self.base_map), 0.98 * np.count_nonzero(team),
                         "the base station knows what the robots know: nothing was held back")
