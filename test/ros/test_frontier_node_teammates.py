@@ -52,28 +52,41 @@ def grid_msg(grid, secs):
     return m
 
 
+class FrontierNodeProbe:
+    """The test's side of a frontier_node under test: the latched ``map`` it publishes, the
+    static tf of the robots, and every ``coexplore/frontiers`` heard, by its stamp's seconds."""
+
+    def __init__(self, test):
+        self.lock = threading.Lock()
+        self.got = {}
+        self._sub = rospy.Subscriber("coexplore/frontiers", FrontierArray, self._on_frontiers)
+        self.tf = tf2_ros.StaticTransformBroadcaster()
+        self.pub = rospy.Publisher("map", OccupancyGrid, queue_size=5, latch=True)
+        test.assertTrue(wait_locked(self.lock, lambda: self.pub.get_num_connections() > 0, 10))
+
+    def _on_frontiers(self, msg):
+        with self.lock:
+            self.got[msg.header.stamp.secs] = msg
+
+    def frontiers_for(self, test, grid, stamp):
+        """Publishes ``grid`` stamped ``stamp`` s and returns frontier_node's answer to it."""
+        self.pub.publish(grid_msg(grid, stamp))
+        test.assertTrue(wait_locked(self.lock, lambda: stamp in self.got, 10), "no FrontierArray")
+        with self.lock:
+            return self.got[stamp]
+
+
 class FrontierNodeTeammatesTest(unittest.TestCase):
     def test_a_robot_mapped_as_an_obstacle_gets_finite_distances(self):
         rospy.init_node("test_frontier_node_teammates")
-        lock = threading.Lock()
-        got = {}
-        rospy.Subscriber("coexplore/frontiers", FrontierArray,
-                         lambda msg: (lock.acquire(), got.__setitem__(msg.header.stamp.secs, msg),
-                                      lock.release()))
-        tf = tf2_ros.StaticTransformBroadcaster()
-        tf.sendTransform([robot_transform(name, (c + 0.5) * RES, (r + 0.5) * RES)
-                          for name, (r, c) in ROBOT_CELLS.items()])
-        pub = rospy.Publisher("map", OccupancyGrid, queue_size=5, latch=True)
-        self.assertTrue(wait_locked(lock, lambda: pub.get_num_connections() > 0, 10))
+        probe = FrontierNodeProbe(self)
+        probe.tf.sendTransform([robot_transform(name, (c + 0.5) * RES, (r + 0.5) * RES)
+                                for name, (r, c) in ROBOT_CELLS.items()])
         results = {}
         for secs, grid in ((1, room()), (2, room(ROBOT_CELLS["robot_1"]))):
             # tf may take a moment: resend until robot_0 (never in a ring) has a finite row
             for attempt in range(10):
-                stamp = secs * 100 + attempt
-                pub.publish(grid_msg(grid, stamp))
-                self.assertTrue(wait_locked(lock, lambda: stamp in got, 10), "no FrontierArray")
-                with lock:
-                    msg = got[stamp]
+                msg = probe.frontiers_for(self, grid, secs * 100 + attempt)
                 d = np.array(msg.distances).reshape(2, -1)
                 if d.shape[1] and np.isfinite(d[0]).all():
                     break

@@ -13,20 +13,16 @@ clearing is checked cell by cell in test/gtest/test_frontier_cycle_robots.cpp.
 import math
 import os
 import sys
-import threading
 import unittest
 
 import numpy as np
 import rospy
 import rostest
-import tf2_ros
-from nav_msgs.msg import OccupancyGrid
 
-from coexplore.msg import FrontierArray
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from test_frontier_node import robot_transform, wait_locked  # noqa: E402
-from test_frontier_node_teammates import H, RES, W, grid_msg  # noqa: E402
+from test_frontier_node import robot_transform  # noqa: E402
+from test_frontier_node_teammates import H, RES, W, FrontierNodeProbe  # noqa: E402
 
 DOOR_ROWS = range(25, 36)     # 11 cells: a 0.36 m disc passes
 WALL_COLS = range(20, 23)
@@ -56,25 +52,14 @@ def centre(cell):
 class FrontierNodeTrailsTest(unittest.TestCase):
     def test_a_stale_body_on_a_robots_path_does_not_close_the_door(self):
         rospy.init_node("test_frontier_node_trails")
-        lock = threading.Lock()
-        got = {}
-        rospy.Subscriber("coexplore/frontiers", FrontierArray,
-                         lambda msg: (lock.acquire(), got.__setitem__(msg.header.stamp.secs, msg),
-                                      lock.release()))
-        tf = tf2_ros.StaticTransformBroadcaster()
-        pub = rospy.Publisher("map", OccupancyGrid, queue_size=5, latch=True)
-        self.assertTrue(wait_locked(lock, lambda: pub.get_num_connections() > 0, 10))
+        probe = FrontierNodeProbe(self)
 
         def frontiers_with(grid, robot_1, first_stamp):
             """Publishes ``grid`` until frontier_node placed robot_1 at ``robot_1``."""
-            tf.sendTransform([robot_transform("robot_0", *centre(ROBOT_0)),
-                              robot_transform("robot_1", *centre(robot_1))])
+            probe.tf.sendTransform([robot_transform("robot_0", *centre(ROBOT_0)),
+                                    robot_transform("robot_1", *centre(robot_1))])
             for attempt in range(20):
-                stamp = first_stamp + attempt
-                pub.publish(grid_msg(grid, stamp))
-                self.assertTrue(wait_locked(lock, lambda: stamp in got, 10), "no FrontierArray")
-                with lock:
-                    msg = got[stamp]
+                msg = probe.frontiers_for(self, grid, first_stamp + attempt)
                 pose = msg.robot_poses[1].position
                 if math.hypot(pose.x - centre(robot_1)[0], pose.y - centre(robot_1)[1]) < 1e-6:
                     return msg, np.array(msg.distances).reshape(2, -1)
