@@ -73,6 +73,18 @@ void expectSameResult(const FrontierCycleResult& a, const FrontierCycleResult& b
     }
   }
 }
+/// @brief The options of one random clearing comparison: with and without a footprint, with and
+/// without distance downsampling, as the trial number cycles.
+FrontierCycleOptions randomComparisonOptions(std::mt19937& rng, int trial)
+{
+  FrontierCycleOptions o;
+  o.min_size = 2;
+  o.footprint_radius = trial % 4 == 0 ? 0.0 : 1.0 + (rng() % 20) / 10.0;
+  o.view_distance = 15.0;
+  o.distance_downsample = trial % 3 == 0 ? 3 : 1;
+  return o;
+}
+
 }  // namespace
 
 // Two robots side by side, each mapped by the other as a ring of obstacles around it (a SLAM
@@ -138,11 +150,7 @@ TEST(FrontierCycleRobots, EqualsTheNaivelyClearedMap)
     }
     if (trial % 7 == 0)
       robots.push_back(Cell{ -5, 3 });  // outside the map: ignored
-    FrontierCycleOptions o;
-    o.min_size = 2;
-    o.footprint_radius = trial % 4 == 0 ? 0.0 : 1.0 + (rng() % 20) / 10.0;
-    o.view_distance = 15.0;
-    o.distance_downsample = trial % 3 == 0 ? 3 : 1;
+    FrontierCycleOptions o = randomComparisonOptions(rng, trial);
     FrontierCycle reference(o);
     o.robot_clear_radius = radius;
     FrontierCycle clearing(o);
@@ -224,11 +232,7 @@ TEST(FrontierCycleRobots, TrailsEqualTheNaivelyClearedMap)
       trail.push_back(Cell{ static_cast<int>(rng() % (h + 4)) - 2, static_cast<int>(rng() % (w - 12)) - 2 });
     both.insert(both.end(), trail.begin(), trail.end());
     const double radius = 1.0 + (rng() % 40) / 10.0;
-    FrontierCycleOptions o;
-    o.min_size = 2;
-    o.footprint_radius = trial % 4 == 0 ? 0.0 : 1.0 + (rng() % 20) / 10.0;
-    o.view_distance = 15.0;
-    o.distance_downsample = trial % 3 == 0 ? 3 : 1;
+    FrontierCycleOptions o = randomComparisonOptions(rng, trial);
     FrontierCycle reference(o);
     o.robot_clear_radius = radius;
     FrontierCycle clearing(o);
