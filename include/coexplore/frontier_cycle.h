@@ -162,10 +162,11 @@ private:
   /** The first cell of @p f, in its order, with a viewpoint within @p view_distance: @p f's
    * target and goal become it and its viewpoint; false when none has one. */
   bool viewpointOfAnyCell(const GridView& grid, GridFrontier& f, double view_distance);
-  /** run() with frontiers of at least @p min_size cells; @p end: only those with
+  /** run() with frontiers of at least @p min_size cells, extracted on @p map and planned on
+   * @p grid (@p map with the robots' bodies cleared: clearRobots()); @p end: only those with
    * end_open_unknown cells of open unknown behind them. */
-  void runPass(const GridView& map, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,
-               const InflationLayer* layer, const std::vector<Cell>* trail, std::size_t min_size, bool end);
+  void runPass(const GridView& map, const GridView& grid, const std::vector<Cell>& robot_cells,
+               FrontierCycleResult& result, const InflationLayer* layer, std::size_t min_size, bool end);
   /** Frees the occupied cells within robot_clear_radius of @p centre in cleared_ (copied from
    * @p grid first, once: @p copied). */
   void clearAround(const GridView& grid, const Cell& centre, bool& copied);

@@ -142,11 +142,18 @@ void FrontierCycle::run(const GridView& map, const std::vector<Cell>& robot_cell
                         const InflationLayer* layer, const std::vector<Cell>* trail)
 {
   ++timings_.runs;
-  runPass(map, robot_cells, result, layer, trail, options_.min_size, false);
+  // Everything after the extraction plans on the map without the robots' mapped bodies: cleared
+  // once for both passes.
+  double clock = threadSeconds();
+  const GridView grid = clearRobots(map, robot_cells, trail);
+  if (grid.data != map.data)
+    layer = nullptr;
+  timings_.frontiers += lap(clock);
+  runPass(map, grid, robot_cells, result, layer, options_.min_size, false);
   // The end of an exploration: no frontier of min_size left; the small ones with unknown space
   // behind them (the file comment of frontier_cycle.h).
   if (result.frontiers.empty() && options_.end_open_unknown != std::numeric_limits<std::size_t>::max())
-    runPass(map, robot_cells, result, layer, trail, 1, true);
+    runPass(map, grid, robot_cells, result, layer, 1, true);
 }
 
 void FrontierCycle::markNearOccupied(const GridView& map)
@@ -197,9 +204,8 @@ bool FrontierCycle::hasOpenUnknownBehind(const GridView& map, const GridFrontier
   return queue_.size() >= need;
 }
 
-void FrontierCycle::runPass(const GridView& map, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,
-                            const InflationLayer* layer, const std::vector<Cell>* trail, std::size_t min_size,
-                            bool end)
+void FrontierCycle::runPass(const GridView& map, const GridView& grid, const std::vector<Cell>& robot_cells,
+                            FrontierCycleResult& result, const InflationLayer* layer, std::size_t min_size, bool end)
 {
   const double inf = std::numeric_limits<double>::infinity();
   double clock = threadSeconds();
@@ -213,10 +219,6 @@ void FrontierCycle::runPass(const GridView& map, const std::vector<Cell>& robot_
         open.push_back(std::move(f));
     all.swap(open);
   }
-  // Everything after the extraction plans on the map without the robots' mapped bodies.
-  const GridView grid = clearRobots(map, robot_cells, trail);
-  if (grid.data != map.data)
-    layer = nullptr;
   timings_.frontiers += lap(clock);
   const std::size_t n = robot_cells.size();
   std::vector<Cell> usable_cells;
