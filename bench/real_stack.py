@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import re
 import signal
@@ -358,6 +359,21 @@ def _main(argv: Sequence[str]) -> int:
     return 0
 
 
+def until_deadline(hh_mm: str, start: float) -> float:
+    """The first UTC ``HH:MM`` after ``start`` (epoch s), as epoch s: a batch started at 23:56
+    with ``--until 00:30`` runs until the next day's 00:30 (a text comparison of the clock, as
+    before, stopped it at once)."""
+    try:
+        hours, minutes = (int(part) for part in hh_mm.split(":"))
+        if not (0 <= hours < 24 and 0 <= minutes < 60):
+            raise ValueError
+    except ValueError:
+        raise SystemExit(f"--until must be a UTC time HH:MM, got {hh_mm!r}") from None
+    day = start - start % 86400.0
+    deadline = day + hours * 3600.0 + minutes * 60.0
+    return deadline if deadline > start else deadline + 86400.0
+
+
 def run_all(args) -> None:
     """Every configuration not yet in ``--out-dir``, seed-major, ``--jobs`` at a time, none
     started after ``--until``."""
@@ -366,9 +382,11 @@ def run_all(args) -> None:
             for explorer in args.explorers
             if not (args.out_dir / run_name(world, robots, explorer, seed, args) / "run.json").exists()]
 
+    deadline = until_deadline(args.until, time.time()) if args.until else math.inf
+
     def job(config) -> None:
         world, robots, explorer, seed = config
-        if args.until and time.strftime("%H:%M", time.gmtime()) >= args.until:
+        if time.time() >= deadline:
             print(f"{args.until} UTC reached: {world}/{robots}/{explorer}/seed {seed} not run",
                   flush=True)
             return

@@ -21,6 +21,8 @@ drop_after: 3              # the k-th blacklisting of the same place drops it fo
 failures_per_robot: true   # a failed goal counts against its robot; a frontier is the team's (blacklisted, dropped) only once 2 robots failed it; a robot failing drop_after goals in a row is the problem, not the frontiers (false: every failure is the team's, v1)
 gain_timeout: 300.0        # s without >= 1 m² newly known in map_topic: exploration done as gave_up (<= 0: off, v1)
 arrival_tolerance: 0.3     # m: move_base's xy_goal_tolerance; a robot that reached a viewpoint goal whose frontier stays is sent on to the point (0: off; set 0 with frontier_node ~footprint_radius 0, v1)
+look_limit: 2              # failed looks from a place (a reached goal whose frontier is still there look_settle s later) after which its frontiers are seen: assigned to nobody, not keeping the team from done (0: off, the engine's default; SLAM leaves gaps in mapped walls with a wall block's unseen inside behind)
+look_settle: 10.0          # s after reaching a goal at which its look is judged: SLAM's scan and map intervals (config/gmapping.yaml: 3 s + 2 s), the merge and the frontier cycle
 map_topic: map             # the team map whose known area gain_timeout watches (empty: no fail-safe)
 claim_timeout: 0.0         # s: the goal of a robot out of contact (its report older than robot_timeout) is assigned to nobody else this long after that report (0: no claims: a fully linked team)
 own_robot: ""              # decentralised: the robot this allocator drives (one of robots; teammates' goals are virtual); empty: it drives every robot

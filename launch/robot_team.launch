@@ -20,6 +20,8 @@
        doc="s: the goal of a teammate out of contact is assigned to nobody else this long after its last report"/>
   <arg name="robot_timeout" default="6.0"
        doc="s: a teammate whose last report is older is out of contact (reports come every 2 s, relayed every 2 s)"/>
+  <arg name="look_limit" default="0"
+       doc="allocator's ~look_limit (0: off, the engine's default; config/allocator.yaml's 2 is the real stack's)"/>
   <arg name="joint" default="true"
        doc="true: each allocator plans the teammates it hears with its robot (comm_relay true); false: its robot alone, the teammates' goals claimed"/>
   <arg name="planners" default="true"
@@ -77,6 +79,7 @@
       <param name="claim_timeout" value="$(arg claim_timeout)"/>
       <param name="robot_timeout" value="$(arg robot_timeout)"/>
       <param name="plan_teammates" value="$(arg joint)"/>
+      <param name="look_limit" value="$(arg look_limit)"/>
     </node>
 
     <node if="$(arg comm_return)" pkg="coexplore" type="return_node" name="return_node" output="screen"
@@ -93,6 +96,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="claim_timeout" value="$(arg claim_timeout)"/>
     <arg name="robot_timeout" value="$(arg robot_timeout)"/>
+    <arg name="look_limit" value="$(arg look_limit)"/>
     <arg name="inbox" value="$(arg inbox)"/>
     <arg name="joint" value="$(arg joint)"/>
     <arg name="planners" value="$(arg planners)"/>

@@ -62,6 +62,8 @@
        doc="true: sim_node behaves as the real stack (maps only after motion, teammates mapped, late move_base; docs/ros_api.md, SLAM-like mode); needs lockstep:=false"/>
   <arg name="move_base_start_delay" default="0.0" doc="sim s (slam_like): the move_base servers start this late"/>
   <arg name="stuck_robots" default="[]" doc="(slam_like) robots whose move_base is stuck in recovery, e.g. [robot_1]"/>
+  <arg name="look_limit" default="$(eval 2 if slam_like else 0)"
+       doc="allocator's ~look_limit: failed looks from a place after which its frontiers are seen; 0 (off) by default, as the engine, whose maps sim_node's are; 2 with slam_like, as the real stack (config/allocator.yaml)"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -131,6 +133,7 @@
     <param if="$(arg base_knowledge)" name="team_reports" value="base_station/team/{robot}/coexplore/team_report"/>
     <param if="$(arg base_knowledge)" name="claim_timeout" value="$(arg claim_timeout)"/>
     <param if="$(arg base_knowledge)" name="robot_timeout" value="6.0"/>
+    <param name="look_limit" value="$(arg look_limit)"/>
     <!-- the planner sits at the base station: it dies with it -->
     <param name="fails_at" value="$(arg comm_base_failure)"/>
   </node>
@@ -143,6 +146,7 @@
     <arg name="strategy" value="$(arg strategy)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="claim_timeout" value="$(arg claim_timeout)"/>
+    <arg name="look_limit" value="$(arg look_limit)"/>
     <arg name="joint" value="$(arg comm_relay)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="comm_return" value="$(eval comm_return and finite_range)"/>

@@ -207,7 +207,7 @@ def _office_run(**params):
 
 
 def test_digest_neutral_parameters_at_their_defaults_leave_the_digest_as_without_them():
-    """Issue 24's parameters at their defaults are not in the digest, so a store made before
+    """Issue 24's parameters (and issue 21's looks) at their defaults are not in the digest, so a store made before
     they existed stays current; given any other value, each one changes the digest."""
     import dataclasses
     from coexplore.evaluation.runner import inputs_digest
@@ -223,7 +223,8 @@ def test_digest_neutral_parameters_at_their_defaults_leave_the_digest_as_without
                                         DIGEST_NEUTRAL_DEFAULTS})) == base
     other_values = {"comm_range": 10.0, "comm_model": "line_of_sight", "comm_relay": False,
                     "coordination": "decentralised", "claim_timeout": 5.0, "comm_base": "1,2",
-                    "robot_failures": "1@30", "comm_base_failure": 60.0, "comm_return": True}
+                    "robot_failures": "1@30", "comm_base_failure": 60.0, "comm_return": True,
+                    "look_limit": 2, "look_settle": 5.0}
     assert set(other_values) == set(DIGEST_NEUTRAL_DEFAULTS)
     digests = {base}
     for name, value in other_values.items():

@@ -1,6 +1,7 @@
 """bench/real_stack.py's bookkeeping without running anything (issue 21): a run's folder names its
 stack when it is not the default one, the timing rule sets aside a run that did not keep up with
-the clock, and the table takes the false done from the recorder's summary."""
+the clock, the table takes the false done from the recorder's summary, and --until is a time of
+day (past midnight too)."""
 import importlib.util
 import json
 import sys
@@ -74,3 +75,15 @@ def test_the_table_takes_the_false_done_from_the_recorders_summary(tmp_path):
     assert "| office | 2 | coexplore | 2 | 0 1 | 200 | 0/2 reached | completed 2 | 1 |" in default
     assert "| office | 2 | coexplore | 2 | completed" not in toolbox
     assert "| office | 2 | coexplore | 1 | 2 | " in toolbox and "**yes**" in toolbox
+
+
+def test_until_is_the_next_such_time_of_day_even_past_midnight():
+    import calendar
+    import pytest
+    at = calendar.timegm((2026, 12, 22, 23, 56, 0))
+    assert bench.until_deadline("00:30", at) == calendar.timegm((2026, 12, 23, 0, 30, 0))
+    assert bench.until_deadline("23:59", at) == calendar.timegm((2026, 12, 22, 23, 59, 0))
+    assert bench.until_deadline("23:56", at) == calendar.timegm((2026, 12, 23, 23, 56, 0))
+    for bad in ("24:00", "7", "ab:cd"):
+        with pytest.raises(SystemExit, match="--until must be a UTC time HH:MM"):
+            bench.until_deadline(bad, at)

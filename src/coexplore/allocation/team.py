@@ -19,8 +19,12 @@ through a :class:`TeamPort`. One :meth:`TeamPlanner.tick`:
    restarts when the robot gets closer to a goal than it ever was in the streak, reaches a goal,
    stalls or leaves, so a robot sent back and forth between goals is caught too (v1: every new
    goal restarted the watch).
-4. **open frontiers**: those whose goal lies farther than ``blacklist_radius`` from every live
-   blacklist entry (entries expire after ``blacklist_timeout``, <= 0: never). The
+4. **open frontiers**: those that are not seen (``look_limit`` > 0, issue 21: a reached goal's
+   look is judged ``look_settle`` s later; when a frontier whose goal and target lie within
+   ``blacklist_radius`` of the reached goal and of the point it faced is still there, the look
+   failed, and a place with ``look_limit`` failed looks is seen: every frontier matching it is,
+   :class:`coexplore.allocation.looks.LookMemory`) and whose goal lies farther than
+   ``blacklist_radius`` from every live blacklist entry (entries expire after ``blacklist_timeout``, <= 0: never). The
    ``drop_after``-th blacklisting of the same place (within ``blacklist_radius`` of where it was
    first blacklisted) drops it for good: its entry never expires (0: never dropped, v1).
    Whose failure it is (``failures_per_robot``, issue 21): a failure blacklists the place for
@@ -34,7 +38,8 @@ through a :class:`TeamPort`. One :meth:`TeamPlanner.tick`:
    go on. Off (v1 and before issue 21): every failure is the team's.
 5. **done / resume**: no frontier open to a live robot means exploration is done (once
    frontiers were seen at all, when ``require_frontiers_seen``): every goal is cancelled and
-   forgotten. With ``drop_after`` > 0 blacklisted frontiers only end it once they are dropped for
+   forgotten. Frontiers that are all seen complete it (nothing more to see from where robots
+   looked). With ``drop_after`` > 0 blacklisted frontiers only end it once they are dropped for
    good for every live robot (until then the robots wait for the entries to expire and retry). Open frontiers after
    that resume the exploration. Fail-safe: with ``gain_timeout`` > 0 and the known area of the
    map given (:attr:`FrontierSet.known_area`), no gain of ``MIN_GAIN_M2`` over the largest known
@@ -69,6 +74,7 @@ import numpy as np
 
 from coexplore.allocation.assignment import NO_FRONTIER
 from coexplore.allocation.blacklist import Blacklist
+from coexplore.allocation.looks import LookMemory
 from coexplore.allocation.progress import ProgressMonitor, progress_distance
 from coexplore.allocation.strategy import Strategy
 
@@ -181,6 +187,12 @@ class PlannerRules:
     #: may get frontier data before any map exists); the engine's first tick already sees the
     #: start scans, so it ends on no frontier at all.
     require_frontiers_seen: bool = True
+    #: Step 4's looks: failed looks from a place (a reached goal whose frontier is still there
+    #: ``look_settle`` s later) after which its frontiers are seen (0: off, the engine's default
+    #: and the planner before issue 21's maze fix).
+    look_limit: int = 0
+    #: s after reaching a goal at which its look is judged (the map's lag behind the scans).
+    look_settle: float = 0.0
 
     @classmethod
     def from_mapping(cls, values: Mapping[str, object], **more: object) -> "PlannerRules":
@@ -246,6 +258,7 @@ class _Goal:
     xy: np.ndarray
     goal_id: int
     pending: bool = True   #: no terminal event yet
+    target: Optional[np.ndarray] = None   #: the point it faces (a viewpoint's frontier cell)
 
 
 @dataclass
@@ -270,6 +283,8 @@ class TeamPlanner:
                                    self.rules.drop_after)
         self.progress = ProgressMonitor(self.rules.progress_timeout,
                                         match_radius=self.rules.goal_change_tolerance)
+        self.looks = LookMemory(self.rules.look_limit, self.rules.look_settle,
+                                self.rules.blacklist_radius)
         self.seen_frontiers = False
         self.done = False
         self.outcome: Optional[str] = None   #: how exploration ended (while done)
@@ -320,10 +335,11 @@ class TeamPlanner:
 
         if frontiers.n_frontiers:
             self.seen_frontiers = True
+        seen = self._judge_looks(frontiers, now)
         # per live robot: the frontiers blacklisted for it (the team's, and its own failures)
-        blocked = {r: self.blacklist.mask(frontiers.goals, now, for_robot=r) for r in live}
+        blocked = {r: self.blacklist.mask(frontiers.goals, now, for_robot=r) | seen for r in live}
         open_mask = ~np.logical_and.reduce(list(blocked.values())) if live else \
-            ~self.blacklist.mask(frontiers.goals, now)
+            ~(self.blacklist.mask(frontiers.goals, now) | seen)
         open_columns = np.flatnonzero(open_mask)
         indices = np.full(len(robots), NO_FRONTIER, dtype=np.int64)
         was_done = self.done
@@ -336,7 +352,7 @@ class TeamPlanner:
             return decision()
         if live and open_columns.size == 0:
             if self.seen_frontiers or not self.rules.require_frontiers_seen:
-                self._done_without_open_frontiers(frontiers, now)
+                self._done_without_open_frontiers(frontiers, now, seen)
             return decision()
         if self.done and open_columns.size:
             self.done, self.outcome, self.reason = False, None, ""
@@ -389,6 +405,7 @@ class TeamPlanner:
         ``robots`` (their goals and goal ids, failure streaks, progress watches), of which
         ``other`` was the planner, replace this one's."""
         self.blacklist.merge(other.blacklist)
+        self.looks.merge(other.looks)
         self.seen_frontiers = self.seen_frontiers or other.seen_frontiers
         for robot in robots:
             state = other._robots.get(robot)
@@ -425,6 +442,7 @@ class TeamPlanner:
                 continue  # a goal we replaced or cancelled, or a repeated report
             if event.outcome == GoalOutcome.SUCCEEDED:
                 goal.pending = False   # stays the robot's current goal
+                self.looks.reached(goal.xy, goal.target, now)
                 self._reached_goal(event.robot)
                 if self.rules.progress_across_goals:
                     self.progress.clear(event.robot)   # progress made: the streak ends
@@ -515,7 +533,8 @@ class TeamPlanner:
         if not self.port.send_goal(robot, goal_id, float(goal_xy[0]), float(goal_xy[1]), yaw):
             return
         state.next_id = goal_id
-        state.goal = _Goal(np.array(goal_xy, dtype=float), goal_id)
+        state.goal = _Goal(np.array(goal_xy, dtype=float), goal_id,
+                           target=None if facing is None else np.array(facing, dtype=float))
         self.goals_sent += 1
         if not self.rules.progress_across_goals:
             self.progress.clear(robot)  # the next tick starts watching from the current distance
@@ -571,15 +590,28 @@ class TeamPlanner:
             self._declare_done("gave_up", f"no coverage gain for {self.rules.gain_timeout:g} s")
         return self._no_gain
 
-    def _done_without_open_frontiers(self, frontiers: FrontierSet, now: float) -> None:
-        """Step 5: no open frontier while a robot is live."""
+    def _judge_looks(self, frontiers: FrontierSet, now: float) -> np.ndarray:
+        """Step 4's looks: judge the due ones on this tick's frontiers; (M,) bool, the seen."""
+        for place in self.looks.judge(frontiers.goals, frontiers.targets, now):
+            self.port.report("info", f"a frontier stayed after {self.looks.limit} look(s) from "
+                             f"({place.x:.2f}, {place.y:.2f}) at ({place.tx:.2f}, {place.ty:.2f}): "
+                             "seen, nothing more to see from there")
+        return self.looks.seen_mask(frontiers.goals, frontiers.targets)
+
+    def _done_without_open_frontiers(self, frontiers: FrontierSet, now: float,
+                                     seen: np.ndarray) -> None:
+        """Step 5: no open frontier while a robot is live; ``seen``: step 4's seen frontiers."""
         m = frontiers.n_frontiers
+        left = ~seen
         if m == 0:
             self._declare_done("completed", "no frontier left")
+        elif not left.any():
+            self._declare_done("completed", f"the {m} frontier(s) left stayed after "
+                               f"{self.looks.limit} look(s) from their viewpoints: seen")
         elif self.rules.drop_after <= 0:
             self._declare_done("gave_up", f"the {m} frontier(s) left are all blacklisted")
         elif all(self.blacklist.mask(frontiers.goals, now, permanent_only=True,
-                                     for_robot=r).all() for r in self._last_live):
+                                     for_robot=r)[left].all() for r in self._last_live):
             self._declare_done("gave_up", f"the {m} frontier(s) left failed "
                                f"{self.rules.drop_after} times and were dropped for good"
                                + (" for every robot" if self.rules.failures_per_robot else ""))

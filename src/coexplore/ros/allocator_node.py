@@ -63,6 +63,8 @@ class AllocatorParams:
     gain_timeout: float = 300.0
     failures_per_robot: bool = True
     arrival_tolerance: float = 0.3
+    look_limit: int = 2
+    look_settle: float = 10.0
     map_topic: str = "map"
     robot_base_frame: str = "base_link"
     robot_base_frames: Tuple[str, ...] = ()
@@ -82,6 +84,7 @@ class AllocatorParams:
         return PlannerRules(**{name: getattr(self, name) for name in SHARED_RULES},
                             robot_timeout=self.robot_timeout,
                             arrival_tolerance=self.arrival_tolerance,
+                            look_limit=self.look_limit, look_settle=self.look_settle,
                             claim_timeout=self.claim_timeout)
 
 
@@ -209,6 +212,8 @@ def read_params() -> AllocatorParams:
         gain_timeout=read_number("~gain_timeout", 300.0),
         failures_per_robot=read_bool("~failures_per_robot", True),
         arrival_tolerance=read_number("~arrival_tolerance", 0.3, minimum=0.0),
+        look_limit=read_int("~look_limit", 2, minimum=0),
+        look_settle=read_number("~look_settle", 10.0, minimum=0.0),
         map_topic=_topic("map_topic", "map"),
         robot_base_frame=base_frame,
         robot_base_frames=frames,

@@ -78,7 +78,7 @@ from coexplore.sim.relay import CommMeasures
 __all__ = ["RecorderNode", "History", "main"]
 
 #: allocator_node / frontier_node parameters that are also engine parameters (same names).
-ALLOCATOR_KEYS = SHARED_RULES
+ALLOCATOR_KEYS = SHARED_RULES + ("look_limit", "look_settle")
 FRONTIER_KEYS = ("min_frontier_size", "end_unknown_area", "end_view_distance", "distance_downsample")
 #: How long (wall s) after exploration_done to wait for the assignment of the deciding tick.
 DONE_GRACE = 2.0

@@ -63,7 +63,7 @@ V1_BEHAVIOUR: Dict[str, Any] = {"fidelity": "ideal", "switch_cost": 0.0,
 DIGEST_NEUTRAL_DEFAULTS: Tuple[str, ...] = ("comm_range", "comm_model", "comm_relay",
                                             "coordination", "claim_timeout", "comm_base",
                                             "robot_failures", "comm_base_failure",
-                                            "comm_return")
+                                            "comm_return", "look_limit", "look_settle")
 #: Bounds that keep a run finite: a sub-millisecond step makes an episode take hours of wall
 #: time per simulated second, and the ray caster allocates per beam (1e9 beams: ~24 GB).
 MIN_TIME_STEP = 1e-3
@@ -96,7 +96,7 @@ _LENGTHS = ("robot_radius", "lidar_range_min", "lidar_range_max", "integration_d
 _DURATIONS = ("time_step", "planning_period", "sample_period", "coverage_period", "max_time",
               "scan_period", "replan_period", "stuck_timeout", "progress_timeout",
               "blacklist_timeout", "gain_timeout", "integration_angle", "goal_yaw_tolerance",
-              "start_yaw_jitter", "yield_timeout", "claim_timeout")
+              "start_yaw_jitter", "yield_timeout", "claim_timeout", "look_settle")
 
 
 @dataclass(frozen=True)
@@ -223,6 +223,13 @@ class SimParams:
     #: problem, not the frontiers (coexplore.allocation.team, step 4); False: every failure is
     #: the team's (v1, and engine runs before issue 21)
     failures_per_robot: bool = True
+    #: failed looks from a place (a reached goal whose frontier is still there look_settle s
+    #: later) after which its frontiers are seen: assigned to nobody, not keeping the team from
+    #: done (coexplore.allocation.team, step 4; 0: off, as the engine ran before issue 21's maze
+    #: fix). allocator_node's ~look_limit (2 on the real stack: SLAM leaves gaps in mapped walls)
+    look_limit: int = 0
+    #: s after reaching a goal at which its look is judged (the engine's frontiers are current)
+    look_settle: float = 0.0
     # -- starts ----------------------------------------------------------------------------------
     start_jitter: float = 0.0          #: seeded uniform offset of each start within this radius (m)
     start_yaw_jitter: float = 0.0      #: seeded uniform yaw offset within +- this (rad)
@@ -378,6 +385,13 @@ class SimParams:
                 or self.unknown_cost_factor < 0:
             raise ValueError("parameter unknown_cost_factor must be an integer >= 0 (0: unknown is "
                              f"impassable), got {self.unknown_cost_factor!r}")
+        if isinstance(self.look_limit, bool) or not isinstance(self.look_limit, int) or \
+                not 0 <= self.look_limit <= MAX_DROP_AFTER:
+            raise ValueError(f"parameter look_limit must be an integer in 0..{MAX_DROP_AFTER} (0: "
+                             f"off), got {self.look_limit!r}")
+        if not (values.is_real(self.look_settle) and self.look_settle >= 0):
+            raise ValueError(f"parameter look_settle must be a number of seconds >= 0, got "
+                             f"{self.look_settle!r}")
         if isinstance(self.drop_after, bool) or not isinstance(self.drop_after, int) or \
                 not 0 <= self.drop_after <= MAX_DROP_AFTER:
             raise ValueError(f"parameter drop_after must be an integer in 0..{MAX_DROP_AFTER} (0: "
