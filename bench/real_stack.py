@@ -338,7 +338,8 @@ def _main(argv: Sequence[str]) -> int:
     ap.add_argument("--idle-timeout", type=float, default=60.0, help="sim s (recorder ~idle_timeout)")
     ap.add_argument("--realtime-factor", type=float, default=1.0)
     ap.add_argument("--wall-limit", type=float, default=1500.0, help="wall s after which a run is stopped")
-    ap.add_argument("--until", default="", help="UTC HH:MM: start no run after this")
+    ap.add_argument("--until", default="",
+                    help="UTC HH:MM: start no run after the next such time of day (past midnight too)")
     ap.add_argument("--jobs", type=int, default=1,
                     help="runs at once (each its own ROS master); check sim/wall and missed control loops")
     ap.add_argument("--min-sim-wall", type=float, default=0.92,
@@ -364,6 +365,8 @@ def until_deadline(hh_mm: str, start: float) -> float:
     with ``--until 00:30`` runs until the next day's 00:30 (a text comparison of the clock, as
     before, stopped it at once)."""
     try:
+        if not re.fullmatch(r"\d{1,2}:\d{2}", hh_mm):
+            raise ValueError
         hours, minutes = (int(part) for part in hh_mm.split(":"))
         if not (0 <= hours < 24 and 0 <= minutes < 60):
             raise ValueError
@@ -383,6 +386,9 @@ def run_all(args) -> None:
             if not (args.out_dir / run_name(world, robots, explorer, seed, args) / "run.json").exists()]
 
     deadline = until_deadline(args.until, time.time()) if args.until else math.inf
+    if args.until:
+        print(f"--until {args.until}: no run starts after "
+              f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime(deadline))}", flush=True)
 
     def job(config) -> None:
         world, robots, explorer, seed = config

@@ -2,11 +2,14 @@
 stack when it is not the default one, the timing rule sets aside a run that did not keep up with
 the clock, the table takes the false done from the recorder's summary, and --until is a time of
 day (past midnight too)."""
+import calendar
 import importlib.util
 import json
 import sys
 from pathlib import Path
 from types import SimpleNamespace
+
+import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -78,12 +81,10 @@ def test_the_table_takes_the_false_done_from_the_recorders_summary(tmp_path):
 
 
 def test_until_is_the_next_such_time_of_day_even_past_midnight():
-    import calendar
-    import pytest
     at = calendar.timegm((2026, 12, 22, 23, 56, 0))
     assert bench.until_deadline("00:30", at) == calendar.timegm((2026, 12, 23, 0, 30, 0))
     assert bench.until_deadline("23:59", at) == calendar.timegm((2026, 12, 22, 23, 59, 0))
     assert bench.until_deadline("23:56", at) == calendar.timegm((2026, 12, 23, 23, 56, 0))
-    for bad in ("24:00", "7", "ab:cd"):
+    for bad in ("24:00", "7", "ab:cd", " -0:30", "12:5"):
         with pytest.raises(SystemExit, match="--until must be a UTC time HH:MM"):
             bench.until_deadline(bad, at)

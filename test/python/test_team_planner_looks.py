@@ -17,75 +17,105 @@ from test_team_planner import ScriptedPort, frontiers, planner
 
 ROBOT = {"a": (0.0, 0.0)}
 GOAL, TARGET = (1.0, 0.0), (3.0, 0.0)
+ELSEWHERE, ELSEWHERE_TARGET = (8.0, 0.0), (9.0, 0.0)
 
 
-def viewpoints(goals, robots_xy, targets):
-    data = frontiers(goals, robots_xy)
-    data.targets = np.array(targets, dtype=float).reshape(-1, 2)
-    return data
+def data(items, robots_xy=None, stamp=None):
+    """Frontier data of (goal, target, size) items, distances from ``robots_xy``."""
+    robots_xy = dict(ROBOT) if robots_xy is None else robots_xy
+    out = frontiers([g for g, _, _ in items], robots_xy, sizes=[n for _, _, n in items])
+    out.targets = np.array([t for _, t, _ in items], dtype=float).reshape(-1, 2)
+    out.stamp = stamp
+    return out
 
 
-def reach_and_tick(port, p, now, goals=(GOAL,), targets=(TARGET,)):
-    """Robot a reaches its goal; the planner ticks at ``now`` on ``goals``/``targets``."""
-    port.finish("a", GoalOutcome.SUCCEEDED)
+AT_GOAL = [(GOAL, TARGET, 10)]
+AT_ELSEWHERE = [(ELSEWHERE, ELSEWHERE_TARGET, 10)]
+
+
+def tick(port, p, now, items, robots_xy=None, stamp=None, reached=False):
+    """Robot a (reached its goal first, if ``reached``) and the planner ticks at ``now``."""
+    if reached:
+        port.finish("a", GoalOutcome.SUCCEEDED)
+    for robot, xy in (robots_xy or {}).items():
+        port.xy[robot] = np.array(xy, dtype=float)
     port.keep_fresh(now)
-    return p.tick(["a"], viewpoints(list(goals), ROBOT, list(targets)), now)
+    return p.tick(["a"], data(items, robots_xy, stamp), now)
 
 
-def test_a_frontier_that_stays_after_two_looks_is_seen_and_completes_the_run():
+def visit(port, p, now, items=AT_GOAL, stamp=None):
+    """Robot a is sent from ELSEWHERE to GOAL's frontier and reaches it one tick later."""
+    tick(port, p, now, items, {"a": ELSEWHERE}, stamp)
+    assert port.last_goal("a")[2:4] == GOAL
+    return tick(port, p, now + 2.0, items, {"a": GOAL}, stamp, reached=True)
+
+
+def away(port, p, now):
+    """Robot a is sent from GOAL to ELSEWHERE, where GOAL's frontier is not in the data."""
+    tick(port, p, now, AT_ELSEWHERE, {"a": GOAL})
+    assert port.last_goal("a")[2:4] == ELSEWHERE
+
+
+def test_a_frontier_that_stays_after_two_visits_is_seen_and_completes_the_run():
     port = ScriptedPort(ROBOT)
     p = planner(port, look_limit=2, arrival_tolerance=0.3)
-    p.tick(["a"], viewpoints([GOAL], ROBOT, [TARGET]), 0.0)
-    d = reach_and_tick(port, p, 2.0)                   # first failed look: pushed on, not seen
-    assert not d.done and list(d.frontier_indices) == [0] and len(port.sent) == 2
-    d = reach_and_tick(port, p, 4.0)                   # second: seen, nothing else: done
+    d = visit(port, p, 0.0)                            # a failed look: one visit
+    assert not d.done and p.looks.places[0].failed == 1
+    away(port, p, 4.0)
+    d = visit(port, p, 6.0)                            # the second visit: seen, and done
     assert d.done and d.done_changed and d.outcome == "completed"
-    assert "stayed after 2 look(s)" in d.reason and p.looks.seen_places == 1
+    assert d.reason == "the 1 frontier(s) left stayed after 2 look(s) from their viewpoints: seen"
+    assert p.looks.seen_places == 1
     assert any("nothing more to see from there" in m for _, m in port.reports)
-    # a new frontier elsewhere resumes it; the seen one is still nobody's
-    port.keep_fresh(6.0)
-    d = p.tick(["a"], viewpoints([GOAL, (5.0, 5.0)], ROBOT, [TARGET, (6.0, 6.0)]), 6.0)
+    # a new frontier elsewhere resumes the run; the seen one is still nobody's
+    d = tick(port, p, 10.0, AT_GOAL + AT_ELSEWHERE)
     assert not d.done and list(d.frontier_indices) == [1]
 
 
-def test_without_looks_the_team_is_sent_back_for_ever():
+def test_the_push_of_a_reached_viewpoint_is_the_same_visit():
+    """The navigation stopped the robot short; the push on to the point is no second look: its
+    arrival renews the visit's look (judged later, from the point)."""
     port = ScriptedPort(ROBOT)
-    p = planner(port, look_limit=0, arrival_tolerance=0.3)
-    p.tick(["a"], viewpoints([GOAL], ROBOT, [TARGET]), 0.0)
-    for k in range(1, 6):
-        d = reach_and_tick(port, p, 2.0 * k)
-        assert not d.done and list(d.frontier_indices) == [0]
-    assert p.looks.seen_places == 0
+    p = planner(port, look_limit=2, look_settle=3.0, arrival_tolerance=0.3)
+    tick(port, p, 0.0, AT_GOAL)
+    stop = (0.75, 0.0)
+    d = tick(port, p, 2.0, AT_GOAL, {"a": stop}, reached=True)
+    assert port.last_goal("a")[2] == pytest.approx(1.29)          # pushed
+    for now in (4.0, 6.0):                                         # pushed goal reached at 4 s
+        tick(port, p, now, AT_GOAL, {"a": (1.29, 0.0)}, reached=(now == 4.0))
+    assert p.looks.places == []            # judged from 4 s on (renewed), not at 5 s
+    tick(port, p, 7.0, AT_GOAL, {"a": (1.29, 0.0)})
+    assert [pl.failed for pl in p.looks.places] == [1] and not p.looks.seen_places
+    # without looks every visit and push goes on for ever
+    port2 = ScriptedPort(ROBOT)
+    p2 = planner(port2, look_limit=0, arrival_tolerance=0.3)
+    for k in range(4):
+        away(port2, p2, 4.0 * k)
+        assert not visit(port2, p2, 4.0 * k + 1.0).done
+    assert p2.looks.places == []
 
 
 def test_a_look_that_took_the_frontier_away_does_not_count():
-    """The frontier went after the first look (the scans saw it), a new one came at the same
-    place later: one failed look is not two."""
     port = ScriptedPort(ROBOT)
-    p = planner(port, look_limit=2, arrival_tolerance=0.3)
-    p.tick(["a"], viewpoints([GOAL], ROBOT, [TARGET]), 0.0)
-    d = reach_and_tick(port, p, 2.0, goals=[(8.0, 0.0)], targets=[(9.0, 0.0)])
-    assert list(d.frontier_indices) == [0]             # elsewhere: sent there
-    port.keep_fresh(4.0)
-    p.tick(["a"], viewpoints([GOAL], ROBOT, [TARGET]), 4.0)
-    d = reach_and_tick(port, p, 6.0)                   # one failed look at GOAL so far
+    p = planner(port, look_limit=1, arrival_tolerance=0.3)
+    tick(port, p, 0.0, AT_GOAL)
+    d = tick(port, p, 2.0, AT_ELSEWHERE, {"a": GOAL}, reached=True)   # its frontier went
+    assert not d.done and p.looks.places == []
+    d = tick(port, p, 4.0, AT_GOAL)                    # a frontier there again: open
     assert not d.done and list(d.frontier_indices) == [0]
-    assert p.looks.seen_places == 0
 
 
-def test_a_look_is_judged_only_after_look_settle():
-    """On ROS the map lags the scans: a frontier still there 1 s after the reach is no failed
-    look yet; at look_settle it is judged on that tick's frontiers."""
+def test_a_look_is_judged_on_data_look_settle_younger_than_the_arrival():
+    """On ROS the map lags the scans and the allocator plans on the last data: a frontier in
+    data stamped before arrival + look_settle judges nothing, however late the tick."""
     port = ScriptedPort(ROBOT)
     p = planner(port, look_limit=1, look_settle=5.0, arrival_tolerance=0.3)
-    p.tick(["a"], viewpoints([GOAL], ROBOT, [TARGET]), 0.0)
-    d = reach_and_tick(port, p, 2.0)
-    assert not d.done and p.looks.seen_places == 0
-    port.keep_fresh(6.0)
-    d = p.tick(["a"], viewpoints([GOAL], ROBOT, [TARGET]), 6.0)   # 4 s after: not yet
-    assert not d.done
-    port.keep_fresh(7.0)
-    d = p.tick(["a"], viewpoints([GOAL], ROBOT, [TARGET]), 7.0)   # 5 s after: judged
+    tick(port, p, 0.0, AT_GOAL)
+    d = tick(port, p, 2.0, AT_GOAL, {"a": GOAL}, stamp=1.0, reached=True)
+    for now, stamp in ((4.0, 3.0), (20.0, 6.9)):
+        d = tick(port, p, now, AT_GOAL, {"a": GOAL}, stamp=stamp)
+        assert not d.done and p.looks.places == []
+    d = tick(port, p, 21.0, AT_GOAL, {"a": GOAL}, stamp=7.0)      # stamp >= 2 + 5: judged
     assert d.done and d.outcome == "completed"
 
 
@@ -94,62 +124,93 @@ def test_a_frontier_looked_at_from_the_same_place_in_another_direction_stays_ope
     match on the goal and on the point it faced."""
     port = ScriptedPort(ROBOT)
     p = planner(port, look_limit=1, arrival_tolerance=0.3)
-    p.tick(["a"], viewpoints([GOAL], ROBOT, [TARGET]), 0.0)
-    d = reach_and_tick(port, p, 2.0, goals=[GOAL, GOAL], targets=[TARGET, (-1.0, 0.0)])
+    tick(port, p, 0.0, AT_GOAL)
+    d = tick(port, p, 2.0, AT_GOAL + [(GOAL, (-1.0, 0.0), 10)], {"a": GOAL}, reached=True)
     assert not d.done and list(d.frontier_indices) == [1]
 
 
-def test_seen_frontiers_beside_dropped_ones_give_up_as_the_dropped_do():
+def test_a_seen_frontier_that_grew_is_open_again():
     port = ScriptedPort(ROBOT)
-    p = planner(port, look_limit=1, drop_after=1, failures_per_robot=False)
-    far, far_target = (6.0, 0.0), (8.0, 0.0)
-    p.tick(["a"], viewpoints([GOAL], ROBOT, [TARGET]), 0.0)
-    d = reach_and_tick(port, p, 2.0, goals=[GOAL, far], targets=[TARGET, far_target])
-    assert list(d.frontier_indices) == [1] and not d.done
-    port.finish("a", GoalOutcome.FAILED, "ABORTED")
-    port.keep_fresh(4.0)
-    d = p.tick(["a"], viewpoints([GOAL, far], ROBOT, [TARGET, far_target]), 4.0)
-    assert d.done and d.outcome == "gave_up" and "dropped for good" in d.reason
+    p = planner(port, look_limit=1, arrival_tolerance=0.3)
+    tick(port, p, 0.0, AT_GOAL)
+    assert tick(port, p, 2.0, AT_GOAL, {"a": GOAL}, reached=True).done
+    assert tick(port, p, 4.0, [(GOAL, TARGET, 15)]).done           # 1.5 times: still seen
+    d = tick(port, p, 6.0, [(GOAL, TARGET, 16)])                   # a door opened
+    assert not d.done and list(d.frontier_indices) == [0]
 
 
-def test_teammates_meeting_share_their_looks():
+def test_seen_frontiers_beside_blacklisted_ones_end_as_those_do_and_are_counted_apart():
+    for drop_after, reason in ((0, "the 1 frontier(s) left are all blacklisted (1 more seen)"),
+                               (1, "the 1 frontier(s) left failed 1 times and were dropped for "
+                                   "good (1 more seen)")):
+        port = ScriptedPort(ROBOT)
+        p = planner(port, look_limit=1, drop_after=drop_after, failures_per_robot=False,
+                    arrival_tolerance=0.3)
+        tick(port, p, 0.0, AT_GOAL)
+        d = tick(port, p, 2.0, AT_GOAL + AT_ELSEWHERE, {"a": GOAL}, reached=True)
+        assert list(d.frontier_indices) == [1] and not d.done
+        port.finish("a", GoalOutcome.FAILED, "ABORTED")
+        d = tick(port, p, 4.0, AT_GOAL + AT_ELSEWHERE)
+        assert d.done and d.outcome == "gave_up" and d.reason == reason
+
+
+def test_teammates_meeting_share_their_looks_and_count_none_twice():
     port_a, port_b = ScriptedPort(ROBOT), ScriptedPort(ROBOT)
     a, b = (planner(port, look_limit=2, arrival_tolerance=0.3) for port in (port_a, port_b))
-    for p, port in ((a, port_a), (b, port_b)):
-        p.tick(["a"], viewpoints([GOAL], ROBOT, [TARGET]), 0.0)
-        reach_and_tick(port, p, 2.0)
-    assert a.looks.seen_places == 0                    # one failed look each
-    b.adopt(a, [])
-    assert b.looks.seen_places == 0                    # the same place: the larger count, 1
+    visit(port_a, a, 0.0)
+    assert [pl.failed for pl in a.looks.places] == [1] and b.looks.places == []
+    b.adopt(a, [])                                     # b had no look of its own
+    assert [pl.failed for pl in b.looks.places] == [1] and not b.looks.seen_places
     fork = b.fork(ScriptedPort(ROBOT))
-    reach_and_tick(port_b, b, 4.0)
+    visit(port_b, b, 4.0)                              # b's own visit: the second
     assert b.looks.seen_places == 1 and fork.looks.seen_places == 0
+    # a look judged here and still pending in a teammate's copy is judged once
+    memory = LookMemory(2, 5.0, 0.5)
+    memory.reached(GOAL, TARGET, 0.0)
+    copy = LookMemory(2, 5.0, 0.5)
+    copy.merge(memory)                                 # the teammate holds it, unjudged
+    memory.judge([GOAL], [TARGET], [10], 5.0)
+    memory.merge(copy)
+    memory.judge([GOAL], [TARGET], [10], 50.0)
+    assert [pl.failed for pl in memory.places] == [1]
+    copy.judge([GOAL], [TARGET], [10], 5.0)
+    memory.merge(copy)                                 # the same look, judged by both: once
+    assert [pl.failed for pl in memory.places] == [1]
 
 
 # --- LookMemory against a reference ----------------------------------------------------------------
 def reference_seen(looks, frontier_ticks, limit, settle, radius):
-    """Brute force: every look judged at the first tick at least ``settle`` after it; places in
-    order of their first failed look."""
-    places = []   # [x, y, tx, ty, failed]
-    pending = list(looks)
-    for now, goals, targets in frontier_ticks:
-        due = [lk for lk in pending if now - lk[4] >= settle]
-        pending = [lk for lk in pending if now - lk[4] < settle]
-        for x, y, tx, ty, _ in due:
-            if not any(math.hypot(g[0] - x, g[1] - y) <= radius and
-                       math.hypot(t[0] - tx, t[1] - ty) <= radius for g, t in zip(goals, targets)):
-                continue
-            for place in places:
-                if math.hypot(place[0] - x, place[1] - y) <= radius and \
-                        math.hypot(place[2] - tx, place[3] - ty) <= radius:
-                    place[4] += 1
-                    break
-            else:
-                places.append([x, y, tx, ty, 1])
-    goals, targets = frontier_ticks[-1][1], frontier_ticks[-1][2]
-    return np.array([any(p[4] >= limit and math.hypot(p[0] - g[0], p[1] - g[1]) <= radius and
-                         math.hypot(p[2] - t[0], p[3] - t[1]) <= radius for p in places)
-                     for g, t in zip(goals, targets)], dtype=bool)
+    """From the rule as docs/ros_api.md states it: each look is judged on the first tick whose
+    data are ``settle`` younger than its arrival, and failed when a frontier there matches it
+    (goal and target within ``radius``); the failed looks of a place (the first failed look
+    within ``radius`` of it, goal and target) add up, with the largest matching frontier; at
+    the last tick a frontier is seen when it matches a place of ``limit`` failed looks and has at
+    most 1.5 times that place's largest frontier."""
+    def near(a, b):
+        return math.hypot(a[0] - b[0], a[1] - b[1]) <= radius
+
+    failed = []   # (goal, target, size) of each failed look, in the order they were judged
+    for look in looks:
+        goal, target, at = look[:2], look[2:4], look[4]
+        tick = next((t for t in frontier_ticks if t[0] - at >= settle), None)
+        if tick is None:
+            continue
+        sizes = [n for g, tg, n in zip(*tick[1:]) if near(g, goal) and near(tg, target)]
+        if sizes:
+            failed.append((tick[0], goal, target, max(sizes)))
+    failed.sort(key=lambda f: f[0])                    # judged tick by tick, looks in order
+    places = []   # [goal, target, count, size]
+    for _, goal, target, size in failed:
+        place = next((pl for pl in places if near(pl[0], goal) and near(pl[1], target)), None)
+        if place is None:
+            places.append([goal, target, 1, size])
+        else:
+            place[2] += 1
+            place[3] = max(place[3], size)
+    _, goals, targets, sizes = frontier_ticks[-1]
+    return np.array([any(pl[2] >= limit and near(pl[0], g) and near(pl[1], t) and
+                         n <= 1.5 * pl[3] for pl in places)
+                     for g, t, n in zip(goals, targets, sizes)], dtype=bool)
 
 
 @pytest.mark.parametrize("seed", range(40))
@@ -167,14 +228,15 @@ def test_look_memory_matches_the_reference(seed):
             looks.append((g[0], g[1], g[2], g[3], now))
         chosen = spots[rng.random(len(spots)) < 0.7] + rng.normal(0, 0.15, (1, 4))
         goals, targets = chosen[:, :2], chosen[:, 2:]
-        memory.judge(goals, targets, now)
-        ticks.append((now, goals, targets))
+        sizes = rng.integers(5, 40, size=len(chosen)).astype(float)
+        memory.judge(goals, targets, sizes, now)
+        ticks.append((now, goals, targets, sizes))
     expected = reference_seen(looks, ticks, limit, settle, radius)
-    assert np.array_equal(memory.seen_mask(ticks[-1][1], ticks[-1][2]), expected)
+    assert np.array_equal(memory.seen_mask(*ticks[-1][1:]), expected)
 
 
 def test_look_memory_rejects_bad_parameters_by_name():
-    with pytest.raises(ValueError, match="look_limit must be an integer >= 0"):
+    with pytest.raises(ValueError, match="parameter 'look_limit' must be an integer >= 0"):
         LookMemory(-1, 0.0, 0.5)
     with pytest.raises(ValueError, match="look_settle"):
         LookMemory(1, -2.0, 0.5)

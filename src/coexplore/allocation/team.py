@@ -19,12 +19,15 @@ through a :class:`TeamPort`. One :meth:`TeamPlanner.tick`:
    restarts when the robot gets closer to a goal than it ever was in the streak, reaches a goal,
    stalls or leaves, so a robot sent back and forth between goals is caught too (v1: every new
    goal restarted the watch).
-4. **open frontiers**: those that are not seen (``look_limit`` > 0, issue 21: a reached goal's
-   look is judged ``look_settle`` s later; when a frontier whose goal and target lie within
-   ``blacklist_radius`` of the reached goal and of the point it faced is still there, the look
-   failed, and a place with ``look_limit`` failed looks is seen: every frontier matching it is,
+4. **open frontiers**: those that are not seen (``look_limit`` > 0, issue 21: a visit's look,
+   the reached goal and the point it faced, is judged on the first frontier data ``look_settle``
+   s younger than the arrival (:attr:`FrontierSet.stamp`); the push of a reached viewpoint
+   (step 7) is the same visit and renews its look. When a frontier whose goal and target lie
+   within ``blacklist_radius`` of the visit's is still there, the look failed; a place with
+   ``look_limit`` failed looks is seen: every frontier matching it is, unless it grew,
    :class:`coexplore.allocation.looks.LookMemory`) and whose goal lies farther than
-   ``blacklist_radius`` from every live blacklist entry (entries expire after ``blacklist_timeout``, <= 0: never). The
+   ``blacklist_radius`` from every live blacklist entry (entries expire after
+   ``blacklist_timeout``, <= 0: never). The
    ``drop_after``-th blacklisting of the same place (within ``blacklist_radius`` of where it was
    first blacklisted) drops it for good: its entry never expires (0: never dropped, v1).
    Whose failure it is (``failures_per_robot``, issue 21): a failure blacklists the place for
@@ -40,11 +43,12 @@ through a :class:`TeamPort`. One :meth:`TeamPlanner.tick`:
    frontiers were seen at all, when ``require_frontiers_seen``): every goal is cancelled and
    forgotten. Frontiers that are all seen complete it (nothing more to see from where robots
    looked). With ``drop_after`` > 0 blacklisted frontiers only end it once they are dropped for
-   good for every live robot (until then the robots wait for the entries to expire and retry). Open frontiers after
-   that resume the exploration. Fail-safe: with ``gain_timeout`` > 0 and the known area of the
-   map given (:attr:`FrontierSet.known_area`), no gain of ``MIN_GAIN_M2`` over the largest known
-   area so far for ``gain_timeout`` seconds ends it too (``gave_up``), until the area grows
-   again. :attr:`Decision.outcome` and :attr:`Decision.reason` say how it ended.
+   good for every live robot (until then the robots wait for the entries to expire and
+   retry). Open frontiers after that resume the exploration. Fail-safe: with ``gain_timeout``
+   > 0 and the known area of the map given (:attr:`FrontierSet.known_area`), no gain of
+   ``MIN_GAIN_M2`` over the largest known area so far for ``gain_timeout`` seconds ends it too
+   (``gave_up``), until the area grows again. :attr:`Decision.outcome` and
+   :attr:`Decision.reason` say how it ended.
 6. **assignment**: the strategy assigns the live robots to the open frontiers (distances in
    metres, one ``numpy.random.default_rng(seed)`` for the planner's life). Hysteresis: a robot
    pursuing a goal pays ``switch_cost`` metres more for every frontier but its goal's, so it
@@ -74,7 +78,7 @@ import numpy as np
 
 from coexplore.allocation.assignment import NO_FRONTIER
 from coexplore.allocation.blacklist import Blacklist
-from coexplore.allocation.looks import LookMemory
+from coexplore.allocation.looks import Look, LookMemory
 from coexplore.allocation.progress import ProgressMonitor, progress_distance
 from coexplore.allocation.strategy import Strategy
 
@@ -225,6 +229,8 @@ class FrontierSet:
     #: (M, 2) m: the point each goal looks at (a viewpoint's frontier cell); ``None``: the goals
     #: themselves (v1: the goal is the frontier cell).
     targets: Optional[np.ndarray] = None
+    #: s: when the data were made (the map they come from), on the tick's clock; ``None``: now.
+    stamp: Optional[float] = None
 
     @property
     def n_frontiers(self) -> int:
@@ -259,6 +265,8 @@ class _Goal:
     goal_id: int
     pending: bool = True   #: no terminal event yet
     target: Optional[np.ndarray] = None   #: the point it faces (a viewpoint's frontier cell)
+    visit_xy: Optional[np.ndarray] = None   #: the frontier's goal (``xy`` before a push)
+    revisit: bool = False   #: the push of a reached viewpoint: the same visit as the goal before
 
 
 @dataclass
@@ -268,6 +276,7 @@ class _RobotState:
     next_id: int = 0
     failures_in_row: int = 0   #: failed goals since it last reached one (failures_per_robot)
     failing: bool = False      #: failed drop_after in a row: its failures are its own only
+    look: Optional[Look] = None   #: the look of its last visit (step 4)
 
 
 class TeamPlanner:
@@ -442,7 +451,7 @@ class TeamPlanner:
                 continue  # a goal we replaced or cancelled, or a repeated report
             if event.outcome == GoalOutcome.SUCCEEDED:
                 goal.pending = False   # stays the robot's current goal
-                self.looks.reached(goal.xy, goal.target, now)
+                self._look_from(state, goal, now)
                 self._reached_goal(event.robot)
                 if self.rules.progress_across_goals:
                     self.progress.clear(event.robot)   # progress made: the streak ends
@@ -506,6 +515,15 @@ class TeamPlanner:
                 self.port.cancel_goal(robot)
                 self._forget(robot)
     
+    def _look_from(self, state: _RobotState, goal: _Goal, now: float) -> None:
+        """Step 4: the robot reached ``goal``; the push of a reached viewpoint renews its visit's
+        look (already judged: it stands)."""
+        if goal.revisit:
+            self.looks.renew(state.look, now)
+            return
+        state.look = self.looks.reached(goal.xy if goal.visit_xy is None else goal.visit_xy,
+                                        goal.target, now)
+
     def _send_if_moved(self, robot: Robot, goal_xy: np.ndarray,
                        robot_xy: Optional[np.ndarray], facing: Optional[np.ndarray] = None) -> None:
         """Step 7: send ``goal_xy`` unless the robot pursues a goal within the tolerance. A
@@ -513,6 +531,7 @@ class TeamPlanner:
         faces that cell and may be pushed (:meth:`_push`); any other goal faces the goal from
         the robot."""
         state = self._robots[robot]
+        frontier_goal, revisit = np.array(goal_xy, dtype=float), False
         viewpoint = facing is not None and float(np.hypot(*(facing - goal_xy))) > 1e-6
         if viewpoint:
             yaw = math.atan2(facing[1] - goal_xy[1], facing[0] - goal_xy[0])
@@ -524,7 +543,7 @@ class TeamPlanner:
             pushed = None if state.goal.pending or not viewpoint else self._push(goal_xy, robot_xy)
             if pushed is None:
                 return
-            goal_xy = pushed
+            goal_xy, revisit = pushed, True
         elif viewpoint and robot_xy is not None and self.rules.arrival_tolerance > 0 and \
                 float(np.hypot(*(goal_xy - robot_xy))) <= self.rules.arrival_tolerance:
             pushed = self._push(goal_xy, robot_xy)   # else it would stop where it stands
@@ -534,7 +553,8 @@ class TeamPlanner:
             return
         state.next_id = goal_id
         state.goal = _Goal(np.array(goal_xy, dtype=float), goal_id,
-                           target=None if facing is None else np.array(facing, dtype=float))
+                           target=None if facing is None else np.array(facing, dtype=float),
+                           visit_xy=frontier_goal, revisit=revisit)
         self.goals_sent += 1
         if not self.rules.progress_across_goals:
             self.progress.clear(robot)  # the next tick starts watching from the current distance
@@ -592,29 +612,34 @@ class TeamPlanner:
 
     def _judge_looks(self, frontiers: FrontierSet, now: float) -> np.ndarray:
         """Step 4's looks: judge the due ones on this tick's frontiers; (M,) bool, the seen."""
-        for place in self.looks.judge(frontiers.goals, frontiers.targets, now):
+        stamp = now if frontiers.stamp is None else frontiers.stamp
+        for place in self.looks.judge(frontiers.goals, frontiers.targets, frontiers.sizes, stamp):
             self.port.report("info", f"a frontier stayed after {self.looks.limit} look(s) from "
                              f"({place.x:.2f}, {place.y:.2f}) at ({place.tx:.2f}, {place.ty:.2f}): "
                              "seen, nothing more to see from there")
-        return self.looks.seen_mask(frontiers.goals, frontiers.targets)
+        return self.looks.seen_mask(frontiers.goals, frontiers.targets, frontiers.sizes)
 
     def _done_without_open_frontiers(self, frontiers: FrontierSet, now: float,
                                      seen: np.ndarray) -> None:
         """Step 5: no open frontier while a robot is live; ``seen``: step 4's seen frontiers."""
         m = frontiers.n_frontiers
         left = ~seen
+        n_left = int(left.sum())
+        also = f" ({m - n_left} more seen)" if n_left < m else ""
         if m == 0:
             self._declare_done("completed", "no frontier left")
         elif not left.any():
             self._declare_done("completed", f"the {m} frontier(s) left stayed after "
                                f"{self.looks.limit} look(s) from their viewpoints: seen")
         elif self.rules.drop_after <= 0:
-            self._declare_done("gave_up", f"the {m} frontier(s) left are all blacklisted")
+            self._declare_done("gave_up", f"the {n_left} frontier(s) left are all blacklisted"
+                               + also)
         elif all(self.blacklist.mask(frontiers.goals, now, permanent_only=True,
                                      for_robot=r)[left].all() for r in self._last_live):
-            self._declare_done("gave_up", f"the {m} frontier(s) left failed "
+            self._declare_done("gave_up", f"the {n_left} frontier(s) left failed "
                                f"{self.rules.drop_after} times and were dropped for good"
-                               + (" for every robot" if self.rules.failures_per_robot else ""))
+                               + (" for every robot" if self.rules.failures_per_robot else "")
+                               + also)
         # else: some are only blacklisted for now; the robots wait for the entries to expire
 
     def _declare_done(self, outcome: str, reason: str) -> None:

@@ -693,9 +693,10 @@ class AllocatorNode:
     # ---- planning ------------------------------------------------------------------------
 
     def frontier_set(self, data: FrontierArrayData) -> FrontierSet:
+        stamp = data.header.stamp.to_sec()   # of the map the frontiers come from (0: unknown)
         return FrontierSet(data.goals, data.sizes, data.distances,
                            {n: i for i, n in enumerate(data.robot_names)}, self.known_area,
-                           data.targets)
+                           data.targets, stamp=stamp if stamp > 0 else None)
 
     def plan_safely(self, data: FrontierArrayData) -> Assignment:
         try:
