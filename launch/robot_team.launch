@@ -22,6 +22,7 @@
        doc="s: a teammate whose last report is older is out of contact (reports come every 2 s, relayed every 2 s)"/>
   <arg name="look_limit" default="0"
        doc="allocator's ~look_limit (0: off, the engine's default; config/allocator.yaml's 2 is the real stack's)"/>
+  <arg name="look_settle" default="0.0" doc="s, allocator's ~look_settle (0.0: the engine's default; config/allocator.yaml's 10.0 is the real stack's)"/>
   <arg name="joint" default="true"
        doc="true: each allocator plans the teammates it hears with its robot (comm_relay true); false: its robot alone, the teammates' goals claimed"/>
   <arg name="planners" default="true"
@@ -80,6 +81,7 @@
       <param name="robot_timeout" value="$(arg robot_timeout)"/>
       <param name="plan_teammates" value="$(arg joint)"/>
       <param name="look_limit" value="$(arg look_limit)"/>
+      <param name="look_settle" value="$(arg look_settle)"/>
     </node>
 
     <node if="$(arg comm_return)" pkg="coexplore" type="return_node" name="return_node" output="screen"
@@ -97,6 +99,7 @@
     <arg name="claim_timeout" value="$(arg claim_timeout)"/>
     <arg name="robot_timeout" value="$(arg robot_timeout)"/>
     <arg name="look_limit" value="$(arg look_limit)"/>
+    <arg name="look_settle" value="$(arg look_settle)"/>
     <arg name="inbox" value="$(arg inbox)"/>
     <arg name="joint" value="$(arg joint)"/>
     <arg name="planners" value="$(arg planners)"/>

@@ -64,6 +64,8 @@
   <arg name="stuck_robots" default="[]" doc="(slam_like) robots whose move_base is stuck in recovery, e.g. [robot_1]"/>
   <arg name="look_limit" default="$(eval 2 if slam_like else 0)"
        doc="allocator's ~look_limit: failed looks from a place after which its frontiers are seen; 0 (off) by default, as the engine, whose maps sim_node's are; 2 with slam_like, as the real stack (config/allocator.yaml)"/>
+  <arg name="look_settle" default="$(eval 10.0 if slam_like else 0.0)"
+       doc="s, allocator's ~look_settle: how much younger than the arrival the data that judge a look are; 0.0 by default, as the engine (its frontiers are current); 10.0 with slam_like (config/allocator.yaml)"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -134,6 +136,7 @@
     <param if="$(arg base_knowledge)" name="claim_timeout" value="$(arg claim_timeout)"/>
     <param if="$(arg base_knowledge)" name="robot_timeout" value="6.0"/>
     <param name="look_limit" value="$(arg look_limit)"/>
+    <param name="look_settle" value="$(arg look_settle)"/>
     <!-- the planner sits at the base station: it dies with it -->
     <param name="fails_at" value="$(arg comm_base_failure)"/>
   </node>
@@ -147,6 +150,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="claim_timeout" value="$(arg claim_timeout)"/>
     <arg name="look_limit" value="$(arg look_limit)"/>
+    <arg name="look_settle" value="$(arg look_settle)"/>
     <arg name="joint" value="$(arg comm_relay)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="comm_return" value="$(eval comm_return and finite_range)"/>
