@@ -62,6 +62,13 @@ std::vector<Cell> robotCellsFromArray(const py::array& a)
   return cells;
 }
 
+/** Throws unless @p value is a finite number of cells >= 0, named @p name in the message. */
+void checkCells(double value, const char* name)
+{
+  if (!(value >= 0.0) || !std::isfinite(value))
+    throw py::value_error(std::string(name) + " must be a finite number of cells >= 0, got " + std::to_string(value));
+}
+
 /** Validated options of a frontier cycle (radii in cells). */
 FrontierCycleOptions cycleOptions(std::size_t min_size, int occupied_threshold, int downsample, double footprint_radius,
                                   double view_distance, std::size_t end_open_unknown, double end_view_distance)
@@ -69,14 +76,9 @@ FrontierCycleOptions cycleOptions(std::size_t min_size, int occupied_threshold, 
   checkThreshold(occupied_threshold);
   if (downsample < 1)
     throw py::value_error("downsample must be an integer >= 1, got " + std::to_string(downsample));
-  if (!(footprint_radius >= 0.0) || !std::isfinite(footprint_radius))
-    throw py::value_error("footprint_radius must be a finite number of cells >= 0, got " +
-                          std::to_string(footprint_radius));
-  if (!(view_distance >= 0.0) || !std::isfinite(view_distance))
-    throw py::value_error("view_distance must be a finite number of cells >= 0, got " + std::to_string(view_distance));
-  if (!(end_view_distance >= 0.0) || !std::isfinite(end_view_distance))
-    throw py::value_error("end_view_distance must be a finite number of cells >= 0, got " +
-                          std::to_string(end_view_distance));
+  checkCells(footprint_radius, "footprint_radius");
+  checkCells(view_distance, "view_distance");
+  checkCells(end_view_distance, "end_view_distance");
   FrontierCycleOptions o;
   o.min_size = min_size;
   o.occupied_threshold = occupied_threshold;
@@ -256,8 +258,7 @@ void bindFrontiers(py::module_& m)
       "configuration_space",
       [](const py::array& grid, double radius, const py::array& seeds, int occupied_threshold) {
         checkThreshold(occupied_threshold);
-        if (!(radius >= 0.0) || !std::isfinite(radius))
-          throw py::value_error("radius must be a finite number of cells >= 0, got " + std::to_string(radius));
+        checkCells(radius, "radius");
         const GridView g = gridFromArray(grid);
         const std::vector<Cell> s = cellsFromArray(seeds, g, "seeds");
         py::array_t<int8_t> cells({ static_cast<py::ssize_t>(g.height), static_cast<py::ssize_t>(g.width) });
@@ -290,9 +291,7 @@ void bindFrontiers(py::module_& m)
         checkThreshold(occupied_threshold);
         if (!(radius > 0.0) || !std::isfinite(radius))
           throw py::value_error("radius must be a finite number of cells > 0, got " + std::to_string(radius));
-        if (!(view_distance >= 0.0) || !std::isfinite(view_distance))
-          throw py::value_error("view_distance must be a finite number of cells >= 0, got " +
-                                std::to_string(view_distance));
+        checkCells(view_distance, "view_distance");
         const GridView g = gridFromArray(grid);
         const std::vector<Cell> s = cellsFromArray(seeds, g, "seeds");
         const std::vector<Cell> t = cellsFromArray(targets, g, "targets");
