@@ -364,14 +364,10 @@ def until_deadline(hh_mm: str, start: float) -> float:
     """The first UTC ``HH:MM`` after ``start`` (epoch s), as epoch s: a batch started at 23:56
     with ``--until 00:30`` runs until the next day's 00:30 (a text comparison of the clock, as
     before, stopped it at once)."""
-    try:
-        if not re.fullmatch(r"\d{1,2}:\d{2}", hh_mm):
-            raise ValueError
-        hours, minutes = (int(part) for part in hh_mm.split(":"))
-        if not (0 <= hours < 24 and 0 <= minutes < 60):
-            raise ValueError
-    except ValueError:
-        raise SystemExit(f"--until must be a UTC time HH:MM, got {hh_mm!r}") from None
+    match = re.fullmatch(r"(\d{1,2}):(\d{2})", hh_mm)
+    hours, minutes = (int(match[1]), int(match[2])) if match else (24, 60)
+    if hours > 23 or minutes > 59:
+        raise SystemExit(f"--until must be a UTC time HH:MM, got {hh_mm!r}")
     day = start - start % 86400.0
     deadline = day + hours * 3600.0 + minutes * 60.0
     return deadline if deadline > start else deadline + 86400.0

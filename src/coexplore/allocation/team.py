@@ -612,6 +612,8 @@ class TeamPlanner:
 
     def _judge_looks(self, frontiers: FrontierSet, now: float) -> np.ndarray:
         """Step 4's looks: judge the due ones on this tick's frontiers; (M,) bool, the seen."""
+        if self.looks.limit <= 0:   # off (the engine's default): nothing is ever seen
+            return np.zeros(frontiers.n_frontiers, dtype=bool)
         stamp = now if frontiers.stamp is None else frontiers.stamp
         for place in self.looks.judge(frontiers.goals, frontiers.targets, frontiers.sizes, stamp):
             self.port.report("info", f"a frontier stayed after {self.looks.limit} look(s) from "
@@ -628,7 +630,7 @@ class TeamPlanner:
         also = f" ({m - n_left} more seen)" if n_left < m else ""
         if m == 0:
             self._declare_done("completed", "no frontier left")
-        elif not left.any():
+        elif n_left == 0:
             self._declare_done("completed", f"the {m} frontier(s) left stayed after "
                                f"{self.looks.limit} look(s) from their viewpoints: seen")
         elif self.rules.drop_after <= 0:
