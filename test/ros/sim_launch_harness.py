@@ -15,6 +15,7 @@ import time
 from pathlib import Path
 
 import rospy
+from move_base_msgs.msg import MoveBaseActionGoal
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 
@@ -117,6 +118,30 @@ class SimClock:
                     return True
             time.sleep(0.005)
         return False
+
+
+class GoalSendLog:
+    """Every goal sent to ``robot_i/move_base`` as ``(sim t it was sent, robot)``, in arrival
+    order. goals.csv's ``t`` is the tick the goal was decided on (the frontier data's stamp,
+    docs/ros_api.md); the allocator's planning timer can decide on data some seconds old, so
+    what a robot knew when the goal went out is told by the action goal's own stamp, which
+    actionlib sets to the time of sending."""
+
+    def __init__(self, robots):
+        self._lock = threading.Lock()
+        self._entries = []
+        self._subs = [rospy.Subscriber(f"{name}/move_base/goal", MoveBaseActionGoal,
+                                       lambda msg, n=name: self._on_goal(n, msg), queue_size=100)
+                      for name in robots]
+
+    def _on_goal(self, name, msg):
+        with self._lock:
+            self._entries.append((msg.header.stamp.to_sec(), name))
+
+    def entries(self):
+        """What was heard so far (a copy)."""
+        with self._lock:
+            return list(self._entries)
 
 
 class CommStatusLog:

@@ -16,7 +16,8 @@ import rostest
 from nav_msgs.msg import OccupancyGrid
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sim_launch_harness import CommStatusLog, LaunchRun, SimClock, results_dir  # noqa: E402
+from sim_launch_harness import (CommStatusLog, GoalSendLog, LaunchRun, SimClock,  # noqa: E402
+                                results_dir)
 
 ROBOTS = 3
 MAX_TIME = 700.0
@@ -36,6 +37,7 @@ class CommBaseTest(unittest.TestCase):
         cls.clock = SimClock()
         cls.lock = threading.Lock()
         cls.comm_status = CommStatusLog()
+        cls.goal_sends = GoalSendLog([f"robot_{i}" for i in range(ROBOTS)])
         cls.base_map = None
         cls.robot_maps = {}
         # every cell ever known, by the base and by any robot: compared at the end, because the
@@ -54,6 +56,7 @@ class CommBaseTest(unittest.TestCase):
                                comm_range=5.0, realtime_factor=4.0)
         cls.launch.wait(timeout=360)
         cls.status = cls.comm_status.entries()   # (t, robots in contact with the base)
+        cls.sent = cls.goal_sends.entries()       # (t sent, robot)
 
     @classmethod
     def on_robot_map(cls, i, msg):
@@ -113,7 +116,14 @@ class CommBaseTest(unittest.TestCase):
         windows += [(name, since, end) for name, since in out_since.items()]
         long = [w for w in windows if w[2] - w[1] > OUT_FOR + 10.0]
         self.assertTrue(long, f"no robot was out of the base's contact for long: {windows}")
-        late = [(t, robot) for t, robot, *_ in self.launch.goals()
+        # by the time each goal was sent, not goals.csv's tick it was decided on: the planning
+        # timer decides on the latest frontier data, which under load is older than the report
+        # that brought the robot back into contact (CI, stop 30: goals.csv said 49.0 for a goal
+        # of robot_1, heard again at the exchange of 50.0)
+        self.assertEqual({robot for _, robot in self.sent},
+                         {robot for _, robot, *_ in self.launch.goals()},
+                         "robot_i/move_base/goal was not heard for every robot with goals")
+        late = [(t, robot) for t, robot in self.sent
                 for name, since, until in long
                 if robot == name and since + OUT_FOR < t < until]
         self.assertEqual(late, [], f"goals reached robots out of contact; windows {long}")
