@@ -268,10 +268,12 @@ FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     ROS_WARN("~trail_spacing must be a non-negative length in metres, got %f; using 0 (off)", trail_spacing_m_);
     trail_spacing_m_ = 0.0;
   }
-  trails_.assign(robots_.size(), {});
   // The paths between maps: a map comes every second or so, a robot drives 0.45 m in that time.
   if (trail_spacing_m_ > 0.0 && robot_clear_radius_m_ > 0.0 && footprint_radius_m_ > 0.0)
+  {
+    trails_ = std::make_unique<TrailSet>(trail_spacing_m_);
     trail_timer_ = nh_.createTimer(ros::Duration(kTrailPeriod), &FrontierNode::trailTimerCallback, this);
+  }
   transform_timeout_ = readParam(pnh, "transform_timeout", 0.2, "a time in seconds");
   if (!(transform_timeout_ >= 0.0) || !std::isfinite(transform_timeout_))
   {
@@ -380,15 +382,6 @@ bool FrontierNode::lookupRobot(std::size_t index, const std::string& map_frame, 
   }
 }
 
-void FrontierNode::extendTrail(std::size_t index, double x, double y)
-{
-  std::vector<std::array<double, 2>>& trail = trails_[index];
-  if (!std::isfinite(x) || !std::isfinite(y))
-    return;
-  if (trail.empty() || std::hypot(x - trail.back()[0], y - trail.back()[1]) >= trail_spacing_m_)
-    trail.push_back({ x, y });
-}
-
 void FrontierNode::trailTimerCallback(const ros::TimerEvent&)
 {
   if (trail_frame_.empty())
@@ -398,7 +391,7 @@ void FrontierNode::trailTimerCallback(const ros::TimerEvent&)
     try
     {
       const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(trail_frame_, robot_frames_[i], ros::Time(0));
-      extendTrail(i, t.transform.translation.x, t.transform.translation.y);
+      trails_->add(t.transform.translation.x, t.transform.translation.y);
     }
     catch (const tf2::TransformException&)
     {
@@ -428,8 +421,8 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
   if (map->header.frame_id != trail_frame_)
   {
     trail_frame_ = map->header.frame_id;  // points in another frame would be somewhere else
-    for (std::vector<std::array<double, 2>>& points : trails_)
-      points.clear();
+    if (trails_)
+      trails_->clear();
   }
   const double res = map->info.resolution;
   // Capped at the number of cells: a tiny resolution (or a huge ~min_frontier_size) would
@@ -471,23 +464,17 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
                                 "distances",
                            robots_[i].c_str(), pose.position.x, pose.position.y);
       robot_cells_[i] = c;
-      if (trail_timer_)
-        extendTrail(i, pose.position.x, pose.position.y);
+      if (trails_)
+        trails_->add(pose.position.x, pose.position.y);
     }
     out.robot_poses.push_back(pose);
   }
 
   const std::vector<Cell>* trail = nullptr;
-  if (trail_timer_)
+  if (trails_)
   {
-    trail_cells_.clear();
-    for (const std::vector<std::array<double, 2>>& points : trails_)
-      for (const std::array<double, 2>& p : points)
-      {
-        const Cell c = pointToCell(map->info, p[0], p[1]);
-        if (grid.contains(c) && (trail_cells_.empty() || !(trail_cells_.back() == c)))
-          trail_cells_.push_back(c);
-      }
+    trails_->cells([&](double x, double y) { return pointToCell(map->info, x, y); }, grid.height, grid.width,
+                   trail_cells_);
     trail = &trail_cells_;
   }
   cycle_.run(grid, robot_cells_, result_, nullptr, trail);

@@ -2,7 +2,6 @@
 #ifndef COEXPLORE_FRONTIER_NODE_H
 #define COEXPLORE_FRONTIER_NODE_H
 
-#include <array>
 #include <atomic>
 #include <memory>
 #include <string>
@@ -17,6 +16,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "coexplore/frontier_cycle.h"
+#include "coexplore/trail_set.h"
 
 namespace coexplore
 {
@@ -45,10 +45,8 @@ private:
    */
   bool lookupRobot(std::size_t index, const std::string& map_frame, const ros::Time& stamp,
                    geometry_msgs::Pose& pose);
-  /** @brief ~trail_spacing: every robot's latest pose in the last map's frame, onto its trail. */
+  /** @brief ~trail_spacing: every robot's latest pose in the last map's frame, onto the trails. */
   void trailTimerCallback(const ros::TimerEvent& event);
-  /** @brief Adds (@p x, @p y) to robot @p index's trail when ~trail_spacing from its last point. */
-  void extendTrail(std::size_t index, double x, double y);
 
   ros::NodeHandle nh_;
   ros::Subscriber map_sub_;
@@ -80,13 +78,14 @@ private:
   /// (FrontierCycleOptions::end_view_distance); 0: off
   double end_view_distance_m_;
   double robot_clear_radius_m_;  ///< ~robot_clear_radius (m): robots' mapped bodies freed; 0 = off
-  /// ~trail_spacing (m): the robots' paths are kept as points this far apart and, with
+  /// ~trail_spacing (m): the robots' paths are kept as points, one per square this wide, and, with
   /// ~robot_clear_radius, their mapped bodies freed along them (a teammate's lidar maps a robot
   /// where it stood; FrontierCycle::run's trail); 0 = off
   double trail_spacing_m_;
   ros::Timer trail_timer_;
   std::string trail_frame_;  ///< frame of the trails' points (the last map's); a new one starts them anew
-  std::vector<std::vector<std::array<double, 2>>> trails_;  ///< per robot, metres in trail_frame_
+  /// every robot's path in trail_frame_ (trail_set.h: bounded by the area driven); null when off
+  std::unique_ptr<TrailSet> trails_;
   std::vector<Cell> trail_cells_;  ///< the trails on the current map (reused buffer)
   double transform_timeout_;
   bool publish_cells_;
