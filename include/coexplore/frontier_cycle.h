@@ -159,9 +159,10 @@ private:
   /** Moves @p f's goal to a viewpoint (see the file comment); false when there is none.
    * @p end: the end pass (its retries on every cell, end_view_distance). */
   bool placeViewpoint(const GridView& grid, GridFrontier& f, bool end);
-  /** The first cell of @p f, in its order, with a viewpoint within @p view_distance: @p f's
-   * target and goal become it and its viewpoint; false when none has one. */
-  bool viewpointOfAnyCell(const GridView& grid, GridFrontier& f, double view_distance);
+  /** The first cell of @p f, in its order and not in @p tried, with a viewpoint within
+   * @p view_distance: @p f's target and goal become it and its viewpoint; false when none has one. */
+  bool viewpointOfAnyCell(const GridView& grid, GridFrontier& f, double view_distance,
+                          const std::vector<Cell>& tried);
   /** run() with frontiers of at least @p min_size cells, extracted on @p map and planned on
    * @p grid (@p map with the robots' bodies cleared: clearRobots()); @p end: only those with
    * end_open_unknown cells of open unknown behind them. */
@@ -182,6 +183,7 @@ private:
   BlockGraph graph_;  ///< distance_downsample > 1: reachability and distances
   ConfigurationSpace cspace_;
   std::vector<Cell> targets_;
+  std::vector<Cell> tried_;  ///< placeViewpoint(): the sampled cells without a viewpoint (reused buffer)
   std::vector<double> row_;
   std::vector<int8_t> cleared_;  ///< clearRobots()' copy of the grid
   std::vector<Cell> clear_offsets_;  ///< cell offsets within robot_clear_radius

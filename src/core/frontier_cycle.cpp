@@ -93,11 +93,12 @@ bool FrontierCycle::usableRobotCell(const GridView& grid, const Cell& cell) cons
   return grid.contains(cell) && !isOccupied(grid.at(cell.row, cell.col), options_.occupied_threshold);
 }
 
-bool FrontierCycle::viewpointOfAnyCell(const GridView& grid, GridFrontier& f, double view_distance)
+bool FrontierCycle::viewpointOfAnyCell(const GridView& grid, GridFrontier& f, double view_distance,
+                                       const std::vector<Cell>& tried)
 {
   Cell view;
   for (const Cell& c : f.cells)
-    if (cspace_.viewpoint(grid, c, view_distance, view))
+    if (std::find(tried.begin(), tried.end(), c) == tried.end() && cspace_.viewpoint(grid, c, view_distance, view))
     {
       f.target = c;
       f.goal = view;
@@ -109,11 +110,13 @@ bool FrontierCycle::viewpointOfAnyCell(const GridView& grid, GridFrontier& f, do
 bool FrontierCycle::placeViewpoint(const GridView& grid, GridFrontier& f, bool end)
 {
   Cell view;
+  tried_.clear();
   if (cspace_.viewpoint(grid, f.target, options_.view_distance, view))
   {
     f.goal = view;
     return true;
   }
+  tried_.push_back(f.target);
   // Other cells spread evenly over the frontier, in the order of its cells.
   const std::size_t k = f.cells.size();
   const std::size_t extra = std::min(options_.extra_view_targets, k > 1 ? k - 1 : 0);
@@ -128,14 +131,17 @@ bool FrontierCycle::placeViewpoint(const GridView& grid, GridFrontier& f, bool e
       f.goal = view;
       return true;
     }
+    tried_.push_back(c);
   }
   // The end pass: the last frontiers are not dropped for want of a near viewpoint at the few
-  // sampled cells (the file comment of frontier_cycle.h).
+  // sampled cells (the file comment of frontier_cycle.h). The sampled cells have none within
+  // view_distance (viewpoint() is a function of grid, cell and distance), so that retry skips them.
   if (!end || options_.end_view_distance <= 0.0)
     return false;
-  return viewpointOfAnyCell(grid, f, options_.view_distance) ||
+  static const std::vector<Cell> kNone;
+  return viewpointOfAnyCell(grid, f, options_.view_distance, tried_) ||
          (options_.end_view_distance > options_.view_distance &&
-          viewpointOfAnyCell(grid, f, options_.end_view_distance));
+          viewpointOfAnyCell(grid, f, options_.end_view_distance, kNone));
 }
 
 void FrontierCycle::run(const GridView& map, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,

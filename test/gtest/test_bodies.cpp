@@ -270,7 +270,9 @@ TEST(Bodies, ScanSeesDiscsLikeBruteForce)
             ++sourced;
           }
           else if (b.disc < 0 || b.grid_m < b.disc_m - 1e-9)
+          {
             ASSERT_EQ(returned_by[k], -1) << "trial " << trial << " beam " << k;
+          }
         }
         for (std::size_t k = 0; k < ranges.size(); ++k)
         {

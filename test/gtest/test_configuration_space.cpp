@@ -88,7 +88,9 @@ TEST(ConfigurationSpace, WavefrontMatchesPlannerOnRandomMaps)
         // near walls, and never shorter.
         EXPECT_GE(len * (1.0 + kWavefrontRelativeError) + 1e-9, d[0]) << "trial " << trial;
         if (factor == 1)
+        {
           EXPECT_LE(len, d[0] + 1e-9) << "trial " << trial;
+        }
         ++compared;
       }
     }

@@ -187,7 +187,9 @@ TEST(LogOddsMapping, MatchesTheReferenceOnRandomScanSequences)
     }
     EXPECT_TRUE(cleared) << "seed " << seed << ": the sequence never cleared an occupied cell";
     if (seed % 2)
+    {
       EXPECT_TRUE(back_to_unknown) << "seed " << seed;
+    }
   }
 }
 

@@ -365,7 +365,9 @@ TEST(PathPlanner, EscapesFromInsideADisc)
                            std::numeric_limits<double>::infinity()));
   for (const Cell& c : path)
     if (std::hypot(c.row + 0.5 - 10.5, c.col + 0.5 - 20.5) < 8.0)
+    {
       EXPECT_LE(std::hypot(c.row - 10, c.col - 14), 6.0) << "inside the disc away from the start";
+    }
 }
 
 TEST(PathPlanner, MasksEqualAMapWithoutTheMaskedCells)
