@@ -156,7 +156,10 @@ def test_no_progress_for_the_timeout_blacklists_and_cancels_the_goal():
     p.tick(["a"], frontiers(goals, robots), 8.0)   # 6 s > 5 s since watching began at t = 2
     assert port.cancelled == ["a"] and p.blacklisted == 1
     assert port.last_goal("a")[2:4] == (0.0, 8.0)  # the same tick gives it the other frontier
-    assert any("made no progress" in m for _, m in port.reports)
+    stalled = [m for _, m in port.reports if "made no progress" in m]
+    assert len(stalled) == 1
+    assert "(4.00, 0.00) for 5 s" in stalled[0]
+    assert "standing at (0.00, 0.00), 4.00 m from it" in stalled[0]   # where it stalled
 
 
 def test_a_robot_getting_closer_is_not_blacklisted():

@@ -507,9 +507,13 @@ class TeamPlanner:
             if self.progress.watch(robot, state.goal.xy, distance, now):
                 goal = state.goal.xy
                 whose = "its goals, lastly " if self.rules.progress_across_goals else ""
+                # where it stalled: at the goal's doorstep (a viewpoint the navigation cannot
+                # quite reach) or far away (a blocked way) tell different stories
                 self.port.report("warn", f"{robot} made no progress towards {whose}"
                                  f"({goal[0]:.2f}, {goal[1]:.2f}) for "
-                                 f"{self.rules.progress_timeout:g} s; blacklisted"
+                                 f"{self.rules.progress_timeout:g} s, standing at "
+                                 f"({xy[0]:.2f}, {xy[1]:.2f}), "
+                                 f"{float(np.hypot(*(goal - xy))):.2f} m from it; blacklisted"
                                  f"{self._for_whom(robot)}")
                 self._blacklist(goal, now, robot)
                 self.port.cancel_goal(robot)
