@@ -10,7 +10,7 @@ footprint_radius: 0.18     # m: the robot's (move_base: its inscribed radius); r
                            # goals in the cells where that disc fits; 0 = v1 (free cells, goal = frontier cell)
 robot_clear_radius: 0.25   # m: occupied cells this near a robot's tf pose are free for planning (SLAM maps the
                            # teammates as obstacles); below sqrt(2) x footprint_radius; 0 = off (sim.launch: its maps have no robots)
-trail_spacing: 0.05        # m: the robots' paths (tf, every 0.1 s) kept as points, one per square this wide, and occupied cells within
+trail_spacing: 0.05        # m: the robots' paths (tf, every 0.1 s) kept as points this far apart, one per square this wide, and occupied cells within
                            # robot_clear_radius of them freed too: a teammate's lidar maps a robot where it stood and
                            # nothing may see that place again (a stale body closed a dead end's only exit, issue 21); in a
                            # static world a cell a robot's body passed holds no wall; 0 = off (also off with robot_clear_radius 0)

@@ -1,7 +1,9 @@
 // Frontier extraction and wavefront distances for Python (coexplore._core).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "bindings_common.h"
 #include "coexplore/achievable.h"
@@ -9,6 +11,7 @@
 #include "coexplore/configuration_space.h"
 #include "coexplore/frontier_cycle.h"
 #include "coexplore/frontier_search.h"
+#include "coexplore/trail_set.h"
 #include "coexplore/wavefront.h"
 
 namespace coexplore
@@ -71,7 +74,8 @@ void checkCells(double value, const char* name)
 
 /** Validated options of a frontier cycle (radii in cells). */
 FrontierCycleOptions cycleOptions(std::size_t min_size, int occupied_threshold, int downsample, double footprint_radius,
-                                  double view_distance, std::size_t end_open_unknown, double end_view_distance)
+                                  double view_distance, std::size_t end_open_unknown, double end_view_distance,
+                                  double robot_clear_radius = 0.0)
 {
   checkThreshold(occupied_threshold);
   if (downsample < 1)
@@ -79,6 +83,7 @@ FrontierCycleOptions cycleOptions(std::size_t min_size, int occupied_threshold, 
   checkCells(footprint_radius, "footprint_radius");
   checkCells(view_distance, "view_distance");
   checkCells(end_view_distance, "end_view_distance");
+  checkCells(robot_clear_radius, "robot_clear_radius");
   FrontierCycleOptions o;
   o.min_size = min_size;
   o.occupied_threshold = occupied_threshold;
@@ -87,6 +92,7 @@ FrontierCycleOptions cycleOptions(std::size_t min_size, int occupied_threshold, 
   o.view_distance = view_distance;
   o.end_open_unknown = end_open_unknown;
   o.end_view_distance = end_view_distance;
+  o.robot_clear_radius = robot_clear_radius;
   return o;
 }
 
@@ -110,10 +116,18 @@ std::vector<Cell> buildAndFlood(ConfigurationSpace& cs, const GridView& grid, do
 }
 
 /** One run of @p cycle as (frontiers, D); @p inflation: an InflationLayer of the grid or None. */
-py::tuple runCycle(FrontierCycle& cycle, const py::array& grid, const py::array& robot_cells, py::object inflation)
+/** The cells of an optional (K, 2) trail array (None: no trail), each inside @p grid. */
+std::vector<Cell> trailFromObject(const py::object& trail, const GridView& grid)
+{
+  return trail.is_none() ? std::vector<Cell>() : cellsFromArray(trail.cast<py::array>(), grid, "trail");
+}
+
+py::tuple runCycle(FrontierCycle& cycle, const py::array& grid, const py::array& robot_cells, py::object inflation,
+                   const py::object& trail)
 {
   const GridView g = gridFromArray(grid);
   const std::vector<Cell> robots = robotCellsFromArray(robot_cells);
+  const std::vector<Cell> trail_cells = trailFromObject(trail, g);
   const double radius = cycle.options().footprint_radius;
   const InflationLayer* layer = nullptr;
   if (!inflation.is_none() && radius > 0.0)
@@ -128,7 +142,7 @@ py::tuple runCycle(FrontierCycle& cycle, const py::array& grid, const py::array&
   FrontierCycleResult result;
   {
     py::gil_scoped_release release;
-    cycle.run(g, robots, result, layer);
+    cycle.run(g, robots, result, layer, trail.is_none() ? nullptr : &trail_cells);
   }
   return py::make_tuple(frontiersToList(result.frontiers), matrix(result.distances, robots.size(), result.frontiers.size()));
 }
@@ -213,7 +227,7 @@ void bindFrontiers(py::module_& m)
          std::size_t end_open_unknown, double end_view_distance) {
         FrontierCycle cycle(cycleOptions(min_size, occupied_threshold, downsample, footprint_radius, view_distance,
                                          end_open_unknown, end_view_distance));
-        return runCycle(cycle, grid, robot_cells, inflation);
+        return runCycle(cycle, grid, robot_cells, inflation, py::none());
       },
       py::arg("grid"), py::arg("robot_cells"), py::arg("min_size"),
       py::arg("occupied_threshold") = kDefaultOccupiedThreshold, py::arg("downsample") = 1,
@@ -227,16 +241,36 @@ void bindFrontiers(py::module_& m)
   // A FrontierCycle kept across ticks (the engine's): its buffers are reused.
   py::class_<FrontierCycle>(m, "FrontierCycle")
       .def(py::init([](std::size_t min_size, int occupied_threshold, int downsample, double footprint_radius,
-                       double view_distance, std::size_t end_open_unknown, double end_view_distance) {
+                       double view_distance, std::size_t end_open_unknown, double end_view_distance,
+                       double robot_clear_radius) {
              return FrontierCycle(cycleOptions(min_size, occupied_threshold, downsample, footprint_radius,
-                                               view_distance, end_open_unknown, end_view_distance));
+                                               view_distance, end_open_unknown, end_view_distance,
+                                               robot_clear_radius));
            }),
            py::arg("min_size"), py::arg("occupied_threshold") = kDefaultOccupiedThreshold, py::arg("downsample") = 1,
            py::arg("footprint_radius") = 0.0, py::arg("view_distance") = 40.0,
            py::arg("end_open_unknown") = std::numeric_limits<std::size_t>::max(),
-           py::arg("end_view_distance") = 0.0)
+           py::arg("end_view_distance") = 0.0, py::arg("robot_clear_radius") = 0.0)
       .def("run", &runCycle, py::arg("grid"), py::arg("robot_cells"), py::arg("inflation") = py::none(),
-           "(frontiers, D) as frontiers_with_distances, with this cycle's options and buffers.")
+           py::arg("trail") = py::none(),
+           "(frontiers, D) as frontiers_with_distances, with this cycle's options and buffers; trail: (K, 2) cells "
+           "where robots were, freed as the robots' own (robot_clear_radius, cells; frontier_node's trails).")
+      .def(
+          "cleared",
+          [](FrontierCycle& cycle, const py::array& grid, const py::array& robot_cells, const py::object& trail) {
+            const GridView g = gridFromArray(grid);
+            const std::vector<Cell> robots = robotCellsFromArray(robot_cells);
+            const std::vector<Cell> trail_cells = trailFromObject(trail, g);
+            py::array_t<int8_t> out({ static_cast<py::ssize_t>(g.height), static_cast<py::ssize_t>(g.width) });
+            {
+              py::gil_scoped_release release;
+              const GridView view = cycle.clearRobots(g, robots, trail.is_none() ? nullptr : &trail_cells);
+              std::copy(view.data, view.data + view.size(), out.mutable_data());
+            }
+            return out;
+          },
+          py::arg("grid"), py::arg("robot_cells"), py::arg("trail") = py::none(),
+          "The grid run() plans on: occupied cells within robot_clear_radius of the robots and the trail freed.")
       .def(
           "timings",
           [](const FrontierCycle& c) {
@@ -253,6 +287,62 @@ void bindFrontiers(py::module_& m)
           },
           "Cumulative CPU seconds per phase of run() (frontiers, cspace, coarse, viewpoints, distances, rest) and "
           "the number of runs: for benchmarks.");
+
+  // frontier_node's trails (~trail_spacing): path points, one per spacing square of the map frame.
+  py::class_<TrailSet>(m, "TrailSet")
+      .def(py::init<double>(), py::arg("spacing"), "An empty set of squares spacing metres wide.")
+      .def("add", &TrailSet::add, py::arg("x"), py::arg("y"),
+           "Adds (x, y) unless a kept point lies in its square; returns whether it was kept.")
+      .def("clear", &TrailSet::clear)
+      .def("__len__", &TrailSet::size)
+      .def_property_readonly("spacing", &TrailSet::spacing, "The squares' width (m).")
+      .def(
+          "points",
+          [](const TrailSet& t) {
+            py::array_t<double> out({ static_cast<py::ssize_t>(t.size()), static_cast<py::ssize_t>(2) });
+            auto w = out.mutable_unchecked<2>();
+            for (std::size_t i = 0; i < t.size(); ++i)
+            {
+              w(static_cast<py::ssize_t>(i), 0) = t.points()[i][0];
+              w(static_cast<py::ssize_t>(i), 1) = t.points()[i][1];
+            }
+            return out;
+          },
+          "The kept points (K, 2), x and y in metres, in the order they came.")
+      .def(
+          "cells",
+          [](TrailSet& t, double resolution, const py::tuple& origin_xy, const py::tuple& rows_cols) {
+            if (!(resolution > 0.0) || !std::isfinite(resolution))
+              throw py::value_error("resolution must be a finite length > 0 (m per cell), got " +
+                                    std::to_string(resolution));
+            if (origin_xy.size() != 2 || rows_cols.size() != 2)
+              throw py::value_error("origin must be (x, y) in metres and shape (rows, cols)");
+            const std::pair<double, double> origin(origin_xy[0].cast<double>(), origin_xy[1].cast<double>());
+            const std::pair<int, int> shape(rows_cols[0].cast<int>(), rows_cols[1].cast<int>());
+            if (shape.first < 0 || shape.second < 0)
+              throw py::value_error("shape must be non-negative (rows, cols)");
+            std::vector<Cell> cells;
+            t.cells(
+                [&](double x, double y) {
+                  const double limit = 1e9;
+                  const double r = std::floor((y - origin.second) / resolution);
+                  const double c = std::floor((x - origin.first) / resolution);
+                  return Cell{ static_cast<int>(std::max(-limit, std::min(limit, r))),
+                               static_cast<int>(std::max(-limit, std::min(limit, c))) };
+                },
+                shape.first, shape.second, cells);
+            py::array_t<int64_t> out({ static_cast<py::ssize_t>(cells.size()), static_cast<py::ssize_t>(2) });
+            auto w = out.mutable_unchecked<2>();
+            for (std::size_t i = 0; i < cells.size(); ++i)
+            {
+              w(static_cast<py::ssize_t>(i), 0) = cells[i].row;
+              w(static_cast<py::ssize_t>(i), 1) = cells[i].col;
+            }
+            return out;
+          },
+          py::arg("resolution"), py::arg("origin"), py::arg("shape"),
+          "The distinct (row, col) cells of an axis-aligned grid (origin x, y in m; shape rows, cols) that hold a "
+          "kept point, in the order of their first point.");
 
   m.def(
       "configuration_space",

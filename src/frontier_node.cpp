@@ -272,6 +272,8 @@ FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   if (trail_spacing_m_ > 0.0 && robot_clear_radius_m_ > 0.0 && footprint_radius_m_ > 0.0)
   {
     trails_ = std::make_unique<TrailSet>(trail_spacing_m_);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    trail_samples_.assign(robots_.size(), { nan, nan });
     trail_timer_ = nh_.createTimer(ros::Duration(kTrailPeriod), &FrontierNode::trailTimerCallback, this);
   }
   transform_timeout_ = readParam(pnh, "transform_timeout", 0.2, "a time in seconds");
@@ -382,8 +384,21 @@ bool FrontierNode::lookupRobot(std::size_t index, const std::string& map_frame, 
   }
 }
 
+void FrontierNode::extendTrail(std::size_t index, double x, double y)
+{
+  if (!std::isfinite(x) || !std::isfinite(y))
+    return;
+  std::array<double, 2>& last = trail_samples_[index];
+  // NaN (no sample yet) compares false: the first sample is offered
+  if (std::hypot(x - last[0], y - last[1]) < trail_spacing_m_)
+    return;
+  last = { x, y };
+  trails_->add(x, y);
+}
+
 void FrontierNode::trailTimerCallback(const ros::TimerEvent&)
 {
+  // The timer is created only with trails_ (the constructor).
   if (trail_frame_.empty())
     return;  // no map yet: its frame is the trails'
   for (std::size_t i = 0; i < robots_.size(); ++i)
@@ -391,7 +406,7 @@ void FrontierNode::trailTimerCallback(const ros::TimerEvent&)
     try
     {
       const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(trail_frame_, robot_frames_[i], ros::Time(0));
-      trails_->add(t.transform.translation.x, t.transform.translation.y);
+      extendTrail(i, t.transform.translation.x, t.transform.translation.y);
     }
     catch (const tf2::TransformException&)
     {
@@ -422,7 +437,11 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
   {
     trail_frame_ = map->header.frame_id;  // points in another frame would be somewhere else
     if (trails_)
+    {
       trails_->clear();
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      trail_samples_.assign(robots_.size(), { nan, nan });
+    }
   }
   const double res = map->info.resolution;
   // Capped at the number of cells: a tiny resolution (or a huge ~min_frontier_size) would
@@ -465,7 +484,7 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
                            robots_[i].c_str(), pose.position.x, pose.position.y);
       robot_cells_[i] = c;
       if (trails_)
-        trails_->add(pose.position.x, pose.position.y);
+        extendTrail(i, pose.position.x, pose.position.y);
     }
     out.robot_poses.push_back(pose);
   }

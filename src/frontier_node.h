@@ -2,6 +2,7 @@
 #ifndef COEXPLORE_FRONTIER_NODE_H
 #define COEXPLORE_FRONTIER_NODE_H
 
+#include <array>
 #include <atomic>
 #include <memory>
 #include <string>
@@ -47,6 +48,9 @@ private:
                    geometry_msgs::Pose& pose);
   /** @brief ~trail_spacing: every robot's latest pose in the last map's frame, onto the trails. */
   void trailTimerCallback(const ros::TimerEvent& event);
+  /** @brief Offers (@p x, @p y) of robot @p index to the trails when ~trail_spacing from the
+   * robot's last sample (the rule of the trails before TrailSet, which then keeps one per square). */
+  void extendTrail(std::size_t index, double x, double y);
 
   ros::NodeHandle nh_;
   ros::Subscriber map_sub_;
@@ -78,14 +82,16 @@ private:
   /// (FrontierCycleOptions::end_view_distance); 0: off
   double end_view_distance_m_;
   double robot_clear_radius_m_;  ///< ~robot_clear_radius (m): robots' mapped bodies freed; 0 = off
-  /// ~trail_spacing (m): the robots' paths are kept as points, one per square this wide, and, with
+  /// ~trail_spacing (m): the robots' paths are kept as points, one per square of this diagonal, and, with
   /// ~robot_clear_radius, their mapped bodies freed along them (a teammate's lidar maps a robot
   /// where it stood; FrontierCycle::run's trail); 0 = off
   double trail_spacing_m_;
-  ros::Timer trail_timer_;
-  std::string trail_frame_;  ///< frame of the trails' points (the last map's); a new one starts them anew
-  /// every robot's path in trail_frame_ (trail_set.h: bounded by the area driven); null when off
+  /// every robot's path in trail_frame_ (trail_set.h: bounded by the area driven); null when off.
+  /// Declared before the timer that fills it, so it outlives the timer.
   std::unique_ptr<TrailSet> trails_;
+  ros::Timer trail_timer_;  ///< exists only with trails_
+  std::vector<std::array<double, 2>> trail_samples_;  ///< per robot, its last sample offered (NaN: none)
+  std::string trail_frame_;  ///< frame of the trails' points (the last map's); a new one starts them anew
   std::vector<Cell> trail_cells_;  ///< the trails on the current map (reused buffer)
   double transform_timeout_;
   bool publish_cells_;

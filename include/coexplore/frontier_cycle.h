@@ -159,10 +159,10 @@ private:
   /** Moves @p f's goal to a viewpoint (see the file comment); false when there is none.
    * @p end: the end pass (its retries on every cell, end_view_distance). */
   bool placeViewpoint(const GridView& grid, GridFrontier& f, bool end);
-  /** The first cell of @p f, in its order and not in @p tried, with a viewpoint within
+  /** The first cell of @p f, in its order and not in @p tried (if given), with a viewpoint within
    * @p view_distance: @p f's target and goal become it and its viewpoint; false when none has one. */
   bool viewpointOfAnyCell(const GridView& grid, GridFrontier& f, double view_distance,
-                          const std::vector<Cell>& tried);
+                          const std::vector<Cell>* tried = nullptr);
   /** run() with frontiers of at least @p min_size cells, extracted on @p map and planned on
    * @p grid (@p map with the robots' bodies cleared: clearRobots()); @p end: only those with
    * end_open_unknown cells of open unknown behind them. */

@@ -9,9 +9,10 @@
  * map converts the whole set into cells, and every cell costs a disc of checks, so a set that
  * grew with each pass through a corridor made a long run's cycles ever slower (50 robots driving
  * for an hour: millions of points). Here a point is kept only when no kept point lies in its
- * square: a robot that comes back adds nothing. The square a kept point stands for is at most
- * spacing * sqrt(2) from any path point in it, the same order as sampling the path every
- * spacing metres.
+ * spacing-wide square: a robot that comes back adds only the squares it had not covered, and a
+ * kept point stands for the path points of its square (within spacing * sqrt(2) of them).
+ * frontier_node offers it each robot's samples a spacing apart (its earlier rule), so a run
+ * keeps no more points than before, and one that goes on keeps no more than the area allows.
  */
 #ifndef COEXPLORE_TRAIL_SET_H
 #define COEXPLORE_TRAIL_SET_H
@@ -28,7 +29,7 @@ namespace coexplore
 {
 
 /**
- * @brief A set of path points (metres, one frame), at most one per spacing-sized square of that
+ * @brief A set of path points (metres, one frame), at most one per spacing-wide square of that
  * frame's axis-aligned lattice.
  */
 class TrailSet

@@ -94,11 +94,12 @@ bool FrontierCycle::usableRobotCell(const GridView& grid, const Cell& cell) cons
 }
 
 bool FrontierCycle::viewpointOfAnyCell(const GridView& grid, GridFrontier& f, double view_distance,
-                                       const std::vector<Cell>& tried)
+                                       const std::vector<Cell>* tried)
 {
   Cell view;
   for (const Cell& c : f.cells)
-    if (std::find(tried.begin(), tried.end(), c) == tried.end() && cspace_.viewpoint(grid, c, view_distance, view))
+    if ((!tried || std::find(tried->begin(), tried->end(), c) == tried->end()) &&
+        cspace_.viewpoint(grid, c, view_distance, view))
     {
       f.target = c;
       f.goal = view;
@@ -138,10 +139,9 @@ bool FrontierCycle::placeViewpoint(const GridView& grid, GridFrontier& f, bool e
   // view_distance (viewpoint() is a function of grid, cell and distance), so that retry skips them.
   if (!end || options_.end_view_distance <= 0.0)
     return false;
-  static const std::vector<Cell> kNone;
-  return viewpointOfAnyCell(grid, f, options_.view_distance, tried_) ||
+  return viewpointOfAnyCell(grid, f, options_.view_distance, &tried_) ||
          (options_.end_view_distance > options_.view_distance &&
-          viewpointOfAnyCell(grid, f, options_.end_view_distance, kNone));
+          viewpointOfAnyCell(grid, f, options_.end_view_distance));
 }
 
 void FrontierCycle::run(const GridView& map, const std::vector<Cell>& robot_cells, FrontierCycleResult& result,

@@ -2,10 +2,12 @@
 // ~trail_spacing), against simple references on random points.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -17,9 +19,10 @@ namespace
 {
 using Square = std::pair<long long, long long>;
 
-Square squareOf(double x, double y, double s)
+/** The square of (x, y) among squares of side @p side (the reference: a pair of floors). */
+Square squareOf(double x, double y, double side)
 {
-  return { static_cast<long long>(std::floor(x / s)), static_cast<long long>(std::floor(y / s)) };
+  return { static_cast<long long>(std::floor(x / side)), static_cast<long long>(std::floor(y / side)) };
 }
 
 /** A rotated, shifted map's point-to-cell conversion (as pointToCell does with the origin). */
@@ -49,6 +52,7 @@ TEST(TrailSet, KeepsOnePointPerSquareOnRandomPoints)
   for (int trial = 0; trial < 20; ++trial)
   {
     const double s = std::uniform_real_distribution<double>(0.02, 0.5)(rng);
+    const double side = s;
     std::uniform_real_distribution<double> coord(-3.0, 3.0);
     std::uniform_int_distribution<int> lattice(-40, 40);
     TrailSet trails(s);
@@ -59,17 +63,17 @@ TEST(TrailSet, KeepsOnePointPerSquareOnRandomPoints)
       // a third on the squares' edges, where floor decides
       double x = coord(rng), y = coord(rng);
       if (k % 3 == 0)
-        x = lattice(rng) * s;
-      const bool fresh = seen.insert(squareOf(x, y, s)).second;
+        x = lattice(rng) * side;
+      const bool fresh = seen.insert(squareOf(x, y, side)).second;
       EXPECT_EQ(trails.add(x, y), fresh) << "trial " << trial << " point " << k;
       added.emplace_back(x, y);
     }
     ASSERT_EQ(trails.size(), seen.size());
     std::set<Square> kept;
     for (const auto& p : trails.points())
-      kept.insert(squareOf(p[0], p[1], s));
+      kept.insert(squareOf(p[0], p[1], side));
     EXPECT_EQ(kept, seen) << "kept points in distinct squares, one for every square added";
-    // every added point has a kept point within the diagonal of its square
+    // every added point has a kept point within its square's diagonal
     for (const auto& [x, y] : added)
     {
       double nearest = std::numeric_limits<double>::infinity();
@@ -93,11 +97,13 @@ TEST(TrailSet, IgnoresPointsThatAreNotFinite)
   EXPECT_EQ(trails.size(), 1u);
 }
 
-TEST(TrailSet, ARobotDrivingTheSameLoopAgainAddsNothing)
+TEST(TrailSet, ARobotDrivingTheSameLoopAgainAddsLittle)
 {
-  // a random closed walk driven ten times, sampled every 0.045 m (the node's 0.1 s at 0.45 m/s)
+  // a random closed walk driven ten times, sampled every 0.045 m (the node's 0.1 s at 0.45 m/s),
+  // each lap off the first by up to 2 cm sideways (no robot drives a line twice)
   std::mt19937 rng(11);
   std::normal_distribution<double> turn(0.0, 0.3);
+  std::uniform_real_distribution<double> wobble(-0.02, 0.02);
   std::vector<std::pair<double, double>> lap;
   double x = 0.0, y = 0.0, heading = 0.0;
   for (int k = 0; k < 1500; ++k)
@@ -107,20 +113,23 @@ TEST(TrailSet, ARobotDrivingTheSameLoopAgainAddsNothing)
     y += 0.045 * std::sin(heading);
     lap.emplace_back(x, y);
   }
-  for (int k = static_cast<int>(lap.size()) - 1; k >= 0; --k)  // and back along it: closed
-    lap.push_back(lap[static_cast<std::size_t>(k)]);
   TrailSet trails(0.05);
   std::vector<std::size_t> sizes;
+  std::size_t driven = 0;  // the points a trail of every sample would hold
   for (int n = 0; n < 10; ++n)
   {
     for (const auto& [px, py] : lap)
-      trails.add(px, py);
+      trails.add(px + wobble(rng), py + wobble(rng));
+    driven += lap.size();
     sizes.push_back(trails.size());
   }
-  EXPECT_GT(sizes.front(), 100u);
-  EXPECT_LT(sizes.front(), lap.size());
+  EXPECT_GT(sizes.front(), 500u);
+  // the band around the loop fills up: the tenth lap adds a small share of the first's points,
+  // and ten laps hold a fraction of what was driven (a set of exact points would keep them all)
+  EXPECT_LT(sizes[9] - sizes[8], sizes.front() / 10) << "lap 10 added " << sizes[9] - sizes[8];
+  EXPECT_LT(sizes.back(), driven / 3) << sizes.back() << " of " << driven;
   for (std::size_t n = 1; n < sizes.size(); ++n)
-    EXPECT_EQ(sizes[n], sizes.front()) << "lap " << n + 1 << " added points";
+    EXPECT_LE(sizes[n] - sizes[n - 1], sizes[1] - sizes[0] + 50) << "lap " << n + 1;
 }
 
 TEST(TrailSet, CellsAreTheDistinctInGridCellsOfItsPointsInTheirFirstOrder)
@@ -159,12 +168,12 @@ TEST(TrailSet, CellsAreTheDistinctInGridCellsOfItsPointsInTheirFirstOrder)
 
 TEST(TrailSet, ClearForgetsEveryPointAndSquare)
 {
-  TrailSet trails(0.1);
+  TrailSet trails(0.1);  // (0.51, 0.52) and (0.55, 0.56) share the square [0.5, 0.6)
   EXPECT_TRUE(trails.add(0.51, 0.52));
-  EXPECT_FALSE(trails.add(0.55, 0.58));
+  EXPECT_FALSE(trails.add(0.55, 0.56));
   trails.clear();
   EXPECT_EQ(trails.size(), 0u);
-  EXPECT_TRUE(trails.add(0.55, 0.58));
+  EXPECT_TRUE(trails.add(0.55, 0.56));
   ASSERT_EQ(trails.points().size(), 1u);
   EXPECT_DOUBLE_EQ(trails.points()[0][0], 0.55);
 }
