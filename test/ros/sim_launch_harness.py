@@ -13,6 +13,7 @@ import tempfile
 import threading
 import time
 from pathlib import Path
+from typing import List, Tuple
 
 import rospy
 from move_base_msgs.msg import MoveBaseActionGoal
@@ -121,24 +122,24 @@ class SimClock:
 
 
 class GoalSendLog:
-    """Every goal sent to ``robot_i/move_base`` as ``(sim t it was sent, robot)``, in arrival
-    order. goals.csv's ``t`` is the tick the goal was decided on (the frontier data's stamp,
-    docs/ros_api.md); the allocator's planning timer can decide on data some seconds old, so
-    what a robot knew when the goal went out is told by the action goal's own stamp, which
-    actionlib sets to the time of sending."""
+    """Every goal sent to ``robot_i/move_base`` as ``(sim t it was sent, sim t of the tick it was
+    decided on, robot)``, in arrival order. goals.csv's ``t`` is the tick's (the target pose's
+    stamp: the frontier data the goal was decided on, docs/ros_api.md); the allocator decides
+    between that stamp and the sending, which actionlib stamps on the action goal's header."""
 
-    def __init__(self, robots):
+    def __init__(self, robots: List[str]) -> None:
         self._lock = threading.Lock()
-        self._entries = []
+        self._entries: List[Tuple[float, float, str]] = []
         self._subs = [rospy.Subscriber(f"{name}/move_base/goal", MoveBaseActionGoal,
                                        lambda msg, n=name: self._on_goal(n, msg), queue_size=100)
                       for name in robots]
 
-    def _on_goal(self, name, msg):
+    def _on_goal(self, name: str, msg: MoveBaseActionGoal) -> None:
         with self._lock:
-            self._entries.append((msg.header.stamp.to_sec(), name))
+            self._entries.append((msg.header.stamp.to_sec(),
+                                  msg.goal.target_pose.header.stamp.to_sec(), name))
 
-    def entries(self):
+    def entries(self) -> List[Tuple[float, float, str]]:
         """What was heard so far (a copy)."""
         with self._lock:
             return list(self._entries)

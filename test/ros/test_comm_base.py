@@ -56,7 +56,7 @@ class CommBaseTest(unittest.TestCase):
                                comm_range=5.0, realtime_factor=4.0)
         cls.launch.wait(timeout=360)
         cls.status = cls.comm_status.entries()   # (t, robots in contact with the base)
-        cls.sent = cls.goal_sends.entries()       # (t sent, robot)
+        cls.sent = cls.goal_sends.entries()       # (t sent, t decided on, robot)
 
     @classmethod
     def on_robot_map(cls, i, msg):
@@ -116,16 +116,21 @@ class CommBaseTest(unittest.TestCase):
         windows += [(name, since, end) for name, since in out_since.items()]
         long = [w for w in windows if w[2] - w[1] > OUT_FOR + 10.0]
         self.assertTrue(long, f"no robot was out of the base's contact for long: {windows}")
-        # by the time each goal was sent, not goals.csv's tick it was decided on: the planning
-        # timer decides on the latest frontier data, which under load is older than the report
-        # that brought the robot back into contact (CI, stop 30: goals.csv said 49.0 for a goal
-        # of robot_1, heard again at the exchange of 50.0)
-        self.assertEqual({robot for _, robot in self.sent},
-                         {robot for _, robot, *_ in self.launch.goals()},
-                         "robot_i/move_base/goal was not heard for every robot with goals")
-        late = [(t, robot) for t, robot in self.sent
+        # The allocator decides between the tick's stamp (goals.csv's t, the frontier data it
+        # plans on) and the goal's sending (the action goal's stamp): a goal is late only when
+        # both lie in the window. The planning timer decides on the latest data, which under
+        # load is older than the report that brought a robot back into contact (CI, stop 30: a
+        # goal of robot_1 decided on data of 49.0, sent after the exchange of 50.0 that heard it
+        # again); and a tick that began while the robot was still heard may send after OUT_FOR.
+        heard = {(robot, round(decided, 6)) for _, decided, robot in self.sent}
+        recorded = [(robot, round(t, 6)) for t, robot, *_ in self.launch.goals()]
+        self.assertTrue(self.sent, "no goal heard on robot_i/move_base/goal")
+        # all but the first seconds' (subscriber connections race the first goals)
+        missed = [g for g in recorded if g[1] > 10.0 and g not in heard]
+        self.assertEqual(missed, [], "goals.csv has goals robot_i/move_base/goal did not carry")
+        late = [(sent, decided, robot) for sent, decided, robot in self.sent
                 for name, since, until in long
-                if robot == name and since + OUT_FOR < t < until]
+                if robot == name and since + OUT_FOR < decided and sent < until]
         self.assertEqual(late, [], f"goals reached robots out of contact; windows {long}")
 
 
