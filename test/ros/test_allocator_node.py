@@ -84,12 +84,19 @@ class AllocatorNodeTest(unittest.TestCase):
         # Aborted by fake_move_base -> blacklisted -> robot_1 is sent back to F1.
         self.assertTrue(h.wait_for(lambda: h.got_goal("robot_1", 0.0, 3.0, since=aborted_at), 10),
                         f"robot_1 goals: {h.goals['robot_1']}")
-        time.sleep(1.5)
+        reassigned_at = time.time()
+        self.assertTrue(h.wait_for(lambda: len([t for t, _ in h.assignments
+                                                if t > reassigned_at]) >= 5, 10))
         with h.lock:
-            later = [a for t, a in h.assignments if t > aborted_at + 0.6]
-        self.assertTrue(later)
-        for a in later:
-            self.assertNotIn(2, list(a.frontier_indices))
+            later = [list(a.frontier_indices) for t, a in h.assignments if t > reassigned_at]
+        # The tick that sent robot_1 back decided without F2; its Assignment travels on another
+        # connection than the goal, so one of an earlier tick may still arrive after the goal.
+        # On the one assignment topic (in order), once one lacks F2 none may have it again.
+        first = next((i for i, a in enumerate(later) if 2 not in a), None)
+        self.assertIsNotNone(first, f"F2 still assigned after robot_1 was sent back: {later}")
+        self.assertLessEqual(first, 2, later)
+        for a in later[first:]:
+            self.assertNotIn(2, a, later)
 
     def test_c_robot_without_tf_is_dropped_and_rejoins(self):
         h = self.h

@@ -32,7 +32,10 @@ class CommBaseFailureTest(unittest.TestCase):
         cls.clock = SimClock()
         cls.lock = threading.Lock()
         cls.comm_status = CommStatusLog()
-        cls.base_maps = []  # (sim t received, known cells of the base's /map)
+        # (stamp, known cells of the base's /map): by the merge's stamp (the robot maps' it
+        # holds; a republication's is the time it went out again), not the arrival here, which
+        # a loaded machine delays by more than an exchange at realtime factor 8
+        cls.base_maps = []
         cls.subs = [rospy.Subscriber("map", OccupancyGrid, cls.on_base_map, queue_size=5)]
         cls.launch = LaunchRun(results_dir("comm_base_failure"), world="office", robots=3,
                                strategy="coexplore", seed=0, max_time=MAX_TIME,
@@ -44,7 +47,7 @@ class CommBaseFailureTest(unittest.TestCase):
     def on_base_map(cls, msg):
         known = int(np.count_nonzero(np.asarray(msg.data, dtype=np.int8) >= 0))
         with cls.lock:
-            cls.base_maps.append((cls.clock.now, known))
+            cls.base_maps.append((msg.header.stamp.to_sec(), known))
 
     def test_the_run_ends_at_max_time_never_done(self):
         self.assertEqual(self.launch.returncode, 0, self.launch.log_tail())

@@ -12,8 +12,11 @@ import subprocess
 import sys
 import unittest
 
+import threading
+
 import rospy
 import rostest
+from nav_msgs.msg import OccupancyGrid
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from sim_launch_harness import LaunchRun, SimClock, results_dir  # noqa: E402
@@ -33,6 +36,12 @@ class CommFaultsTest(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node("test_comm_faults")
         cls.clock = SimClock()
+        # the stamps of the maps delivered to the base station's inbox (the robot maps as they
+        # were made, passed on unchanged by the relay)
+        cls.lock = threading.Lock()
+        cls.base_inbox = []
+        cls.subs = [rospy.Subscriber(f"base_station/team/robot_{j}/map", OccupancyGrid,
+                                     cls.on_base_inbox, queue_size=20) for j in range(3)]
         cls.launch = LaunchRun(results_dir("comm_faults"), world="office", robots=3,
                                strategy="coexplore", seed=0, max_time=MAX_TIME,
                                coordination="decentralised", comm_range=8.0,
@@ -46,6 +55,11 @@ class CommFaultsTest(unittest.TestCase):
                                         capture_output=True, text=True, timeout=30)
             cls.killed_at = cls.clock.now
         cls.launch.wait(timeout=540)
+
+    @classmethod
+    def on_base_inbox(cls, msg):
+        with cls.lock:
+            cls.base_inbox.append(msg.header.stamp.to_sec())
 
     def test_the_allocator_was_killed(self):
         self.assertTrue(self.reached, self.launch.log_tail())
@@ -84,9 +98,17 @@ class CommFaultsTest(unittest.TestCase):
 
     def test_the_dead_base_station_learns_nothing_more(self):
         s = self.launch.summary()
-        late = [c for t, c in s["base_coverage_series"] if t > BASE_DIES_AT + 0.5]
-        early = [c for t, c in s["base_coverage_series"] if t <= BASE_DIES_AT + 0.5]
+        # the recorder times a delivery by its arrival: the last exchange before the death
+        # (every 2 s) may arrive after it, so 5 s of slack; a relay that went on delivering to
+        # the dead base would add entries for the rest of the run
+        late = [c for t, c in s["base_coverage_series"] if t > BASE_DIES_AT + 5.0]
+        early = [c for t, c in s["base_coverage_series"] if t <= BASE_DIES_AT + 5.0]
         self.assertTrue(early and late == [], (early[-3:], late[:3]))
+        with self.lock:
+            inbox = list(self.base_inbox)
+        self.assertTrue(inbox, "nothing ever reached the base station's inbox")
+        made_after = [t for t in inbox if t > BASE_DIES_AT + 1e-6]
+        self.assertEqual(made_after, [], "maps made after the base station died reached it")
         self.assertLess(s["base_coverage_final"], s["final_coverage"] - 0.1, s)
         self.assertEqual(s["robots_failed"], [1])
 

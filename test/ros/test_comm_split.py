@@ -24,9 +24,11 @@ from sim_launch_harness import LaunchRun, SimClock, results_dir  # noqa: E402
 
 ROBOTS = 3
 MAX_TIME = 900.0
-#: s of sim time a delivery may lag the exchange that made it (the relay's publish, the
-#: subscriber's queue) before it counts as delivered while apart
-SLACK = 0.5
+#: s of sim time this node's view of the clock may lag the exchange that made a delivery (the
+#: relay's publish, the subscriber's queue, a loaded machine: at realtime factor 3 half a second
+#: was 0.17 s of wall time) before it counts as delivered while apart; under the exchanges'
+#: period (planning_period, 2 s), so a delivery made while apart still has no status to excuse it
+SLACK = 1.5
 
 
 class CommSplitTest(unittest.TestCase):
@@ -63,7 +65,9 @@ class CommSplitTest(unittest.TestCase):
     @classmethod
     def on_delivery(cls, i, j, msg):
         with cls.lock:
-            cls.deliveries.append((cls.clock.now, f"robot_{i}", f"robot_{j}",
+            # no earlier than the newest exchange heard of (the relay sends its status first)
+            heard = cls.status[-1][0] if cls.status else 0.0
+            cls.deliveries.append((max(cls.clock.now, heard), f"robot_{i}", f"robot_{j}",
                                    msg.header.stamp.to_sec()))
 
     def split_windows(self):

@@ -14,6 +14,7 @@
 Tests run in name order (unittest); the kill comes last.
 """
 import math
+import re
 import threading
 import time
 import unittest
@@ -84,6 +85,11 @@ class SimNodeActionsTest(unittest.TestCase):
             p = self.odom[name].pose.pose.position
             return p.x, p.y
 
+    def odom_stamp(self, name):
+        """The sim time (s) of the latest odometry of ``name``."""
+        with self.lock:
+            return self.odom[name].header.stamp.to_sec()
+
     def send(self, x, y, frame="map", feedback=None):
         goal = move_base_goal(frame, rospy.Time.now(), x, y, 0.0)
         self.client.send_goal(goal, feedback_cb=feedback)
@@ -136,14 +142,18 @@ class SimNodeActionsTest(unittest.TestCase):
         while rospy.get_time() < t_end:
             pub.publish(cmd)
             time.sleep(0.02)
+        last_command = rospy.get_time()
         moved = math.hypot(*np.subtract(self.pose("robot_1"), before))
         self.assertGreater(moved, 0.15, "cmd_vel did not move robot_1")
-        rospy.sleep(1.0)   # > ~base_watchdog_timeout (sim s) without commands
+        # by the odometry's stamps, not sleeps: at realtime factor 4 a sleep of 1 s of sim time
+        # is 0.25 s of wall time, less than a loaded machine may hold back a delivery
+        stopped_by = last_command + 1.5   # > ~base_watchdog_timeout (0.5 s) without commands
+        self.assertTrue(wall_wait(lambda: self.odom_stamp("robot_1") >= stopped_by, 20))
         with self.lock:
             twist = self.odom["robot_1"].twist.twist
         self.assertAlmostEqual(twist.linear.x, 0.0, places=6)
-        settled = self.pose("robot_1")
-        rospy.sleep(0.5)
+        settled, settled_at = self.pose("robot_1"), self.odom_stamp("robot_1")
+        self.assertTrue(wall_wait(lambda: self.odom_stamp("robot_1") >= settled_at + 0.5, 20))
         self.assertAlmostEqual(math.hypot(*np.subtract(self.pose("robot_1"), settled)), 0.0,
                                places=6)
 
@@ -193,12 +203,21 @@ class SimNodeActionsTest(unittest.TestCase):
     def test_8_kill_silences_the_robot(self):
         kill = rospy.ServiceProxy("robot_1/kill", Trigger)
         kill.wait_for_service(timeout=10)
-        self.assertTrue(kill().success)
-        rospy.sleep(0.3)
+        reply = kill()
+        self.assertTrue(reply.success)
+        match = re.search(r"at t = ([0-9.]+) s", reply.message)
+        self.assertIsNotNone(match, reply.message)
+        killed_at = float(match.group(1))   # sim_node's time of the kill, not this node's view
+        # by the odometry's stamps, not sleeps (a sleep of sim time is a quarter of it in wall
+        # time here, which a loaded machine outlasts): robot_0's a second past the kill means
+        # sim_node's ticks since went out, and robot_1's sent before it have come
+        self.assertTrue(wall_wait(lambda: self.odom_stamp("robot_0") >= killed_at + 1.0, 20))
         with self.lock:
             count = self.odom_count["robot_1"]
             alive_count = self.odom_count["robot_0"]
-        rospy.sleep(1.0)
+        self.assertLessEqual(self.odom_stamp("robot_1"), killed_at + 1e-6,
+                             "robot_1's odometry went on after the kill")
+        self.assertTrue(wall_wait(lambda: self.odom_stamp("robot_0") >= killed_at + 2.0, 20))
         with self.lock:
             self.assertEqual(self.odom_count["robot_1"], count, "a killed robot still publishes")
             self.assertGreater(self.odom_count["robot_0"], alive_count + 3)

@@ -648,7 +648,7 @@ class SimNode:
         robot.active_handle, robot.active_id = None, ""   # silent: no result is ever sent
         rospy.logwarn(f"sim_node: {robot.name} killed at t = {self.sim.time:.1f} s; it no "
                       "longer moves, publishes or answers")
-        return True, f"{robot.name} stopped and silenced"
+        return True, f"{robot.name} stopped and silenced at t = {self.sim.time:.3f} s"
 
     def apply_navigation_map(self, robot: RobotIO, msg) -> None:
         """The robot's knowledge map (``~navigation_maps``) becomes the map its navigation
