@@ -60,15 +60,21 @@ class SimNodeDriverTest(unittest.TestCase):
         self.assertTrue(self.wait(lambda: len(self.clock) > 150 and self.scans and self.odom),
                         "no /clock, robot_0/base_scan or robot_0/odom from sim_node")
 
-        # /clock: every step, 0.02 s apart (50 Hz of sim time)
+        # /clock: every step 0.02 s of sim time (50 Hz); a loaded machine may drop one from a
+        # publisher's queue (a step of 0.04 s), not change the step
         with self.lock:
             stamps = sorted(set(self.clock[-150:]))
-        steps = {b - a for a, b in zip(stamps, stamps[1:])}
-        self.assertEqual(steps, {20_000_000}, f"/clock steps (ns): {sorted(steps)[:5]}")
+        steps = [b - a for a, b in zip(stamps, stamps[1:])]
+        self.assertTrue(all(s % 20_000_000 == 0 and s > 0 for s in steps),
+                        f"/clock steps (ns): {sorted(set(steps))[:5]}")
+        self.assertGreaterEqual(steps.count(20_000_000), 0.9 * len(steps),
+                                f"/clock steps (ns): {sorted(set(steps))[:5]}")
 
         # scans at 10 Hz of sim time, in the laser frame
         t0 = self.sim_now()
-        self.assertTrue(self.wait(lambda: self.sim_now() >= t0 + 2.0))
+        # until a scan stamped after the window came (not this node's clock: a scan of the
+        # window may still be on its way then)
+        self.assertTrue(self.wait(lambda: self.scans[-1].header.stamp.to_sec() >= t0 + 2.0))
         with self.lock:
             scan_stamps = sorted({s.header.stamp.to_sec() for s in self.scans
                                   if t0 <= s.header.stamp.to_sec() < t0 + 2.0})

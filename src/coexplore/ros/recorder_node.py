@@ -317,10 +317,11 @@ class RecorderNode:
         #: subscribers that feed it; None until then: a robot map may come in between)
         self.comm: Optional[CommMeasures] = None
         self.metrics_pub = rospy.Publisher("coexplore/metrics", String, queue_size=10, latch=True)
-        self.subs = [
+        self.goal_subs = [
             rospy.Subscriber(f"{name}/move_base/goal", MoveBaseActionGoal,
                              lambda msg, n=name: self.on_goal(n, msg), queue_size=100)
             for name in self.names]
+        self.subs = list(self.goal_subs)
         self.subs += [
             rospy.Subscriber("coexplore/assignment", Assignment, self.on_assignment,
                              queue_size=100),
@@ -384,7 +385,10 @@ class RecorderNode:
                     rospy.Subscriber(f"{name}/knowledge/map", grid_class,
                                      lambda msg, k=k: self.on_comm_map(k, msg, "knowledge"),
                                      queue_size=1)]
-        # Last: sim_node's lockstep start waits for these subscribers (see sim_node).
+        # Last: sim_node's lockstep start waits for these subscribers (see sim_node); in
+        # lockstep first for the goals' publishers, whose first goals would be lost otherwise
+        if self.lockstep:
+            self.wait_for_goal_publishers(read_number("~startup_timeout", 30.0, minimum=0.0))
         self.subs += [
             rospy.Subscriber(f"{name}/base_pose_ground_truth", Odometry,
                              lambda msg, k=k: self.on_truth(k, msg), queue_size=1000)
@@ -394,6 +398,25 @@ class RecorderNode:
         rospy.loginfo("recorder_node: %s, %s, %d robots, seed %d, max_time %g s -> %s",
                       self.world.name, self.strategy_name, ep.n_robots, ep.seed, self.max_time,
                       self.results_dir)
+
+    def wait_for_goal_publishers(self, timeout: float) -> None:
+        """Lockstep: until every ``robot_i/move_base/goal`` subscriber is connected to a
+        publisher (the allocator driving that robot), at most ``timeout`` wall s. sim_node's
+        first tick waits for the ground-truth subscribers made after this, so the goals of the
+        first ticks reach goals.csv: the connection to the allocator's goal publisher is set
+        up apart from sim_node's own (a lockstep run missed its first three goals in CI)."""
+        deadline = time.monotonic() + timeout
+        while not rospy.is_shutdown():
+            missing = [n for n, sub in zip(self.names, self.goal_subs)
+                       if not sub.get_num_connections()]
+            if not missing:
+                return
+            if time.monotonic() >= deadline:
+                rospy.logwarn(f"recorder_node: no publisher of {', '.join(missing)} move_base "
+                              f"goals after {timeout:g} s; their goals until then are not "
+                              "recorded")
+                return
+            time.sleep(0.02)
 
     def resolve_results_dir(self, text: str) -> Path:
         if text.strip():
