@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import argparse
 import sys
-import time
 from typing import List, Sequence
 
 import numpy as np
@@ -30,6 +29,7 @@ from coexplore._core import FrontierCycle, TrailSet
 from coexplore.errors import main_of
 from coexplore.frontiers import distance_field
 from coexplore.sim.procedural import free_cells_near, office_grid
+from frontier_bench import best_of   # bench/ is the script's directory
 
 SEED = 42
 RES = 0.05          # m per cell
@@ -119,16 +119,6 @@ def explored_office(n: int) -> np.ndarray:
     return np.where(known, truth, np.int8(-1)).astype(np.int8)
 
 
-def best_of(repeat: int, call) -> float:
-    """The fastest of ``repeat`` calls (s)."""
-    best = float("inf")
-    for _ in range(repeat):
-        start = time.perf_counter()
-        call()
-        best = min(best, time.perf_counter() - start)
-    return best
-
-
 def _main(argv: Sequence[str]) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="500^2 cells, 5 robots, 10 minutes")
@@ -157,10 +147,10 @@ def _main(argv: Sequence[str]) -> int:
         cells_new = new.cells(RES, (0.0, 0.0), grid.shape)
         cells_old = old.cells()
         robot_cells = np.floor(walkers.xy[:, ::-1] / RES).astype(np.int64)
-        base = best_of(5, lambda: cycle.cleared(grid, robot_cells))
-        with_old = best_of(5, lambda: cycle.cleared(grid, robot_cells, cells_old))
-        with_new = best_of(5, lambda: cycle.cleared(grid, robot_cells, cells_new))
-        whole = best_of(1, lambda: cycle.run(grid, robot_cells))
+        base = best_of(lambda: cycle.cleared(grid, robot_cells), 5)
+        with_old = best_of(lambda: cycle.cleared(grid, robot_cells, cells_old), 5)
+        with_new = best_of(lambda: cycle.cleared(grid, robot_cells, cells_new), 5)
+        whole = best_of(lambda: cycle.run(grid, robot_cells), 1)
         print(f"{minutes:>6g} m {old.size():>11d} {len(new):>11d} {len(cells_old):>10d} "
               f"{len(cells_new):>10d} {base * 1e3:>14.1f} {with_old * 1e3:>8.1f} {with_new * 1e3:>8.1f} "
               f"{with_old / with_new:>7.1f}x {whole * 1e3:>9.0f}")
