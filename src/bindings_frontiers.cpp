@@ -19,16 +19,22 @@ namespace coexplore
 namespace
 {
 
+/** @p cells as an (N, 2) int32 array of (row, col). */
+py::array_t<int32_t> cellArray(const std::vector<Cell>& cells)
+{
+  py::array_t<int32_t> out({ static_cast<py::ssize_t>(cells.size()), static_cast<py::ssize_t>(2) });
+  auto w = out.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < cells.size(); ++k)
+  {
+    w(static_cast<py::ssize_t>(k), 0) = cells[k].row;
+    w(static_cast<py::ssize_t>(k), 1) = cells[k].col;
+  }
+  return out;
+}
+
 py::tuple frontierToTuple(const GridFrontier& f)
 {
-  py::array_t<int32_t> cells({ static_cast<py::ssize_t>(f.cells.size()), static_cast<py::ssize_t>(2) });
-  auto w = cells.mutable_unchecked<2>();
-  for (std::size_t k = 0; k < f.cells.size(); ++k)
-  {
-    w(static_cast<py::ssize_t>(k), 0) = f.cells[k].row;
-    w(static_cast<py::ssize_t>(k), 1) = f.cells[k].col;
-  }
-  return py::make_tuple(cells, py::make_tuple(f.centroid_row, f.centroid_col), py::make_tuple(f.goal.row, f.goal.col),
+  return py::make_tuple(cellArray(f.cells), py::make_tuple(f.centroid_row, f.centroid_col), py::make_tuple(f.goal.row, f.goal.col),
                         py::make_tuple(f.target.row, f.target.col));
 }
 
@@ -115,13 +121,14 @@ std::vector<Cell> buildAndFlood(ConfigurationSpace& cs, const GridView& grid, do
   return starts;
 }
 
-/** One run of @p cycle as (frontiers, D); @p inflation: an InflationLayer of the grid or None. */
 /** The cells of an optional (K, 2) trail array (None: no trail), each inside @p grid. */
 std::vector<Cell> trailFromObject(const py::object& trail, const GridView& grid)
 {
   return trail.is_none() ? std::vector<Cell>() : cellsFromArray(trail.cast<py::array>(), grid, "trail");
 }
 
+/** One run of @p cycle as (frontiers, D); @p inflation: an InflationLayer of the grid or None;
+ * @p trail: cells where robots were, or None. */
 py::tuple runCycle(FrontierCycle& cycle, const py::array& grid, const py::array& robot_cells, py::object inflation,
                    const py::object& trail)
 {
@@ -331,14 +338,7 @@ void bindFrontiers(py::module_& m)
                                static_cast<int>(std::max(-limit, std::min(limit, c))) };
                 },
                 shape.first, shape.second, cells);
-            py::array_t<int64_t> out({ static_cast<py::ssize_t>(cells.size()), static_cast<py::ssize_t>(2) });
-            auto w = out.mutable_unchecked<2>();
-            for (std::size_t i = 0; i < cells.size(); ++i)
-            {
-              w(static_cast<py::ssize_t>(i), 0) = cells[i].row;
-              w(static_cast<py::ssize_t>(i), 1) = cells[i].col;
-            }
-            return out;
+            return cellArray(cells);
           },
           py::arg("resolution"), py::arg("origin"), py::arg("shape"),
           "The distinct (row, col) cells of an axis-aligned grid (origin x, y in m; shape rows, cols) that hold a "

@@ -272,8 +272,7 @@ FrontierNode::FrontierNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   if (trail_spacing_m_ > 0.0 && robot_clear_radius_m_ > 0.0 && footprint_radius_m_ > 0.0)
   {
     trails_ = std::make_unique<TrailSet>(trail_spacing_m_);
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    trail_samples_.assign(robots_.size(), { nan, nan });
+    resetTrails();
     trail_timer_ = nh_.createTimer(ros::Duration(kTrailPeriod), &FrontierNode::trailTimerCallback, this);
   }
   transform_timeout_ = readParam(pnh, "transform_timeout", 0.2, "a time in seconds");
@@ -384,6 +383,13 @@ bool FrontierNode::lookupRobot(std::size_t index, const std::string& map_frame, 
   }
 }
 
+void FrontierNode::resetTrails()
+{
+  trails_->clear();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  trail_samples_.assign(robots_.size(), { nan, nan });
+}
+
 void FrontierNode::extendTrail(std::size_t index, double x, double y)
 {
   if (!std::isfinite(x) || !std::isfinite(y))
@@ -437,11 +443,7 @@ void FrontierNode::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& map)
   {
     trail_frame_ = map->header.frame_id;  // points in another frame would be somewhere else
     if (trails_)
-    {
-      trails_->clear();
-      const double nan = std::numeric_limits<double>::quiet_NaN();
-      trail_samples_.assign(robots_.size(), { nan, nan });
-    }
+      resetTrails();
   }
   const double res = map->info.resolution;
   // Capped at the number of cells: a tiny resolution (or a huge ~min_frontier_size) would

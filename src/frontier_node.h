@@ -51,6 +51,8 @@ private:
   /** @brief Offers (@p x, @p y) of robot @p index to the trails when ~trail_spacing from the
    * robot's last sample (the rule of the trails before TrailSet, which then keeps one per square). */
   void extendTrail(std::size_t index, double x, double y);
+  /** @brief Empties the trails and every robot's last sample (a new map frame, or the start). */
+  void resetTrails();
 
   ros::NodeHandle nh_;
   ros::Subscriber map_sub_;

@@ -70,21 +70,20 @@ public:
     out.clear();
     if (height <= 0 || width <= 0)
       return;
+    const auto mark = [&](const Cell& c) -> uint8_t& {
+      return marks_[static_cast<std::size_t>(c.row) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c.col)];
+    };
     marks_.resize(static_cast<std::size_t>(height) * static_cast<std::size_t>(width), 0);
     for (const std::array<double, 2>& p : points_)
     {
       const Cell c = to_cell(p[0], p[1]);
-      if (c.row < 0 || c.col < 0 || c.row >= height || c.col >= width)
+      if (c.row < 0 || c.col < 0 || c.row >= height || c.col >= width || mark(c))
         continue;
-      uint8_t& mark = marks_[static_cast<std::size_t>(c.row) * static_cast<std::size_t>(width) +
-                             static_cast<std::size_t>(c.col)];
-      if (mark)
-        continue;
-      mark = 1;
+      mark(c) = 1;
       out.push_back(c);
     }
     for (const Cell& c : out)  // the marks stay all zero between calls, for any grid shape
-      marks_[static_cast<std::size_t>(c.row) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c.col)] = 0;
+      mark(c) = 0;
   }
 
 private:

@@ -10,9 +10,8 @@ stays an obstacle), the end decided by the allocators still alive (robot_2's onl
 import os
 import subprocess
 import sys
-import unittest
-
 import threading
+import unittest
 
 import rospy
 import rostest
